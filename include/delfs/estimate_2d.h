@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file estimate_2d.h
+/// Local feature size at the input points of a 2D PLC by Delaunay refinement
+/// (Rand and Walkington, Sections 1 and 4):
+/// - Algorithm 1 (Ruppert, conformity only): split every subsegment whose diametral disk
+///   holds a vertex. Non-acute input only. Theorem 1: lfs/2 <= N(q0) <= sqrt(2) lfs.
+/// - Algorithm 3 (any input angles): split s when an endpoint has a Delaunay neighbour p
+///   strictly inside the diametral disk of s and either p is a 1-feature-size witness for
+///   s or |s| > 2 min over Spind(s). Theorems 2 and 3: lfs/2 <= N(q0) <= sqrt(2) lfs.
+/// N(q0) is the distance from input point q0 to its nearest neighbour in the final mesh.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "delfs/error.h"
+#include "delfs/plc.h"
+
+namespace delfs {
+
+enum class Algorithm2d { kLfs, kRuppert };
+
+/// Why a run stopped.
+enum class RunStatus {
+  kComplete,         ///< the queue emptied: the theorems hold
+  kVertexBudget,     ///< --max-vertices reached; the result is partial
+  kTimeBudget,       ///< --time-limit reached; the result is partial
+  kPrecisionLimit,   ///< a midpoint rounded onto an existing vertex (features near 1e-16 relative)
+};
+const char* run_status_name(RunStatus status);
+
+/// Reported to the caller during long runs (the core never prints).
+struct Progress {
+  const char* step = "";          ///< e.g. "refine"
+  std::size_t vertices = 0;       ///< vertices in the mesh now
+  std::size_t queued = 0;         ///< entries waiting in the queue
+  double seconds = 0;             ///< since the step started
+};
+
+struct Estimate2dOptions {
+  Algorithm2d algorithm = Algorithm2d::kLfs;
+  /// Algorithm 1 on input with an angle under 90 degrees: refuse (false) or run anyway.
+  bool force = false;
+  std::size_t max_vertices = 20'000'000;  ///< total vertices, input points included
+  double time_limit_seconds = 0;          ///< 0: none
+  std::function<void(const Progress&)> progress;  ///< called about every 4096 insertions
+};
+
+enum class VertexKind : std::uint8_t { kInputPoint, kSegmentInterior };
+
+/// A vertex of the final mesh and the label that says where it lives (ALGORITHMS.md §2).
+struct MeshVertex2 {
+  Point2 p;
+  VertexKind kind = VertexKind::kInputPoint;
+  std::uint32_t feature = 0;  ///< PointId value for an input point, SegmentId value otherwise
+};
+
+/// A piece of an input segment between two consecutive mesh vertices on it.
+struct Subsegment2 {
+  std::uint32_t a = 0, b = 0;  ///< vertex indices; a is nearer the input segment's first end
+  SegmentId segment;
+};
+
+struct Estimate2dResult {
+  RunStatus status = RunStatus::kComplete;
+  Algorithm2d algorithm = Algorithm2d::kLfs;
+  /// Input points first (index = PointId value), then inserted vertices in insertion order.
+  std::vector<MeshVertex2> vertices;
+  /// Finite triangles of the Delaunay triangulation of all vertices, counter-clockwise.
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  /// All subsegments, input segment by input segment, each from its first end to its last.
+  std::vector<Subsegment2> subsegments;
+  /// N(q0) for every input point (a distance, not squared), and the vertex attaining it.
+  std::vector<double> estimates;
+  std::vector<std::uint32_t> nearest;
+  std::size_t input_points = 0;
+  std::size_t splits = 0;               ///< midpoints inserted
+  double seconds_triangulate = 0;       ///< Step 0: Delaunay triangulation of the input points
+  double seconds_refine = 0;            ///< Step 1: refinement
+  std::string stop_message;             ///< why a partial run stopped (empty when complete)
+};
+
+/// Runs Algorithm 1 or 3 on a valid PLC (validate() returned nothing).
+/// Errors: kNoPoints (fewer than two points), kAcuteInputAngle (Algorithm 1 without force).
+Result<Estimate2dResult> estimate_2d(const Plc2& plc, const Estimate2dOptions& options = {});
+
+/// The smallest angle between two input segments sharing an end, in degrees, and where
+/// (the shared point and the two segments); angle 180 when no two segments share an end.
+struct SmallestAngle {
+  double degrees = 180;
+  PointId apex;
+  SegmentId first, second;
+};
+SmallestAngle smallest_input_angle(const Plc2& plc);
+
+}  // namespace delfs

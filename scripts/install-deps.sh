@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages delfs needs to build and test, if any is missing.
+# Idempotent: does nothing (and needs no network) when everything is there.
+# Usage: scripts/install-deps.sh [--tools]   (--tools adds tetgen, gmsh, python3-meshio)
+set -euo pipefail
+pkgs=(build-essential cmake ninja-build libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+      libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev python3)
+if [ "${1:-}" = "--tools" ]; then pkgs+=(tetgen gmsh python3-meshio); fi
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then exit 0; fi
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file face_cdt.h
+/// Private: the constrained Delaunay triangulation of a face's points in its frame, with
+/// the regions of the plane that the constraints cut out labelled. Shared by
+/// `triangulate_face`, face validation (hole points) and coplanar-face merging, so that
+/// all three agree on what "inside the face" means.
+#pragma once
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Triangulation_data_structure_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <array>
+#include <utility>
+#include <vector>
+
+#include "core/face_geometry.h"
+#include "core/predicates.h"
+#include "delfs/plc.h"
+
+namespace delfs {
+
+/// Per-triangle data: the region (connected set of triangles not separated by a
+/// constraint) it belongs to.
+struct FaceCdtFaceInfo {
+  int region = -1;
+};
+
+using FaceCdtVertexBase = CGAL::Triangulation_vertex_base_with_info_2<PointId, Kernel>;
+using FaceCdtFaceBase = CGAL::Constrained_triangulation_face_base_2<
+    Kernel, CGAL::Triangulation_face_base_with_info_2<FaceCdtFaceInfo, Kernel>>;
+using FaceCdtTds = CGAL::Triangulation_data_structure_2<FaceCdtVertexBase, FaceCdtFaceBase>;
+/// Intersecting constraints throw instead of creating intersection vertices: a face
+/// triangulation never invents points.
+using FaceCdtBase = CGAL::Constrained_Delaunay_triangulation_2<Kernel, FaceCdtTds,
+                                                               CGAL::No_constraint_intersection_tag>;
+
+/// A CDT of some of a PLC's points (projected by a face frame) with constraints between
+/// them, its triangles grouped into regions. Region 0 is the unbounded one (it holds the
+/// infinite triangles); the others are bounded regions of the plane cut out by the
+/// constraints.
+class FaceCdt {
+ public:
+  using Cdt = FaceCdtBase;
+  using FaceHandle = Cdt::Face_handle;
+  using VertexHandle = Cdt::Vertex_handle;
+  static constexpr int kUnbounded = 0;
+
+  /// Triangulates `points` (distinct ids) with `constraints` (pairs of ids among
+  /// `points`). `valid()` is false when two points project to the same place or two
+  /// constraints intersect other than at shared points.
+  FaceCdt(const Plc3& plc, const FaceFrame& frame, const std::vector<PointId>& points,
+          const std::vector<std::pair<PointId, PointId>>& constraints);
+
+  bool valid() const { return valid_; }
+  const Cdt& cdt() const { return cdt_; }
+  const FaceFrame& frame() const { return frame_; }
+  /// Number of regions, the unbounded one included (0 when the points are collinear).
+  int region_count() const { return region_count_; }
+
+  /// Where a point of the plane (already projected) lies.
+  enum class Place { kInRegion, kOnVertex, kOnConstraint };
+  struct Location {
+    Place place = Place::kInRegion;
+    int region = kUnbounded;
+    FaceHandle face;
+  };
+  Location locate(const CPoint2& p) const;
+
+  /// The vertex of input point `id`, or a null handle if `id` was not inserted.
+  VertexHandle vertex(PointId id) const;
+
+  /// Finite triangles of the regions for which `keep(region)` is true, as input point
+  /// ids, counter-clockwise in the frame, each rotated to start at its smallest id, and
+  /// sorted: a deterministic list.
+  template <class Keep>
+  std::vector<std::array<PointId, 3>> triangles(Keep keep) const {
+    std::vector<std::array<PointId, 3>> out;
+    if (cdt_.dimension() < 2) return out;
+    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
+      if (!keep(f->info().region)) continue;
+      out.push_back(canonical_triangle(f->vertex(0)->info(), f->vertex(1)->info(),
+                                       f->vertex(2)->info()));
+    }
+    sort_triangles(out);
+    return out;
+  }
+
+  /// (a, b, c) rotated so that the smallest id comes first (orientation kept).
+  static std::array<PointId, 3> canonical_triangle(PointId a, PointId b, PointId c);
+  static void sort_triangles(std::vector<std::array<PointId, 3>>& triangles);
+
+ private:
+  void label_regions();
+
+  Cdt cdt_;
+  FaceFrame frame_;
+  bool valid_ = true;
+  int region_count_ = 0;
+  std::vector<std::pair<PointId, VertexHandle>> vertices_;  ///< sorted by id
+};
+
+/// Three corners of face f that are not collinear (exact), chosen to span the face well
+/// (far apart, large triangle) so that distances to their plane mean something. Returns
+/// false when all the face's points are collinear (or there are fewer than three).
+bool face_plane_corners(const Plc3& plc, FaceId f, std::array<PointId, 3>& corners);
+
+}  // namespace delfs

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file predicates.h
+/// The one place where geometric decisions are made. Everything here is exact on the
+/// double coordinates it is given (CGAL's filtered exact predicates, or an interval
+/// filter with an exact rational fallback). Code elsewhere never branches on comparing
+/// two computed doubles when one of these answers the question.
+#pragma once
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/number_type_config.h>
+#include <CGAL/Exact_rational.h>
+
+#include "delfs/plc.h"
+
+namespace delfs {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CPoint2 = Kernel::Point_2;
+using CPoint3 = Kernel::Point_3;
+
+inline CPoint2 to_cgal(const Point2& p) { return {p.x, p.y}; }
+inline CPoint3 to_cgal(const Point3& p) { return {p.x, p.y, p.z}; }
+
+/// True when p lies strictly inside the diametral disk of segment ab (2D).
+/// ALGORITHMS.md §5.4: the boundary never counts, in every algorithm, consistently.
+inline bool in_diametral_disk(const CPoint2& a, const CPoint2& b, const CPoint2& p) {
+  return Kernel::Side_of_bounded_circle_2()(a, b, p) == CGAL::ON_BOUNDED_SIDE;
+}
+
+/// True when p lies strictly inside the diametral ball of segment ab (3D).
+inline bool in_diametral_ball(const CPoint3& a, const CPoint3& b, const CPoint3& p) {
+  return Kernel::Side_of_bounded_sphere_3()(a, b, p) == CGAL::ON_BOUNDED_SIDE;
+}
+
+/// |p - q| < |a - b|, exactly (2D).
+inline bool closer_than(const CPoint2& p, const CPoint2& q, const CPoint2& a, const CPoint2& b) {
+  return Kernel::Compare_distance_2()(p, q, a, b) == CGAL::SMALLER;
+}
+/// |p - q| < |a - b|, exactly (3D).
+inline bool closer_than(const CPoint3& p, const CPoint3& q, const CPoint3& a, const CPoint3& b) {
+  return Kernel::Compare_distance_3()(p, q, a, b) == CGAL::SMALLER;
+}
+
+namespace detail {
+
+template <class NT>
+NT squared_length_as(const CPoint2& a, const CPoint2& b) {
+  NT dx = NT(b.x()) - NT(a.x()), dy = NT(b.y()) - NT(a.y());
+  return dx * dx + dy * dy;
+}
+template <class NT>
+NT squared_length_as(const CPoint3& a, const CPoint3& b) {
+  NT dx = NT(b.x()) - NT(a.x()), dy = NT(b.y()) - NT(a.y()), dz = NT(b.z()) - NT(a.z());
+  return dx * dx + dy * dy + dz * dz;
+}
+
+}  // namespace detail
+
+/// Sign of |a - b|^2 - k^2 |c - d|^2, exactly, for a small exact factor k (k*k exact).
+/// Used for "|s| is more than twice the shortest segment in Spind(s)" (Algorithm 3).
+template <class P>
+CGAL::Sign compare_length_to_scaled(const P& a, const P& b, double k, const P& c, const P& d) {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    using I = CGAL::Interval_nt<false>;
+    const I kk = I(k) * I(k);
+    const I diff = detail::squared_length_as<I>(a, b) - kk * detail::squared_length_as<I>(c, d);
+    if (diff.inf() > 0) return CGAL::POSITIVE;
+    if (diff.sup() < 0) return CGAL::NEGATIVE;
+  }
+  using Q = CGAL::Exact_rational;
+  const Q diff = detail::squared_length_as<Q>(a, b) -
+                 Q(k) * Q(k) * detail::squared_length_as<Q>(c, d);
+  return CGAL::sign(diff);
+}
+
+}  // namespace delfs

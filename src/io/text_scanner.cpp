@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "io/text_scanner.h"
+
+#include <charconv>
+#include <filesystem>
+#include <system_error>
+
+#include <fmt/format.h>
+
+namespace delfs::io_detail {
+namespace {
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+bool is_line_end(char c) { return c == '\n' || c == '\r'; }
+
+// std::from_chars rejects a leading '+', which writers of these formats do emit ("+1.5e+00").
+std::string_view strip_plus(std::string_view field) {
+  if (field.size() > 1 && field[0] == '+' && field[1] != '-' && field[1] != '+') {
+    field.remove_prefix(1);
+  }
+  return field;
+}
+
+}  // namespace
+
+std::optional<std::int64_t> parse_integer(std::string_view field) {
+  field = strip_plus(field);
+  std::int64_t value = 0;
+  const char* end = field.data() + field.size();
+  auto [ptr, ec] = std::from_chars(field.data(), end, value);
+  if (ec != std::errc() || ptr != end) return std::nullopt;
+  return value;
+}
+
+std::optional<double> parse_real(std::string_view field) {
+  field = strip_plus(field);
+  double value = 0;
+  const char* end = field.data() + field.size();
+  auto [ptr, ec] = std::from_chars(field.data(), end, value, std::chars_format::general);
+  // Out of range means the magnitude overflows or underflows a double; neither is a
+  // number the file can mean, so it is reported like any other unreadable field.
+  if (ec != std::errc() || ptr != end) return std::nullopt;
+  return value;
+}
+
+std::string quote_field(std::string_view field) {
+  constexpr std::size_t kShown = 40;
+  std::string out = "'";
+  for (char c : field.substr(0, kShown)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
+      out += fmt::format("\\x{:02x}", byte);
+    } else {
+      out += c;
+    }
+  }
+  if (field.size() > kShown) out += "...";
+  out += "'";
+  return out;
+}
+
+std::string to_lower(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return out;
+}
+
+std::string numbering_phrase(std::string_view things, std::size_t count, int first_id) {
+  if (count == 0) return fmt::format("there are no {}", things);
+  return fmt::format("{} are numbered {} to {}", things, first_id,
+                     static_cast<std::int64_t>(count) - 1 + first_id);
+}
+
+TextScanner::TextScanner(std::string_view text, std::string source, const ReadLimits& limits)
+    : text_(text), source_(std::move(source)), limits_(limits) {
+  // A UTF-8 byte order mark is not part of the first field.
+  if (text_.substr(0, 3) == "\xEF\xBB\xBF") position_ = 3;
+}
+
+bool TextScanner::next() {
+  fields_.clear();
+  while (position_ < text_.size()) {
+    const std::size_t start = position_;
+    std::size_t end = start;
+    while (end < text_.size() && !is_line_end(text_[end])) ++end;
+    position_ = end;
+    if (position_ < text_.size()) {
+      const bool crlf = text_[position_] == '\r' && position_ + 1 < text_.size() &&
+                        text_[position_ + 1] == '\n';
+      position_ += crlf ? 2 : 1;
+    }
+    ++lines_read_;
+
+    std::string_view line = text_.substr(start, end - start);
+    if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && is_blank(line[i])) ++i;
+      const std::size_t field_start = i;
+      while (i < line.size() && !is_blank(line[i])) ++i;
+      if (i > field_start) fields_.push_back(line.substr(field_start, i - field_start));
+    }
+    if (!fields_.empty()) {
+      record_line_ = lines_read_;
+      return true;
+    }
+  }
+  record_line_ = lines_read_;
+  return false;
+}
+
+void TextScanner::fail(PlcError kind, std::size_t line, std::string message,
+                       std::vector<std::int64_t> ids) const {
+  Error error;
+  error.kind = kind;
+  error.file = source_;
+  error.line = line;
+  error.ids = std::move(ids);
+  error.message = std::move(message);
+  throw ReadFailure{std::move(error)};
+}
+
+void TextScanner::fail_missing(std::string_view expected, const std::string& what) const {
+  fail_here(PlcError::kSyntax,
+            fmt::format("expected {} for {}, but the line ends", expected, what));
+}
+
+void TextScanner::fail_not(std::string_view expected, const std::string& what,
+                           std::string_view found) const {
+  fail_here(PlcError::kSyntax,
+            fmt::format("expected {} for {}, found {}", expected, what, quote_field(found)));
+}
+
+std::int64_t TextScanner::count_value(std::size_t i, std::string_view things) const {
+  if (i >= fields_.size()) {
+    fail_here(PlcError::kSyntax,
+              fmt::format("expected an integer for the number of {}, but the line ends", things));
+  }
+  const std::string_view field = fields_[i];
+  const auto value = parse_integer(field);
+  if (!value) {
+    // A run of digits that does not fit in 64 bits is a count, just an absurd one.
+    const std::string_view digits = strip_plus(field);
+    const bool all_digits =
+        !digits.empty() && digits.find_first_not_of("0123456789") == std::string_view::npos;
+    if (all_digits) {
+      fail_here(PlcError::kBadCount,
+                fmt::format("the number of {} is {}, which is far too large", things,
+                            quote_field(field)));
+    }
+    fail_not("an integer", fmt::format("the number of {}", things), field);
+  }
+  if (*value < 0) {
+    fail_here(PlcError::kBadCount,
+              fmt::format("the number of {} is {}, which is negative", things, *value));
+  }
+  if (static_cast<std::uint64_t>(*value) > limits_.max_records) {
+    fail_here(PlcError::kBadCount,
+              fmt::format("the number of {} is {}, more than the limit of {}", things, *value,
+                          limits_.max_records));
+  }
+  return *value;
+}
+
+std::size_t TextScanner::record_count(std::size_t i, std::string_view things) const {
+  const std::int64_t value = count_value(i, things);
+  // Each record is at least one character and a line break (the last may lack the
+  // break), so this many bytes can hold at most (bytes + 1) / 2 records.
+  const std::uint64_t most = (static_cast<std::uint64_t>(bytes_left()) + 1) / 2;
+  if (static_cast<std::uint64_t>(value) > most) {
+    fail_here(PlcError::kBadCount,
+              fmt::format("the number of {} is {}, but the {} bytes that follow can hold at "
+                          "most {} records",
+                          things, value, bytes_left(), most));
+  }
+  return static_cast<std::size_t>(value);
+}
+
+std::size_t TextScanner::item_count(std::size_t i, std::string_view things) const {
+  return static_cast<std::size_t>(count_value(i, things));
+}
+
+bool TextScanner::flag_or_zero(std::size_t i, std::string_view what) const {
+  if (i >= fields_.size()) return false;
+  const std::int64_t value = integer(i, [&] { return std::string(what); });
+  if (value != 0 && value != 1) {
+    fail_here(PlcError::kSyntax,
+              fmt::format("{} is {}, expected 0 or 1", what, value));
+  }
+  return value == 1;
+}
+
+void TextScanner::next_of(std::size_t done, std::size_t declared, std::string_view things,
+                          std::size_t declared_line) {
+  if (next()) return;
+  fail(PlcError::kTruncated, lines_read_,
+       fmt::format("file ends after {} of {} {} declared on line {}", done, declared, things,
+                   declared_line));
+}
+
+void TextScanner::next_section(std::string_view section) {
+  if (next()) return;
+  fail(PlcError::kTruncated, lines_read_, fmt::format("file ends before the {}", section));
+}
+
+void TextScanner::expect_end(std::string_view last) {
+  if (!next()) return;
+  fail_here(PlcError::kTrailingData,
+            fmt::format("a record follows the {}, which should end the file", last));
+}
+
+void fail_empty(const TextScanner& in) {
+  in.fail(PlcError::kEmptyFile, 0,
+          in.lines_read() == 0 ? "the file is empty"
+                               : "the file holds no records, only blank lines and comments");
+}
+
+std::string companion_path(const std::string& path, std::string_view extension) {
+  return std::filesystem::path(path).replace_extension(std::string(extension)).string();
+}
+
+Result<std::string> read_companion(const std::string& companion, const std::string& owner) {
+  auto text = read_file(companion);
+  if (text) return text;
+  Error error = text.error();
+  error.message = fmt::format("{} declares no points, so they must be in this file, which "
+                              "cannot be opened",
+                              owner);
+  return error;
+}
+
+std::optional<std::int64_t> first_record_integer(std::string_view text) {
+  TextScanner scanner(text, std::string(), ReadLimits{});
+  if (!scanner.next()) return std::nullopt;
+  return parse_integer(scanner.field(0));
+}
+
+}  // namespace delfs::io_detail

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "refine2d/mesh_2d.h"
+
+#include <cmath>
+#include <utility>
+
+#include "core/assert.h"
+
+namespace delfs::refine2d {
+
+Mesh2d::Mesh2d(const Plc2& plc)
+    : plc_(plc),
+      point_segments_(plc.points.size()),
+      first_(plc.segments.size()),
+      last_(plc.segments.size()) {
+  records_.reserve(plc.points.size() + 2 * plc.segments.size());
+  std::vector<std::pair<CPoint2, VertexIndex>> batch;
+  batch.reserve(plc.points.size());
+  for (std::uint32_t i = 0; i < plc.points.size(); ++i) {
+    Record r;
+    r.p = to_cgal(plc.points[i]);
+    r.kind = VertexKind::kInputPoint;
+    r.feature = i;
+    records_.push_back(r);
+    batch.emplace_back(r.p, i);
+  }
+  // Batch insertion sorts spatially (Step 0): much faster than one by one.
+  dt_.insert(batch.begin(), batch.end());
+  for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v) {
+    records_[v->info()].handle = v;
+  }
+  for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
+    const Segment& seg = plc.segments[s];
+    point_segments_[seg.a.value].push_back(SegmentId{s});
+    point_segments_[seg.b.value].push_back(SegmentId{s});
+    first_[s] = seg.b.value;
+    last_[s] = seg.a.value;
+  }
+}
+
+VertexIndex Mesh2d::successor(VertexIndex v, SegmentId s) const {
+  if (v == plc_.segments[s.value].a.value) return first_[s.value];
+  const Record& r = records_[v];
+  if (r.kind != VertexKind::kSegmentInterior || r.feature != s.value) return kNoVertex;
+  return r.next;
+}
+
+bool Mesh2d::alive(const Sub& s) const {
+  return s.a < records_.size() && s.b < records_.size() && successor(s.a, s.segment) == s.b;
+}
+
+Sub Mesh2d::end_sub_at(VertexIndex q0, SegmentId s) const {
+  const Segment& seg = plc_.segments[s.value];
+  if (seg.a.value == q0) return Sub{q0, first_[s.value], s};
+  DELFS_ASSERT(seg.b.value == q0);
+  return Sub{last_[s.value], q0, s};
+}
+
+VertexIndex Mesh2d::split(const Sub& s) {
+  DELFS_ASSERT(alive(s));
+  const CPoint2& pa = records_[s.a].p;
+  const CPoint2& pb = records_[s.b].p;
+  // The midpoint, rounded: its label (not its coordinates) says it is on the segment.
+  const CPoint2 m((pa.x() + pb.x()) / 2, (pa.y() + pb.y()) / 2);
+  const auto hint = records_[s.a].handle->face();
+  Delaunay::Locate_type lt;
+  int li;
+  const auto face = dt_.locate(m, lt, li, hint);
+  if (lt == Delaunay::VERTEX) return kNoVertex;
+  const VertexIndex index = static_cast<VertexIndex>(records_.size());
+  Record r;
+  r.p = m;
+  r.kind = VertexKind::kSegmentInterior;
+  r.feature = s.segment.value;
+  r.prev = s.a;
+  r.next = s.b;
+  r.handle = dt_.insert(m, lt, face, li);
+  r.handle->info() = index;
+  records_.push_back(r);
+  const Segment& seg = plc_.segments[s.segment.value];
+  if (s.a == seg.a.value) first_[s.segment.value] = index; else records_[s.a].next = index;
+  if (s.b == seg.b.value) last_[s.segment.value] = index; else records_[s.b].prev = index;
+  return index;
+}
+
+void Mesh2d::export_result(Estimate2dResult& out) const {
+  out.vertices.clear();
+  out.vertices.reserve(records_.size());
+  for (const Record& r : records_) {
+    out.vertices.push_back(MeshVertex2{Point2{r.p.x(), r.p.y()}, r.kind, r.feature});
+  }
+  out.triangles.clear();
+  out.triangles.reserve(dt_.number_of_faces());
+  for (auto f = dt_.finite_faces_begin(); f != dt_.finite_faces_end(); ++f) {
+    out.triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  }
+  out.subsegments.clear();
+  for (std::uint32_t s = 0; s < plc_.segments.size(); ++s) {
+    const SegmentId id{s};
+    VertexIndex v = plc_.segments[s].a.value;
+    while (v != plc_.segments[s].b.value) {
+      const VertexIndex w = successor(v, id);
+      out.subsegments.push_back(Subsegment2{v, w, id});
+      v = w;
+    }
+  }
+  // N(q0): the nearest neighbour of a point is always one of its Delaunay neighbours.
+  out.input_points = plc_.points.size();
+  out.estimates.assign(plc_.points.size(), std::numeric_limits<double>::infinity());
+  out.nearest.assign(plc_.points.size(), kNoVertex);
+  for (VertexIndex q = 0; q < plc_.points.size(); ++q) {
+    double best = std::numeric_limits<double>::infinity();
+    VertexIndex arg = kNoVertex;
+    for_each_neighbour(q, [&](VertexIndex p) {
+      const double d2 = CGAL::squared_distance(records_[q].p, records_[p].p);
+      if (d2 < best || (d2 == best && p < arg)) {
+        best = d2;
+        arg = p;
+      }
+    });
+    out.estimates[q] = std::sqrt(best);
+    out.nearest[q] = arg;
+  }
+}
+
+}  // namespace delfs::refine2d

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file mesh_2d.h
+/// The labelled mesh the 2D algorithms refine: CGAL's Delaunay triangulation of all
+/// current vertices, each vertex knowing where it lives (an input point, or the interior
+/// of one input segment), and every input segment as a chain of subsegments.
+/// Everything a refinement rule asks is answered locally: Delaunay neighbours of a
+/// vertex, the subsegments at a vertex, whether a subsegment still exists, the end
+/// subsegments at an input point (a spindle). No query scans the mesh.
+#pragma once
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/predicates.h"
+#include "delfs/estimate_2d.h"
+#include "delfs/plc.h"
+
+namespace delfs::refine2d {
+
+using VertexIndex = std::uint32_t;
+inline constexpr VertexIndex kNoVertex = 0xffffffffu;
+
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexIndex, Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb>;
+using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
+using VertexHandle = Delaunay::Vertex_handle;
+
+/// A subsegment as the rules see it: vertex a nearer the segment's first end.
+struct Sub {
+  VertexIndex a = kNoVertex, b = kNoVertex;
+  SegmentId segment;
+};
+
+class Mesh2d {
+ public:
+  /// Step 0: the Delaunay triangulation of the input points (batch, spatially sorted);
+  /// every segment is one subsegment. Precondition: plc valid.
+  explicit Mesh2d(const Plc2& plc);
+
+  const Plc2& plc() const { return plc_; }
+  std::size_t vertex_count() const { return records_.size(); }
+  std::size_t input_point_count() const { return plc_.points.size(); }
+  const CPoint2& point(VertexIndex v) const { return records_[v].p; }
+  VertexKind kind(VertexIndex v) const { return records_[v].kind; }
+  /// PointId value of an input point, SegmentId value of a segment-interior vertex.
+  std::uint32_t feature(VertexIndex v) const { return records_[v].feature; }
+  bool is_input_point(VertexIndex v) const { return records_[v].kind == VertexKind::kInputPoint; }
+
+  /// Is `s` still a subsegment (its ends consecutive on its segment)?
+  bool alive(const Sub& s) const;
+  /// Is s an end segment (one of its ends an input point)?
+  bool is_end(const Sub& s) const { return is_input_point(s.a) || is_input_point(s.b); }
+
+  /// Calls f(VertexIndex) for every finite Delaunay neighbour of v.
+  template <class F>
+  void for_each_neighbour(VertexIndex v, F&& f) const {
+    auto c = dt_.incident_vertices(records_[v].handle), done = c;
+    if (c == nullptr) return;
+    do {
+      if (!dt_.is_infinite(c)) f(c->info());
+    } while (++c != done);
+  }
+
+  /// Calls f(Sub) for every subsegment with v as an end (one per incident segment for an
+  /// input point, two for a segment-interior vertex).
+  template <class F>
+  void for_each_incident_sub(VertexIndex v, F&& f) const {
+    const Record& r = records_[v];
+    if (r.kind == VertexKind::kInputPoint) {
+      for (SegmentId s : point_segments_[r.feature]) f(end_sub_at(v, s));
+    } else {
+      const SegmentId s{r.feature};
+      f(Sub{r.prev, v, s});
+      f(Sub{v, r.next, s});
+    }
+  }
+
+  /// The input segments at input point q0.
+  const std::vector<SegmentId>& plc_segments_at(VertexIndex q0) const {
+    return point_segments_[q0];
+  }
+
+  /// The subsegment of segment `s` that has input point `q0` as an end.
+  Sub end_sub_at(VertexIndex q0, SegmentId s) const;
+
+  /// Inserts the midpoint of s (must be alive). Returns the new vertex, or kNoVertex when
+  /// the rounded midpoint coincides with an existing vertex (precision exhausted).
+  VertexIndex split(const Sub& s);
+
+  /// The outputs of a run.
+  void export_result(Estimate2dResult& out) const;
+
+ private:
+  struct Record {
+    CPoint2 p;
+    VertexKind kind = VertexKind::kInputPoint;
+    std::uint32_t feature = 0;
+    VertexHandle handle;
+    VertexIndex prev = kNoVertex, next = kNoVertex;  // along the segment (interior vertices)
+  };
+  VertexIndex successor(VertexIndex v, SegmentId s) const;
+
+  const Plc2& plc_;
+  Delaunay dt_;
+  std::vector<Record> records_;
+  std::vector<std::vector<SegmentId>> point_segments_;  // segments at each input point
+  std::vector<VertexIndex> first_, last_;               // per segment: after a / before b
+};
+
+}  // namespace delfs::refine2d

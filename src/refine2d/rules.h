@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file rules.h
+/// The two 2D refinement rules, in the shape of the paper's Algorithm 2: which
+/// subsegments are unacceptable, and which ones an insertion can have made unacceptable
+/// (the local re-queue). The action (insert the midpoint) and the driver are shared
+/// (estimate_2d.cpp). Priority is the driver's: longest first, ties by (segment, ends).
+#pragma once
+
+#include <functional>
+
+#include "refine2d/mesh_2d.h"
+
+namespace delfs::refine2d {
+
+class SegmentRule {
+ public:
+  virtual ~SegmentRule() = default;
+  /// Is s (alive) unacceptable in the current mesh?
+  virtual bool is_unacceptable(const Mesh2d& mesh, const Sub& s) const = 0;
+  /// After midpoint m split `split`, offer every subsegment whose acceptability may have
+  /// changed. Only simplices with a vertex that is a Delaunay neighbour of m (or, for
+  /// spindles, at an end of the split subsegment) can have changed: no rescan.
+  virtual void requeue(const Mesh2d& mesh, VertexIndex m, const Sub& split,
+                       const std::function<void(const Sub&)>& offer) const = 0;
+};
+
+/// Algorithm 1 (Ruppert, conformity only).
+class Algorithm1Rule final : public SegmentRule {
+ public:
+  bool is_unacceptable(const Mesh2d& mesh, const Sub& s) const override;
+  void requeue(const Mesh2d& mesh, VertexIndex m, const Sub& split,
+               const std::function<void(const Sub&)>& offer) const override;
+};
+
+/// Algorithm 3 (Section 4).
+class Algorithm3Rule final : public SegmentRule {
+ public:
+  bool is_unacceptable(const Mesh2d& mesh, const Sub& s) const override;
+  void requeue(const Mesh2d& mesh, VertexIndex m, const Sub& split,
+               const std::function<void(const Sub&)>& offer) const override;
+};
+
+/// Is vertex p a 1-feature-size witness for subsegment s (ALGORITHMS.md §3)? Decided from
+/// labels only: an input point that is not an end of s, or a vertex inside another input
+/// segment that contains no end of s.
+bool is_1fs_witness(const Mesh2d& mesh, VertexIndex p, const Sub& s);
+
+/// |s| > 2 |s'| for some s' in Spind(s) (Algorithm 3's second clause), exactly.
+bool longer_than_twice_spindle_min(const Mesh2d& mesh, const Sub& s);
+
+/// Offers every subsegment at a Delaunay neighbour of m, and the two halves of `split`.
+void offer_near(const Mesh2d& mesh, VertexIndex m, const Sub& split,
+                const std::function<void(const Sub&)>& offer);
+
+}  // namespace delfs::refine2d

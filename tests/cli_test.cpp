@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The command-line tool end to end: outputs, exit codes, messages, nothing written on error.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <algorithm>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+Run run_delfs(const std::string& args) {
+  // Tests run in parallel processes: each gets its own capture files.
+  const fs::path dir = fs::temp_directory_path() / "delfs_cli_test" / std::to_string(getpid());
+  fs::create_directories(dir);
+  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
+  const std::string cmd = std::string(DELFS_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "delfs_cli_test" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+const std::string kData = DELFS_DATA_DIR;
+
+TEST(Cli, EstimateWritesAllOutputsAndCheckPasses) {
+  const fs::path d = fresh_dir("estimate");
+  Run r = run_delfs("estimate " + kData + "/2d/A.poly -o " + d.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* suffix : {".1.node", ".1.ele", ".1.edge", ".lfs.json", ".svg"}) {
+    EXPECT_TRUE(fs::exists(d / (std::string("A") + suffix))) << suffix;
+  }
+  EXPECT_NE(r.out.find("wrote"), std::string::npos);
+  std::ifstream in(d / "A.lfs.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "complete");
+  EXPECT_EQ(j["points"].size(), 29u);
+  EXPECT_EQ(j["points"][0]["id"], 1);  // A.poly numbers from 1
+  EXPECT_GT(j["points"][0]["estimate"].get<double>(), 0);
+  EXPECT_EQ(j["counts"]["input_points"], 29);
+
+  Run c = run_delfs("check " + kData + "/2d/A.poly " + (d / "A.1.node").string());
+  EXPECT_EQ(c.code, 0) << c.out << c.err;
+  EXPECT_NE(c.out.find("holds"), std::string::npos) << c.out;
+}
+
+TEST(Cli, CheckFailsOnAnUnrefinedResult) {
+  // Two nearly touching segments: the input points alone are no estimate (N >> lfs).
+  const fs::path d = fresh_dir("check_fail");
+  write(d / "t.poly", "4 2 0 0\n1 0 0\n2 1 0\n3 0.5 0.001\n4 0.5 1\n2 0\n1 1 2\n2 3 4\n0\n");
+  write(d / "t.1.node", "4 2 0 0\n1 0 0\n2 1 0\n3 0.5 0.001\n4 0.5 1\n");
+  Run c = run_delfs("check " + (d / "t.poly").string() + " " + (d / "t.1.node").string());
+  EXPECT_EQ(c.code, 1) << c.out << c.err;
+  EXPECT_NE(c.out.find("FAILS"), std::string::npos) << c.out;
+  // Our own result for the same input passes.
+  Run e = run_delfs("estimate -q " + (d / "t.poly").string());
+  ASSERT_EQ(e.code, 0) << e.err;
+  Run c2 = run_delfs("check " + (d / "t.poly").string() + " " + (d / "t.1.node").string());
+  EXPECT_EQ(c2.code, 0) << c2.out;
+}
+
+TEST(Cli, BadInputIsOneSentenceExitTwoNothingWritten) {
+  const fs::path d = fresh_dir("bad");
+  write(d / "cross.poly", "4 2 0 0\n1 0 0\n2 1 1\n3 0 1\n4 1 0\n2 0\n1 1 2\n2 3 4\n0\n");
+  Run r = run_delfs("estimate " + (d / "cross.poly").string() + " -o " + (d / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cross.poly:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cross"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(d / "out"));
+  EXPECT_FALSE(fs::exists(d / "cross.1.node"));
+}
+
+TEST(Cli, MissingFileAndBadUsageExitTwo) {
+  EXPECT_EQ(run_delfs("estimate /nonexistent/x.poly").code, 2);
+  EXPECT_EQ(run_delfs("estimate").code, 2);
+  EXPECT_EQ(run_delfs("frobnicate").code, 2);
+  EXPECT_EQ(run_delfs("estimate " + kData + "/2d/A.poly --algorithm fast").code, 2);
+}
+
+TEST(Cli, RuppertRefusesAcuteInputWithClearMessage) {
+  const fs::path d = fresh_dir("ruppert");
+  Run r = run_delfs("estimate --algorithm ruppert " + kData + "/2d/la.poly -o " + d.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("degrees"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(d));
+  Run forced = run_delfs("estimate --algorithm ruppert --force " + kData +
+                         "/2d/double_hex3.poly -o " + d.string());
+  EXPECT_EQ(forced.code, 0) << forced.err;
+}
+
+TEST(Cli, VertexBudgetExitsThreeWithPartialResult) {
+  const fs::path d = fresh_dir("budget");
+  Run r = run_delfs("estimate --max-vertices 40 " + kData + "/2d/la.poly -o " + d.string());
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("vertex budget of 40"), std::string::npos) << r.err;
+  std::ifstream in(d / "la.lfs.json");
+  ASSERT_TRUE(in.good());
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["partial"], true);
+  EXPECT_EQ(j["status"], "vertex-budget");
+}
+
+TEST(Cli, DefaultOutputGoesBesideTheInput) {
+  const fs::path d = fresh_dir("beside");
+  fs::copy_file(kData + "/2d/box.poly", d / "box.poly");
+  Run r = run_delfs("estimate -q " + (d / "box.poly").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(d / "box.1.node"));
+  EXPECT_TRUE(r.out.empty()) << r.out;  // --quiet
+}
+
+TEST(Cli, OutputIsDeterministic) {
+  const fs::path a = fresh_dir("det_a"), b = fresh_dir("det_b");
+  ASSERT_EQ(run_delfs("estimate -q " + kData + "/2d/face.poly -o " + a.string()).code, 0);
+  ASSERT_EQ(run_delfs("estimate -q " + kData + "/2d/face.poly -o " + b.string()).code, 0);
+  for (const char* f : {"face.1.node", "face.1.ele", "face.1.edge", "face.svg"}) {
+    std::ifstream x(a / f), y(b / f);
+    std::stringstream sx, sy;
+    sx << x.rdbuf();
+    sy << y.rdbuf();
+    EXPECT_EQ(sx.str(), sy.str()) << f;
+  }
+}
+
+}  // namespace
