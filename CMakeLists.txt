@@ -37,6 +37,14 @@ add_library(delfs_core STATIC
   src/refine2d/estimate_2d.cpp
   src/refine2d/algorithm1.cpp
   src/refine2d/algorithm3.cpp
+  src/refine3d/face_mesh.cpp
+  src/refine3d/mesh_3d.cpp
+  src/refine3d/witness.cpp
+  src/refine3d/step1a.cpp
+  src/refine3d/step1b.cpp
+  src/refine3d/step2a.cpp
+  src/refine3d/step2b.cpp
+  src/refine3d/estimate_3d.cpp
 )
 target_include_directories(delfs_core PUBLIC include PRIVATE src)
 target_link_libraries(delfs_core PUBLIC CGAL::CGAL)

@@ -17,19 +17,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct CliRun {
   int code = -1;
   std::string out, err;
 };
 
-Run run_delfs(const std::string& args) {
+CliRun run_delfs(const std::string& args) {
   // Tests run in parallel processes: each gets its own capture files.
   const fs::path dir = fs::temp_directory_path() / "delfs_cli_test" / std::to_string(getpid());
   fs::create_directories(dir);
   const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
   const std::string cmd = std::string(DELFS_BINARY) + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
-  Run r;
+  CliRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   auto slurp = [](const std::string& p) {
     std::ifstream in(p);
@@ -57,7 +57,7 @@ const std::string kData = DELFS_DATA_DIR;
 
 TEST(Cli, EstimateWritesAllOutputsAndCheckPasses) {
   const fs::path d = fresh_dir("estimate");
-  Run r = run_delfs("estimate " + kData + "/2d/A.poly -o " + d.string());
+  CliRun r = run_delfs("estimate " + kData + "/2d/A.poly -o " + d.string());
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* suffix : {".1.node", ".1.ele", ".1.edge", ".lfs.json", ".svg"}) {
     EXPECT_TRUE(fs::exists(d / (std::string("A") + suffix))) << suffix;
@@ -71,7 +71,7 @@ TEST(Cli, EstimateWritesAllOutputsAndCheckPasses) {
   EXPECT_GT(j["points"][0]["estimate"].get<double>(), 0);
   EXPECT_EQ(j["counts"]["input_points"], 29);
 
-  Run c = run_delfs("check " + kData + "/2d/A.poly " + (d / "A.1.node").string());
+  CliRun c = run_delfs("check " + kData + "/2d/A.poly " + (d / "A.1.node").string());
   EXPECT_EQ(c.code, 0) << c.out << c.err;
   EXPECT_NE(c.out.find("holds"), std::string::npos) << c.out;
 }
@@ -81,20 +81,20 @@ TEST(Cli, CheckFailsOnAnUnrefinedResult) {
   const fs::path d = fresh_dir("check_fail");
   write(d / "t.poly", "4 2 0 0\n1 0 0\n2 1 0\n3 0.5 0.001\n4 0.5 1\n2 0\n1 1 2\n2 3 4\n0\n");
   write(d / "t.1.node", "4 2 0 0\n1 0 0\n2 1 0\n3 0.5 0.001\n4 0.5 1\n");
-  Run c = run_delfs("check " + (d / "t.poly").string() + " " + (d / "t.1.node").string());
+  CliRun c = run_delfs("check " + (d / "t.poly").string() + " " + (d / "t.1.node").string());
   EXPECT_EQ(c.code, 1) << c.out << c.err;
   EXPECT_NE(c.out.find("FAILS"), std::string::npos) << c.out;
   // Our own result for the same input passes.
-  Run e = run_delfs("estimate -q " + (d / "t.poly").string());
+  CliRun e = run_delfs("estimate -q " + (d / "t.poly").string());
   ASSERT_EQ(e.code, 0) << e.err;
-  Run c2 = run_delfs("check " + (d / "t.poly").string() + " " + (d / "t.1.node").string());
+  CliRun c2 = run_delfs("check " + (d / "t.poly").string() + " " + (d / "t.1.node").string());
   EXPECT_EQ(c2.code, 0) << c2.out;
 }
 
 TEST(Cli, BadInputIsOneSentenceExitTwoNothingWritten) {
   const fs::path d = fresh_dir("bad");
   write(d / "cross.poly", "4 2 0 0\n1 0 0\n2 1 1\n3 0 1\n4 1 0\n2 0\n1 1 2\n2 3 4\n0\n");
-  Run r = run_delfs("estimate " + (d / "cross.poly").string() + " -o " + (d / "out").string());
+  CliRun r = run_delfs("estimate " + (d / "cross.poly").string() + " -o " + (d / "out").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("cross.poly:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("cross"), std::string::npos) << r.err;
@@ -112,18 +112,18 @@ TEST(Cli, MissingFileAndBadUsageExitTwo) {
 
 TEST(Cli, RuppertRefusesAcuteInputWithClearMessage) {
   const fs::path d = fresh_dir("ruppert");
-  Run r = run_delfs("estimate --algorithm ruppert " + kData + "/2d/la.poly -o " + d.string());
+  CliRun r = run_delfs("estimate --algorithm ruppert " + kData + "/2d/la.poly -o " + d.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("degrees"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::is_empty(d));
-  Run forced = run_delfs("estimate --algorithm ruppert --force " + kData +
+  CliRun forced = run_delfs("estimate --algorithm ruppert --force " + kData +
                          "/2d/double_hex3.poly -o " + d.string());
   EXPECT_EQ(forced.code, 0) << forced.err;
 }
 
 TEST(Cli, VertexBudgetExitsThreeWithPartialResult) {
   const fs::path d = fresh_dir("budget");
-  Run r = run_delfs("estimate --max-vertices 40 " + kData + "/2d/la.poly -o " + d.string());
+  CliRun r = run_delfs("estimate --max-vertices 40 " + kData + "/2d/la.poly -o " + d.string());
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("vertex budget of 40"), std::string::npos) << r.err;
   std::ifstream in(d / "la.lfs.json");
@@ -136,7 +136,7 @@ TEST(Cli, VertexBudgetExitsThreeWithPartialResult) {
 TEST(Cli, DefaultOutputGoesBesideTheInput) {
   const fs::path d = fresh_dir("beside");
   fs::copy_file(kData + "/2d/box.poly", d / "box.poly");
-  Run r = run_delfs("estimate -q " + (d / "box.poly").string());
+  CliRun r = run_delfs("estimate -q " + (d / "box.poly").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(d / "box.1.node"));
   EXPECT_TRUE(r.out.empty()) << r.out;  // --quiet

@@ -1,1 +1,857 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// Readers (Triangle, TetGen, OFF, STL), the shared text scanner and build_topology.
+#include "delfs/io.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "delfs/plc.h"
+#include "io/text_scanner.h"
+
+namespace delfs {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string data_2d(const std::string& name) { return std::string(DELFS_DATA_DIR) + "/2d/" + name; }
+std::string data_3d(const std::string& name) { return std::string(DELFS_DATA_DIR) + "/3d/" + name; }
+std::string own_data(const std::string& name) {
+  return std::string(DELFS_SOURCE_DIR) + "/tests/data/io/" + name;
+}
+
+// A scratch directory for files the tests write, removed when the run ends.
+const fs::path& scratch() {
+  static const fs::path dir = [] {
+    fs::path p = fs::temp_directory_path() / ("delfs_io_test_" + std::to_string(::getpid()));
+    fs::create_directories(p);
+    return p;
+  }();
+  return dir;
+}
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(scratch(), ec);
+  }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
+std::string write_scratch(const std::string& name, const std::string& bytes) {
+  const fs::path path = scratch() / name;
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return path.string();
+}
+
+std::string slurp(const std::string& path) {
+  auto text = read_file(path);
+  EXPECT_TRUE(text.ok()) << path;
+  return text.ok() ? *text : std::string();
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+// Checks an Error's kind and line, and that its message mentions every fragment.
+void expect_error(const Error& error, PlcError kind, std::size_t line,
+                  const std::vector<std::string>& fragments) {
+  EXPECT_EQ(error.kind, kind) << error.message << " (" << error_kind_name(error.kind) << ")";
+  EXPECT_EQ(error.line, line) << error.message;
+  for (const std::string& fragment : fragments) {
+    EXPECT_TRUE(contains(error.message, fragment))
+        << "message '" << error.message << "' lacks '" << fragment << "'";
+  }
+}
+
+std::size_t polygon_count(const Plc3& plc) {
+  std::size_t n = 0;
+  for (const Face3& face : plc.faces) n += face.polygons.size();
+  return n;
+}
+
+// ---------------------------------------------------------------------------
+// The text scanner.
+
+TEST(TextScanner, CountsLinesAcrossLineEndingsAndComments) {
+  const std::string text = "# comment\r\n\r\n1 2 # tail\r3\n\n  4\t5  ";
+  io_detail::TextScanner in(text, "t", ReadLimits{});
+  ASSERT_TRUE(in.next());
+  EXPECT_EQ(in.line(), 3u);
+  ASSERT_EQ(in.size(), 2u);
+  EXPECT_EQ(in.field(1), "2");
+  ASSERT_TRUE(in.next());
+  EXPECT_EQ(in.line(), 4u);  // a lone CR ends a line too
+  EXPECT_EQ(in.field(0), "3");
+  ASSERT_TRUE(in.next());
+  EXPECT_EQ(in.line(), 6u);  // no final newline
+  ASSERT_EQ(in.size(), 2u);
+  EXPECT_EQ(in.field(1), "5");
+  EXPECT_FALSE(in.next());
+  EXPECT_EQ(in.lines_read(), 6u);
+}
+
+TEST(TextScanner, ParsesNumbersLikeFromChars) {
+  EXPECT_EQ(io_detail::parse_real("-.195199E+01"), -1.95199);
+  EXPECT_EQ(io_detail::parse_real("+2.5"), 2.5);
+  EXPECT_TRUE(std::isnan(*io_detail::parse_real("nan")));
+  EXPECT_TRUE(std::isinf(*io_detail::parse_real("-inf")));
+  EXPECT_FALSE(io_detail::parse_real("1.5x").has_value());
+  EXPECT_FALSE(io_detail::parse_real("abc").has_value());
+  EXPECT_EQ(io_detail::parse_integer("+17"), 17);
+  EXPECT_FALSE(io_detail::parse_integer("8.0").has_value());
+  EXPECT_FALSE(io_detail::parse_integer("99999999999999999999").has_value());
+}
+
+TEST(TextScanner, SkipsByteOrderMark) {
+  const std::string text =
+      "\xEF\xBB\xBF"
+      "3 2 0 0\n";
+  io_detail::TextScanner in(text, "t", ReadLimits{});
+  ASSERT_TRUE(in.next());
+  EXPECT_EQ(in.field(0), "3");
+}
+
+// ---------------------------------------------------------------------------
+// Triangle .poly / .node.
+
+struct Expected2 {
+  const char* file;
+  std::size_t points, segments, holes, regions;
+};
+
+TEST(TriangleReader, LoadsEveryFileWithItsCounts) {
+  const Expected2 files[] = {
+      {"A.poly", 29, 29, 1, 0},
+      {"box.poly", 8, 5, 1, 0},
+      {"face.poly", 26, 22, 3, 0},
+      {"la.poly", 141, 148, 0, 6},
+      {"double_hex.poly", 96, 96, 2, 0},
+      {"double_hex3.poly", 16, 16, 2, 0},
+      {"square_circle_hole.poly", 826, 135, 1, 0},
+      {"fish-and-rectangle.poly", 31, 44, 3, 0},
+      {"spiral.node", 15, 0, 0, 0},
+  };
+  std::size_t seen = 0;
+  for (const Expected2& e : files) {
+    SCOPED_TRACE(e.file);
+    auto plc = read_plc2(data_2d(e.file));
+    ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+    EXPECT_EQ(plc->points.size(), e.points);
+    EXPECT_EQ(plc->point_lines.size(), e.points);
+    EXPECT_EQ(plc->segments.size(), e.segments);
+    EXPECT_EQ(plc->holes.size(), e.holes);
+    EXPECT_EQ(plc->regions.size(), e.regions);
+    EXPECT_EQ(plc->first_id, 1);
+    EXPECT_EQ(plc->source, data_2d(e.file));
+    ++seen;
+  }
+  // Every 2D data file is in the table above.
+  std::size_t on_disk = 0;
+  for (const auto& entry : fs::directory_iterator(std::string(DELFS_DATA_DIR) + "/2d")) {
+    on_disk += entry.is_regular_file();
+  }
+  EXPECT_EQ(seen, on_disk);
+}
+
+TEST(TriangleReader, ReadsAttributesAndLines) {
+  auto plc = read_triangle_poly(data_2d("A.poly"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  ASSERT_EQ(plc->point_attributes.size(), 29u);
+  ASSERT_EQ(plc->point_attributes[0].size(), 1u);
+  EXPECT_DOUBLE_EQ(plc->point_attributes[0][0], -0.57);
+  EXPECT_DOUBLE_EQ(plc->points[0].x, 0.2);
+  EXPECT_DOUBLE_EQ(plc->points[0].y, -0.7764);
+  EXPECT_TRUE(plc->point_markers.empty());
+  EXPECT_EQ(plc->point_lines[0], 2u);
+  EXPECT_EQ(plc->segment_section_line, 31u);
+  EXPECT_EQ(plc->segments[0].line, 32u);
+  EXPECT_EQ(plc->segments[0].a.value, 28u);  // "1 29 1" in 1-based ids
+  EXPECT_EQ(plc->segments[0].b.value, 0u);
+}
+
+TEST(TriangleReader, ReadsBoundaryMarkers) {
+  auto plc = read_triangle_poly(data_2d("box.poly"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  ASSERT_EQ(plc->point_markers.size(), 8u);
+  EXPECT_EQ(plc->point_markers[3], 33);  // vertex 4
+  EXPECT_EQ(plc->point_markers[0], 0);
+  EXPECT_EQ(plc->segments[0].marker, 5);
+  EXPECT_EQ(plc->segments[3].marker, 10);
+  ASSERT_EQ(plc->holes.size(), 1u);
+  EXPECT_DOUBLE_EQ(plc->holes[0].x, 1.5);
+}
+
+TEST(TriangleReader, ReadsRegions) {
+  auto plc = read_triangle_poly(data_2d("la.poly"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  ASSERT_EQ(plc->regions.size(), 6u);
+  // "6  5  -10  3": id, x, y, regional attribute; no area limit.
+  EXPECT_DOUBLE_EQ(plc->regions[5].p.x, 5);
+  EXPECT_DOUBLE_EQ(plc->regions[5].p.y, -10);
+  EXPECT_DOUBLE_EQ(plc->regions[5].attribute, 3);
+  EXPECT_DOUBLE_EQ(plc->regions[5].max_area, -1);
+  EXPECT_DOUBLE_EQ(plc->points[138].x, 41.8893);  // "-.195199E+01" style fields
+  EXPECT_DOUBLE_EQ(plc->points[138].y, -1.95199);
+}
+
+TEST(TriangleReader, ReadsNodeFileAsPointsOnly) {
+  auto plc = read_triangle_node(data_2d("spiral.node"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->points.size(), 15u);
+  EXPECT_TRUE(plc->segments.empty());
+  EXPECT_EQ(plc->segment_section_line, 0u);
+  EXPECT_DOUBLE_EQ(plc->points[14].y, 3.49);
+}
+
+TEST(TriangleReader, ReadsZeroBasedCrlfTextWithoutFinalNewline) {
+  const std::string text =
+      "3 2 0 1\r\n0 0 0 4\r\n1 1 0\r\n2 0 1 6\r\n# segments\r\n3 1\r\n0 0 1 2\r\n1 1 2\r\n"
+      "2 2 0 3\r\n0";
+  auto plc = parse_triangle_poly(text, "mem.poly");
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->first_id, 0);
+  EXPECT_EQ(plc->points.size(), 3u);
+  EXPECT_EQ(plc->point_markers, (std::vector<int>{4, 0, 6}));  // a missing marker is 0
+  ASSERT_EQ(plc->segments.size(), 3u);
+  EXPECT_EQ(plc->segments[2].a.value, 2u);
+  EXPECT_EQ(plc->segments[2].b.value, 0u);
+  EXPECT_EQ(plc->segments[2].marker, 3);
+  EXPECT_EQ(plc->segments[1].marker, 0);
+  EXPECT_EQ(plc->segments[2].line, 9u);
+  EXPECT_EQ(plc->segment_section_line, 6u);
+}
+
+TEST(TriangleReader, TakesPointsFromNodeBesideWhenPolyDeclaresNone) {
+  auto plc = read_plc2(own_data("zero_points.poly"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->points.size(), 4u);
+  EXPECT_EQ(plc->first_id, 0);
+  EXPECT_EQ(plc->point_markers, (std::vector<int>{1, 1, 2, 2}));
+  EXPECT_EQ(plc->point_lines[0], 3u);  // line in the .node
+  ASSERT_EQ(plc->segments.size(), 4u);
+  EXPECT_EQ(plc->segments[3].b.value, 0u);
+  EXPECT_EQ(plc->segments[3].marker, 7);
+}
+
+TEST(TriangleReader, KeepsNonFiniteCoordinatesForValidation) {
+  auto plc = parse_triangle_node("2 2 0 0\n1 nan 0\n2 0 inf\n", "mem.node");
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_TRUE(std::isnan(plc->points[0].x));
+  EXPECT_TRUE(std::isinf(plc->points[1].y));
+}
+
+TEST(TriangleReader, IgnoresFieldsAfterTheLastUsedOne) {
+  auto plc = parse_triangle_poly("2 2 0 0\n1 0 0 9 9\n2 1 0\n1 0\n1 1 2 5\n0\n", "mem.poly");
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->segments[0].marker, 0);  // the segment header declares no markers
+}
+
+// ---------------------------------------------------------------------------
+// TetGen .poly / .smesh.
+
+struct Expected3 {
+  const char* file;
+  std::size_t points, faces, polygons, segments;
+  int first_id;
+};
+
+TEST(TetGenReader, LoadsEveryFileWithItsCounts) {
+  const Expected3 files[] = {
+      {"example.poly", 28, 23, 24, 44, 1},     {"bar2.poly", 12, 7, 11, 20, 1},
+      {"schoenhardt.poly", 6, 8, 8, 12, 1},    {"L.smesh", 12, 8, 8, 18, 1},
+      {"spike-1-10.smesh", 11, 11, 11, 20, 0}, {"wedge-1.smesh", 6, 5, 5, 9, 0},
+      {"slit-1.smesh", 14, 13, 13, 25, 0},
+  };
+  for (const Expected3& e : files) {
+    SCOPED_TRACE(e.file);
+    auto plc = read_plc3(data_3d(e.file));
+    ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+    EXPECT_EQ(plc->points.size(), e.points);
+    EXPECT_EQ(plc->point_lines.size(), e.points);
+    EXPECT_EQ(plc->faces.size(), e.faces);
+    EXPECT_EQ(polygon_count(*plc), e.polygons);
+    EXPECT_EQ(plc->segments.size(), e.segments);
+    EXPECT_EQ(plc->first_id, e.first_id);
+  }
+}
+
+TEST(TetGenReader, ReadsFacetHolesVolumeHolesAndRegionsWithCrlf) {
+  auto plc = read_tetgen_poly(data_3d("example.poly"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  const Face3& facet3 = plc->faces[2];
+  ASSERT_EQ(facet3.polygons.size(), 2u);
+  EXPECT_EQ(facet3.marker, 3);
+  ASSERT_EQ(facet3.holes.size(), 1u);
+  EXPECT_DOUBLE_EQ(facet3.holes[0].x, 1);
+  EXPECT_DOUBLE_EQ(facet3.holes[0].z, 2.25);
+  EXPECT_EQ(facet3.polygons[1].corners[0].value, 20u);  // node 21
+  EXPECT_EQ(facet3.points.size(), 8u);
+  EXPECT_EQ(facet3.segments.size(), 8u);
+  EXPECT_EQ(plc->faces[1].marker, 9);
+  EXPECT_EQ(plc->volume_holes.size(), 2u);
+  EXPECT_EQ(plc->regions.size(), 2u);
+  EXPECT_EQ(plc->point_lines[0], 2u);
+  EXPECT_EQ(plc->faces[0].line, 31u);
+  EXPECT_EQ(plc->faces[0].polygons[0].line, 32u);
+}
+
+TEST(TetGenReader, KeepsTwoCornerPolygonsAsSegments) {
+  auto plc = read_tetgen_poly(data_3d("bar2.poly"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->faces[0].marker, -1);
+  EXPECT_EQ(plc->faces[1].marker, -2);
+  EXPECT_EQ(plc->faces[2].marker, 0);  // facet line "2" has no marker
+  const Face3& bottom = plc->faces[2];
+  ASSERT_EQ(bottom.polygons.size(), 2u);
+  ASSERT_EQ(bottom.polygons[1].corners.size(), 2u);
+  EXPECT_EQ(bottom.segments.size(), 7u);  // six hexagon edges and the free segment
+  EXPECT_EQ(bottom.points.size(), 6u);
+  EXPECT_EQ(plc->regions.size(), 2u);
+  EXPECT_DOUBLE_EQ(plc->regions[1].y, 5.0);
+}
+
+TEST(TetGenReader, NumbersNodesByPosition) {
+  auto plc = read_tetgen_smesh(data_3d("L.smesh"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_DOUBLE_EQ(plc->points[6].z, 2);  // the second "1  0 0 2" is point 7
+  EXPECT_EQ(plc->faces[1].polygons[0].corners.back().value, 11u);
+  EXPECT_EQ(plc->faces[0].marker, 0);
+}
+
+TEST(TetGenReader, ReadsZeroBasedSmeshWithMarkers) {
+  auto plc = read_tetgen_smesh(data_3d("spike-1-10.smesh"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->faces[0].polygons[0].corners.size(), 10u);
+  EXPECT_EQ(plc->faces[0].marker, 1);
+  EXPECT_EQ(plc->faces[10].marker, 11);
+  EXPECT_EQ(plc->faces[10].polygons[0].corners[0].value, 9u);
+}
+
+TEST(TetGenReader, TakesPointsFromNodeBesideWhenPolyDeclaresNone) {
+  auto plc = read_plc3(own_data("zero_points3.poly"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->points.size(), 4u);
+  EXPECT_EQ(plc->faces.size(), 4u);
+  EXPECT_EQ(plc->segments.size(), 6u);
+  auto nodes = read_plc3(own_data("zero_points3.node"));
+  ASSERT_TRUE(nodes.ok()) << format_error(nodes.error());
+  EXPECT_EQ(nodes->points.size(), 4u);
+  EXPECT_TRUE(nodes->faces.empty());
+}
+
+TEST(TetGenReader, AcceptsMissingHoleAndRegionParts) {
+  auto plc = parse_tetgen_smesh("3 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n1 0\n3 1 2 3\n", "m.smesh");
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->faces.size(), 1u);
+  EXPECT_EQ(plc->segments.size(), 3u);
+}
+
+// ---------------------------------------------------------------------------
+// OFF.
+
+TEST(OffReader, LoadsEveryFileWithItsCounts) {
+  struct Expected {
+    const char* file;
+    std::size_t points, faces, segments;
+  };
+  // Segments: 3F/2 for closed triangle meshes; V+F-2+2g in general (Euler).
+  const Expected files[] = {
+      {"fandisk.off", 6475, 12946, 19419},
+      {"joint.off", 221, 446, 669},
+      {"anchor.off", 519, 1050, 1575},
+      {"casting.off", 5096, 10224, 15336},
+      {"cubes.off", 14, 24, 35},
+      {"step.off", 10, 16, 24},
+      {"mpi.off", 90, 52, 142},
+      {"degtri_four.off", 5, 4, 8},
+      {"cube.off", 8, 6, 12},
+  };
+  for (const Expected& e : files) {
+    SCOPED_TRACE(e.file);
+    auto plc = read_plc3(data_3d(e.file));
+    ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+    EXPECT_EQ(plc->points.size(), e.points);
+    EXPECT_EQ(plc->faces.size(), e.faces);
+    EXPECT_EQ(polygon_count(*plc), e.faces);
+    EXPECT_EQ(plc->segments.size(), e.segments);
+    EXPECT_EQ(plc->first_id, 0);
+  }
+}
+
+TEST(OffReader, KeepsQuadsAndCountsOnTheHeaderLine) {
+  auto cube = read_off(data_3d("cube.off"));
+  ASSERT_TRUE(cube.ok()) << format_error(cube.error());
+  EXPECT_EQ(cube->faces[0].polygons[0].corners.size(), 4u);
+
+  auto plc =
+      parse_off("COFF 3 1 0\n0 0 0 255 0 0\n1 0 0 255 0 0\n0 1 0 1 1 1\n3 0 1 2 9 9 9\n", "m.off");
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->points.size(), 3u);
+  EXPECT_EQ(plc->faces[0].line, 5u);
+  EXPECT_EQ(plc->point_lines[2], 4u);
+}
+
+TEST(OffReader, SkipsBlankLineAfterCounts) {
+  auto plc = read_off(data_3d("casting.off"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_GT(plc->point_lines[0], 2u);
+}
+
+// ---------------------------------------------------------------------------
+// STL.
+
+std::string ascii_stl(const std::vector<std::array<double, 9>>& triangles) {
+  std::string text = "solid test\n";
+  for (const auto& t : triangles) {
+    text += "  facet normal 0 0 1\n    outer loop\n";
+    for (int k = 0; k < 3; ++k) {
+      text += "      vertex " + std::to_string(t[3 * k]) + " " + std::to_string(t[3 * k + 1]) +
+              " " + std::to_string(t[3 * k + 2]) + "\n";
+    }
+    text += "    endloop\n  endfacet\n";
+  }
+  return text + "endsolid test\n";
+}
+
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((v >> (8 * k)) & 0xff));
+}
+void put_float(std::string& out, float f) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, &f, 4);
+  put_u32(out, v);
+}
+
+std::string binary_stl(const std::string& header, const std::vector<std::array<float, 9>>& tris) {
+  std::string out = header;
+  out.resize(80, ' ');
+  put_u32(out, static_cast<std::uint32_t>(tris.size()));
+  for (const auto& t : tris) {
+    for (int k = 0; k < 3; ++k) put_float(out, 0.0f);
+    for (float c : t) put_float(out, c);
+    out.push_back('\0');
+    out.push_back('\0');
+  }
+  return out;
+}
+
+// A tetrahedron as four triangles with their own corner copies.
+const std::vector<std::array<double, 9>> kTetra = {{0, 0, 0, 1, 0, 0, 0, 1, 0},
+                                                   {0, 0, 0, 1, 0, 0, 0, 0, 1},
+                                                   {0, 0, 0, 0, 1, 0, 0, 0, 1},
+                                                   {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+
+TEST(StlReader, ReadsAsciiAndWeldsEqualCorners) {
+  const std::string path = write_scratch("tetra_ascii.stl", ascii_stl(kTetra));
+  auto plc = read_plc3(path);
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->points.size(), 4u);
+  EXPECT_EQ(plc->faces.size(), 4u);
+  EXPECT_EQ(plc->segments.size(), 6u);
+  EXPECT_EQ(plc->first_id, 0);
+  EXPECT_EQ(plc->point_lines[0], 4u);  // first "vertex" line
+  EXPECT_EQ(plc->faces[1].line, 9u);   // each facet takes 7 lines
+}
+
+TEST(StlReader, ReadsBinaryWhoseHeaderStartsWithSolid) {
+  std::vector<std::array<float, 9>> tris;
+  for (const auto& t : kTetra) {
+    std::array<float, 9> f;
+    for (int k = 0; k < 9; ++k) f[k] = static_cast<float>(t[k]);
+    tris.push_back(f);
+  }
+  const std::string bytes = binary_stl("solid pretending to be text", tris);
+  ASSERT_EQ(bytes.size(), 84u + 50u * 4u);
+  const std::string path = write_scratch("tetra_binary.STL", bytes);
+  auto plc = read_plc3(path);
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->points.size(), 4u);
+  EXPECT_EQ(plc->faces.size(), 4u);
+  EXPECT_EQ(plc->segments.size(), 6u);
+  EXPECT_EQ(plc->point_lines, (std::vector<std::size_t>{0, 0, 0, 0}));
+
+  auto truncated = parse_stl(bytes.substr(0, bytes.size() - 10), "cut.stl");
+  ASSERT_FALSE(truncated.ok());
+  expect_error(truncated.error(), PlcError::kTruncated, 0, {"4 triangles", "284 bytes"});
+}
+
+TEST(StlReader, WeldsWithinToleranceEarliestFirst) {
+  // Corners 1e-4 off the tetrahedron's corners; weld at 1e-3 merges them.
+  std::vector<std::array<double, 9>> tris = kTetra;
+  tris[3] = {1.0001, 0, 0, 0, 1.0001, 0, 0, 0.0001, 1};
+  const std::string text = ascii_stl(tris);
+  auto exact = parse_stl(text, "near.stl");
+  ASSERT_TRUE(exact.ok()) << format_error(exact.error());
+  EXPECT_EQ(exact->points.size(), 7u);
+
+  Read3Options options;
+  options.stl_weld_tolerance = 1e-3;
+  auto welded = parse_stl(text, "near.stl", options);
+  ASSERT_TRUE(welded.ok()) << format_error(welded.error());
+  EXPECT_EQ(welded->points.size(), 4u);
+  EXPECT_DOUBLE_EQ(welded->points[1].x, 1.0);  // the first occurrence is kept
+  EXPECT_EQ(welded->segments.size(), 6u);
+
+  // (0.0015,0,0) is not within 0.001 of (0,0,0) and starts point 6; (0.0008,0,0) is
+  // within 0.001 of both, and the earlier point wins.
+  const std::vector<std::array<double, 9>> chain = {{0, 0, 0, 1, 0, 0, 0, 1, 0},
+                                                    {0.0015, 0, 5, 1, 0, 5, 0, 1, 5},
+                                                    {0.0015, 0, 0, 1, 1, 1, 2, 2, 3},
+                                                    {0.0008, 0, 0, 7, 7, 7, 8, 8, 9}};
+  options.stl_weld_tolerance = 0.001;
+  auto chained = parse_stl(ascii_stl(chain), "chain.stl", options);
+  ASSERT_TRUE(chained.ok()) << format_error(chained.error());
+  EXPECT_EQ(chained->faces[3].polygons[0].corners[0].value, 0u);
+  EXPECT_EQ(chained->faces[2].polygons[0].corners[0].value, 6u);
+}
+
+TEST(StlReader, ReportsTriangleCollapsedByWelding) {
+  std::vector<std::array<double, 9>> tris = kTetra;
+  tris[2] = {0, 0, 0, 0.0001, 0, 0, 0, 0, 1};
+  Read3Options options;
+  options.stl_weld_tolerance = 1e-3;
+  auto plc = parse_stl(ascii_stl(tris), "collapse.stl", options);
+  ASSERT_FALSE(plc.ok());
+  expect_error(plc.error(), PlcError::kFaceZeroArea, 16, {"triangle 2", "2 distinct corners"});
+
+  std::vector<std::array<float, 9>> binary = {{0, 0, 0, 1, 0, 0, 0, 1, 0},
+                                              {0, 0, 0, 0, 0, 0, 1, 1, 1}};
+  auto flat = parse_stl(binary_stl("bin", binary), "collapse.stl");
+  ASSERT_FALSE(flat.ok());
+  expect_error(flat.error(), PlcError::kFaceZeroArea, 0, {"triangle 1"});
+}
+
+TEST(StlReader, RejectsMalformedAscii) {
+  std::string text = ascii_stl(kTetra);
+  text.replace(text.find("outer loop"), 10, "outer lop");
+  auto plc = parse_stl(text, "bad.stl");
+  ASSERT_FALSE(plc.ok());
+  expect_error(plc.error(), PlcError::kSyntax, 3, {"'loop'", "triangle 0", "'lop'"});
+
+  auto no_end = parse_stl("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", "cut.stl");
+  ASSERT_FALSE(no_end.ok());
+  expect_error(no_end.error(), PlcError::kTruncated, 4, {"triangle 0"});
+
+  auto empty = parse_stl("solid x\nendsolid x\n", "empty.stl");
+  ASSERT_FALSE(empty.ok());
+  EXPECT_EQ(empty.error().kind, PlcError::kEmptyFile);
+
+  auto neither = parse_stl("hello", "what.stl");
+  ASSERT_FALSE(neither.ok());
+  EXPECT_EQ(neither.error().kind, PlcError::kUnsupportedFormat);
+}
+
+// ---------------------------------------------------------------------------
+// Dispatch.
+
+TEST(ReadDispatch, DetectsDimension) {
+  auto two = detect_dimension(data_2d("A.poly"));
+  ASSERT_TRUE(two.ok()) << format_error(two.error());
+  EXPECT_EQ(*two, InputDimension::k2);
+  auto three = detect_dimension(data_3d("example.poly"));
+  ASSERT_TRUE(three.ok()) << format_error(three.error());
+  EXPECT_EQ(*three, InputDimension::k3);
+  EXPECT_EQ(*detect_dimension(data_3d("cube.off")), InputDimension::k3);
+  EXPECT_EQ(*detect_dimension(data_3d("L.smesh")), InputDimension::k3);
+  EXPECT_EQ(*detect_dimension(data_2d("spiral.node")), InputDimension::k2);
+
+  const std::string odd = write_scratch("four.poly", "3 4 0 0\n");
+  auto four = detect_dimension(odd);
+  ASSERT_FALSE(four.ok());
+  expect_error(four.error(), PlcError::kBadDimension, 1, {"dimension 4"});
+}
+
+TEST(ReadDispatch, ChoosesReaderByExtensionIgnoringCase) {
+  const std::string path = write_scratch("BOX.POLY", slurp(data_2d("box.poly")));
+  auto plc = read_plc2(path);
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->points.size(), 8u);
+  const std::string off = write_scratch("CUBE.Off", slurp(data_3d("cube.off")));
+  auto cube = read_plc3(off);
+  ASSERT_TRUE(cube.ok()) << format_error(cube.error());
+  EXPECT_EQ(cube->faces.size(), 6u);
+}
+
+// ---------------------------------------------------------------------------
+// One test per reader error kind.
+
+TEST(ReaderErrors, Syntax) {
+  auto plc = parse_triangle_node("3 2 0 0\n1 0 0\n2 1 0\n3 abc 1\n", "s.node");
+  ASSERT_FALSE(plc.ok());
+  expect_error(plc.error(), PlcError::kSyntax, 4,
+               {"expected a number for the x coordinate of point 3", "'abc'"});
+  EXPECT_EQ(plc.error().file, "s.node");
+
+  auto huge = parse_triangle_node("1 2 0 0\n1 1e999 0\n", "h.node");
+  ASSERT_FALSE(huge.ok());
+  expect_error(huge.error(), PlcError::kSyntax, 2,
+               {"the x coordinate of point 1", "'1e999'", "out of range"});
+
+  auto one_field = parse_triangle_poly("2 2 0 0\n1 0 0\n2 1 0\n1 0\n1 2\n0\n", "e.poly");
+  ASSERT_FALSE(one_field.ok());
+  expect_error(one_field.error(), PlcError::kSyntax, 5, {"segment 1 has 1 endpoint, expected 2"});
+
+  auto short_point = parse_tetgen_smesh("2 3 0 0\n1 0 0 0\n2 1 0\n", "s.smesh");
+  ASSERT_FALSE(short_point.ok());
+  expect_error(short_point.error(), PlcError::kSyntax, 3,
+               {"point 2 has 2 coordinates, expected 3"});
+
+  auto gap = parse_triangle_node("3 2 0 0\n1 0 0\n2 1 0\n4 0 1\n", "gap.node");
+  ASSERT_FALSE(gap.ok());
+  expect_error(gap.error(), PlcError::kSyntax, 4, {"after point 2", "numbered 4"});
+
+  auto first = parse_triangle_node("1 2 0 0\n5 0 0\n", "first.node");
+  ASSERT_FALSE(first.ok());
+  expect_error(first.error(), PlcError::kSyntax, 2, {"numbered 5", "0 or 1"});
+
+  auto corners =
+      parse_tetgen_smesh("3 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n1 0\n4 1 2 3\n", "c.smesh");
+  ASSERT_FALSE(corners.ok());
+  expect_error(corners.error(), PlcError::kSyntax, 6, {"facet 1", "declares 4 corners", "3"});
+}
+
+TEST(ReaderErrors, Truncated) {
+  const std::string a = slurp(data_2d("A.poly"));
+  std::size_t cut = 0;
+  for (int line = 0; line < 6; ++line) cut = a.find('\n', cut) + 1;
+  auto plc = parse_triangle_poly(a.substr(0, cut), "cut.poly");
+  ASSERT_FALSE(plc.ok());
+  expect_error(plc.error(), PlcError::kTruncated, 6,
+               {"file ends after 5 of 29 points declared on line 1"});
+
+  auto no_segments = parse_triangle_poly("1 2 0 0\n1 0 0\n", "n.poly");
+  ASSERT_FALSE(no_segments.ok());
+  expect_error(no_segments.error(), PlcError::kTruncated, 2, {"segment section"});
+
+  auto facet = parse_tetgen_poly("3 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n1 0\n2\n3 1 2 3\n", "f.poly");
+  ASSERT_FALSE(facet.ok());
+  expect_error(facet.error(), PlcError::kTruncated, 7, {"1 of 2 polygons of facet 1", "line 6"});
+}
+
+TEST(ReaderErrors, BadCount) {
+  std::string huge = "1000000000000 2 0 0\n";
+  while (huge.size() < 1000) huge += "# padding to make the file about one kilobyte long\n";
+  auto plc = parse_triangle_node(huge, "huge.node");
+  ASSERT_FALSE(plc.ok());
+  expect_error(plc.error(), PlcError::kBadCount, 1, {"points", "1000000000000"});
+
+  auto negative = parse_off("OFF\n-3 1 0\n", "neg.off");
+  ASSERT_FALSE(negative.ok());
+  expect_error(negative.error(), PlcError::kBadCount, 2, {"vertices", "-3", "negative"});
+
+  ReadLimits small;
+  small.max_records = 2;
+  auto over = parse_triangle_node("3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n", "over.node", small);
+  ASSERT_FALSE(over.ok());
+  expect_error(over.error(), PlcError::kBadCount, 1, {"3", "limit of 2"});
+
+  auto overflow = parse_triangle_node("99999999999999999999999 2 0 0\n", "o.node");
+  ASSERT_FALSE(overflow.ok());
+  expect_error(overflow.error(), PlcError::kBadCount, 1, {"points"});
+}
+
+TEST(ReaderErrors, EmptyFile) {
+  auto empty = parse_off("", "e.off");
+  ASSERT_FALSE(empty.ok());
+  expect_error(empty.error(), PlcError::kEmptyFile, 0, {"empty"});
+  auto comments = parse_triangle_poly("# nothing\n\n   \n# here\n", "c.poly");
+  ASSERT_FALSE(comments.ok());
+  expect_error(comments.error(), PlcError::kEmptyFile, 0, {"no records"});
+  const std::string path = write_scratch("empty.smesh", "");
+  auto smesh = read_plc3(path);
+  ASSERT_FALSE(smesh.ok());
+  EXPECT_EQ(smesh.error().kind, PlcError::kEmptyFile);
+  EXPECT_EQ(smesh.error().file, path);
+}
+
+TEST(ReaderErrors, BadDimension) {
+  auto plc = read_triangle_poly(data_3d("example.poly"));
+  ASSERT_FALSE(plc.ok());
+  expect_error(plc.error(), PlcError::kBadDimension, 1, {"dimension 3", "2D"});
+  auto tet = parse_tetgen_poly("3 2 0 0\n", "t.poly");
+  ASSERT_FALSE(tet.ok());
+  expect_error(tet.error(), PlcError::kBadDimension, 1, {"dimension 2", "3D"});
+  const std::string path = write_scratch("nodim.node", "3\n1 0 0\n");
+  auto unknown = detect_dimension(path);
+  ASSERT_FALSE(unknown.ok());
+  expect_error(unknown.error(), PlcError::kBadDimension, 1, {"no dimension"});
+}
+
+TEST(ReaderErrors, IndexOutOfRange) {
+  std::string a = slurp(data_2d("A.poly"));
+  const std::size_t at = a.find("\n4 3 4\n");
+  ASSERT_NE(at, std::string::npos);
+  a.replace(at, 7, "\n4 3 31\n");
+  auto plc = parse_triangle_poly(a, "a.poly");
+  ASSERT_FALSE(plc.ok());
+  expect_error(plc.error(), PlcError::kIndexOutOfRange, 35,
+               {"segment 4 refers to point 31, but points are numbered 1 to 29"});
+  EXPECT_EQ(plc.error().ids, (std::vector<std::int64_t>{4, 31}));
+
+  auto off = parse_off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "o.off");
+  ASSERT_FALSE(off.ok());
+  expect_error(off.error(), PlcError::kIndexOutOfRange, 6,
+               {"face 0 refers to vertex 3, but vertices are numbered 0 to 2"});
+
+  auto tet = parse_tetgen_poly("3 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n1 0\n1\n3 0 1 3\n", "t.poly");
+  ASSERT_FALSE(tet.ok());
+  expect_error(tet.error(), PlcError::kIndexOutOfRange, 7,
+               {"polygon 1 of facet 0 refers to point 3, but points are numbered 0 to 2"});
+}
+
+TEST(ReaderErrors, RepeatedId) {
+  auto plc = parse_triangle_node("3 2 0 0\n1 0 0\n2 1 0\n2 0 1\n", "r.node");
+  ASSERT_FALSE(plc.ok());
+  expect_error(plc.error(), PlcError::kRepeatedId, 4, {"point 2", "line 3"});
+}
+
+TEST(ReaderErrors, FaceTooFewCorners) {
+  auto off = parse_off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "o.off");
+  ASSERT_FALSE(off.ok());
+  expect_error(off.error(), PlcError::kFaceTooFewCorners, 6, {"face 0 has 2 corners"});
+
+  auto tet = parse_tetgen_poly(
+      "3 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n2 0\n1\n3 1 2 3\n2\n3 1 2 3\n0\n", "t.poly");
+  ASSERT_FALSE(tet.ok());
+  expect_error(tet.error(), PlcError::kFaceTooFewCorners, 10,
+               {"polygon 2 of facet 2 has no corners"});
+
+  auto none = parse_tetgen_poly("3 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n1 0\n0\n", "n.poly");
+  ASSERT_FALSE(none.ok());
+  expect_error(none.error(), PlcError::kFaceTooFewCorners, 6, {"facet 1 has no polygons"});
+}
+
+TEST(ReaderErrors, UnsupportedFormat) {
+  auto obj = read_plc3("model.obj");
+  ASSERT_FALSE(obj.ok());
+  expect_error(obj.error(), PlcError::kUnsupportedFormat, 0, {"'.obj'"});
+  auto two = read_plc2("model.off");
+  ASSERT_FALSE(two.ok());
+  EXPECT_EQ(two.error().kind, PlcError::kUnsupportedFormat);
+  auto ply = parse_off("ply\nformat ascii 1.0\n", "p.off");
+  ASSERT_FALSE(ply.ok());
+  expect_error(ply.error(), PlcError::kUnsupportedFormat, 1, {"'ply'"});
+}
+
+TEST(ReaderErrors, CannotOpen) {
+  const std::string missing = (scratch() / "missing.poly").string();
+  auto plc = read_plc2(missing);
+  ASSERT_FALSE(plc.ok());
+  expect_error(plc.error(), PlcError::kCannotOpen, 0, {"cannot open"});
+  EXPECT_EQ(plc.error().file, missing);
+
+  // A .poly declaring no points needs its .node.
+  const std::string lonely = write_scratch("lonely.poly", "0 2 0 0\n0 0\n0\n");
+  auto orphan = read_triangle_poly(lonely);
+  ASSERT_FALSE(orphan.ok());
+  expect_error(orphan.error(), PlcError::kCannotOpen, 0, {"lonely.poly declares no points"});
+  EXPECT_EQ(orphan.error().file, (scratch() / "lonely.node").string());
+
+  auto dir = read_file(scratch().string());
+  ASSERT_FALSE(dir.ok());
+  EXPECT_EQ(dir.error().kind, PlcError::kCannotOpen);
+}
+
+TEST(ReaderErrors, TrailingData) {
+  auto plc = parse_triangle_poly("1 2 0 0\n1 0 0\n0 0\n0\n0\n7 7\n", "t.poly");
+  ASSERT_FALSE(plc.ok());
+  expect_error(plc.error(), PlcError::kTrailingData, 6, {"region section"});
+  auto off = parse_off("OFF\n1 0 0\n0 0 0\n1 1 1\n", "t.off");
+  ASSERT_FALSE(off.ok());
+  expect_error(off.error(), PlcError::kTrailingData, 4, {"faces"});
+}
+
+// ---------------------------------------------------------------------------
+// build_topology.
+
+Polygon3 polygon(std::initializer_list<std::uint32_t> corners, std::size_t line) {
+  Polygon3 p;
+  for (std::uint32_t c : corners) p.corners.push_back(PointId{c});
+  p.line = line;
+  return p;
+}
+
+Plc3 square_pair() {
+  // Two triangles sharing the diagonal 0-2 of a unit square.
+  Plc3 plc;
+  plc.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  Face3 a;
+  a.polygons.push_back(polygon({0, 1, 2}, 10));
+  Face3 b;
+  b.polygons.push_back(polygon({2, 3, 0}, 11));
+  plc.faces = {a, b};
+  return plc;
+}
+
+TEST(BuildTopology, DeduplicatesSharedEdgesInOrderOfFirstAppearance) {
+  Plc3 plc = square_pair();
+  build_topology(plc);
+  ASSERT_EQ(plc.segments.size(), 5u);
+  EXPECT_EQ(plc.segments[2].a.value, 2u);  // 2-0, closing the first triangle
+  EXPECT_EQ(plc.segments[2].b.value, 0u);
+  EXPECT_EQ(plc.segments[2].line, 10u);
+  EXPECT_EQ(plc.segments[3].line, 11u);
+  std::vector<std::uint32_t> b_segments;
+  for (SegmentId s : plc.faces[1].segments) b_segments.push_back(s.value);
+  EXPECT_EQ(b_segments, (std::vector<std::uint32_t>{3, 4, 2}));
+  std::vector<std::uint32_t> b_points;
+  for (PointId p : plc.faces[1].points) b_points.push_back(p.value);
+  EXPECT_EQ(b_points, (std::vector<std::uint32_t>{0, 2, 3}));
+}
+
+TEST(BuildTopology, TwoCornerPolygonsBecomeSegmentsAndOneCornerOnesPoints) {
+  Plc3 plc;
+  plc.points = {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}, {1, 1, 0}, {2, 2, 0}, {3, 1, 0}};
+  Face3 face;
+  face.polygons.push_back(polygon({0, 1, 2, 3}, 1));
+  face.polygons.push_back(polygon({4, 5}, 2));
+  face.polygons.push_back(polygon({6}, 3));
+  face.polygons.push_back(polygon({5, 4}, 4));  // the same free segment again
+  plc.faces = {face};
+  build_topology(plc);
+  ASSERT_EQ(plc.segments.size(), 5u);
+  EXPECT_EQ(plc.segments[4].a.value, 4u);
+  EXPECT_EQ(plc.segments[4].b.value, 5u);
+  EXPECT_EQ(plc.segments[4].line, 2u);
+  EXPECT_EQ(plc.faces[0].segments.size(), 5u);
+  EXPECT_EQ(plc.faces[0].points.size(), 7u);
+}
+
+TEST(BuildTopology, KeepsFreeSegmentsFirstAndIsIdempotent) {
+  Plc3 plc = square_pair();
+  Segment free_edge;
+  free_edge.a = PointId{1};
+  free_edge.b = PointId{0};  // reused by the first triangle's edge 0-1
+  free_edge.marker = 8;
+  free_edge.line = 99;
+  plc.segments.push_back(free_edge);
+  Face3 degenerate;
+  degenerate.polygons.push_back(polygon({3, 3, 1}, 12));
+  plc.faces.push_back(degenerate);
+  build_topology(plc);
+  ASSERT_EQ(plc.segments.size(), 7u);  // 5 edges + 3-3 + 3-1
+  EXPECT_EQ(plc.segments[0].marker, 8);
+  EXPECT_EQ(plc.segments[0].line, 99u);
+  EXPECT_EQ(plc.faces[0].segments[0].value, 0u);
+  EXPECT_EQ(plc.segments[5].a, plc.segments[5].b);  // kept for validation to report
+
+  const auto segments = plc.segments.size();
+  const auto face_segments = plc.faces[1].segments;
+  build_topology(plc);
+  EXPECT_EQ(plc.segments.size(), segments);
+  EXPECT_EQ(plc.faces[1].segments, face_segments);
+}
+
+}  // namespace
+}  // namespace delfs

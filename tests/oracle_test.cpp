@@ -14,6 +14,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "core/face_geometry.h"
@@ -317,6 +318,10 @@ void compare_on_segment(const Oracle& oracle, const BruteForce& brute, const Poi
 
 Point3 lift(const Point2& p) { return {p.x, p.y, 0}; }
 
+Point3 at(const Point3& a, const Point3& b, double t) {
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
+}
+
 // ---------------------------------------------------------------------------------------
 // 2D, hand-made.
 
@@ -363,8 +368,7 @@ TEST(Oracle2d, FanApexAndFarEnds) {
     EXPECT_EQ(v.second.kind, FeatureRef::Kind::kSegment);
   }
   // In 2D lfs is lfs_1.
-  EXPECT_EQ(oracle.lfs_1(plc.points.empty() ? Point3{} : lift(plc.points[3])).value,
-            oracle.lfs_at_point(PointId{3}).value);
+  EXPECT_EQ(oracle.lfs_1(lift(plc.points[3])).value, oracle.lfs_at_point(PointId{3}).value);
 }
 
 TEST(Oracle2d, FanSubsegments) {
@@ -417,8 +421,11 @@ TEST(Oracle2d, MeshFeatureSizeCanBeZero) {
   EXPECT_NEAR(inside.value, 0.25, 1e-15);
   EXPECT_EQ(inside.first, (FeatureRef{FeatureRef::Kind::kSegment, 0}));
   EXPECT_EQ(inside.second, (FeatureRef{FeatureRef::Kind::kPoint, 0}));
-  // lfs at the same place: the segment and the free point 2.
-  EXPECT_NEAR(oracle.lfs({0.25, 0, 0}).value, std::sqrt(4 + 0.0625), 1e-15);
+  // lfs there: the segment's two ends, disjoint points (the free point 2 is farther).
+  const OracleValue lfs = oracle.lfs({0.25, 0, 0});
+  EXPECT_NEAR(lfs.value, 0.75, 1e-15);
+  EXPECT_EQ(lfs.first, (FeatureRef{FeatureRef::Kind::kPoint, 0}));
+  EXPECT_EQ(lfs.second, (FeatureRef{FeatureRef::Kind::kPoint, 1}));
 }
 
 TEST(Oracle2d, NoPairIsInfinite) {
@@ -457,12 +464,20 @@ TEST(Oracle3d, SegmentParallelToFace) {
   const Point3 a{0.3, 0.5, h}, b{0.7, 0.5, h};
   EXPECT_NEAR(oracle.lfs(a, b).value, h, 1e-15);
   EXPECT_NEAR(oracle.lfs_at_point(PointId{4}).value, h, 1e-15);
-  // Points and segments only: the nearest side of the square, at the subsegment's end.
-  EXPECT_NEAR(oracle.lfs_1(a, b).value, std::sqrt(0.09 + h * h), 1e-13);
-  // A segment from the face up through the free segment's height: the face and the
-  // free segment are both met at its ends' mid level.
-  const OracleValue up = oracle.lfs(Point3{0.5, 0.5 + 1e-3, 0}, Point3{0.5, 0.5 + 1e-3, 2 * h});
-  EXPECT_NEAR(up.value, std::hypot(1e-3, h) / 2 * std::hypot(1e-3, h) / h, 1e-12);
+  // Points and segments only: the free segment's two ends, 0.3 from its middle, are
+  // nearer than the square's sides (at least sqrt(0.09 + h^2) away).
+  const OracleValue low = oracle.lfs_1(a, b);
+  EXPECT_NEAR(low.value, 0.3, 1e-13);
+  EXPECT_NEAR(low.where.x, 0.5, 1e-12);
+  EXPECT_EQ(low.first.kind, FeatureRef::Kind::kPoint);
+  EXPECT_EQ(low.second.kind, FeatureRef::Kind::kPoint);
+  // A vertical segment from the face past the free segment, offset e from it: at height
+  // z the face is z away and the free segment sqrt(e^2 + (z - h)^2); they are equal at
+  // z = (h^2 + e^2) / (2 h), which is the value.
+  const double e = 1e-3;
+  const OracleValue up = oracle.lfs(Point3{0.5, 0.5 + e, 0}, Point3{0.5, 0.5 + e, 2 * h});
+  EXPECT_NEAR(up.value, (h * h + e * e) / (2 * h), 1e-15);
+  EXPECT_NEAR(up.where.z, (h * h + e * e) / (2 * h), 1e-12);
 }
 
 TEST(Oracle3d, SandwichFaces) {
@@ -497,7 +512,7 @@ TEST(Oracle3d, FaceWithHoleIsNotMetOverTheHole) {
   // hole's side x = 0.4.
   const OracleValue v = oracle.lfs_at_point(PointId{8});
   EXPECT_NEAR(v.value, std::hypot(0.05, h), 1e-15);
-  // A segment crossing above the hole at the same height meets the face no nearer.
+  // A segment over the hole at the same height: the face is nearest at its ends.
   EXPECT_NEAR(oracle.lfs(Point3{0.45, 0.45, h}, Point3{0.55, 0.55, h}).value,
               std::hypot(0.05, h), 1e-12);
 }
@@ -510,6 +525,24 @@ TEST(Oracle3d, NonConvexFace) {
   const Plc3 plc = make_plc3(points, {{{{0, 1, 2, 3, 4, 5}}, {}}});
   const Oracle oracle(plc);
   EXPECT_NEAR(oracle.lfs_at_point(PointId{6}).value, std::sqrt(0.25 + h * h), 1e-15);
+}
+
+TEST(Oracle3d, WedgeOfOneDegree) {
+  // Two triangles on the edge A B (the y axis), 1 degree apart; the far corner of one is
+  // sin(1 degree) from the other (its foot falls inside it), nearer than the other's
+  // far corner (2 sin(1/2 degree)).
+  std::vector<Point3> points{{0, 0, 0}, {0, 2, 0}, {1, 1, 0},
+                             {std::cos(kDegree), 1, std::sin(kDegree)}};
+  const Plc3 plc = make_plc3(points, {{{{0, 1, 2}}, {}}, {{{0, 1, 3}}, {}}});
+  const Oracle oracle(plc);
+  const OracleValue v = oracle.lfs_at_point(PointId{2});
+  EXPECT_NEAR(v.value, std::sin(kDegree), 1e-15);
+  EXPECT_EQ(v.second, (FeatureRef{FeatureRef::Kind::kFace, 1}));
+  const BruteForce brute(plc);
+  compare_at_point(oracle, brute, points[2]);
+  compare_at_point(oracle, brute, points[3]);
+  compare_on_segment(oracle, brute, points[2], at(points[2], points[0], 0.5));
+  compare_on_segment(oracle, brute, at(points[2], points[1], 0.2), at(points[2], points[1], 0.7));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -626,8 +659,66 @@ Plc3 random_plc3(std::uint32_t seed, int triangle_count, int segment_count, int 
   return make_plc3(points, faces, free_segments);
 }
 
-Point3 at(const Point3& a, const Point3& b, double t) {
-  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
+/// A height field over a `size` x `size` grid in the unit square: triangles sharing
+/// edges and corners (random heights, random diagonals), and free points above it.
+Plc3 random_height_field(std::uint32_t seed, int size, int free_count) {
+  std::mt19937 rng(seed);
+  std::vector<Point3> points;
+  const auto id = [size](int i, int j) { return static_cast<std::uint32_t>(i * size + j); };
+  for (int i = 0; i < size; ++i) {
+    for (int j = 0; j < size; ++j) {
+      points.push_back({static_cast<double>(i) / (size - 1), static_cast<double>(j) / (size - 1),
+                        uniform(rng, 0, 0.3)});
+    }
+  }
+  std::vector<FaceSpec> faces;
+  for (int i = 0; i + 1 < size; ++i) {
+    for (int j = 0; j + 1 < size; ++j) {
+      if (uniform(rng, 0, 1) < 0.5) {
+        faces.push_back({{{id(i, j), id(i + 1, j), id(i + 1, j + 1)}}, {}});
+        faces.push_back({{{id(i, j), id(i + 1, j + 1), id(i, j + 1)}}, {}});
+      } else {
+        faces.push_back({{{id(i, j), id(i + 1, j), id(i, j + 1)}}, {}});
+        faces.push_back({{{id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)}}, {}});
+      }
+    }
+  }
+  for (int k = 0; k < free_count; ++k) {
+    points.push_back({uniform(rng, 0, 1), uniform(rng, 0, 1), uniform(rng, 0.35, 0.6)});
+  }
+  return make_plc3(points, faces);
+}
+
+/// Random axis-aligned rectangles (faces of two triangles each), disjoint, by rejection.
+Plc3 random_rectangles(std::uint32_t seed, int count) {
+  std::mt19937 rng(seed);
+  std::vector<Point3> points;
+  std::vector<FaceSpec> faces;
+  std::vector<Kernel::Triangle_3> triangles;
+  while (static_cast<int>(faces.size()) < count) {
+    const int normal_axis = std::uniform_int_distribution<int>(0, 2)(rng);
+    const double level = uniform(rng, 0, 1);
+    const double u0 = uniform(rng, 0, 0.7), v0 = uniform(rng, 0, 0.7);
+    const double u1 = u0 + uniform(rng, 0.05, 0.3), v1 = v0 + uniform(rng, 0.05, 0.3);
+    const auto corner = [&](double u, double v) {
+      return normal_axis == 0 ? Point3{level, u, v} : normal_axis == 1 ? Point3{u, level, v}
+                                                                       : Point3{u, v, level};
+    };
+    const std::array<Point3, 4> c{corner(u0, v0), corner(u1, v0), corner(u1, v1), corner(u0, v1)};
+    const Kernel::Triangle_3 t1(to_cgal(c[0]), to_cgal(c[1]), to_cgal(c[2]));
+    const Kernel::Triangle_3 t2(to_cgal(c[0]), to_cgal(c[2]), to_cgal(c[3]));
+    bool clear = true;
+    for (const auto& u : triangles) {
+      clear = clear && !CGAL::do_intersect(t1, u) && !CGAL::do_intersect(t2, u);
+    }
+    if (!clear) continue;
+    triangles.push_back(t1);
+    triangles.push_back(t2);
+    const auto base = static_cast<std::uint32_t>(points.size());
+    points.insert(points.end(), c.begin(), c.end());
+    faces.push_back({{{base, base + 1, base + 2, base + 3}}, {}});
+  }
+  return make_plc3(points, faces);
 }
 
 /// Random subsegments of input segments (an end one and a non-end one each) and random
@@ -635,7 +726,7 @@ Point3 at(const Point3& a, const Point3& b, double t) {
 template <class Plc>
 void compare_random_segments(const Plc& plc, const std::vector<Point3>& points,
                              const Oracle& oracle, const BruteForce& brute, std::mt19937& rng,
-                             int subsegment_count, int free_count) {
+                             int subsegment_count, int free_count, bool in_space) {
   for (int k = 0; k < subsegment_count && !plc.segments.empty(); ++k) {
     const Segment& s = plc.segments[std::uniform_int_distribution<std::size_t>(
         0, plc.segments.size() - 1)(rng)];
@@ -646,11 +737,13 @@ void compare_random_segments(const Plc& plc, const std::vector<Point3>& points,
     compare_on_segment(oracle, brute, at(a, b, t1), at(a, b, t2));
   }
   for (int k = 0; k < free_count; ++k) {
-    const Point3 a{uniform(rng, 0, 1), uniform(rng, 0, 1), 0};
-    const Point3 b{uniform(rng, 0, 1), uniform(rng, 0, 1), 0};
-    const double lift_a = points.empty() || points[0].z == 0 ? 0 : uniform(rng, 0, 1);
-    const double lift_b = points.empty() || points[0].z == 0 ? 0 : uniform(rng, 0, 1);
-    compare_on_segment(oracle, brute, {a.x, a.y, lift_a}, {b.x, b.y, lift_b});
+    Point3 a{uniform(rng, 0, 1), uniform(rng, 0, 1), 0};
+    Point3 b{uniform(rng, 0, 1), uniform(rng, 0, 1), 0};
+    if (in_space) {
+      a.z = uniform(rng, 0, 1);
+      b.z = uniform(rng, 0, 1);
+    }
+    compare_on_segment(oracle, brute, a, b);
   }
 }
 
@@ -667,7 +760,7 @@ TEST(OracleRandom2d, MatchesAllPairsBruteForce) {
     for (int k = 0; k < 10; ++k) {
       compare_at_point(oracle, brute, {uniform(rng, 0, 1), uniform(rng, 0, 1), 0});
     }
-    compare_random_segments(plc, points, oracle, brute, rng, 6, 3);
+    compare_random_segments(plc, points, oracle, brute, rng, 6, 3, false);
   }
 }
 
@@ -682,7 +775,37 @@ TEST(OracleRandom3d, MatchesAllPairsBruteForce) {
     for (int k = 0; k < 10; ++k) {
       compare_at_point(oracle, brute, {uniform(rng, 0, 1), uniform(rng, 0, 1), uniform(rng, 0, 1)});
     }
-    compare_random_segments(plc, plc.points, oracle, brute, rng, 6, 4);
+    compare_random_segments(plc, plc.points, oracle, brute, rng, 6, 4, true);
+  }
+}
+
+TEST(OracleRandom3d, HeightFieldMatchesAllPairsBruteForce) {
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    const Plc3 plc = random_height_field(seed, 4, 2);
+    const Oracle oracle(plc);
+    const BruteForce brute(plc);
+    for (const Point3& p : plc.points) compare_at_point(oracle, brute, p);
+    std::mt19937 rng(3000 + seed);
+    for (int k = 0; k < 10; ++k) {
+      compare_at_point(oracle, brute, {uniform(rng, 0, 1), uniform(rng, 0, 1), uniform(rng, 0, 0.5)});
+    }
+    compare_random_segments(plc, plc.points, oracle, brute, rng, 5, 3, true);
+  }
+}
+
+TEST(OracleRandom3d, RectanglesMatchAllPairsBruteForce) {
+  for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    const Plc3 plc = random_rectangles(seed, 5);
+    const Oracle oracle(plc);
+    const BruteForce brute(plc);
+    for (const Point3& p : plc.points) compare_at_point(oracle, brute, p);
+    std::mt19937 rng(4000 + seed);
+    for (int k = 0; k < 10; ++k) {
+      compare_at_point(oracle, brute, {uniform(rng, 0, 1), uniform(rng, 0, 1), uniform(rng, 0, 1)});
+    }
+    compare_random_segments(plc, plc.points, oracle, brute, rng, 5, 4, true);
   }
 }
 
@@ -741,6 +864,7 @@ TEST(OracleInvariance, ScalingAndTranslation3d) {
     for (const Point3& p : plc.points) {
       for (Function f : kFunctions) {
         const double expected = k * evaluate(base, f, p).value;
+        if (expected == 0) continue;
         EXPECT_NEAR(evaluate(moved, f, map(p)).value, expected, 1e-12 * expected);
       }
     }

@@ -152,26 +152,39 @@ Plc2 random_segments(std::mt19937& rng) {
     const std::uint32_t p = static_cast<std::uint32_t>(trial.points.size());
     trial.points.push_back({x, y});
     trial.points.push_back({x + len * std::cos(th), y + len * std::sin(th)});
+    if (conflicts(trial, p, p + 1)) continue;
     trial.segments.push_back(Segment{PointId{p}, PointId{p + 1}, 0, 0});
-    if (!conflicts(trial, p, p + 1) && !validate(trial)) b.plc = std::move(trial);
+    if (!validate(trial)) b.plc = std::move(trial);
   }
   return b.plc;
 }
 
 Plc2 rectilinear(std::mt19937& rng) {
-  // Boxes, disjoint or nested, and some grid points: all angles are 90 or 180 degrees.
+  // Axis-parallel boxes, side by side with gaps down to 1e-3, some with a box nested
+  // inside close to a wall, and free points: all angles are 90 or 180 degrees.
   Builder b;
   std::uniform_real_distribution<double> u(0, 1);
-  const int boxes = 1 + static_cast<int>(u(rng) * 3);
-  for (int i = 0; i < boxes; ++i) {
-    const double x0 = 2.0 * i, y0 = u(rng), w = 0.1 + u(rng), h = 0.001 + u(rng);
+  auto box = [&](double x0, double y0, double w, double h) {
     const std::uint32_t a = b.add_point(x0, y0), c = b.add_point(x0 + w, y0);
     const std::uint32_t d = b.add_point(x0 + w, y0 + h), e = b.add_point(x0, y0 + h);
     b.add_segment(a, c);
     b.add_segment(c, d);
     b.add_segment(d, e);
     b.add_segment(e, a);
+  };
+  const int boxes = 1 + static_cast<int>(u(rng) * 3);
+  double x = 0;
+  for (int i = 0; i < boxes; ++i) {
+    const double w = 0.2 + u(rng), h = 0.05 + u(rng), y0 = 0.5 * u(rng);
+    box(x, y0, w, h);
+    if (u(rng) < 0.5) {
+      const double gap = std::pow(10.0, -1.0 - 2.0 * u(rng));  // to the left wall
+      box(x + gap, y0 + 0.25 * h, 0.5 * w, 0.5 * h);
+    }
+    x += w + std::pow(10.0, -3.0 * u(rng));  // gap to the next box: 1e-3 .. 1
   }
+  const int free_points = static_cast<int>(u(rng) * 4);
+  for (int i = 0; i < free_points; ++i) b.add_point(x * u(rng), -0.2 - u(rng));
   return b.plc;
 }
 

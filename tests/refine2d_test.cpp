@@ -44,6 +44,13 @@ struct Worst {
   }
 };
 
+Estimate2dOptions ruppert_options(bool force) {
+  Estimate2dOptions options;
+  options.algorithm = Algorithm2d::kRuppert;
+  options.force = force;
+  return options;
+}
+
 Estimate2dResult run(const Plc2& plc, Algorithm2d algorithm) {
   Estimate2dOptions options;
   options.algorithm = algorithm;
@@ -131,7 +138,7 @@ TEST(Algorithm1, TheoremBoundsAndConformityOnNonAcuteRealFiles) {
     const Plc2 plc = read_2d(name);
     if (smallest_input_angle(plc).degrees < 90) {
       // Refused without --force, with the acute-angle error.
-      Result<Estimate2dResult> refused = estimate_2d(plc, {.algorithm = Algorithm2d::kRuppert});
+      Result<Estimate2dResult> refused = estimate_2d(plc, ruppert_options(false));
       ASSERT_FALSE(refused.ok()) << name;
       EXPECT_EQ(refused.error().kind, PlcError::kAcuteInputAngle) << name;
       continue;
@@ -235,13 +242,13 @@ TEST(Algorithm1, RefusesAcuteInputUnlessForced) {
   plc.source = "acute.poly";
   plc.points = {{0, 0}, {1, 0}, {1, 0.5}};
   plc.segments = {Segment{PointId{0}, PointId{1}, 0, 4}, Segment{PointId{0}, PointId{2}, 0, 5}};
-  Result<Estimate2dResult> r = estimate_2d(plc, {.algorithm = Algorithm2d::kRuppert});
+  Result<Estimate2dResult> r = estimate_2d(plc, ruppert_options(false));
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().kind, PlcError::kAcuteInputAngle);
   EXPECT_NE(r.error().message.find("26.57"), std::string::npos) << r.error().message;
   EXPECT_EQ(r.error().line, 5u);
   Result<Estimate2dResult> forced =
-      estimate_2d(plc, {.algorithm = Algorithm2d::kRuppert, .force = true});
+      estimate_2d(plc, ruppert_options(true));
   EXPECT_TRUE(forced.ok());
 }
 
@@ -250,7 +257,7 @@ TEST(Algorithm1, RightAngleIsNotAcute) {
   plc.points = {{0, 0}, {1, 0}, {0, 1}};
   plc.segments = {Segment{PointId{0}, PointId{1}}, Segment{PointId{0}, PointId{2}}};
   EXPECT_EQ(smallest_input_angle(plc).degrees, 90.0);
-  EXPECT_TRUE(estimate_2d(plc, {.algorithm = Algorithm2d::kRuppert}).ok());
+  EXPECT_TRUE(estimate_2d(plc, ruppert_options(false)).ok());
 }
 
 TEST(Estimate2d, NeedsTwoPoints) {
@@ -267,7 +274,8 @@ TEST(Estimate2d, PointsOnlyGiveNearestNeighbourExactly) {
   const Estimate2dResult r = run(plc, Algorithm2d::kLfs);
   EXPECT_EQ(r.vertices.size(), 4u);
   EXPECT_EQ(r.estimates[0], 1.0);
-  EXPECT_EQ(r.estimates[1], std::sqrt(10.0));
+  EXPECT_EQ(r.estimates[1], 3.0);
+  EXPECT_EQ(r.estimates[3], std::sqrt(7.0 * 7.0 + 10.0 * 10.0));
   EXPECT_EQ(r.nearest[0], 2u);
 }
 

@@ -1,1 +1,429 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// Merging adjacent coplanar faces (for OFF and STL input, where a flat part of the model
+// arrives cut into triangles whose edges would otherwise be input segments and shrink
+// the local feature size for no reason of the model's own).
+//
+// Two faces are merged across a shared segment when they lie exactly in one plane and on
+// opposite sides of that segment (on the same side they overlap, which validation must
+// still see). The merged face is described the way TetGen describes a facet: its
+// boundary loops, the segments inside it that other features still need (as 2-corner
+// polygons), the points inside it that no longer lie on any of its segments (as 1-corner
+// polygons: point ids never change), and a hole point in each bounded region of the
+// plane that its segments cut out but that none of the merged faces covered.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+#include <utility>
+
+#include "core/face_cdt.h"
+#include "core/face_geometry.h"
+#include "core/predicates.h"
+#include "delfs/validate.h"
+
+namespace delfs {
+
+namespace {
+
+class UnionFind {
+ public:
+  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent_[x] != x) {
+      parent_[x] = parent_[parent_[x]];
+      x = parent_[x];
+    }
+    return x;
+  }
+  // The smaller id becomes the root, so a group is named by its first face.
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return;
+    if (b < a) std::swap(a, b);
+    parent_[b] = a;
+  }
+
+ private:
+  std::vector<std::uint32_t> parent_;
+};
+
+CPoint2 projected(const Plc3& plc, const FaceFrame& frame, PointId id) {
+  return to_cgal(project(frame, plc.points[id.value]));
+}
+
+// Orientation of a simple polygon in a frame, exactly: the turn at its lexicographically
+// smallest corner. COLLINEAR for degenerate polygons.
+CGAL::Orientation polygon_turn(const Plc3& plc, const FaceFrame& frame,
+                               const std::vector<PointId>& corners) {
+  const std::size_t k = corners.size();
+  std::size_t low = 0;
+  for (std::size_t i = 1; i < k; ++i) {
+    if (CGAL::compare_xy(projected(plc, frame, corners[i]), projected(plc, frame, corners[low])) ==
+        CGAL::SMALLER)
+      low = i;
+  }
+  return CGAL::orientation(projected(plc, frame, corners[(low + k - 1) % k]),
+                           projected(plc, frame, corners[low]),
+                           projected(plc, frame, corners[(low + 1) % k]));
+}
+
+// +1 when the polygon lies to the left of p -> q near that edge, -1 to the right, 0 when
+// pq is not one of its edges or it is degenerate.
+int side_of_edge(const Plc3& plc, const FaceFrame& frame, const std::vector<PointId>& corners,
+                 PointId p, PointId q) {
+  const std::size_t k = corners.size();
+  const CGAL::Orientation orientation = polygon_turn(plc, frame, corners);
+  const int turn = orientation == CGAL::LEFT_TURN ? 1 : orientation == CGAL::RIGHT_TURN ? -1 : 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const PointId a = corners[i], b = corners[(i + 1) % k];
+    if (a == p && b == q) return turn;
+    if (a == q && b == p) return -turn;
+  }
+  return 0;
+}
+
+// A face that may take part in merging: one simple-looking polygon with finite, in-range,
+// distinct corners, exactly planar, no hole points.
+struct Candidate {
+  bool ok = false;
+  std::array<PointId, 3> plane{};
+  FaceFrame frame;
+};
+
+Candidate make_candidate(const Plc3& plc, FaceId f) {
+  Candidate out;
+  const Face3& face = plc.faces[f.value];
+  if (face.polygons.size() != 1 || !face.holes.empty()) return out;
+  const auto& corners = face.polygons[0].corners;
+  if (corners.size() < 3) return out;
+  for (PointId c : corners) {
+    if (c.value >= plc.points.size()) return out;
+    const Point3& p = plc.points[c.value];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return out;
+  }
+  std::vector<PointId> sorted = corners;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return out;
+  if (!face_plane_corners(plc, f, out.plane)) return out;
+  const CPoint3 a = to_cgal(plc.points[out.plane[0].value]);
+  const CPoint3 b = to_cgal(plc.points[out.plane[1].value]);
+  const CPoint3 c = to_cgal(plc.points[out.plane[2].value]);
+  for (PointId p : corners) {
+    if (CGAL::orientation(a, b, c, to_cgal(plc.points[p.value])) != CGAL::COPLANAR) return out;
+  }
+  out.frame = face_frame(plc, f);
+  out.ok = polygon_turn(plc, out.frame, corners) != CGAL::COLLINEAR;
+  return out;
+}
+
+bool coplanar_with(const Plc3& plc, const Candidate& f, const std::vector<PointId>& corners) {
+  const CPoint3 a = to_cgal(plc.points[f.plane[0].value]);
+  const CPoint3 b = to_cgal(plc.points[f.plane[1].value]);
+  const CPoint3 c = to_cgal(plc.points[f.plane[2].value]);
+  return std::all_of(corners.begin(), corners.end(), [&](PointId p) {
+    return CGAL::orientation(a, b, c, to_cgal(plc.points[p.value])) == CGAL::COPLANAR;
+  });
+}
+
+std::pair<PointId, PointId> ordered(PointId a, PointId b) {
+  return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+}
+
+// Splits an edge set in which every point has even degree into loops that pass through
+// each point at most once: walk from the smallest unused edge, always taking the
+// smallest unused edge on; when the walk comes back to a point already on it, the part
+// since then is a loop. Edges left on open walks (odd degrees, only in broken input)
+// come back in `leftover`.
+std::vector<std::vector<PointId>> simple_loops(const std::vector<std::pair<PointId, PointId>>& edges,
+                                               std::vector<std::pair<PointId, PointId>>& leftover) {
+  std::vector<std::pair<PointId, PointId>> directed;  // both directions, sorted: adjacency
+  for (const auto& [a, b] : edges) {
+    directed.emplace_back(a, b);
+    directed.emplace_back(b, a);
+  }
+  std::sort(directed.begin(), directed.end());
+  std::vector<char> used(edges.size(), 0);
+  std::vector<std::pair<PointId, PointId>> sorted_edges = edges;
+  std::sort(sorted_edges.begin(), sorted_edges.end());
+  auto edge_index = [&](PointId a, PointId b) {
+    const auto key = ordered(a, b);
+    return static_cast<std::size_t>(
+        std::lower_bound(sorted_edges.begin(), sorted_edges.end(), key) - sorted_edges.begin());
+  };
+  auto next_unused = [&](PointId from) -> std::optional<PointId> {
+    auto it = std::lower_bound(directed.begin(), directed.end(), std::make_pair(from, PointId{0}));
+    for (; it != directed.end() && it->first == from; ++it) {
+      if (!used[edge_index(from, it->second)]) return it->second;
+    }
+    return std::nullopt;
+  };
+
+  std::vector<std::vector<PointId>> loops;
+  for (std::size_t e = 0; e < sorted_edges.size(); ++e) {
+    if (used[e]) continue;
+    used[e] = 1;
+    std::vector<PointId> path{sorted_edges[e].first, sorted_edges[e].second};
+    while (path.size() > 1) {
+      const std::optional<PointId> w = next_unused(path.back());
+      if (!w) {
+        for (std::size_t i = 0; i + 1 < path.size(); ++i) leftover.emplace_back(path[i], path[i + 1]);
+        break;
+      }
+      used[edge_index(path.back(), *w)] = 1;
+      auto seen = std::find(path.begin(), path.end(), *w);
+      if (seen == path.end()) {
+        path.push_back(*w);
+        continue;
+      }
+      loops.emplace_back(seen, path.end());
+      path.erase(seen + 1, path.end());
+    }
+  }
+  return loops;
+}
+
+// A point strictly inside the bounded region `region` of the CDT, in 3D on the face's
+// plane up to rounding: the centroid of the region's largest triangle (checked exactly,
+// after projection, to be strictly inside that triangle).
+std::optional<Point3> point_in_region(const Plc3& plc, const FaceCdt& cdt, int region) {
+  std::vector<std::pair<double, FaceCdt::FaceHandle>> triangles;
+  for (auto f = cdt.cdt().finite_faces_begin(); f != cdt.cdt().finite_faces_end(); ++f) {
+    if (f->info().region != region) continue;
+    const CPoint2& a = f->vertex(0)->point();
+    const CPoint2& b = f->vertex(1)->point();
+    const CPoint2& c = f->vertex(2)->point();
+    const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+    triangles.emplace_back(-area, f);
+  }
+  std::stable_sort(triangles.begin(), triangles.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [area, f] : triangles) {
+    Point3 centroid;
+    for (int i = 0; i < 3; ++i) {
+      const Point3& p = plc.points[f->vertex(i)->info().value];
+      centroid.x += p.x / 3;
+      centroid.y += p.y / 3;
+      centroid.z += p.z / 3;
+    }
+    const CPoint2 q = to_cgal(project(cdt.frame(), centroid));
+    bool inside = true;
+    for (int i = 0; i < 3; ++i) {
+      inside = inside && CGAL::orientation(f->vertex(i)->point(), f->vertex((i + 1) % 3)->point(),
+                                           q) == CGAL::LEFT_TURN;
+    }
+    if (inside) return centroid;
+  }
+  return std::nullopt;
+}
+
+struct GroupResult {
+  bool ok = false;
+  Face3 face;
+  std::vector<std::uint32_t> dropped_segments;
+};
+
+// Builds the merged face of `members` (sorted, at least two).
+GroupResult merge_group(const Plc3& plc, const std::vector<std::uint32_t>& members,
+                        const std::vector<std::vector<std::uint32_t>>& faces_of_segment,
+                        const std::vector<char>& union_edge, const std::vector<std::uint32_t>& group_of,
+                        const FaceFrame& frame) {
+  GroupResult out;
+  const std::uint32_t group = group_of[members.front()];
+  std::vector<std::pair<PointId, PointId>> boundary, inner;
+  std::vector<PointId> points;
+  std::vector<std::uint32_t> seen_segments;
+  for (std::uint32_t f : members) {
+    for (SegmentId s : plc.faces[f].segments) seen_segments.push_back(s.value);
+    for (PointId p : plc.faces[f].points) points.push_back(p);
+  }
+  std::sort(seen_segments.begin(), seen_segments.end());
+  seen_segments.erase(std::unique(seen_segments.begin(), seen_segments.end()), seen_segments.end());
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+
+  for (std::uint32_t s : seen_segments) {
+    const auto& users = faces_of_segment[s];
+    const auto inside = static_cast<std::size_t>(std::count_if(
+        users.begin(), users.end(), [&](std::uint32_t f) { return group_of[f] == group; }));
+    const Segment& seg = plc.segments[s];
+    if (inside == 1) {
+      boundary.push_back(ordered(seg.a, seg.b));
+    } else if (inside == 2 && union_edge[s]) {
+      if (users.size() == 2) {
+        out.dropped_segments.push_back(s);
+      } else {
+        inner.push_back(ordered(seg.a, seg.b));  // another face still meets the merged one here
+      }
+    } else {
+      inner.push_back(ordered(seg.a, seg.b));
+    }
+  }
+
+  std::vector<std::pair<PointId, PointId>> leftover;
+  std::vector<std::vector<PointId>> loops = simple_loops(boundary, leftover);
+  inner.insert(inner.end(), leftover.begin(), leftover.end());
+  std::sort(inner.begin(), inner.end());
+
+  // Orient each loop as the face that owns its first edge runs along it, so that a
+  // consistently oriented surface stays consistently oriented.
+  for (auto& loop : loops) {
+    const PointId a = loop[0], b = loop[1];
+    for (std::uint32_t f : members) {
+      const auto& corners = plc.faces[f].polygons[0].corners;
+      const std::size_t k = corners.size();
+      bool forward = false, backward = false;
+      for (std::size_t i = 0; i < k; ++i) {
+        forward = forward || (corners[i] == a && corners[(i + 1) % k] == b);
+        backward = backward || (corners[i] == b && corners[(i + 1) % k] == a);
+      }
+      if (backward) std::reverse(loop.begin() + 1, loop.end());
+      if (forward || backward) break;
+    }
+  }
+
+  std::vector<std::pair<PointId, PointId>> constraints = inner;
+  std::vector<PointId> on_segments;
+  for (const auto& loop : loops) {
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      constraints.emplace_back(loop[i], loop[(i + 1) % loop.size()]);
+      on_segments.push_back(loop[i]);
+    }
+  }
+  for (const auto& [a, b] : inner) {
+    on_segments.push_back(a);
+    on_segments.push_back(b);
+  }
+  std::sort(on_segments.begin(), on_segments.end());
+
+  const FaceCdt cdt(plc, frame, points, constraints);
+  if (!cdt.valid() || cdt.region_count() == 0) return out;
+
+  // Which regions the merged faces cover: every covered region is bounded by kept
+  // segments, and next to each of them lies the face that had it as an edge.
+  std::vector<char> covered(static_cast<std::size_t>(cdt.region_count()), 0);
+  for (std::uint32_t f : members) {
+    const auto& corners = plc.faces[f].polygons[0].corners;
+    const std::size_t k = corners.size();
+    for (std::size_t i = 0; i < k; ++i) {
+      const PointId p = corners[i], q = corners[(i + 1) % k];
+      const auto vp = cdt.vertex(p), vq = cdt.vertex(q);
+      FaceCdt::FaceHandle fh;
+      int index = 0;
+      if (!cdt.cdt().is_edge(vp, vq, fh, index)) continue;
+      const int side = side_of_edge(plc, frame, corners, p, q);
+      for (FaceCdt::FaceHandle g : {fh, fh->neighbor(index)}) {
+        if (cdt.cdt().is_infinite(g)) continue;
+        const int opposite = g == fh ? index : g->index(fh);
+        const CGAL::Orientation turn =
+            CGAL::orientation(vp->point(), vq->point(), g->vertex(opposite)->point());
+        if ((turn == CGAL::LEFT_TURN ? 1 : -1) == side) {
+          covered[static_cast<std::size_t>(g->info().region)] = 1;
+        }
+      }
+    }
+  }
+
+  Face3& merged = out.face;
+  const Face3& first = plc.faces[members.front()];
+  merged.marker = first.marker;
+  merged.line = first.line;
+  const std::size_t line = first.polygons[0].line;
+  for (auto& loop : loops) merged.polygons.push_back(Polygon3{std::move(loop), line});
+  for (const auto& [a, b] : inner) merged.polygons.push_back(Polygon3{{a, b}, line});
+  for (PointId p : points) {
+    if (!std::binary_search(on_segments.begin(), on_segments.end(), p)) {
+      merged.polygons.push_back(Polygon3{{p}, line});
+    }
+  }
+  for (int region = 1; region < cdt.region_count(); ++region) {
+    if (covered[static_cast<std::size_t>(region)]) continue;
+    const std::optional<Point3> hole = point_in_region(plc, cdt, region);
+    if (!hole) return out;
+    merged.holes.push_back(*hole);
+  }
+  std::sort(out.dropped_segments.begin(), out.dropped_segments.end());
+  out.ok = true;
+  return out;
+}
+
+}  // namespace
+
+void merge_coplanar_faces(Plc3& plc) {
+  build_topology(plc);
+  const auto face_count = static_cast<std::uint32_t>(plc.faces.size());
+  std::vector<Candidate> candidates(face_count);
+  for (std::uint32_t f = 0; f < face_count; ++f) candidates[f] = make_candidate(plc, FaceId{f});
+
+  std::vector<std::vector<std::uint32_t>> faces_of_segment(plc.segments.size());
+  for (std::uint32_t f = 0; f < face_count; ++f) {
+    for (SegmentId s : plc.faces[f].segments) faces_of_segment[s.value].push_back(f);
+  }
+
+  UnionFind groups(face_count);
+  std::vector<char> union_edge(plc.segments.size(), 0);
+  for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
+    const auto& users = faces_of_segment[s];
+    const Segment& seg = plc.segments[s];
+    for (std::size_t i = 0; i < users.size(); ++i) {
+      for (std::size_t j = i + 1; j < users.size(); ++j) {
+        const Candidate& f = candidates[users[i]];
+        const Candidate& g = candidates[users[j]];
+        if (!f.ok || !g.ok) continue;
+        const auto& fc = plc.faces[users[i]].polygons[0].corners;
+        const auto& gc = plc.faces[users[j]].polygons[0].corners;
+        if (!coplanar_with(plc, f, gc)) continue;
+        // Both sides measured in f's frame, which is exact on the common plane.
+        const int fs = side_of_edge(plc, f.frame, fc, seg.a, seg.b);
+        const int gs = side_of_edge(plc, f.frame, gc, seg.a, seg.b);
+        if (fs == 0 || fs != -gs) continue;
+        groups.unite(users[i], users[j]);
+        union_edge[s] = 1;
+      }
+    }
+  }
+
+  std::vector<std::uint32_t> group_of(face_count);
+  std::vector<std::vector<std::uint32_t>> members(face_count);
+  for (std::uint32_t f = 0; f < face_count; ++f) {
+    group_of[f] = groups.find(f);
+    members[group_of[f]].push_back(f);
+  }
+
+  std::vector<Face3> faces;
+  std::vector<char> drop(plc.segments.size(), 0);
+  for (std::uint32_t f = 0; f < face_count; ++f) {
+    if (group_of[f] != f) {
+      continue;  // emitted with its group's first face, or below if the group failed
+    }
+    if (members[f].size() == 1) {
+      faces.push_back(plc.faces[f]);
+      continue;
+    }
+    GroupResult result = merge_group(plc, members[f], faces_of_segment, union_edge, group_of,
+                                     candidates[f].frame);
+    if (!result.ok) {
+      // Broken input the merge cannot describe: keep the faces as they are for
+      // validation to report.
+      for (std::uint32_t g : members[f]) faces.push_back(plc.faces[g]);
+      continue;
+    }
+    for (std::uint32_t s : result.dropped_segments) drop[s] = 1;
+    faces.push_back(std::move(result.face));
+  }
+
+  std::vector<Segment> segments;
+  segments.reserve(plc.segments.size());
+  for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
+    if (!drop[s]) segments.push_back(plc.segments[s]);
+  }
+  plc.segments = std::move(segments);
+  plc.faces = std::move(faces);
+  for (Face3& face : plc.faces) {
+    face.segments.clear();
+    face.points.clear();
+  }
+  build_topology(plc);
+}
+
+}  // namespace delfs

@@ -75,4 +75,40 @@ CGAL::Sign compare_length_to_scaled(const P& a, const P& b, double k, const P& c
   return CGAL::sign(diff);
 }
 
+namespace detail {
+
+template <class NT>
+CGAL::Sign circumdiameter_sign(const CPoint3& p, const CPoint3& q, const CPoint3& a,
+                               const CPoint3& b, const CPoint3& c) {
+  const NT d2 = squared_length_as<NT>(p, q);
+  const NT ab2 = squared_length_as<NT>(a, b), bc2 = squared_length_as<NT>(b, c),
+           ca2 = squared_length_as<NT>(c, a);
+  const NT ux = NT(b.x()) - NT(a.x()), uy = NT(b.y()) - NT(a.y()), uz = NT(b.z()) - NT(a.z());
+  const NT vx = NT(c.x()) - NT(a.x()), vy = NT(c.y()) - NT(a.y()), vz = NT(c.z()) - NT(a.z());
+  const NT nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+  const NT n2 = nx * nx + ny * ny + nz * nz;
+  // (2R)^2 = |ab|^2 |bc|^2 |ca|^2 / |(b - a) x (c - a)|^2.
+  return CGAL::sign(ab2 * bc2 * ca2 - d2 * n2);
+}
+
+}  // namespace detail
+
+/// |p - q| < 2 R_t for triangle t = abc in 3D (R_t its circumradius), exactly. A
+/// collinear triangle has an infinite circumradius, so the answer is then true.
+inline bool closer_than_circumdiameter(const CPoint3& p, const CPoint3& q, const CPoint3& a,
+                                       const CPoint3& b, const CPoint3& c) {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const CGAL::Sign s = [&] {
+      try {
+        return detail::circumdiameter_sign<CGAL::Interval_nt<false>>(p, q, a, b, c);
+      } catch (const CGAL::Uncertain_conversion_exception&) {
+        return CGAL::ZERO;
+      }
+    }();
+    if (s != CGAL::ZERO) return s == CGAL::POSITIVE;
+  }
+  return detail::circumdiameter_sign<CGAL::Exact_rational>(p, q, a, b, c) == CGAL::POSITIVE;
+}
+
 }  // namespace delfs

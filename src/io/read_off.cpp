@@ -3,11 +3,11 @@
 // "n i1 ... in", vertices numbered from 0. The COFF/NOFF/CNOFF variants add colours or
 // normals after each vertex's coordinates, and faces may carry a colour after their
 // corners; those fields are read past. Each face becomes one input face with one polygon.
+#include <fmt/format.h>
+
 #include <array>
 #include <cstdint>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "delfs/io.h"
 #include "io/text_scanner.h"
@@ -60,7 +60,8 @@ Result<Plc3> parse_off(std::string_view text, const std::string& source,
       in.next_of(i, vertices, "vertices", header_line);
       if (in.size() < 3) {
         in.fail_here(PlcError::kSyntax,
-                     fmt::format("vertex {} has {} coordinates, expected 3", i, in.size()),
+                     fmt::format("vertex {} has {}, expected 3", i,
+                                 io_detail::counted(in.size(), "coordinate")),
                      {static_cast<std::int64_t>(i)});
       }
       const double x = in.real(0, [&] { return fmt::format("the x coordinate of vertex {}", i); });

@@ -2,16 +2,17 @@
 // STL, ASCII and binary. STL lists each triangle with its own three coordinates, so the
 // reader welds equal (or, with a tolerance, nearby) vertices into shared input points;
 // without welding no two triangles would share a segment.
+#include <fmt/format.h>
+
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "core/predicates.h"
 #include "delfs/io.h"
@@ -51,14 +52,15 @@ class Welder {
     // Cells twice the tolerance wide: two points within the tolerance then lie in the
     // same or adjacent cells even after the division rounds.
     cell_ = 2 * tolerance_;
+    if (!std::isfinite(cell_)) cell_ = std::numeric_limits<double>::max();
   }
 
   PointId add(const Point3& p, std::size_t line) {
     const Key3 exact{{bits(p.x), bits(p.y), bits(p.z)}};
     if (auto it = exact_.find(exact); it != exact_.end()) return it->second;
 
-    const bool use_grid = tolerance_ > 0 && std::isfinite(p.x) && std::isfinite(p.y) &&
-                          std::isfinite(p.z) && std::isfinite(cell_);
+    const bool use_grid =
+        tolerance_ > 0 && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
     const Key3 cell = use_grid ? cell_of(p) : Key3{};
     if (use_grid) {
       if (auto near = nearest_earliest(p, cell)) {
@@ -129,18 +131,18 @@ class Welder {
 
 // Adds triangle `t` with corners welded; a triangle left with fewer than three distinct
 // corners has no area, and no later step could recover which corner was meant.
-void add_triangle(Plc3& plc, const std::array<PointId, 3>& corners, std::size_t t,
-                  std::size_t line, const std::string& source) {
-  const std::size_t distinct = 1 + (corners[1] != corners[0]) +
-                               (corners[2] != corners[0] && corners[2] != corners[1]);
+void add_triangle(Plc3& plc, const std::array<PointId, 3>& corners, std::size_t t, std::size_t line,
+                  const std::string& source) {
+  const std::size_t distinct =
+      1 + (corners[1] != corners[0]) + (corners[2] != corners[0] && corners[2] != corners[1]);
   if (distinct < 3) {
     Error error;
     error.kind = PlcError::kFaceZeroArea;
     error.file = source;
     error.line = line;
     error.ids = {static_cast<std::int64_t>(t)};
-    error.message = fmt::format("triangle {} has only {} distinct {} after welding", t,
-                                distinct, distinct == 1 ? "corner" : "corners");
+    error.message = fmt::format("triangle {} has only {} distinct {} after welding", t, distinct,
+                                distinct == 1 ? "corner" : "corners");
     throw io_detail::ReadFailure{std::move(error)};
   }
   Face3 face;
@@ -311,8 +313,7 @@ Result<Plc3> parse_ascii(std::string_view text, const std::string& source,
         }
         if (!tokens.is("vertex")) break;
         if (listed == 3) {
-          in.fail_here(PlcError::kSyntax,
-                       fmt::format("triangle {} has more than 3 vertices", t),
+          in.fail_here(PlcError::kSyntax, fmt::format("triangle {} has more than 3 vertices", t),
                        {static_cast<std::int64_t>(t)});
         }
         const std::size_t vertex_line = tokens.line();
@@ -333,7 +334,8 @@ Result<Plc3> parse_ascii(std::string_view text, const std::string& source,
       }
       if (listed < 3) {
         in.fail_here(PlcError::kSyntax,
-                     fmt::format("triangle {} has {} vertices, expected 3", t, listed),
+                     fmt::format("triangle {} has {}, expected 3", t,
+                                 io_detail::counted(listed, "vertex", "vertices")),
                      {static_cast<std::int64_t>(t)});
       }
       tokens.expect("endfacet", t);
@@ -350,8 +352,8 @@ Result<Plc3> parse_ascii(std::string_view text, const std::string& source,
 
 bool starts_with_solid(std::string_view bytes) {
   std::size_t i = 0;
-  while (i < bytes.size() && (bytes[i] == ' ' || bytes[i] == '\t' || bytes[i] == '\r' ||
-                              bytes[i] == '\n')) {
+  while (i < bytes.size() &&
+         (bytes[i] == ' ' || bytes[i] == '\t' || bytes[i] == '\r' || bytes[i] == '\n')) {
     ++i;
   }
   return io_detail::to_lower(bytes.substr(i, 5)) == "solid";

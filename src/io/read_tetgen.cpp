@@ -5,10 +5,10 @@
 // attributes and markers are skipped (a PLC has no use for them); a missing facet marker
 // is 0; fields after a record's last used field are ignored; the volume-hole and region
 // parts may be absent. Nothing may follow the last part.
+#include <fmt/format.h>
+
 #include <cstdint>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "delfs/io.h"
 #include "io/text_scanner.h"
@@ -21,14 +21,14 @@ using io_detail::TextScanner;
 // The node header is the current record; reads it and the nodes after it into `plc`.
 void read_nodes(TextScanner& in, Plc3& plc) {
   const std::size_t header_line = in.line();
-  const std::size_t count = in.record_count(0, "points");
-  const std::int64_t dimension =
-      in.integer_or(1, 3, [] { return std::string("the dimension"); });
+  // The dimension first: a 2D file's counts mean something else.
+  const std::int64_t dimension = in.integer_or(1, 3, [] { return std::string("the dimension"); });
   if (dimension != 3) {
-    in.fail_here(PlcError::kBadDimension,
-                 fmt::format("the node header gives dimension {}, but a TetGen file is 3D",
-                             dimension));
+    in.fail_here(
+        PlcError::kBadDimension,
+        fmt::format("the node header gives dimension {}, but a TetGen file is 3D", dimension));
   }
+  const std::size_t count = in.record_count(0, "points");
   if (in.size() > 2) in.item_count(2, "point attributes");
   in.flag_or_zero(3, "the point boundary marker flag");
 
@@ -51,7 +51,8 @@ void read_nodes(TextScanner& in, Plc3& plc) {
     const std::int64_t id = static_cast<std::int64_t>(i) + plc.first_id;
     if (in.size() < 4) {
       in.fail_here(PlcError::kSyntax,
-                   fmt::format("point {} has {} coordinates, expected 3", id, in.size() - 1),
+                   fmt::format("point {} has {}, expected 3", id,
+                               io_detail::counted(in.size() - 1, "coordinate")),
                    {id});
     }
     const double x = in.real(1, [&] { return fmt::format("the x coordinate of point {}", id); });
@@ -76,8 +77,10 @@ void read_part1(TextScanner& in, Plc3& plc, std::string_view node_text,
 // A record "id x y z ..." naming a location (hole or region).
 Point3 read_location(const TextScanner& in, const std::string& name, std::int64_t id) {
   if (in.size() < 4) {
-    in.fail_here(PlcError::kSyntax,
-                 fmt::format("{} has {} coordinates, expected 3", name, in.size() - 1), {id});
+    in.fail_here(
+        PlcError::kSyntax,
+        fmt::format("{} has {}, expected 3", name, io_detail::counted(in.size() - 1, "coordinate")),
+        {id});
   }
   in.integer(0, [&] { return "the number of " + name; });
   const double x = in.real(1, [&] { return "the x coordinate of " + name; });
@@ -108,8 +111,8 @@ void read_poly_facets(TextScanner& in, Plc3& plc) {
     Face3 face;
     face.line = facet_line;
     if (markers) {
-      face.marker = static_cast<int>(in.integer_or(
-          2, 0, [&] { return fmt::format("the boundary marker of facet {}", fid); }));
+      face.marker = static_cast<int>(
+          in.integer_or(2, 0, [&] { return fmt::format("the boundary marker of facet {}", fid); }));
     }
     face.polygons.reserve(polygons);
     for (std::size_t p = 0; p < polygons; ++p) {
@@ -142,20 +145,21 @@ void read_smesh_facets(TextScanner& in, Plc3& plc) {
     Face3 face;
     face.line = in.line();
     face.polygons.push_back(io_detail::read_corner_list(
-        in, 0, 1, plc.points.size(), plc.first_id,
-        [&] { return fmt::format("facet {}", fid); }, fid));
+        in, 0, 1, plc.points.size(), plc.first_id, [&] { return fmt::format("facet {}", fid); },
+        fid));
     if (markers) {
-      face.marker = static_cast<int>(
-          in.integer_or(1 + face.polygons.front().corners.size(), 0,
-                        [&] { return fmt::format("the boundary marker of facet {}", fid); }));
+      face.marker =
+          static_cast<int>(in.integer_or(1 + face.polygons.front().corners.size(), 0, [&] {
+            return fmt::format("the boundary marker of facet {}", fid);
+          }));
     }
     plc.faces.push_back(std::move(face));
   }
 }
 
-// Parts 3 and 4, both optional in TetGen. Returns the last part read, if any.
-std::string_view read_holes_and_regions(TextScanner& in, Plc3& plc) {
-  if (!in.next()) return {};
+// Parts 3 and 4, both optional in TetGen; nothing may follow.
+void read_holes_and_regions(TextScanner& in, Plc3& plc) {
+  if (!in.next()) return;
   const std::size_t hole_line = in.line();
   const std::size_t holes = in.record_count(0, "volume holes");
   plc.volume_holes.reserve(holes);
@@ -164,7 +168,7 @@ std::string_view read_holes_and_regions(TextScanner& in, Plc3& plc) {
     const std::int64_t id = static_cast<std::int64_t>(i) + plc.first_id;
     plc.volume_holes.push_back(read_location(in, fmt::format("volume hole {}", id), id));
   }
-  if (!in.next()) return "volume hole section";
+  if (!in.next()) return;
   const std::size_t region_line = in.line();
   const std::size_t regions = in.record_count(0, "regions");
   plc.regions.reserve(regions);
@@ -173,7 +177,7 @@ std::string_view read_holes_and_regions(TextScanner& in, Plc3& plc) {
     const std::int64_t id = static_cast<std::int64_t>(i) + plc.first_id;
     plc.regions.push_back(read_location(in, fmt::format("region {}", id), id));
   }
-  return "region section";
+  in.expect_end("region section");
 }
 
 enum class FacetStyle { kPoly, kSmesh };
@@ -192,15 +196,13 @@ Result<Plc3> parse_tetgen(std::string_view text, const std::string& source,
     } else {
       read_smesh_facets(in, plc);
     }
-    const std::string_view last = read_holes_and_regions(in, plc);
-    if (!last.empty()) in.expect_end(last);
+    read_holes_and_regions(in, plc);
     build_topology(plc);
     return plc;
   });
 }
 
-Result<Plc3> read_tetgen(const std::string& path, const Read3Options& options,
-                         FacetStyle style) {
+Result<Plc3> read_tetgen(const std::string& path, const Read3Options& options, FacetStyle style) {
   auto text = read_file(path);
   if (!text) return text.error();
   std::string node_text;

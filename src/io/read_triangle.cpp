@@ -6,10 +6,10 @@
 // regions section may be absent. They are stricter where Triangle would silently
 // misread: point numbers must run consecutively from the first (0 or 1), every declared
 // attribute must be present, and nothing may follow the last section.
+#include <fmt/format.h>
+
 #include <cstdint>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "delfs/io.h"
 #include "io/text_scanner.h"
@@ -22,14 +22,14 @@ using io_detail::TextScanner;
 // The point header is the current record; reads it and the points after it into `plc`.
 void read_points(TextScanner& in, Plc2& plc) {
   const std::size_t header_line = in.line();
-  const std::size_t count = in.record_count(0, "points");
-  const std::int64_t dimension =
-      in.integer_or(1, 2, [] { return std::string("the dimension"); });
+  // The dimension first: a 3D file's counts mean something else.
+  const std::int64_t dimension = in.integer_or(1, 2, [] { return std::string("the dimension"); });
   if (dimension != 2) {
-    in.fail_here(PlcError::kBadDimension,
-                 fmt::format("the point header gives dimension {}, but a Triangle file is 2D",
-                             dimension));
+    in.fail_here(
+        PlcError::kBadDimension,
+        fmt::format("the point header gives dimension {}, but a Triangle file is 2D", dimension));
   }
+  const std::size_t count = in.record_count(0, "points");
   const std::size_t attributes = in.size() > 2 ? in.item_count(2, "point attributes") : 0;
   const bool markers = in.flag_or_zero(3, "the point boundary marker flag");
 
@@ -70,7 +70,8 @@ void read_points(TextScanner& in, Plc2& plc) {
     }
     if (in.size() < 3) {
       in.fail_here(PlcError::kSyntax,
-                   fmt::format("point {} has {} coordinates, expected 2", id, in.size() - 1),
+                   fmt::format("point {} has {}, expected 2", id,
+                               io_detail::counted(in.size() - 1, "coordinate")),
                    {id});
     }
     const double x = in.real(1, [&] { return fmt::format("the x coordinate of point {}", id); });
@@ -87,16 +88,14 @@ void read_points(TextScanner& in, Plc2& plc) {
       }
       std::vector<double> values(attributes);
       for (std::size_t j = 0; j < attributes; ++j) {
-        values[j] = in.real(3 + j, [&] {
-          return fmt::format("attribute {} of point {}", j + 1, id);
-        });
+        values[j] =
+            in.real(3 + j, [&] { return fmt::format("attribute {} of point {}", j + 1, id); });
       }
       plc.point_attributes.push_back(std::move(values));
     }
     if (markers) {
-      plc.point_markers.push_back(static_cast<int>(in.integer_or(3 + attributes, 0, [&] {
-        return fmt::format("the boundary marker of point {}", id);
-      })));
+      plc.point_markers.push_back(static_cast<int>(in.integer_or(
+          3 + attributes, 0, [&] { return fmt::format("the boundary marker of point {}", id); })));
     }
   }
 }
@@ -116,19 +115,18 @@ void read_segments(TextScanner& in, Plc2& plc) {
     in.integer(0, [&] { return fmt::format("the number of segment {}", id); });
     if (in.size() < 3) {
       in.fail_here(PlcError::kSyntax,
-                   fmt::format("segment {} has {} endpoints, expected 2", id, in.size() - 1),
+                   fmt::format("segment {} has {}, expected 2", id,
+                               io_detail::counted(in.size() - 1, "endpoint")),
                    {id});
     }
     Segment segment;
-    segment.a = io_detail::point_reference(in, 1, plc.points.size(), plc.first_id, [&] {
-      return fmt::format("segment {}", id);
-    }, id);
-    segment.b = io_detail::point_reference(in, 2, plc.points.size(), plc.first_id, [&] {
-      return fmt::format("segment {}", id);
-    }, id);
+    segment.a = io_detail::point_reference(
+        in, 1, plc.points.size(), plc.first_id, [&] { return fmt::format("segment {}", id); }, id);
+    segment.b = io_detail::point_reference(
+        in, 2, plc.points.size(), plc.first_id, [&] { return fmt::format("segment {}", id); }, id);
     if (markers) {
-      segment.marker = static_cast<int>(
-          in.integer_or(3, 0, [&] { return fmt::format("the boundary marker of segment {}", id); }));
+      segment.marker = static_cast<int>(in.integer_or(
+          3, 0, [&] { return fmt::format("the boundary marker of segment {}", id); }));
     }
     segment.line = in.line();
     plc.segments.push_back(segment);
@@ -139,7 +137,8 @@ void read_segments(TextScanner& in, Plc2& plc) {
 Point2 read_located_record(TextScanner& in, std::string_view kind, std::int64_t id) {
   if (in.size() < 3) {
     in.fail_here(PlcError::kSyntax,
-                 fmt::format("{} {} has {} coordinates, expected 2", kind, id, in.size() - 1),
+                 fmt::format("{} {} has {}, expected 2", kind, id,
+                             io_detail::counted(in.size() - 1, "coordinate")),
                  {id});
   }
   in.integer(0, [&] { return fmt::format("the number of {} {}", kind, id); });
@@ -149,8 +148,8 @@ Point2 read_located_record(TextScanner& in, std::string_view kind, std::int64_t 
 }
 
 // Holes are required after the segments (Triangle stops at the end of the file without
-// them); regions are optional. Returns the name of the last section read.
-std::string_view read_holes_and_regions(TextScanner& in, Plc2& plc) {
+// them); regions are optional; nothing may follow.
+void read_holes_and_regions(TextScanner& in, Plc2& plc) {
   in.next_section("hole section");
   const std::size_t hole_line = in.line();
   const std::size_t holes = in.record_count(0, "holes");
@@ -160,7 +159,7 @@ std::string_view read_holes_and_regions(TextScanner& in, Plc2& plc) {
     plc.holes.push_back(
         read_located_record(in, "hole", static_cast<std::int64_t>(i) + plc.first_id));
   }
-  if (!in.next()) return {};
+  if (!in.next()) return;
   const std::size_t region_line = in.line();
   const std::size_t regions = in.record_count(0, "regions");
   plc.regions.reserve(regions);
@@ -169,13 +168,13 @@ std::string_view read_holes_and_regions(TextScanner& in, Plc2& plc) {
     const std::int64_t id = static_cast<std::int64_t>(i) + plc.first_id;
     Region2 region;
     region.p = read_located_record(in, "region", id);
-    region.attribute = in.real_or(
-        3, 0.0, [&] { return fmt::format("the attribute of region {}", id); });
-    region.max_area = in.real_or(
-        4, -1.0, [&] { return fmt::format("the maximum area of region {}", id); });
+    region.attribute =
+        in.real_or(3, 0.0, [&] { return fmt::format("the attribute of region {}", id); });
+    region.max_area =
+        in.real_or(4, -1.0, [&] { return fmt::format("the maximum area of region {}", id); });
     plc.regions.push_back(region);
   }
-  return "region section";
+  in.expect_end("region section");
 }
 
 // Read the points of a .poly, from the .node beside it when the .poly declares none.
@@ -214,8 +213,7 @@ Result<Plc2> parse_triangle_poly(std::string_view text, const std::string& sourc
     if (!in.next()) io_detail::fail_empty(in);
     read_poly_points(in, plc, node_text, node_source);
     read_segments(in, plc);
-    const std::string_view last = read_holes_and_regions(in, plc);
-    if (!last.empty()) in.expect_end(last);
+    read_holes_and_regions(in, plc);
     return plc;
   });
 }

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/text_scanner.h"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <filesystem>
 #include <system_error>
-
-#include <fmt/format.h>
 
 namespace delfs::io_detail {
 namespace {
@@ -59,6 +59,12 @@ std::string quote_field(std::string_view field) {
   return out;
 }
 
+std::string counted(std::size_t n, std::string_view singular, std::string_view plural) {
+  if (n == 1) return fmt::format("1 {}", singular);
+  if (plural.empty()) return fmt::format("{} {}s", n, singular);
+  return fmt::format("{} {}", n, plural);
+}
+
 std::string to_lower(std::string_view text) {
   std::string out(text);
   for (char& c : out) {
@@ -87,8 +93,8 @@ bool TextScanner::next() {
     while (end < text_.size() && !is_line_end(text_[end])) ++end;
     position_ = end;
     if (position_ < text_.size()) {
-      const bool crlf = text_[position_] == '\r' && position_ + 1 < text_.size() &&
-                        text_[position_ + 1] == '\n';
+      const bool crlf =
+          text_[position_] == '\r' && position_ + 1 < text_.size() && text_[position_ + 1] == '\n';
       position_ += crlf ? 2 : 1;
     }
     ++lines_read_;
@@ -129,8 +135,15 @@ void TextScanner::fail_missing(std::string_view expected, const std::string& wha
 
 void TextScanner::fail_not(std::string_view expected, const std::string& what,
                            std::string_view found) const {
+  // A well-formed number whose magnitude a double cannot hold deserves its own reason.
+  const std::string_view digits = strip_plus(found);
+  double ignored = 0;
+  const char* end = digits.data() + digits.size();
+  const auto [ptr, ec] = std::from_chars(digits.data(), end, ignored, std::chars_format::general);
+  const bool out_of_range = ec == std::errc::result_out_of_range && ptr == end;
   fail_here(PlcError::kSyntax,
-            fmt::format("expected {} for {}, found {}", expected, what, quote_field(found)));
+            fmt::format("expected {} for {}, found {}{}", expected, what, quote_field(found),
+                        out_of_range ? ", which is out of range" : ""));
 }
 
 std::int64_t TextScanner::count_value(std::size_t i, std::string_view things) const {
@@ -146,9 +159,8 @@ std::int64_t TextScanner::count_value(std::size_t i, std::string_view things) co
     const bool all_digits =
         !digits.empty() && digits.find_first_not_of("0123456789") == std::string_view::npos;
     if (all_digits) {
-      fail_here(PlcError::kBadCount,
-                fmt::format("the number of {} is {}, which is far too large", things,
-                            quote_field(field)));
+      fail_here(PlcError::kBadCount, fmt::format("the number of {} is {}, which is far too large",
+                                                 things, quote_field(field)));
     }
     fail_not("an integer", fmt::format("the number of {}", things), field);
   }
@@ -157,9 +169,8 @@ std::int64_t TextScanner::count_value(std::size_t i, std::string_view things) co
               fmt::format("the number of {} is {}, which is negative", things, *value));
   }
   if (static_cast<std::uint64_t>(*value) > limits_.max_records) {
-    fail_here(PlcError::kBadCount,
-              fmt::format("the number of {} is {}, more than the limit of {}", things, *value,
-                          limits_.max_records));
+    fail_here(PlcError::kBadCount, fmt::format("the number of {} is {}, more than the limit of {}",
+                                               things, *value, limits_.max_records));
   }
   return *value;
 }
@@ -186,8 +197,7 @@ bool TextScanner::flag_or_zero(std::size_t i, std::string_view what) const {
   if (i >= fields_.size()) return false;
   const std::int64_t value = integer(i, [&] { return std::string(what); });
   if (value != 0 && value != 1) {
-    fail_here(PlcError::kSyntax,
-              fmt::format("{} is {}, expected 0 or 1", what, value));
+    fail_here(PlcError::kSyntax, fmt::format("{} is {}, expected 0 or 1", what, value));
   }
   return value == 1;
 }
@@ -225,9 +235,10 @@ Result<std::string> read_companion(const std::string& companion, const std::stri
   auto text = read_file(companion);
   if (text) return text;
   Error error = text.error();
-  error.message = fmt::format("{} declares no points, so they must be in this file, which "
-                              "cannot be opened",
-                              owner);
+  error.message = fmt::format(
+      "{} declares no points, so they must be in this file, which "
+      "cannot be opened",
+      owner);
   return error;
 }
 

@@ -43,6 +43,9 @@ std::optional<double> parse_real(std::string_view field);
 /// A field quoted for a message, shortened when it is long.
 std::string quote_field(std::string_view field);
 
+/// "1 coordinate", "3 coordinates"; `plural` defaults to `singular` + "s".
+std::string counted(std::size_t n, std::string_view singular, std::string_view plural = {});
+
 /// ASCII lower-case copy, for case-insensitive keywords and extensions.
 std::string to_lower(std::string_view text);
 
@@ -175,11 +178,10 @@ std::string numbering_phrase(std::string_view things, std::size_t count, int fir
 /// ids {owner_id, reference}). `point`/`points` name the points ("vertex"/"vertices").
 template <class Owner>
 PointId point_reference(const TextScanner& in, std::size_t i, std::size_t count, int first_id,
-                        const Owner& owner, std::int64_t owner_id,
-                        std::string_view point = "point", std::string_view points = "points") {
-  const std::int64_t value = in.integer(i, [&] {
-    return std::string("a ") + std::string(point) + " number in " + owner();
-  });
+                        const Owner& owner, std::int64_t owner_id, std::string_view point = "point",
+                        std::string_view points = "points") {
+  const std::int64_t value = in.integer(
+      i, [&] { return std::string("a ") + std::string(point) + " number in " + owner(); });
   const std::int64_t index = value - first_id;
   if (index < 0 || static_cast<std::uint64_t>(index) >= count) {
     in.fail_here(PlcError::kIndexOutOfRange,
@@ -202,9 +204,10 @@ Polygon3 read_corner_list(const TextScanner& in, std::size_t first, std::size_t 
   const std::size_t n = in.item_count(first, [&] { return "corners of " + owner(); });
   if (n < min_corners) {
     in.fail_here(PlcError::kFaceTooFewCorners,
-                 n == 0 ? owner() + " has no corners"
-                        : owner() + " has " + std::to_string(n) + (n == 1 ? " corner" : " corners") +
-                              ", but needs at least " + std::to_string(min_corners),
+                 n == 0
+                     ? owner() + " has no corners"
+                     : owner() + " has " + std::to_string(n) + (n == 1 ? " corner" : " corners") +
+                           ", but needs at least " + std::to_string(min_corners),
                  {owner_id});
   }
   const std::size_t listed = in.size() - first - 1;
@@ -218,8 +221,8 @@ Polygon3 read_corner_list(const TextScanner& in, std::size_t first, std::size_t 
   polygon.line = in.line();
   polygon.corners.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
-    polygon.corners.push_back(point_reference(in, first + 1 + k, point_count, first_id, owner,
-                                              owner_id, point, points));
+    polygon.corners.push_back(
+        point_reference(in, first + 1 + k, point_count, first_id, owner, owner_id, point, points));
   }
   return polygon;
 }

@@ -409,19 +409,19 @@ class NearestPieces {
   std::vector<Entry> heap_;
 };
 
-/// min over t in [0, 1] of g(t) = max(f_p(t), f_q(t)), f_x(t) = dist(a + t d, x), for two
-/// convex pieces whose distances to the segment are dp <= dq, attained at tp and tq.
-/// g >= dq everywhere. If g(tq) = dq or g(tp) = dp the minimum is found. Otherwise the
-/// minimiser lies between tp and tq (outside that interval both functions only grow),
-/// where f_p is nondecreasing and f_q nonincreasing going from tp to tq, so h = f_p - f_q
-/// is monotone with opposite signs at the ends and g is least where h = 0. Regula falsi
-/// (Illinois variant, bisection when it stalls) finds that root; the error of g at any
-/// evaluated t is at most |h(t)|, which is the stopping rule.
 struct PairMinimum {
   double value;
   double t;
 };
 
+/// min over t in [0, 1] of g(t) = max(f_p(t), f_r(t)), f_x(t) = dist(a + t d, x), for two
+/// convex pieces p and r whose distances to the segment are dp <= dr, attained at tp and
+/// tr. g >= dr everywhere. If g(tr) = dr or g(tp) = dp the minimum is found. Otherwise
+/// the minimiser lies between tp and tr (outside that interval both functions only
+/// grow), where f_p is nondecreasing and f_r nonincreasing going from tp to tr, so
+/// h = f_p - f_r is monotone with opposite signs at the ends and g is least where h = 0.
+/// Regula falsi (Illinois variant, bisection when it stalls) finds that root; the error
+/// of g at any evaluated t is at most |h(t)|, which is the stopping rule.
 PairMinimum minimise_pair(const SegmentQuery& q, const Piece& p, const Nearest& np,
                           const Piece& r, const Nearest& nr) {
   const auto f = [&q](const Piece& piece, double t) {
@@ -551,6 +551,8 @@ struct Oracle::Impl {
     return pieces;
   }
 
+  /// No two related features exist (a PLC of one point, say): the ball never closes, so
+  /// the value is +infinity.
   OracleValue no_pair(const Point3& x) const {
     OracleValue v;
     v.value = kInfinity;

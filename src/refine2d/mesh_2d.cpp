@@ -9,10 +9,7 @@
 namespace delfs::refine2d {
 
 Mesh2d::Mesh2d(const Plc2& plc)
-    : plc_(plc),
-      point_segments_(plc.points.size()),
-      first_(plc.segments.size()),
-      last_(plc.segments.size()) {
+    : plc_(plc), chains_(plc.segments, plc.points.size()) {
   records_.reserve(plc.points.size() + 2 * plc.segments.size());
   std::vector<std::pair<CPoint2, VertexIndex>> batch;
   batch.reserve(plc.points.size());
@@ -29,31 +26,6 @@ Mesh2d::Mesh2d(const Plc2& plc)
   for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v) {
     records_[v->info()].handle = v;
   }
-  for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
-    const Segment& seg = plc.segments[s];
-    point_segments_[seg.a.value].push_back(SegmentId{s});
-    point_segments_[seg.b.value].push_back(SegmentId{s});
-    first_[s] = seg.b.value;
-    last_[s] = seg.a.value;
-  }
-}
-
-VertexIndex Mesh2d::successor(VertexIndex v, SegmentId s) const {
-  if (v == plc_.segments[s.value].a.value) return first_[s.value];
-  const Record& r = records_[v];
-  if (r.kind != VertexKind::kSegmentInterior || r.feature != s.value) return kNoVertex;
-  return r.next;
-}
-
-bool Mesh2d::alive(const Sub& s) const {
-  return s.a < records_.size() && s.b < records_.size() && successor(s.a, s.segment) == s.b;
-}
-
-Sub Mesh2d::end_sub_at(VertexIndex q0, SegmentId s) const {
-  const Segment& seg = plc_.segments[s.value];
-  if (seg.a.value == q0) return Sub{q0, first_[s.value], s};
-  DELFS_ASSERT(seg.b.value == q0);
-  return Sub{last_[s.value], q0, s};
 }
 
 VertexIndex Mesh2d::split(const Sub& s) {
@@ -72,14 +44,10 @@ VertexIndex Mesh2d::split(const Sub& s) {
   r.p = m;
   r.kind = VertexKind::kSegmentInterior;
   r.feature = s.segment.value;
-  r.prev = s.a;
-  r.next = s.b;
   r.handle = dt_.insert(m, lt, face, li);
   r.handle->info() = index;
   records_.push_back(r);
-  const Segment& seg = plc_.segments[s.segment.value];
-  if (s.a == seg.a.value) first_[s.segment.value] = index; else records_[s.a].next = index;
-  if (s.b == seg.b.value) last_[s.segment.value] = index; else records_[s.b].prev = index;
+  chains_.split(s, index);
   return index;
 }
 
@@ -96,13 +64,9 @@ void Mesh2d::export_result(Estimate2dResult& out) const {
   }
   out.subsegments.clear();
   for (std::uint32_t s = 0; s < plc_.segments.size(); ++s) {
-    const SegmentId id{s};
-    VertexIndex v = plc_.segments[s].a.value;
-    while (v != plc_.segments[s].b.value) {
-      const VertexIndex w = successor(v, id);
-      out.subsegments.push_back(Subsegment2{v, w, id});
-      v = w;
-    }
+    chains_.for_each_sub_of(SegmentId{s}, [&](const Sub& sub) {
+      out.subsegments.push_back(Subsegment2{sub.a, sub.b, sub.segment});
+    });
   }
   // N(q0): the nearest neighbour of a point is always one of its Delaunay neighbours.
   out.input_points = plc_.points.size();

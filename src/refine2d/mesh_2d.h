@@ -15,24 +15,20 @@
 #include <vector>
 
 #include "core/predicates.h"
+#include "core/segment_chains.h"
 #include "delfs/estimate_2d.h"
 #include "delfs/plc.h"
 
 namespace delfs::refine2d {
 
-using VertexIndex = std::uint32_t;
-inline constexpr VertexIndex kNoVertex = 0xffffffffu;
+using delfs::kNoVertex;
+using delfs::Sub;
+using delfs::VertexIndex;
 
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexIndex, Kernel>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb>;
 using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 using VertexHandle = Delaunay::Vertex_handle;
-
-/// A subsegment as the rules see it: vertex a nearer the segment's first end.
-struct Sub {
-  VertexIndex a = kNoVertex, b = kNoVertex;
-  SegmentId segment;
-};
 
 class Mesh2d {
  public:
@@ -50,7 +46,7 @@ class Mesh2d {
   bool is_input_point(VertexIndex v) const { return records_[v].kind == VertexKind::kInputPoint; }
 
   /// Is `s` still a subsegment (its ends consecutive on its segment)?
-  bool alive(const Sub& s) const;
+  bool alive(const Sub& s) const { return chains_.alive(s); }
   /// Is s an end segment (one of its ends an input point)?
   bool is_end(const Sub& s) const { return is_input_point(s.a) || is_input_point(s.b); }
 
@@ -68,23 +64,16 @@ class Mesh2d {
   /// input point, two for a segment-interior vertex).
   template <class F>
   void for_each_incident_sub(VertexIndex v, F&& f) const {
-    const Record& r = records_[v];
-    if (r.kind == VertexKind::kInputPoint) {
-      for (SegmentId s : point_segments_[r.feature]) f(end_sub_at(v, s));
-    } else {
-      const SegmentId s{r.feature};
-      f(Sub{r.prev, v, s});
-      f(Sub{v, r.next, s});
-    }
+    chains_.for_each_incident_sub(v, f);
   }
 
   /// The input segments at input point q0.
   const std::vector<SegmentId>& plc_segments_at(VertexIndex q0) const {
-    return point_segments_[q0];
+    return chains_.segments_at(q0);
   }
 
   /// The subsegment of segment `s` that has input point `q0` as an end.
-  Sub end_sub_at(VertexIndex q0, SegmentId s) const;
+  Sub end_sub_at(VertexIndex q0, SegmentId s) const { return chains_.end_sub_at(q0, s); }
 
   /// Inserts the midpoint of s (must be alive). Returns the new vertex, or kNoVertex when
   /// the rounded midpoint coincides with an existing vertex (precision exhausted).
@@ -99,15 +88,12 @@ class Mesh2d {
     VertexKind kind = VertexKind::kInputPoint;
     std::uint32_t feature = 0;
     VertexHandle handle;
-    VertexIndex prev = kNoVertex, next = kNoVertex;  // along the segment (interior vertices)
   };
-  VertexIndex successor(VertexIndex v, SegmentId s) const;
 
   const Plc2& plc_;
   Delaunay dt_;
   std::vector<Record> records_;
-  std::vector<std::vector<SegmentId>> point_segments_;  // segments at each input point
-  std::vector<VertexIndex> first_, last_;               // per segment: after a / before b
+  SegmentChains chains_;
 };
 
 }  // namespace delfs::refine2d

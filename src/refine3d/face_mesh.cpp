@@ -1,0 +1,246 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "refine3d/face_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "core/assert.h"
+#include "core/face_cdt.h"
+
+namespace delfs::refine3d {
+
+namespace {
+
+std::array<double, 3> sub3(const CPoint3& p, const CPoint3& q) {
+  return {p.x() - q.x(), p.y() - q.y(), p.z() - q.z()};
+}
+std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+std::array<double, 3> normalized(const std::array<double, 3>& a) {
+  const double n = std::sqrt(dot(a, a));
+  return {a[0] / n, a[1] / n, a[2] / n};
+}
+
+}  // namespace
+
+FaceMesh::FaceMesh(const Plc3& plc, FaceId f, std::vector<VertexHandle>& handles) : id_(f) {
+  const Face3& face = plc.faces[f.value];
+  std::array<PointId, 3> corners;
+  const bool planar_triple = face_plane_corners(plc, f, corners);
+  DELFS_ASSERT(planar_triple);  // validation rejects faces without three non-collinear corners
+  const CPoint3 a = to_cgal(plc.points[corners[0].value]);
+  const CPoint3 b = to_cgal(plc.points[corners[1].value]);
+  const CPoint3 c = to_cgal(plc.points[corners[2].value]);
+  origin_ = a;
+  u_ = normalized(sub3(b, a));
+  const std::array<double, 3> n = normalized(cross(sub3(b, a), sub3(c, a)));
+  v_ = normalized(cross(n, u_));
+
+  handles.clear();
+  handles.reserve(face.points.size());
+  for (PointId p : face.points) {
+    VertexHandle h = cdt_.insert(to_plane(to_cgal(plc.points[p.value])));
+    h->info() = p.value;
+    handles.push_back(h);
+  }
+  auto handle_of = [&](PointId p) {
+    const auto it = std::lower_bound(face.points.begin(), face.points.end(), p);
+    return handles[static_cast<std::size_t>(it - face.points.begin())];
+  };
+  for (SegmentId s : face.segments) {
+    const Segment& seg = plc.segments[s.value];
+    cdt_.insert_constraint(handle_of(seg.a), handle_of(seg.b));
+  }
+  for (const Point3& hole : face.holes) holes_.push_back(to_plane(to_cgal(hole)));
+  mark_by_flood_fill();
+}
+
+CPoint2 FaceMesh::to_plane(const CPoint3& p) const {
+  const std::array<double, 3> d = sub3(p, origin_);
+  return CPoint2(dot(d, u_), dot(d, v_));
+}
+
+void FaceMesh::mark_by_flood_fill() {
+  // TetGen's facet semantics: outside is what the unbounded region or a hole point reaches
+  // without crossing a constraint; everything else is inside.
+  for (auto t = cdt_.all_faces_begin(); t != cdt_.all_faces_end(); ++t) {
+    t->info().inside = true;
+    t->info().known = false;
+  }
+  std::deque<FaceHandle> queue;
+  auto seed = [&](FaceHandle t) {
+    if (!t->info().known) {
+      t->info().known = true;
+      t->info().inside = false;
+      queue.push_back(t);
+    }
+  };
+  auto inf = cdt_.incident_faces(cdt_.infinite_vertex()), done = inf;
+  if (inf != nullptr) {
+    do seed(inf); while (++inf != done);
+  }
+  for (const CPoint2& hole : holes_) seed(cdt_.locate(hole));
+  while (!queue.empty()) {
+    const FaceHandle t = queue.front();
+    queue.pop_front();
+    for (int i = 0; i < 3; ++i) {
+      if (!t->is_constrained(i)) seed(t->neighbor(i));
+    }
+  }
+  for (auto t = cdt_.all_faces_begin(); t != cdt_.all_faces_end(); ++t) t->info().known = false;
+}
+
+FaceMesh::VertexHandle FaceMesh::insert_on_constraint(VertexIndex m, const CPoint3& p,
+                                                      VertexHandle va, VertexHandle vb) {
+  FaceHandle t;
+  int i = 0;
+  const bool is_edge = cdt_.is_edge(va, vb, t, i);
+  DELFS_ASSERT(is_edge && t->is_constrained(i));
+  // The statuses on the two sides of the constraint, before the split: t lies to the left
+  // of its edge from vertex ccw(i) to vertex cw(i).
+  Sides sides;
+  sides.from = t->vertex(FaceCdt2::ccw(i))->point();
+  sides.to = t->vertex(FaceCdt2::cw(i))->point();
+  sides.left_inside = !cdt_.is_infinite(t) && t->info().inside;
+  const FaceHandle right = t->neighbor(i);
+  sides.right_inside = !cdt_.is_infinite(right) && right->info().inside;
+  // An edge split even though the rounded point may be a hair off the edge: CGAL's
+  // triangulation takes the location as given (its exactness precondition is the one
+  // inexact constructions are allowed to miss), and both halves stay constrained.
+  const VertexHandle vm = cdt_.insert(to_plane(p), FaceCdt2::EDGE, t, i);
+  vm->info() = m;
+  update_status_around(vm, sides);
+  return vm;
+}
+
+void FaceMesh::update_status_around(VertexHandle m, const Sides& sides) {
+  // Every triangle an insertion creates has m as a corner. Each takes the status of the
+  // old triangle across its edge opposite m, unless that edge is a constraint; then of a
+  // neighbour around m across an unconstrained edge; then of the side of the split
+  // constraint it lies on. Only a triangle none of these decide (never seen in practice)
+  // makes the whole face be marked again.
+  std::vector<FaceHandle> star;
+  auto c = cdt_.incident_faces(m), done = c;
+  do star.push_back(c); while (++c != done);
+  for (FaceHandle t : star) t->info().known = false;
+  for (FaceHandle t : star) {
+    if (cdt_.is_infinite(t)) {
+      t->info().inside = false;
+      t->info().known = true;
+      continue;
+    }
+    const int i = t->index(m);
+    const FaceHandle across = t->neighbor(i);
+    if (!t->is_constrained(i) && !across->has_vertex(m)) {
+      t->info().inside = !cdt_.is_infinite(across) && across->info().inside;
+      t->info().known = true;
+    }
+  }
+  bool all_known = false;
+  for (int pass = 0; pass < 2 && !all_known; ++pass) {
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (FaceHandle t : star) {
+        if (t->info().known) continue;
+        const int i = t->index(m);
+        for (int j : {FaceCdt2::cw(i), FaceCdt2::ccw(i)}) {
+          const FaceHandle n = t->neighbor(j);
+          if (!t->is_constrained(j) && n->info().known) {
+            t->info().inside = n->info().inside;
+            t->info().known = true;
+            changed = true;
+            break;
+          }
+        }
+      }
+    }
+    all_known = std::all_of(star.begin(), star.end(), [](FaceHandle t) { return t->info().known; });
+    if (all_known || pass == 1) break;
+    // The side of the split constraint, decided by a corner off its line.
+    for (FaceHandle t : star) {
+      if (t->info().known) continue;
+      const int i = t->index(m);
+      for (int j : {FaceCdt2::cw(i), FaceCdt2::ccw(i)}) {
+        const CGAL::Orientation o = CGAL::orientation(sides.from, sides.to, t->vertex(j)->point());
+        if (o == CGAL::COLLINEAR) continue;
+        t->info().inside = o == CGAL::LEFT_TURN ? sides.left_inside : sides.right_inside;
+        t->info().known = true;
+        break;
+      }
+    }
+  }
+  for (FaceHandle t : star) t->info().known = false;
+  if (!all_known) mark_by_flood_fill();
+}
+
+FaceMesh::FaceHandle FaceMesh::locate_visible(const CPoint2& c, FaceHandle from) const {
+  if (cdt_.is_infinite(from)) return FaceHandle();
+  const CPoint2& p0 = from->vertex(0)->point();
+  const CPoint2& p1 = from->vertex(1)->point();
+  const CPoint2& p2 = from->vertex(2)->point();
+  const CPoint2 g((p0.x() + p1.x() + p2.x()) / 3, (p0.y() + p1.y() + p2.y()) / 3);
+  for (int i = 0; i < 3; ++i) {
+    if (CGAL::orientation(from->vertex(FaceCdt2::ccw(i))->point(),
+                          from->vertex(FaceCdt2::cw(i))->point(), g) != CGAL::LEFT_TURN) {
+      return FaceHandle();  // a sliver whose rounded centroid is not inside it
+    }
+  }
+  FaceHandle cur = from;
+  for (std::size_t steps = 0; steps <= cdt_.number_of_faces(); ++steps) {
+    int exit = -1;
+    bool on_boundary = false;
+    for (int i = 0; i < 3; ++i) {
+      const CPoint2& p = cur->vertex(FaceCdt2::ccw(i))->point();
+      const CPoint2& q = cur->vertex(FaceCdt2::cw(i))->point();
+      const CGAL::Orientation side = CGAL::orientation(p, q, c);
+      if (side == CGAL::COLLINEAR) on_boundary = true;
+      if (side != CGAL::RIGHT_TURN) continue;
+      const CGAL::Orientation op = CGAL::orientation(g, c, p), oq = CGAL::orientation(g, c, q);
+      if (op == CGAL::COLLINEAR || oq == CGAL::COLLINEAR) return FaceHandle();  // through a vertex
+      if (op != oq) exit = i;
+    }
+    if (exit < 0) {
+      // c is in the closed triangle; on its boundary it is not strictly inside anything.
+      if (on_boundary || !cur->info().inside) return FaceHandle();
+      return cur;
+    }
+    if (cur->is_constrained(exit)) return FaceHandle();  // across a constraint: unsafe
+    cur = cur->neighbor(exit);
+    if (cdt_.is_infinite(cur)) return FaceHandle();
+  }
+  return FaceHandle();
+}
+
+FaceMesh::VertexHandle FaceMesh::insert_in_triangle(VertexIndex m, const CPoint2& c,
+                                                    FaceHandle in) {
+  const bool inside = in->info().inside;
+  const VertexHandle vm = cdt_.insert(c, FaceCdt2::FACE, in, 0);
+  vm->info() = m;
+  // m is strictly inside a region bounded by constraints: all its triangles are in it.
+  auto t = cdt_.incident_faces(vm), done = t;
+  do t->info().inside = inside && !cdt_.is_infinite(t); while (++t != done);
+  return vm;
+}
+
+bool FaceMesh::find_triangle(VertexHandle a, VertexHandle b, VertexHandle c, FaceHandle& t) const {
+  return cdt_.is_face(a, b, c, t) && t->info().inside;
+}
+
+std::vector<std::array<VertexIndex, 3>> FaceMesh::inside_triangles() const {
+  std::vector<std::array<VertexIndex, 3>> out;
+  for (auto t = cdt_.finite_faces_begin(); t != cdt_.finite_faces_end(); ++t) {
+    if (!t->info().inside) continue;
+    std::array<VertexIndex, 3> v = {t->vertex(0)->info(), t->vertex(1)->info(), t->vertex(2)->info()};
+    std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
+    out.push_back(v);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace delfs::refine3d

@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "refine3d/mesh_3d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/assert.h"
+
+namespace delfs::refine3d {
+
+Mesh3d::Mesh3d(const Plc3& plc)
+    : plc_(plc), chains_(plc.segments, plc.points.size()), segment_faces_(plc.segments.size()) {
+  records_.reserve(plc.points.size() * 4);
+  std::vector<std::pair<CPoint3, VertexIndex>> batch;
+  batch.reserve(plc.points.size());
+  for (std::uint32_t i = 0; i < plc.points.size(); ++i) {
+    Record r;
+    r.p = to_cgal(plc.points[i]);
+    r.kind = VertexKind3::kInputPoint;
+    r.feature = i;
+    records_.push_back(std::move(r));
+    batch.emplace_back(records_.back().p, i);
+  }
+  // Step 0: batch insertion with spatial sorting.
+  dt_.insert(batch.begin(), batch.end());
+  for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v) {
+    records_[v->info()].handle = v;
+  }
+  faces_.reserve(plc.faces.size());
+  std::vector<FaceMesh::VertexHandle> handles;
+  for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
+    faces_.push_back(std::make_unique<FaceMesh>(plc, FaceId{f}, handles));
+    const Face3& face = plc.faces[f];
+    for (std::size_t k = 0; k < face.points.size(); ++k) {
+      records_[face.points[k].value].faces.emplace_back(FaceId{f}, handles[k]);
+    }
+    for (SegmentId s : face.segments) segment_faces_[s.value].push_back(FaceId{f});
+  }
+}
+
+void Mesh3d::neighbours(VertexIndex v, std::vector<VertexIndex>& out) const {
+  out.clear();
+  scratch_.clear();
+  dt_.finite_adjacent_vertices(records_[v].handle, std::back_inserter(scratch_));
+  for (const auto& h : scratch_) out.push_back(h->info());
+}
+
+bool Mesh3d::face_has_point(FaceId f, VertexIndex q) const {
+  const auto& pts = plc_.faces[f.value].points;
+  return std::binary_search(pts.begin(), pts.end(), PointId{q});
+}
+
+bool Mesh3d::on_face(VertexIndex p, FaceId f) const {
+  const Record& r = records_[p];
+  switch (r.kind) {
+    case VertexKind3::kInputPoint: return face_has_point(f, p);
+    case VertexKind3::kSegmentInterior: {
+      const auto& fs = segment_faces_[r.feature];
+      return std::find(fs.begin(), fs.end(), f) != fs.end();
+    }
+    case VertexKind3::kFaceInterior: return r.feature == f.value;
+  }
+  return false;
+}
+
+Location3 Mesh3d::locate(const CPoint3& p, VertexIndex near) const {
+  Location3 l;
+  l.cell = dt_.locate(p, l.type, l.li, l.lj, records_[near].handle->cell());
+  return l;
+}
+
+void Mesh3d::future_neighbours(const CPoint3& p, const Location3& where,
+                               std::vector<VertexIndex>& out) const {
+  out.clear();
+  if (where.type == Delaunay3::VERTEX) return;
+  if (dt_.dimension() < 3) {
+    // Coplanar (or collinear) input points: a point off their plane sees every vertex.
+    for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v) {
+      out.push_back(v->info());
+    }
+    return;
+  }
+  std::vector<Delaunay3::Cell_handle> cells;
+  dt_.find_conflicts(p, where.cell, CGAL::Emptyset_iterator(), std::back_inserter(cells));
+  for (const auto& c : cells) {
+    for (int i = 0; i < 4; ++i) {
+      if (!dt_.is_infinite(c->vertex(i))) out.push_back(c->vertex(i)->info());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+VertexIndex Mesh3d::insert_on_segment(const Sub& s, const CPoint3& p) {
+  DELFS_ASSERT(chains_.alive(s));
+  const Location3 where = locate(p, s.a);
+  if (where.type == Delaunay3::VERTEX) return kNoVertex;
+  const VertexIndex m = static_cast<VertexIndex>(records_.size());
+  Record r;
+  r.p = p;
+  r.kind = VertexKind3::kSegmentInterior;
+  r.feature = s.segment.value;
+  r.handle = dt_.insert(p, where.type, where.cell, where.li, where.lj);
+  r.handle->info() = m;
+  // The subsegment is a constraint of every face containing its segment: split it there.
+  for (FaceId f : segment_faces_[s.segment.value]) {
+    FaceMesh::VertexHandle va, vb;
+    for (const auto& [g, h] : records_[s.a].faces) if (g == f) va = h;
+    for (const auto& [g, h] : records_[s.b].faces) if (g == f) vb = h;
+    DELFS_ASSERT(va != FaceMesh::VertexHandle() && vb != FaceMesh::VertexHandle());
+    r.faces.emplace_back(f, faces_[f.value]->insert_on_constraint(m, p, va, vb));
+  }
+  records_.push_back(std::move(r));
+  chains_.split(s, m);
+  return m;
+}
+
+VertexIndex Mesh3d::insert_in_face(FaceId f, const CPoint3& p, const Location3& where,
+                                   const CPoint2& c, FaceMesh::FaceHandle in) {
+  DELFS_ASSERT(where.type != Delaunay3::VERTEX);
+  const VertexIndex m = static_cast<VertexIndex>(records_.size());
+  Record r;
+  r.p = p;
+  r.kind = VertexKind3::kFaceInterior;
+  r.feature = f.value;
+  r.handle = dt_.insert(p, where.type, where.cell, where.li, where.lj);
+  r.handle->info() = m;
+  r.faces.emplace_back(f, faces_[f.value]->insert_in_triangle(m, c, in));
+  records_.push_back(std::move(r));
+  chains_.add_off_segment_vertex();
+  return m;
+}
+
+std::vector<Subsegment3> Mesh3d::subsegments() const {
+  std::vector<Subsegment3> out;
+  for (std::uint32_t s = 0; s < plc_.segments.size(); ++s) {
+    chains_.for_each_sub_of(SegmentId{s}, [&](const Sub& sub) {
+      out.push_back(Subsegment3{sub.a, sub.b, sub.segment});
+    });
+  }
+  return out;
+}
+
+std::vector<FaceTriangle> Mesh3d::face_triangles() const {
+  std::vector<FaceTriangle> out;
+  for (std::uint32_t f = 0; f < faces_.size(); ++f) {
+    for (const auto& t : faces_[f]->inside_triangles()) out.push_back(FaceTriangle{t, FaceId{f}});
+  }
+  return out;
+}
+
+void Mesh3d::export_result(Estimate3dResult& out, bool tetrahedra) const {
+  out.vertices.clear();
+  out.vertices.reserve(records_.size());
+  for (const Record& r : records_) {
+    out.vertices.push_back(MeshVertex3{Point3{r.p.x(), r.p.y(), r.p.z()}, r.kind, r.feature});
+  }
+  out.subsegments = subsegments();
+  out.face_triangles = face_triangles();
+  out.input_points = plc_.points.size();
+  out.nearest_distance.assign(plc_.points.size(), std::numeric_limits<double>::infinity());
+  std::vector<VertexIndex> nb;
+  for (VertexIndex q = 0; q < plc_.points.size(); ++q) {
+    neighbours(q, nb);
+    double best = std::numeric_limits<double>::infinity();
+    for (VertexIndex p : nb) best = std::min(best, CGAL::squared_distance(records_[q].p, records_[p].p));
+    out.nearest_distance[q] = std::sqrt(best);
+  }
+  out.tetrahedra.clear();
+  if (tetrahedra) {
+    for (auto c = dt_.finite_cells_begin(); c != dt_.finite_cells_end(); ++c) {
+      out.tetrahedra.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
+                                c->vertex(3)->info()});
+    }
+  }
+}
+
+}  // namespace delfs::refine3d

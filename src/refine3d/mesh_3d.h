@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file mesh_3d.h
+/// The labelled mesh Algorithm 4 refines: one Delaunay tetrahedralization (CGAL) of all
+/// current vertices, one FaceMesh per input face, and every input segment as a chain of
+/// subsegments. Each vertex carries its label (input point, inside a segment, inside a
+/// face: ALGORITHMS.md §2), from which "is p on face f", the witness tests and "which
+/// face meshes hold this vertex" are answered without any coordinate. All queries are
+/// local: Delaunay neighbours, subsegments at a vertex, triangles at a vertex.
+#pragma once
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "core/predicates.h"
+#include "core/segment_chains.h"
+#include "delfs/estimate_3d.h"
+#include "delfs/plc.h"
+#include "refine3d/face_mesh.h"
+
+namespace delfs::refine3d {
+
+using Vb3 = CGAL::Triangulation_vertex_base_with_info_3<VertexIndex, Kernel>;
+using Cb3 = CGAL::Delaunay_triangulation_cell_base_3<Kernel>;
+using Tds3 = CGAL::Triangulation_data_structure_3<Vb3, Cb3>;
+using Delaunay3 = CGAL::Delaunay_triangulation_3<Kernel, Tds3>;
+
+/// Where a candidate point would go in the 3D mesh (a location to reuse for insertion).
+struct Location3 {
+  Delaunay3::Cell_handle cell;
+  Delaunay3::Locate_type type = Delaunay3::OUTSIDE_AFFINE_HULL;
+  int li = 0, lj = 0;
+};
+
+class Mesh3d {
+ public:
+  /// Step 0: the Delaunay tetrahedralization of the input points and, for every face, the
+  /// constrained Delaunay triangulation of its points with its segments as constraints.
+  explicit Mesh3d(const Plc3& plc);
+
+  const Plc3& plc() const { return plc_; }
+  const SegmentChains& chains() const { return chains_; }
+  std::size_t vertex_count() const { return records_.size(); }
+  std::size_t input_point_count() const { return plc_.points.size(); }
+  const CPoint3& point(VertexIndex v) const { return records_[v].p; }
+  VertexKind3 kind(VertexIndex v) const { return records_[v].kind; }
+  std::uint32_t feature(VertexIndex v) const { return records_[v].feature; }
+  bool is_input_point(VertexIndex v) const { return records_[v].kind == VertexKind3::kInputPoint; }
+
+  /// The finite Delaunay neighbours of v (3D), into `out` (cleared first).
+  void neighbours(VertexIndex v, std::vector<VertexIndex>& out) const;
+
+  /// Is vertex p on face f (from its label)?
+  bool on_face(VertexIndex p, FaceId f) const;
+  /// Is input point q one of face f's points?
+  bool face_has_point(FaceId f, VertexIndex q) const;
+  /// Faces containing segment s.
+  const std::vector<FaceId>& faces_of_segment(SegmentId s) const { return segment_faces_[s.value]; }
+  /// The face meshes vertex v is in, with its handle in each.
+  const std::vector<std::pair<FaceId, FaceMesh::VertexHandle>>& face_handles(VertexIndex v) const {
+    return records_[v].faces;
+  }
+  const FaceMesh& face_mesh(FaceId f) const { return *faces_[f.value]; }
+  std::size_t face_count() const { return faces_.size(); }
+
+  /// Inserts a new vertex at p on alive subsegment s (into the 3D mesh and the mesh of
+  /// every face containing s's segment). Returns kNoVertex when p coincides with an
+  /// existing vertex (precision exhausted).
+  VertexIndex insert_on_segment(const Sub& s, const CPoint3& p);
+
+  /// Locates p in the 3D mesh starting near vertex `near`.
+  Location3 locate(const CPoint3& p, VertexIndex near) const;
+  /// The vertices that would be p's Delaunay neighbours if it were inserted (the
+  /// vertices of its conflict zone), without inserting it (ALGORITHMS.md §5.3).
+  void future_neighbours(const CPoint3& p, const Location3& where, std::vector<VertexIndex>& out) const;
+  /// Inserts a new vertex at p inside face f: in the 3D mesh at `where`, and in f's mesh
+  /// inside triangle `in` at plane point c.
+  VertexIndex insert_in_face(FaceId f, const CPoint3& p, const Location3& where, const CPoint2& c,
+                             FaceMesh::FaceHandle in);
+
+  /// N(q0) for every input point, and the final lists.
+  void export_result(Estimate3dResult& out, bool tetrahedra) const;
+  std::vector<Subsegment3> subsegments() const;
+  std::vector<FaceTriangle> face_triangles() const;
+
+ private:
+  struct Record {
+    CPoint3 p;
+    VertexKind3 kind = VertexKind3::kInputPoint;
+    std::uint32_t feature = 0;
+    Delaunay3::Vertex_handle handle;
+    std::vector<std::pair<FaceId, FaceMesh::VertexHandle>> faces;
+  };
+
+  const Plc3& plc_;
+  Delaunay3 dt_;
+  std::vector<Record> records_;
+  SegmentChains chains_;
+  std::vector<std::unique_ptr<FaceMesh>> faces_;  // stable addresses: handles point in
+  std::vector<std::vector<FaceId>> segment_faces_;
+  mutable std::vector<Delaunay3::Vertex_handle> scratch_;
+};
+
+}  // namespace delfs::refine3d

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file steps.h
+/// Algorithm 4's steps (Section 5), one file each, composed by estimate_3d.cpp, and the
+/// rules they decide with, exposed for unit tests. Every rule is decided from labels and
+/// exact predicates on the current mesh; every re-queue is local to the inserted vertex.
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "delfs/estimate_3d.h"
+#include "refine3d/mesh_3d.h"
+
+namespace delfs::refine3d {
+
+/// What a step needs from the driver: the mesh, the options, the budget and progress.
+class StepContext {
+ public:
+  StepContext(Mesh3d& mesh, const Estimate3dOptions& options, Estimate3dResult& result)
+      : mesh(mesh), options(options), result(result) {}
+
+  Mesh3d& mesh;
+  const Estimate3dOptions& options;
+  Estimate3dResult& result;
+
+  void begin(const char* step);
+  /// Before an insertion: false (and the reason recorded) when a budget says stop.
+  bool may_insert(std::size_t queued);
+  /// After an insertion that returned kNoVertex (the point rounds onto a vertex).
+  void precision_stop(const std::string& what);
+  /// After a successful insertion.
+  void inserted(std::size_t queued);
+  bool stopped() const { return result.status != RunStatus::kComplete; }
+  const char* step() const { return step_; }
+  double seconds() const;
+
+ private:
+  const char* step_ = "";
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point run_start_ = std::chrono::steady_clock::now();
+  std::size_t count_ = 0;
+};
+
+// Witness tests (ALGORITHMS.md §3), from labels only.
+/// p lies on a point or segment disjoint from subsegment s itself.
+bool is_1fs_witness(const Mesh3d& mesh, VertexIndex p, const Sub& s);
+/// Some feature holding p is disjoint from s's input segment S.
+bool is_lfs_witness(const Mesh3d& mesh, VertexIndex p, const Sub& s);
+
+/// Calls f(Sub) for every member of Spind(s): s, and for each input-point end q0 of s
+/// every end subsegment at q0.
+template <class F>
+void for_each_in_spindle(const Mesh3d& mesh, const Sub& s, F&& f) {
+  f(s);
+  for (VertexIndex q0 : {s.a, s.b}) {
+    if (!mesh.is_input_point(q0)) continue;
+    for (SegmentId t : mesh.chains().segments_at(q0)) {
+      const Sub e = mesh.chains().end_sub_at(q0, t);
+      if (!(e == s)) f(e);
+    }
+  }
+}
+
+/// Step 1a's split point on the segment from input point q0 towards its other end `far`:
+/// at distance N(q0)/3 from q0.
+CPoint3 step1a_point(const CPoint3& q0, const CPoint3& far, double n_q0);
+
+/// Step 1b: an end q of a segment in Spind(s) has a Delaunay neighbour p with
+/// |q - p| < |s| that is a 1-fs witness for s.
+bool step1b_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch);
+
+/// Step 2b, segments: an end q of s has a Delaunay neighbour p with |q - p| < |s| that
+/// is an lfs witness or a 1-fs witness for s.
+bool step2b_segment_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch);
+
+/// Step 2b, triangles: a vertex q of t (in face f) has a Delaunay neighbour p not on f with
+/// |p - q| < 2 R_t.
+bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array<VertexIndex, 3>& t,
+                                  std::vector<VertexIndex>& scratch);
+
+/// Step 2b's safety rule for triangle t of face f with circumcentre c (3D): unsafe when c
+/// falls outside the face or across a constraint (ALGORITHMS.md §5.2), onto a vertex, or
+/// when a vertex of its future conflict zone is an end q of a subsegment s of f with
+/// |c - q| < |s|. When safe, `where`, `plane` and `in` say where to insert it.
+bool step2b_triangle_safe(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, const CPoint3& c,
+                          Location3& where, CPoint2& plane, FaceMesh::FaceHandle& in,
+                          std::vector<VertexIndex>& scratch);
+
+void step1a(StepContext& ctx);
+void step1b(StepContext& ctx);
+void step2a(StepContext& ctx);
+void step2b(StepContext& ctx);
+
+/// The midpoint of two points, rounded.
+inline CPoint3 midpoint3(const CPoint3& a, const CPoint3& b) {
+  return CPoint3((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, (a.z() + b.z()) / 2);
+}
+
+/// Longest-first order for subsegment queues (ALGORITHMS.md §5.5: ties by segment id, then
+/// by end indices, so runs are deterministic). The length orders; it decides nothing.
+struct SubEntry {
+  double squared_length;
+  Sub sub;
+};
+struct LongestFirst {
+  bool operator()(const SubEntry& x, const SubEntry& y) const {
+    if (x.squared_length != y.squared_length) return x.squared_length < y.squared_length;
+    if (x.sub.segment != y.sub.segment) return y.sub.segment < x.sub.segment;
+    if (x.sub.a != y.sub.a) return y.sub.a < x.sub.a;
+    return y.sub.b < x.sub.b;
+  }
+};
+
+}  // namespace delfs::refine3d

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The witness tests of ALGORITHMS.md §3, decided from vertex labels: two features of a
+// valid PLC are disjoint exactly when their point sets share no input point.
+#include "refine3d/steps.h"
+
+namespace delfs::refine3d {
+
+bool is_1fs_witness(const Mesh3d& mesh, VertexIndex p, const Sub& s) {
+  switch (mesh.kind(p)) {
+    case VertexKind3::kInputPoint: return p != s.a && p != s.b;
+    case VertexKind3::kFaceInterior: return false;  // faces have dimension 2
+    case VertexKind3::kSegmentInterior: {
+      // Inside S': disjoint from s unless S' is s's own segment or holds an end of s
+      // (only an input-point end of s can lie on another segment).
+      const SegmentId other{mesh.feature(p)};
+      if (other == s.segment) return false;
+      const Segment& seg = mesh.plc().segments[other.value];
+      for (VertexIndex q : {s.a, s.b}) {
+        if (mesh.is_input_point(q) && (seg.a.value == q || seg.b.value == q)) return false;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+bool is_lfs_witness(const Mesh3d& mesh, VertexIndex p, const Sub& s) {
+  // Disjoint from S, the smallest feature holding s: no endpoint of S is on p's feature.
+  const Segment& own = mesh.plc().segments[s.segment.value];
+  const VertexIndex a = own.a.value, b = own.b.value;
+  switch (mesh.kind(p)) {
+    case VertexKind3::kInputPoint: return p != a && p != b;
+    case VertexKind3::kSegmentInterior: {
+      const Segment& seg = mesh.plc().segments[mesh.feature(p)];
+      return seg.a.value != a && seg.a.value != b && seg.b.value != a && seg.b.value != b;
+    }
+    case VertexKind3::kFaceInterior: {
+      const FaceId f{mesh.feature(p)};
+      return !mesh.face_has_point(f, a) && !mesh.face_has_point(f, b);
+    }
+  }
+  return false;
+}
+
+}  // namespace delfs::refine3d
