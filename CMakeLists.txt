@@ -33,6 +33,8 @@ add_library(delfs_core STATIC
   src/core/merge_coplanar.cpp
   src/oracle/oracle.cpp
   src/oracle/check.cpp
+  src/oracle/check_3d.cpp
+  src/core/examples.cpp
   src/refine2d/mesh_2d.cpp
   src/refine2d/estimate_2d.cpp
   src/refine2d/algorithm1.cpp
@@ -60,6 +62,8 @@ add_library(delfs_io STATIC
   src/io/read_file.cpp
   src/io/write_2d.cpp
   src/io/svg.cpp
+  src/io/write_3d.cpp
+  src/io/svg_3d.cpp
 )
 target_include_directories(delfs_io PUBLIC include PRIVATE src)
 target_link_libraries(delfs_io PUBLIC delfs_core PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
@@ -93,6 +97,9 @@ if(DELFS_BUILD_TESTS)
   delfs_test(validate_test tests/validate_test.cpp)
   delfs_test(oracle_test tests/oracle_test.cpp)
   delfs_test(refine2d_test tests/refine2d_test.cpp tests/random_plc.cpp)
+  delfs_test(refine3d_test tests/refine3d_test.cpp tests/random_plc_3d.cpp)
+  delfs_test(write_test tests/write_test.cpp)
+  delfs_test(check_test tests/check_test.cpp)
   delfs_test(cli_test tests/cli_test.cpp)
   add_dependencies(cli_test delfs)
 endif()

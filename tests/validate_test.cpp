@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <limits>
 #include <utility>
@@ -344,14 +343,16 @@ TEST(Validate3d, FaceTooFewCorners) {
 }
 
 TEST(Validate3d, FaceNotPlanarReportsTheWorstPoint) {
-  // Corner 3 lifted by 4e-6 of a unit square: the largest deviation.
-  const Plc3 plc = make_plc3({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 4e-6}}, {{{0, 1, 2, 3}}});
+  // A pentagon in z = 0 but for corner 3, lifted by 4e-6.
+  const Plc3 plc = make_plc3({{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {1, 2.5, 4e-6}, {0, 2, 0}},
+                             {{{0, 1, 2, 3, 4}}});
   const auto error = validate(plc);
   ASSERT_TRUE(error.has_value());
   EXPECT_EQ(error->kind, PlcError::kFaceNotPlanar);
   EXPECT_EQ(error->line, 100u);
   ASSERT_EQ(error->ids.size(), 5u);
   EXPECT_EQ(error->ids[0], 0);
+  EXPECT_EQ(error->ids[1], 3);
   EXPECT_NE(error->message.find("is not planar"), std::string::npos) << error->message;
   EXPECT_NE(error->message.find("e-06"), std::string::npos) << error->message;
 }
@@ -452,8 +453,8 @@ TEST(Validate3d, SegmentsOverlap) {
 }
 
 TEST(Validate3d, SegmentsCross) {
-  // A free segment crossing the square's edge 1-2 in the square's plane... would also
-  // cross the face; this one crosses edge 1-2 while standing vertical to it.
+  // A vertical free segment through the middle of the square's edge 1-2 (it touches the
+  // face only on that edge, so the crossing is the first problem).
   const Plc3 plc = make_plc3(with(unit_square(), {{1, 0.5, -1}, {1, 0.5, 1}}),
                              {{{0, 1, 2, 3}}}, {{4, 5}});
   // Free segment 0 (4-5), then the square's edges 1 (0-1), 2 (1-2), 3, 4.
@@ -579,6 +580,23 @@ TEST(Validate3dValid, NearDegenerateInputIsDecidedExactly) {
                              {{{0, 1, 2, 3}}}, {{6, 7}});
   const auto error = validate(plc);
   EXPECT_FALSE(error.has_value()) << error->message;
+}
+
+TEST(Validate3dValid, SegmentsMissingByTheSmallestDoubleDoNotCross) {
+  // Two free segments in parallel planes z = 0 and z = 4.9e-324 whose projections cross.
+  const double z = std::nextafter(0.0, 1.0);
+  const Plc3 plc = make_plc3(with(unit_square(), {{5, 5, 0}, {6, 6, 0}, {5, 6, z}, {6, 5, z}}),
+                             {{{0, 1, 2, 3}}}, {{4, 5}, {6, 7}});
+  EXPECT_FALSE(validate(plc).has_value());
+}
+
+TEST(Validate3d, IdsAreInTheFilesNumbering) {
+  Plc3 plc = make_plc3(with(unit_square(), {{0.25, 0.5, 0}}), {{{0, 1, 2, 3}}});
+  plc.first_id = 1;
+  const auto error = validate(plc);
+  expect_error(error, PlcError::kPointInFace, 100, {5, 1});
+  EXPECT_EQ(error->message, "point 5 lies in face 1 (line 100) but is not one of its points.");
+  EXPECT_EQ(error->file, "test.poly");
 }
 
 TEST(Validate3dValid, CubeOfTwelveTriangles) {
@@ -714,6 +732,32 @@ TEST(ValidateRealFiles, Valid3dFilesPass) {
   }
 }
 
+TEST(ValidateRealFiles, MergedSurfacesStayValid) {
+  for (const char* name : {"anchor.off", "casting.off", "cube.off", "cubes.off", "fandisk.off",
+                           "joint.off", "step.off"}) {
+    auto plc = read_plc3(data_path(std::string("3d/") + name));
+    ASSERT_TRUE(plc.ok()) << name << ": " << format_error(plc.error());
+    const std::size_t faces = plc->faces.size(), segments = plc->segments.size();
+    merge_coplanar_faces(*plc);
+    EXPECT_LE(plc->faces.size(), faces) << name;
+    EXPECT_LE(plc->segments.size(), segments) << name;
+    const auto error = validate(*plc);
+    EXPECT_FALSE(error.has_value()) << name << ": " << format_error(*error);
+  }
+}
+
+TEST(ValidateRealFiles, MergingInvalidSurfacesKeepsThemInvalid) {
+  for (const auto& [name, kind] : {std::make_pair("degtri_four.off", PlcError::kFaceZeroArea),
+                                   std::make_pair("mpi.off", PlcError::kFaceNotPlanar)}) {
+    auto plc = read_plc3(data_path(std::string("3d/") + name));
+    ASSERT_TRUE(plc.ok()) << name << ": " << format_error(plc.error());
+    merge_coplanar_faces(*plc);
+    const auto error = validate(*plc);
+    ASSERT_TRUE(error.has_value()) << name;
+    EXPECT_EQ(error->kind, kind) << name << ": " << format_error(*error);
+  }
+}
+
 TEST(ValidateRealFiles, DegenerateTriangleIsRejected) {
   const auto plc = read_plc3(data_path("3d/degtri_four.off"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
@@ -721,7 +765,9 @@ TEST(ValidateRealFiles, DegenerateTriangleIsRejected) {
   ASSERT_TRUE(error.has_value());
   EXPECT_EQ(error->kind, PlcError::kFaceZeroArea) << format_error(*error);
   EXPECT_EQ(error->ids, (std::vector<std::int64_t>{0}));
-  std::printf("%s\n", format_error(*error).c_str());
+  EXPECT_EQ(error->line, 8u);
+  EXPECT_EQ(error->message,
+            "face 0 (line 8) has zero area: the corners 0, 1, 2 of its polygon are collinear.");
 }
 
 TEST(ValidateRealFiles, SlightlyNonPlanarPolygonsAreRejected) {
@@ -730,7 +776,10 @@ TEST(ValidateRealFiles, SlightlyNonPlanarPolygonsAreRejected) {
   const auto error = validate(*plc);
   ASSERT_TRUE(error.has_value());
   EXPECT_EQ(error->kind, PlcError::kFaceNotPlanar) << format_error(*error);
-  std::printf("%s\n", format_error(*error).c_str());
+  EXPECT_EQ(error->line, 94u);
+  EXPECT_EQ(error->message,
+            "face 0 (line 94) is not planar: point 35 is 1.5e-06 (relative to the face's size) "
+            "off the plane of points 0, 1, 19.");
 }
 
 }  // namespace

@@ -10,12 +10,15 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "delfs/check.h"
 #include "delfs/error.h"
 #include "delfs/estimate_2d.h"
+#include "delfs/estimate_3d.h"
+#include "delfs/examples.h"
 #include "delfs/io.h"
 #include "delfs/validate.h"
 #include "delfs/write.h"
@@ -84,9 +87,57 @@ struct EstimateArgs {
   double time_limit = 0;
   bool quiet = false;
   bool no_svg = false;
+  // 3D
+  std::string step2a = "fourths";
+  bool snapshots = false;
+  bool merge_coplanar = false;
+  double weld_tolerance = 0;
+  std::size_t picture_faces = 64;
 };
 
+bool same_point(const Point2& p, const Point2& q) { return p.x == q.x && p.y == q.y; }
+bool same_point(const Point3& p, const Point3& q) { return p.x == q.x && p.y == q.y && p.z == q.z; }
+
 std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
+
+struct OutputFile {
+  std::string suffix, content;
+};
+
+/// DIR/NAME, creating DIR; DIR defaults to the input's folder, as Triangle does.
+fs::path output_base(const EstimateArgs& args) {
+  const std::string dir =
+      args.out_dir.empty() ? fs::path(args.input).parent_path().string() : args.out_dir;
+  return fs::path(dir.empty() ? "." : dir) / stem_of(args.input);
+}
+
+/// Writes every file (creating the folder); returns an exit code (0 when all went well).
+int write_outputs(const fs::path& base, const std::vector<OutputFile>& outs,
+                  std::vector<std::string>& written) {
+  std::error_code ec;
+  fs::create_directories(base.parent_path(), ec);
+  if (ec) {
+    std::fprintf(stderr, "delfs: error: cannot create output folder %s: %s.\n",
+                 base.parent_path().string().c_str(), ec.message().c_str());
+    return kExitWrite;
+  }
+  for (const OutputFile& o : outs) {
+    const std::string path = base.string() + o.suffix;
+    const std::string err = write_text_file(path, o.content);
+    if (!err.empty()) {
+      std::fprintf(stderr, "delfs: error: %s\n", err.c_str());
+      return kExitWrite;
+    }
+    written.push_back(path);
+  }
+  return kExitOk;
+}
+
+int report_partial(const std::string& message) {
+  std::fprintf(stderr, "delfs: stopped: %s; the partial result was written and is marked "
+               "partial in the JSON.\n", message.c_str());
+  return kExitBudget;
+}
 
 int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
   RunInfo info;
@@ -120,36 +171,16 @@ int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
   progress.finish();
   if (!r) return fail(r.error());
 
-  const std::string dir =
-      args.out_dir.empty() ? fs::path(args.input).parent_path().string() : args.out_dir;
-  std::error_code ec;
-  if (!dir.empty()) fs::create_directories(dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "delfs: error: cannot create output folder %s: %s.\n", dir.c_str(),
-                 ec.message().c_str());
-    return kExitWrite;
-  }
-  const fs::path base = fs::path(dir.empty() ? "." : dir) / stem_of(args.input);
+  const fs::path base = output_base(args);
   t = Clock::now();
-  struct Out {
-    std::string suffix, content;
-  };
-  std::vector<Out> outs = {{".1.node", node_file_2d(*plc, *r)},
-                           {".1.ele", ele_file_2d(*plc, *r)},
-                           {".1.edge", edge_file_2d(*plc, *r)}};
+  std::vector<OutputFile> outs = {{".1.node", node_file_2d(*plc, *r)},
+                                  {".1.ele", ele_file_2d(*plc, *r)},
+                                  {".1.edge", edge_file_2d(*plc, *r)}};
   if (!args.no_svg) outs.push_back({".svg", svg_2d(*plc, *r)});
   info.seconds_write = seconds_since(t);
   outs.push_back({".lfs.json", lfs_json_2d(*plc, *r, info)});
   std::vector<std::string> written;
-  for (const Out& o : outs) {
-    const std::string path = base.string() + o.suffix;
-    const std::string err = write_text_file(path, o.content);
-    if (!err.empty()) {
-      std::fprintf(stderr, "delfs: error: %s\n", err.c_str());
-      return kExitWrite;
-    }
-    written.push_back(path);
-  }
+  if (const int code = write_outputs(base, outs, written)) return code;
   if (!args.quiet) {
     double lo = r->estimates.empty() ? 0 : r->estimates[0], hi = lo;
     for (double e : r->estimates) {
@@ -164,68 +195,211 @@ int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
     std::printf("  lfs estimate N(q0): smallest %.6g, largest %.6g\n", lo, hi);
     for (const std::string& w : written) std::printf("  wrote %s\n", w.c_str());
   }
-  if (r->status != RunStatus::kComplete) {
-    std::fprintf(stderr, "delfs: stopped: %s; the partial result was written and is marked "
-                 "partial in the JSON.\n", r->stop_message.c_str());
-    return kExitBudget;
+  if (r->status != RunStatus::kComplete) return report_partial(r->stop_message);
+  return kExitOk;
+}
+
+
+Result<Plc3> read_valid_plc3(const std::string& input, const EstimateArgs& args, RunInfo* info) {
+  auto t = Clock::now();
+  Read3Options read;
+  read.stl_weld_tolerance = args.weld_tolerance;
+  Result<Plc3> plc = read_plc3(input, read);
+  if (!plc) return plc.error();
+  if (args.merge_coplanar) merge_coplanar_faces(*plc);
+  if (info) info->seconds_read = seconds_since(t);
+  t = Clock::now();
+  if (auto e = validate(*plc)) return *e;
+  if (info) info->seconds_validate = seconds_since(t);
+  return plc;
+}
+
+int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
+  RunInfo info;
+  info.input = args.input;
+  info.command_line = command_line;
+  Result<Plc3> plc = read_valid_plc3(args.input, args, &info);
+  if (!plc) return fail(plc.error());
+
+  Estimate3dOptions options;
+  options.step2a = args.step2a == "halves" ? Step2aSplit::kHalves : Step2aSplit::kFourths;
+  options.max_vertices = args.max_vertices;
+  options.time_limit_seconds = args.time_limit;
+  const bool pictures = !args.no_svg && plc->faces.size() <= args.picture_faces;
+  options.keep_snapshots = args.snapshots || pictures;
+  ProgressPrinter progress(args.quiet);
+  options.progress = [&](const Progress& p) { progress(p); };
+  Result<Estimate3dResult> r = estimate_3d(*plc, options);
+  progress.finish();
+  if (!r) return fail(r.error());
+
+  const fs::path base = output_base(args);
+  const auto t = Clock::now();
+  std::vector<OutputFile> outs = {{".1.node", node_file_3d(*plc, *r)},
+                                  {".1.edge", edge_file_3d(*plc, r->subsegments)},
+                                  {".1.face", face_file_3d(*plc, r->face_triangles)}};
+  if (!args.no_svg) outs.push_back({".overview.svg", svg_overview_3d(*plc, *r)});
+  for (const StepSnapshot& step : r->steps) {
+    if (args.snapshots) {
+      outs.push_back({".step-" + step.step + ".node", node_file_3d(*plc, *r, step.vertices)});
+      outs.push_back({".step-" + step.step + ".edge", edge_file_3d(*plc, step.subsegments)});
+      outs.push_back({".step-" + step.step + ".face", face_file_3d(*plc, step.face_triangles)});
+    }
+    if (pictures) {
+      outs.push_back({".step-" + step.step + ".svg", svg_faces_page_3d(*plc, *r, step)});
+      for (std::uint32_t f = 0; f < plc->faces.size(); ++f) {
+        outs.push_back({".face-" + std::to_string(f + plc->first_id) + ".step-" + step.step + ".svg",
+                        svg_face_3d(*plc, *r, step, FaceId{f})});
+      }
+    }
   }
+  info.seconds_write = seconds_since(t);
+  outs.push_back({".lfs.json", lfs_json_3d(*plc, *r, info)});
+  std::vector<std::string> written;
+  if (const int code = write_outputs(base, outs, written)) return code;
+
+  if (!args.quiet) {
+    double refine = 0;
+    for (const StepSnapshot& s : r->steps) refine += s.seconds;
+    std::printf("%s: %zu input points, %zu segments, %zu faces; Algorithm 4 (Step 2a in %s): "
+                "%zu vertices, %zu subsegments, %.3f s\n",
+                args.input.c_str(), plc->points.size(), plc->segments.size(), plc->faces.size(),
+                args.step2a.c_str(), r->vertices.size(), r->subsegments.size(), refine);
+    std::printf("  vertices after each step:");
+    for (const StepSnapshot& s : r->steps) std::printf(" %s: %zu", s.step.c_str(), s.vertices);
+    std::printf("\n");
+    std::size_t pictures_written = 0;
+    for (const std::string& w : written) {
+      if (w.size() > 4 && w.compare(w.size() - 4, 4, ".svg") == 0 && w.find(".face-") != std::string::npos) {
+        ++pictures_written;
+        continue;
+      }
+      std::printf("  wrote %s\n", w.c_str());
+    }
+    if (pictures_written > 0) {
+      std::printf("  wrote %zu per-face pictures %s.face-F.step-S.svg\n", pictures_written,
+                  base.string().c_str());
+    } else if (!args.no_svg && !pictures) {
+      std::printf("  (per-face pictures are written for inputs of at most %zu faces: "
+                  "--picture-faces)\n", args.picture_faces);
+    }
+  }
+  if (r->status != RunStatus::kComplete) return report_partial(r->stop_message);
   return kExitOk;
 }
 
 int run_estimate(const EstimateArgs& args, const std::string& command_line) {
   Result<InputDimension> dim = detect_dimension(args.input);
   if (!dim) return fail(dim.error());
-  if (*dim == InputDimension::k3) {
-    std::fprintf(stderr, "delfs: error: %s is a 3D PLC; 3D estimation (Algorithm 4) is not "
-                 "available in this version.\n", args.input.c_str());
-    return kExitBadInput;
-  }
+  if (*dim == InputDimension::k3) return run_estimate_3d(args, command_line);
   return run_estimate_2d(args, command_line);
 }
 
-int run_check(const std::string& input, const std::string& node_path, bool quiet) {
-  Result<InputDimension> dim = detect_dimension(input);
-  if (!dim) return fail(dim.error());
-  if (*dim == InputDimension::k3) {
-    std::fprintf(stderr, "delfs: error: %s is a 3D PLC; checking 3D results is not available in "
-                 "this version.\n", input.c_str());
-    return kExitBadInput;
+void print_bound(const BoundCheck& b, const char* item_kind) {
+  std::printf("  %-26s %-9.6g %-13.6g %-5s %s %lld (estimate %.6g, reference %.6g)\n",
+              b.name.c_str(), b.bound, b.worst_ratio, b.holds ? "holds" : "FAILS", item_kind,
+              static_cast<long long>(b.worst_item), b.worst_estimate, b.worst_reference);
+}
+
+/// The input points must be the first vertices of OUTPUT.node, in input order.
+template <class PlcIn, class PlcOut>
+std::optional<Error> check_input_points_first(const PlcIn& plc, const PlcOut& out,
+                                              const std::string& node_path) {
+  if (out.points.size() < plc.points.size()) {
+    return Error{PlcError::kTruncated, node_path, 0, {},
+                 fmt::format("has {} vertices but the input has {} points; the input points "
+                             "must come first, in input order.",
+                             out.points.size(), plc.points.size())};
   }
+  for (std::size_t i = 0; i < plc.points.size(); ++i) {
+    if (!same_point(plc.points[i], out.points[i])) {
+      return Error{PlcError::kSyntax, node_path,
+                   out.point_lines.size() > i ? out.point_lines[i] : 0,
+                   {static_cast<std::int64_t>(i) + out.first_id},
+                   fmt::format("vertex {} is not at input point {}; the input points must come "
+                               "first, in input order.",
+                               i + out.first_id, i + plc.first_id)};
+    }
+  }
+  return std::nullopt;
+}
+
+int run_check_2d(const std::string& input, const std::string& node_path, bool quiet) {
   Result<Plc2> plc = read_plc2(input);
   if (!plc) return fail(plc.error());
   if (auto e = validate(*plc)) return fail(*e);
   Result<Plc2> out = read_triangle_node(node_path);
   if (!out) return fail(out.error());
-  if (out->points.size() < plc->points.size()) {
-    return fail(Error{PlcError::kTruncated, node_path, 0, {},
-                      fmt::format("has {} vertices but the input has {} points; the input points "
-                                  "must come first, in input order.",
-                                  out->points.size(), plc->points.size())});
-  }
-  for (std::size_t i = 0; i < plc->points.size(); ++i) {
-    const Point2 &p = plc->points[i], &q = out->points[i];
-    if (p.x != q.x || p.y != q.y) {
-      return fail(Error{PlcError::kSyntax, node_path,
-                        out->point_lines.empty() ? 0 : out->point_lines[i],
-                        {static_cast<std::int64_t>(i) + out->first_id},
-                        fmt::format("vertex {} is ({:.17g}, {:.17g}) but input point {} is "
-                                    "({:.17g}, {:.17g}); the input points must come first, in "
-                                    "input order.",
-                                    i + out->first_id, q.x, q.y, i + plc->first_id, p.x, p.y)});
-    }
-  }
+  if (auto e = check_input_points_first(*plc, *out, node_path)) return fail(*e);
   const CheckReport2d report = check_2d(*plc, out->points);
   if (!quiet) {
     std::printf("%s against %s: %zu input points, %zu vertices; lfs by brute force\n",
                 node_path.c_str(), input.c_str(), plc->points.size(), out->points.size());
-    std::printf("  %-28s %-10s %-14s %-6s %s\n", "bound", "constant", "worst ratio", "point", "");
-    for (const BoundCheck& b : report.bounds) {
-      std::printf("  %-28s %-10.6g %-14.6g %-6lld %s  (N = %.6g, lfs = %.6g)\n", b.name.c_str(),
-                  b.bound, b.worst_ratio, static_cast<long long>(b.worst_item),
-                  b.holds ? "holds" : "FAILS", b.worst_estimate, b.worst_reference);
-    }
+    std::printf("  %-26s %-9s %-13s\n", "bound (Theorems 1-3)", "constant", "worst ratio");
+    for (const BoundCheck& b : report.bounds) print_bound(b, "at point");
   }
   return report.all_hold() ? kExitOk : kExitCheckFailed;
+}
+
+int run_check_3d(const std::string& input, const std::string& node_path, const EstimateArgs& args,
+                 bool quiet) {
+  Result<Plc3> plc = read_valid_plc3(input, args, nullptr);
+  if (!plc) return fail(plc.error());
+  Result<Plc3> out = read_plc3(node_path);
+  if (!out) return fail(out.error());
+  if (auto e = check_input_points_first(*plc, *out, node_path)) return fail(*e);
+  std::string problem;
+  const CheckReport3d report = check_3d(*plc, out->points, problem);
+  if (!problem.empty()) return fail(Error{PlcError::kSyntax, node_path, 0, {}, problem});
+  if (!quiet) {
+    std::printf("%s against %s: %zu vertices, %zu subsegments on %zu input segments; lfs and "
+                "fs_1 by brute force\n",
+                node_path.c_str(), input.c_str(), out->points.size(), report.subsegments.size(),
+                plc->segments.size());
+    std::printf("  %-26s %-9s %-13s\n", "bound (Theorems 4, 5)", "constant", "worst ratio");
+    std::printf("  %-26s %-9s %-13.6g %-5s subsegment %lld\n", "|s| >= min(fs_1/16, lfs/4)", "1",
+                report.lower_worst_ratio, report.lower_holds ? "holds" : "FAILS",
+                static_cast<long long>(report.lower_worst_item));
+    for (const BoundCheck& b : report.bounds) print_bound(b, "subsegment");
+    std::printf("  (Theorem 4 needs one of its two lower bounds per subsegment: the first line; "
+                "the next two show each alone)\n");
+  }
+  return report.all_hold() ? kExitOk : kExitCheckFailed;
+}
+
+int run_check(const std::string& input, const std::string& node_path, const EstimateArgs& args,
+              bool quiet) {
+  Result<InputDimension> dim = detect_dimension(input);
+  if (!dim) return fail(dim.error());
+  if (*dim == InputDimension::k3) return run_check_3d(input, node_path, args, quiet);
+  return run_check_2d(input, node_path, quiet);
+}
+
+int run_example(const std::string& name, const std::string& out_dir, bool quiet) {
+  const std::vector<std::string> names = paper_example_names();
+  std::vector<std::string> which;
+  if (name == "all") {
+    which = names;
+  } else {
+    which.push_back(name);
+  }
+  for (const std::string& n : which) {
+    std::optional<Plc3> plc = paper_example(n);
+    if (!plc) {
+      std::string list;
+      for (const std::string& k : names) list += (list.empty() ? "" : ", ") + k;
+      std::fprintf(stderr, "delfs: error: no example named '%s'; the examples are %s, or all.\n",
+                   n.c_str(), list.c_str());
+      return kExitBadInput;
+    }
+    const fs::path dir = out_dir.empty() ? fs::path(".") : fs::path(out_dir);
+    std::vector<std::string> written;
+    if (const int code = write_outputs(dir / n, {{".poly", tetgen_poly_text(*plc, n)}}, written)) {
+      return code;
+    }
+    if (!quiet) std::printf("wrote %s\n", written.front().c_str());
+  }
+  return kExitOk;
 }
 
 }  // namespace
@@ -237,8 +411,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "delfs 0.1.0");
 
   EstimateArgs est;
-  auto* estimate = app.add_subcommand("estimate", "Estimate lfs of a PLC (2D: Triangle .poly/.node).");
-  estimate->add_option("input", est.input, "input PLC (.poly or .node)")->required();
+  auto* estimate = app.add_subcommand(
+      "estimate", "Estimate lfs of a PLC (2D: Algorithm 1 or 3; 3D: Algorithm 4).");
+  estimate->add_option("input", est.input,
+                       "input PLC: 2D Triangle .poly/.node; 3D TetGen .poly/.smesh, OFF, STL")
+      ->required();
   estimate->add_option("-o,--output", est.out_dir, "output folder (default: beside the input)");
   estimate->add_option("--algorithm", est.algorithm,
                        "lfs: Algorithm 3, any input angles (default); ruppert: Algorithm 1, "
@@ -253,7 +430,21 @@ int main(int argc, char** argv) {
   estimate->add_option("--time-limit", est.time_limit,
                        "stop (exit 3, partial result) after this many seconds of refinement")
       ->check(CLI::NonNegativeNumber);
-  estimate->add_flag("--no-svg", est.no_svg, "do not write the SVG picture");
+  estimate->add_flag("--no-svg", est.no_svg, "do not write the SVG pictures");
+  estimate->add_option("--step2a", est.step2a,
+                       "3D: Step 2a splits subsegments into fourths (the paper's proof, default) "
+                       "or halves (about half the output)")
+      ->check(CLI::IsMember({"fourths", "halves"}));
+  estimate->add_flag("--snapshots", est.snapshots,
+                     "3D: also write NAME.step-S.node/.edge/.face after every step");
+  estimate->add_flag("--merge-coplanar", est.merge_coplanar,
+                     "3D: merge adjacent exactly coplanar faces (OFF, STL) into one face");
+  estimate->add_option("--weld-tolerance", est.weld_tolerance,
+                       "STL: weld vertices closer than this (model units; default 0: exact)")
+      ->check(CLI::NonNegativeNumber);
+  estimate->add_option("--picture-faces", est.picture_faces,
+                       "3D: per-face pictures only for inputs with at most this many faces")
+      ->capture_default_str();
   estimate->add_flag("-q,--quiet", est.quiet, "no progress and no summary");
 
   std::string check_input, check_node;
@@ -264,6 +455,20 @@ int main(int argc, char** argv) {
   check->add_option("output", check_node, "the result's .node file (input points first)")
       ->required();
   check->add_flag("-q,--quiet", check_quiet, "print nothing; the exit code says");
+  EstimateArgs check_args;
+  check->add_flag("--merge-coplanar", check_args.merge_coplanar,
+                  "3D: merge coplanar faces as estimate did");
+  check->add_option("--weld-tolerance", check_args.weld_tolerance, "STL: as for estimate")
+      ->check(CLI::NonNegativeNumber);
+
+  std::string example_name, example_dir;
+  bool example_quiet = false;
+  auto* example = app.add_subcommand(
+      "example", "Write one of the paper's examples as a TetGen .poly file.");
+  example->add_option("name", example_name, "three-squares, pyramid, wheel, nonconvex, or all")
+      ->required();
+  example->add_option("-o,--output", example_dir, "output folder (default: here)");
+  example->add_flag("-q,--quiet", example_quiet, "print nothing");
 
   try {
     app.parse(argc, argv);
@@ -280,6 +485,7 @@ int main(int argc, char** argv) {
   std::string command_line;
   for (int i = 1; i < argc; ++i) command_line += (i > 1 ? " " : "") + std::string(argv[i]);
   if (*estimate) return run_estimate(est, command_line);
-  if (*check) return run_check(check_input, check_node, check_quiet);
+  if (*check) return run_check(check_input, check_node, check_args, check_quiet);
+  if (*example) return run_example(example_name, example_dir, example_quiet);
   return kExitBadInput;
 }

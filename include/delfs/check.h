@@ -48,4 +48,34 @@ CheckReport2d check_2d(const Plc2& plc, const std::vector<Point2>& vertices);
 std::vector<double> nearest_neighbour_distances(const std::vector<Point2>& vertices,
                                                 std::size_t count);
 
+/// A subsegment of a checked 3D result and its reference values.
+struct CheckedSubsegment3 {
+  std::uint32_t a = 0, b = 0;  ///< vertex indices into the checked vertex list
+  SegmentId segment;
+  bool end_segment = false;
+  double length = 0, fs_1 = 0, lfs = 0;
+};
+
+struct CheckReport3d {
+  std::vector<CheckedSubsegment3> subsegments;
+  /// Theorem 4: |s| >= fs_1/16 and |s| >= lfs/4 (each worst ratio reported; the theorem
+  /// needs only one of the two per subsegment: `lower_holds`), Theorem 5: |s| <= sqrt(2)
+  /// fs_1 and |s| <= 5/3 lfs. For each, `worst_item` is the subsegment index.
+  std::vector<BoundCheck> bounds;  ///< fs_1/16, lfs/4, sqrt(2) fs_1, 5/3 lfs, in that order
+  bool lower_holds = true;         ///< min(fs_1/16, lfs/4) <= |s| for every subsegment
+  std::int64_t lower_worst_item = -1;
+  double lower_worst_ratio = 0;    ///< min over s of |s| / min(fs_1/16, lfs/4)
+  bool all_hold() const;
+};
+
+/// Forms the subsegments of every input segment from `vertices` (input points first, in
+/// input order): the vertices lying on the segment (within 1e-9 of its length, a rounding
+/// allowance for inserted points), sorted along it; then checks Theorems 4 and 5 with the
+/// oracle. Errors (returned as a sentence in `problem`) when a vertex lies on two segments.
+CheckReport3d check_3d(const Plc3& plc, const std::vector<Point3>& vertices, std::string& problem);
+
+/// The same when the subsegments are known (a delfs result): no geometric matching.
+CheckReport3d check_3d(const Plc3& plc, const std::vector<Point3>& vertices,
+                       const std::vector<CheckedSubsegment3>& subsegments);
+
 }  // namespace delfs

@@ -11,10 +11,13 @@
 // polygons: point ids never change), and a hole point in each bounded region of the
 // plane that its segments cut out but that none of the merged faces covered.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 #include "core/face_cdt.h"
 #include "core/face_geometry.h"
@@ -390,26 +393,26 @@ void merge_coplanar_faces(Plc3& plc) {
     members[group_of[f]].push_back(f);
   }
 
-  std::vector<Face3> faces;
+  // Broken input the merge cannot describe (constraints that cross, say) keeps its faces
+  // as they are, for validation to report.
   std::vector<char> drop(plc.segments.size(), 0);
+  std::unordered_map<std::uint32_t, Face3> merged;
   for (std::uint32_t f = 0; f < face_count; ++f) {
-    if (group_of[f] != f) {
-      continue;  // emitted with its group's first face, or below if the group failed
-    }
-    if (members[f].size() == 1) {
-      faces.push_back(plc.faces[f]);
-      continue;
-    }
+    if (group_of[f] != f || members[f].size() == 1) continue;
     GroupResult result = merge_group(plc, members[f], faces_of_segment, union_edge, group_of,
                                      candidates[f].frame);
-    if (!result.ok) {
-      // Broken input the merge cannot describe: keep the faces as they are for
-      // validation to report.
-      for (std::uint32_t g : members[f]) faces.push_back(plc.faces[g]);
-      continue;
-    }
+    if (!result.ok) continue;
     for (std::uint32_t s : result.dropped_segments) drop[s] = 1;
-    faces.push_back(std::move(result.face));
+    merged.emplace(f, std::move(result.face));
+  }
+  std::vector<Face3> faces;
+  for (std::uint32_t f = 0; f < face_count; ++f) {
+    const auto it = merged.find(group_of[f]);
+    if (it == merged.end()) {
+      faces.push_back(std::move(plc.faces[f]));
+    } else if (group_of[f] == f) {
+      faces.push_back(std::move(it->second));  // a merged face takes its first face's place
+    }
   }
 
   std::vector<Segment> segments;

@@ -17,7 +17,6 @@
 #include <cstdio>
 #include <optional>
 #include <string>
-#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -68,14 +67,10 @@ using Box2 = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::uint32_t,
 using Box3 = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t,
                                                        CGAL::Box_intersection_d::ID_EXPLICIT>;
 
-inline Box2 point_box(const Point2& p, std::uint32_t info) {
-  return Box2(CGAL::Bbox_2(p.x, p.y, p.x, p.y), info);
-}
-inline Box3 point_box(const Point3& p, std::uint32_t info) {
-  return Box3(CGAL::Bbox_3(p.x, p.y, p.z, p.x, p.y, p.z), info);
-}
 inline CGAL::Bbox_2 bbox_of(const Point2& p) { return CGAL::Bbox_2(p.x, p.y, p.x, p.y); }
 inline CGAL::Bbox_3 bbox_of(const Point3& p) { return CGAL::Bbox_3(p.x, p.y, p.z, p.x, p.y, p.z); }
+inline Box2 point_box(const Point2& p, std::uint32_t info) { return Box2(bbox_of(p), info); }
+inline Box3 point_box(const Point3& p, std::uint32_t info) { return Box3(bbox_of(p), info); }
 
 /// Closed boxes (the default topology), so that touching boxes are candidates too.
 template <class Box, class Callback>

@@ -10,18 +10,9 @@
 #include <utility>
 
 #include "delfs/write.h"
+#include "io/svg_common.h"
 
 namespace delfs {
-
-namespace {
-
-struct View {
-  double min_x, max_y, scale, margin;
-  double x(double px) const { return margin + (px - min_x) * scale; }
-  double y(double py) const { return margin + (max_y - py) * scale; }
-};
-
-}  // namespace
 
 std::string svg_2d(const Plc2& plc, const Estimate2dResult& r) {
   double min_x = std::numeric_limits<double>::infinity(), min_y = min_x;
@@ -34,17 +25,12 @@ std::string svg_2d(const Plc2& plc, const Estimate2dResult& r) {
   }
   const double extent = std::max({max_x - min_x, max_y - min_y, 1e-300});
   const double size = 800, margin = 12;
-  View view{min_x, max_y, size / extent, margin};
+  const SvgView view{min_x, max_y, size / extent, margin, margin};
   const double width = 2 * margin + (max_x - min_x) * view.scale;
   const double height = 2 * margin + (max_y - min_y) * view.scale;
-  // Dots shrink with the number of vertices so a dense mesh stays readable.
-  const double radius = std::clamp(400.0 / std::sqrt(static_cast<double>(r.vertices.size()) + 1),
-                                   0.6, 4.0);
+  const double radius = svg_dot_radius(r.vertices.size(), size);
 
-  std::string out = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.1f}\" height=\"{:.1f}\" "
-      "viewBox=\"0 0 {:.1f} {:.1f}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
-      width, height, width, height);
+  std::string out = svg_open(width, height);
   out += fmt::format("<!-- delfs: {} vertices ({} input, {} inserted), {} triangles -->\n",
                      r.vertices.size(), r.input_points, r.vertices.size() - r.input_points,
                      r.triangles.size());
@@ -61,26 +47,22 @@ std::string svg_2d(const Plc2& plc, const Estimate2dResult& r) {
   for (const auto& [a, b] : edges) {
     const Point2& p = r.vertices[a].p;
     const Point2& q = r.vertices[b].p;
-    out += fmt::format("M{:.2f} {:.2f}L{:.2f} {:.2f}", view.x(p.x), view.y(p.y), view.x(q.x),
-                       view.y(q.y));
+    svg_append_line(out, view.x(p.x), view.y(p.y), view.x(q.x), view.y(q.y));
   }
   out += "\"/>\n</g>\n<g stroke=\"black\" stroke-width=\"2\" stroke-linecap=\"round\">\n<path d=\"";
   for (const Segment& s : plc.segments) {
     const Point2& p = plc.points[s.a.value];
     const Point2& q = plc.points[s.b.value];
-    out += fmt::format("M{:.2f} {:.2f}L{:.2f} {:.2f}", view.x(p.x), view.y(p.y), view.x(q.x),
-                       view.y(q.y));
+    svg_append_line(out, view.x(p.x), view.y(p.y), view.x(q.x), view.y(q.y));
   }
   out += "\"/>\n</g>\n<g stroke=\"black\" stroke-width=\"0.6\">\n";
   for (std::size_t i = r.input_points; i < r.vertices.size(); ++i) {
     const Point2& p = r.vertices[i].p;
-    out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"white\"/>\n",
-                       view.x(p.x), view.y(p.y), radius);
+    svg_append_dot(out, view.x(p.x), view.y(p.y), radius, false);
   }
   for (std::size_t i = 0; i < r.input_points; ++i) {
     const Point2& p = r.vertices[i].p;
-    out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"black\"/>\n",
-                       view.x(p.x), view.y(p.y), radius);
+    svg_append_dot(out, view.x(p.x), view.y(p.y), radius, true);
   }
   out += "</g>\n</svg>\n";
   return out;

@@ -30,30 +30,43 @@ bool step1b_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexInd
 
 void step1b(StepContext& ctx) {
   Mesh3d& mesh = ctx.mesh;
+  const SegmentChains& chains = mesh.chains();
   std::vector<VertexIndex> scratch, near;
   std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> queue;
-  auto offer = [&](const Sub& s) {
-    if (mesh.chains().alive(s) && step1b_unacceptable(mesh, s, scratch)) {
-      queue.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
-    }
+  auto push = [&](const Sub& s) {
+    queue.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
   };
-  // A change at vertex v can make unacceptable any subsegment at v and, when that
-  // subsegment is an end segment at q0, every end segment at q0 (their spindles share v).
-  auto offer_around = [&](VertexIndex v) {
-    mesh.chains().for_each_incident_sub(v, [&](const Sub& s) {
-      offer(s);
-      for (VertexIndex q0 : {s.a, s.b}) {
-        if (mesh.is_input_point(q0)) mesh.chains().for_each_incident_sub(q0, offer);
+  auto offer_full = [&](const Sub& s) {
+    if (chains.alive(s) && step1b_unacceptable(mesh, s, scratch)) push(s);
+  };
+  // After an insertion only three things change: the two new halves (tested in full),
+  // the spindles of the end segments at an input point whose end segment was split
+  // (tested in full), and the neighbours of the new vertex m, which gained m and nothing
+  // else. For those, m is the only new candidate p, so the test is against m alone.
+  auto offer_new_neighbour = [&](VertexIndex v, VertexIndex m) {
+    const CPoint3& pv = mesh.point(v);
+    const CPoint3& pm = mesh.point(m);
+    auto test = [&](const Sub& s) {
+      if (closer_than(pv, pm, mesh.point(s.a), mesh.point(s.b)) && is_1fs_witness(mesh, m, s)) push(s);
+    };
+    chains.for_each_incident_sub(v, [&](const Sub& t) {
+      test(t);  // v is an end of t, and t is in Spind(t)
+      for (VertexIndex q0 : {t.a, t.b}) {
+        if (!mesh.is_input_point(q0)) continue;
+        // t is in the spindle of every end segment at q0.
+        chains.for_each_incident_sub(q0, [&](const Sub& e) {
+          if (!(e == t)) test(e);
+        });
       }
     });
   };
   for (std::uint32_t s = 0; s < mesh.plc().segments.size(); ++s) {
-    mesh.chains().for_each_sub_of(SegmentId{s}, offer);
+    chains.for_each_sub_of(SegmentId{s}, offer_full);
   }
   while (!queue.empty()) {
     const SubEntry e = queue.top();
     queue.pop();
-    if (!mesh.chains().alive(e.sub) || !step1b_unacceptable(mesh, e.sub, scratch)) continue;
+    if (!chains.alive(e.sub) || !step1b_unacceptable(mesh, e.sub, scratch)) continue;
     if (!ctx.may_insert(queue.size())) return;
     const VertexIndex m = mesh.insert_on_segment(e.sub, midpoint3(mesh.point(e.sub.a), mesh.point(e.sub.b)));
     if (m == kNoVertex) {
@@ -62,9 +75,13 @@ void step1b(StepContext& ctx) {
       return;
     }
     ctx.inserted(queue.size());
-    offer_around(m);
+    offer_full(Sub{e.sub.a, m, e.sub.segment});
+    offer_full(Sub{m, e.sub.b, e.sub.segment});
+    for (VertexIndex q0 : {e.sub.a, e.sub.b}) {
+      if (mesh.is_input_point(q0)) chains.for_each_incident_sub(q0, offer_full);
+    }
     mesh.neighbours(m, near);
-    for (VertexIndex v : near) offer_around(v);
+    for (VertexIndex v : near) offer_new_neighbour(v, m);
   }
 }
 

@@ -109,25 +109,18 @@ void step2b(StepContext& ctx) {
   std::deque<TriangleKey> triangles;
   std::unordered_set<TriangleKey, TriangleKeyHash> queued;
 
+  auto push_segment = [&](const Sub& s) {
+    segments.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
+  };
+  auto push_triangle = [&](const TriangleKey& k) {
+    if (queued.insert(k).second) triangles.push_back(k);
+  };
   auto offer_segment = [&](const Sub& s) {
-    if (mesh.chains().alive(s) && step2b_segment_unacceptable(mesh, s, scratch)) {
-      segments.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
-    }
+    if (mesh.chains().alive(s) && step2b_segment_unacceptable(mesh, s, scratch)) push_segment(s);
   };
   auto offer_triangle = [&](FaceId f, FaceMesh::FaceHandle t) {
     const TriangleKey k = key_of(f, t);
-    if (queued.count(k) != 0) return;
-    if (step2b_triangle_unacceptable(mesh, f, k.v, scratch)) {
-      queued.insert(k);
-      triangles.push_back(k);
-    }
-  };
-  // Everything whose acceptability depends on v's Delaunay neighbours.
-  auto offer_around = [&](VertexIndex v) {
-    mesh.chains().for_each_incident_sub(v, offer_segment);
-    for (const auto& [f, h] : mesh.face_handles(v)) {
-      mesh.face_mesh(f).for_each_inside_triangle_at(h, [&](FaceMesh::FaceHandle t) { offer_triangle(f, t); });
-    }
+    if (queued.count(k) == 0 && step2b_triangle_unacceptable(mesh, f, k.v, scratch)) push_triangle(k);
   };
 
   for (std::uint32_t s = 0; s < mesh.plc().segments.size(); ++s) {
@@ -140,11 +133,36 @@ void step2b(StepContext& ctx) {
     }
   }
 
+  // After inserting m: the new subsegments and the new face triangles (all have m as a
+  // corner) are tested in full; every other simplex can only have become unacceptable
+  // through its vertices' one new Delaunay neighbour, m, so it is tested against m alone.
   auto after_insert = [&](VertexIndex m) {
     ctx.inserted(segments.size() + triangles.size());
-    offer_around(m);
+    mesh.chains().for_each_incident_sub(m, offer_segment);
+    for (const auto& [f, h] : mesh.face_handles(m)) {
+      mesh.face_mesh(f).for_each_inside_triangle_at(h, [&](FaceMesh::FaceHandle t) { offer_triangle(f, t); });
+    }
+    const CPoint3& pm = mesh.point(m);
     mesh.neighbours(m, near);
-    for (VertexIndex v : near) offer_around(v);
+    for (VertexIndex v : near) {
+      const CPoint3& pv = mesh.point(v);
+      mesh.chains().for_each_incident_sub(v, [&](const Sub& s) {
+        if (closer_than(pv, pm, mesh.point(s.a), mesh.point(s.b)) &&
+            (is_lfs_witness(mesh, m, s) || is_1fs_witness(mesh, m, s))) {
+          push_segment(s);
+        }
+      });
+      for (const auto& [f, h] : mesh.face_handles(v)) {
+        if (mesh.on_face(m, f)) continue;
+        mesh.face_mesh(f).for_each_inside_triangle_at(h, [&](FaceMesh::FaceHandle t) {
+          if (closer_than_circumdiameter(pm, pv, mesh.point(t->vertex(0)->info()),
+                                         mesh.point(t->vertex(1)->info()),
+                                         mesh.point(t->vertex(2)->info()))) {
+            push_triangle(key_of(f, t));
+          }
+        });
+      }
+    }
   };
 
   while (!triangles.empty() || !segments.empty()) {

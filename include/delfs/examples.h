@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file examples.h
+/// The paper's examples (Section 5's descriptive example and Section 6's Examples 1-3) as
+/// PLCs, rebuilt from the paper's descriptions (the paper gives pictures, not
+/// coordinates; our coordinates are documented in examples.cpp and the README).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "delfs/plc.h"
+
+namespace delfs {
+
+/// "three-squares", "pyramid", "wheel", "nonconvex".
+std::vector<std::string> paper_example_names();
+/// The example as a 3D PLC with topology built; nullopt for an unknown name.
+std::optional<Plc3> paper_example(const std::string& name);
+/// The same as TetGen .poly text (1-based), with a comment header saying what it is.
+std::string tetgen_poly_text(const Plc3& plc, const std::string& title);
+
+}  // namespace delfs

@@ -1,0 +1,255 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The paper's examples (Rand and Walkington, Sections 5 and 6), rebuilt from their
+// descriptions. The paper shows pictures and gives no coordinates, so each PLC below is
+// our design; these are the coordinates and the reasons for them.
+//
+// three-squares (Section 5, Figures 4-15): "one large square which is slightly below two
+//   coplanar, disjoint squares".
+//     large square  [0, 4] x [0, 4]     at z = 0
+//     small squares [0.5, 1.9] x [1, 3] and [2.1, 3.5] x [1, 3]   at z = 0.1
+//   12 points, 12 segments, 3 faces. The gap between the small squares (0.2) is the
+//   smallest distance between disjoint segments, so it is realized in Step 1b; the height
+//   (0.1) separates the faces but no two segments that close, so it is realized only in
+//   Step 2b, as the paper says of its Figures 7 and 15.
+//
+// pyramid (Example 1, Figures 22-24): a square pyramid.
+//     base [0, 1]^2 at z = 0, apex (0.5, 0.5, 0.7)
+//   5 points, 8 segments, 5 faces (the base and four triangles).
+//
+// wheel (Example 2, Figures 25-27): "a wheel of 20 faces which lies slightly above a
+//   disjoint square"; the spokes are rectangles, Figure 27 shows one with "the center of
+//   the wheel at the bottom while the disjoint square is to the left", and the paper adds
+//   that "the algorithm still terminates even in the presence of acute angles in the
+//   input".
+//     square [-1, 1]^2 at z = 0
+//     axis   (0, 0, g) to (0, 0, g + h), with g = kWheelGap, h = kWheelHeight
+//     spoke k (k = 0..19): the rectangle with corners (0, 0, g), (0, 0, g + h),
+//            (r cos t, r sin t, g + h), (r cos t, r sin t, g), t = k * 18 degrees,
+//            r = kWheelRadius
+//   So the wheel lies flat above the square with its axis vertical; each spoke stands in a
+//   vertical half-plane through the axis, its inner edge is the axis (the centre of the
+//   wheel, at the bottom when the spoke is drawn with its radial direction up) and the
+//   square lies below it along the axis (to the left in that drawing). Adjacent spokes
+//   meet along the axis at 18-degree dihedral angles: the acute input angles. Spokes
+//   k and k + 10 are made exactly opposite (coordinates negated), so they lie in one plane.
+//   42 + 4 = 46 points, 61 + 4 = 65 segments, 21 faces.
+//   Table 1 (72, 202, 518, 2051, 11351 vertices after Steps 0, 1a, 1b, 2a, 2b) fits this
+//   wheel's combinatorics but not its point count: Step 1a splits every segment once near
+//   each end, so 202 - 72 = 130 says 65 segments, which is exactly the shared-axis wheel
+//   plus the square (20 spokes with 3 edges of their own and the axis); Step 2a splits each
+//   of the 65 + (518 - 72) = 511 subsegments into fourths, 3 * 511 = 2051 - 518, which
+//   agrees again. The 72 - 46 = 26 further points lie on no segment; we take them to be
+//   the paper's implementation's (for instance a bounding lattice of the Delaunay
+//   tetrahedralization) and do not model them, so this wheel is expected to give 46 and
+//   176 = 46 + 2 * 65 after Steps 0 and 1a, and counts of the same size as Table 1's
+//   minus 26 after the later steps, which depend on coordinates the paper does not give.
+//
+// nonconvex (Example 3, Figures 28-29): "a PLC containing two non-convex faces".
+//     face A, at z = 0: the U with outline [0, 3] x [0, 2] minus the notch [1, 2] x [1, 2]
+//            (open towards +y); its bar [1, 2] x [0, 1] joins the two arms
+//     face B, at x = 1.5: an arch (an upside-down U) with outline [-0.4, 1.4] in y by
+//            [-0.5, 0.5] in z, minus the notch [-0.2, 1.2] x [-0.5, 0.3]
+//   The two faces interlock like links of a chain without touching: A's bar runs through
+//   B's notch and B's legs pass one through A's notch, one outside A beyond its edge
+//   y = 0. Each leg is 0.2 from the nearest edge of A (y = 1 and y = 0), B's notch top is
+//   0.3 above A's bar, and the sides of A's notch are 0.5 from B's plane.
+//   16 points, 16 segments, 2 faces.
+#include "delfs/examples.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <initializer_list>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace delfs {
+namespace {
+
+constexpr double kWheelGap = 0.05;     // height of the wheel above the square (2.5% of 2)
+constexpr double kWheelHeight = 0.2;   // extent of a spoke along the axis
+constexpr double kWheelRadius = 0.8;   // extent of a spoke from the axis
+constexpr int kWheelSpokes = 20;
+
+// Builds a Plc3 face by face from 0-based point ids.
+class Builder {
+ public:
+  std::uint32_t point(double x, double y, double z) {
+    plc_.points.push_back({x, y, z});
+    return static_cast<std::uint32_t>(plc_.points.size() - 1);
+  }
+  void face(std::initializer_list<std::uint32_t> corners) { face(std::vector<std::uint32_t>(corners)); }
+  void face(const std::vector<std::uint32_t>& corners) {
+    Polygon3 polygon;
+    for (std::uint32_t c : corners) polygon.corners.push_back(PointId{c});
+    Face3 face;
+    face.polygons.push_back(std::move(polygon));
+    plc_.faces.push_back(std::move(face));
+  }
+  Plc3 finish() {
+    build_topology(plc_);
+    return std::move(plc_);
+  }
+
+ private:
+  Plc3 plc_;
+};
+
+// An axis-parallel rectangle [x0, x1] x [y0, y1] at height z, counter-clockwise from above.
+void horizontal_rectangle(Builder& b, double x0, double x1, double y0, double y1, double z) {
+  const std::uint32_t p0 = b.point(x0, y0, z), p1 = b.point(x1, y0, z), p2 = b.point(x1, y1, z),
+                      p3 = b.point(x0, y1, z);
+  b.face({p0, p1, p2, p3});
+}
+
+Plc3 three_squares() {
+  Builder b;
+  horizontal_rectangle(b, 0, 4, 0, 4, 0);
+  horizontal_rectangle(b, 0.5, 1.9, 1, 3, 0.1);
+  horizontal_rectangle(b, 2.1, 3.5, 1, 3, 0.1);
+  return b.finish();
+}
+
+Plc3 pyramid() {
+  Builder b;
+  const std::uint32_t p0 = b.point(0, 0, 0), p1 = b.point(1, 0, 0), p2 = b.point(1, 1, 0),
+                      p3 = b.point(0, 1, 0), apex = b.point(0.5, 0.5, 0.7);
+  b.face({p0, p3, p2, p1});  // the base, facing down (outward)
+  b.face({p0, p1, apex});
+  b.face({p1, p2, apex});
+  b.face({p2, p3, apex});
+  b.face({p3, p0, apex});
+  return b.finish();
+}
+
+Plc3 wheel() {
+  Builder b;
+  horizontal_rectangle(b, -1, 1, -1, 1, 0);
+  const double bottom = kWheelGap, top = kWheelGap + kWheelHeight;
+  const std::uint32_t axis_bottom = b.point(0, 0, bottom), axis_top = b.point(0, 0, top);
+  // Outer corners of spoke k; the second half negates the first, so that opposite spokes
+  // are exactly coplanar instead of almost.
+  constexpr int kHalf = kWheelSpokes / 2;
+  double cx[kWheelSpokes], cy[kWheelSpokes];
+  for (int k = 0; k < kHalf; ++k) {
+    const double t = 2 * std::numbers::pi * k / kWheelSpokes;
+    cx[k] = kWheelRadius * std::cos(t);
+    cy[k] = kWheelRadius * std::sin(t);
+    cx[k + kHalf] = -cx[k];
+    cy[k + kHalf] = -cy[k];
+  }
+  for (int k = 0; k < kWheelSpokes; ++k) {
+    const std::uint32_t outer_top = b.point(cx[k], cy[k], top);
+    const std::uint32_t outer_bottom = b.point(cx[k], cy[k], bottom);
+    b.face({axis_bottom, axis_top, outer_top, outer_bottom});
+  }
+  return b.finish();
+}
+
+Plc3 nonconvex() {
+  Builder b;
+  // Face A: the U in z = 0, open towards +y.
+  const std::vector<std::uint32_t> u = {
+      b.point(0, 0, 0), b.point(3, 0, 0), b.point(3, 2, 0), b.point(2, 2, 0),
+      b.point(2, 1, 0), b.point(1, 1, 0), b.point(1, 2, 0), b.point(0, 2, 0)};
+  b.face(u);
+  // Face B: the arch in x = 1.5, open towards -z, straddling A's bar.
+  constexpr double x = 1.5;
+  const std::vector<std::uint32_t> arch = {
+      b.point(x, -0.4, -0.5), b.point(x, -0.2, -0.5), b.point(x, -0.2, 0.3), b.point(x, 1.2, 0.3),
+      b.point(x, 1.2, -0.5),  b.point(x, 1.4, -0.5),  b.point(x, 1.4, 0.5),  b.point(x, -0.4, 0.5)};
+  b.face(arch);
+  return b.finish();
+}
+
+std::string real_text(double v) {
+  // 17 significant digits: every double reads back as itself.
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+std::string point_text(std::size_t id, const Point3& p) {
+  return std::to_string(id) + " " + real_text(p.x) + " " + real_text(p.y) + " " + real_text(p.z);
+}
+
+}  // namespace
+
+std::vector<std::string> paper_example_names() {
+  return {"three-squares", "pyramid", "wheel", "nonconvex"};
+}
+
+std::optional<Plc3> paper_example(const std::string& name) {
+  if (name == "three-squares") return three_squares();
+  if (name == "pyramid") return pyramid();
+  if (name == "wheel") return wheel();
+  if (name == "nonconvex") return nonconvex();
+  return std::nullopt;
+}
+
+std::string tetgen_poly_text(const Plc3& plc, const std::string& title) {
+  std::string out;
+  // The title, one comment line per line of it.
+  std::size_t start = 0;
+  while (start <= title.size()) {
+    const std::size_t end = std::min(title.find('\n', start), title.size());
+    const std::string line = title.substr(start, end - start);
+    out += line.empty() ? "#\n" : "# " + line + "\n";
+    start = end + 1;
+  }
+  // A .poly holds segments only as polygon edges of facets; a segment that lies in no face
+  // cannot be written, so it is named in a comment rather than dropped silently.
+  std::vector<bool> in_face(plc.segments.size(), false);
+  for (const Face3& face : plc.faces) {
+    for (SegmentId s : face.segments) in_face[s.value] = true;
+  }
+  for (std::size_t s = 0; s < plc.segments.size(); ++s) {
+    if (in_face[s]) continue;
+    out += "# segment " + std::to_string(s + 1) + " (points " +
+           std::to_string(plc.segments[s].a.value + 1) + " and " +
+           std::to_string(plc.segments[s].b.value + 1) +
+           ") lies in no face; TetGen .poly cannot hold it\n";
+  }
+
+  out += "# part 1: points (1-based)\n";
+  out += std::to_string(plc.points.size()) + " 3 0 0\n";
+  for (std::size_t i = 0; i < plc.points.size(); ++i) out += point_text(i + 1, plc.points[i]) + "\n";
+
+  bool markers = false;
+  for (const Face3& face : plc.faces) markers = markers || face.marker != 0;
+  out += "# part 2: facets\n";
+  out += std::to_string(plc.faces.size()) + (markers ? " 1\n" : " 0\n");
+  for (const Face3& face : plc.faces) {
+    out += std::to_string(face.polygons.size());
+    if (markers) {
+      out += " " + std::to_string(face.holes.size()) + " " + std::to_string(face.marker);
+    } else if (!face.holes.empty()) {
+      out += " " + std::to_string(face.holes.size());
+    }
+    out += "\n";
+    for (const Polygon3& polygon : face.polygons) {
+      out += std::to_string(polygon.corners.size());
+      for (PointId c : polygon.corners) out += " " + std::to_string(c.value + 1);
+      out += "\n";
+    }
+    for (std::size_t h = 0; h < face.holes.size(); ++h) out += point_text(h + 1, face.holes[h]) + "\n";
+  }
+
+  out += "# part 3: volume holes\n";
+  out += std::to_string(plc.volume_holes.size()) + "\n";
+  for (std::size_t h = 0; h < plc.volume_holes.size(); ++h) {
+    out += point_text(h + 1, plc.volume_holes[h]) + "\n";
+  }
+  // Regions keep only their location here; TetGen's attribute and volume bound fields are
+  // written as 0 and -1 (no bound).
+  out += "# part 4: regions\n";
+  out += std::to_string(plc.regions.size()) + "\n";
+  for (std::size_t r = 0; r < plc.regions.size(); ++r) {
+    out += point_text(r + 1, plc.regions[r]) + " 0 -1\n";
+  }
+  return out;
+}
+
+}  // namespace delfs

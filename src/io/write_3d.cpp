@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Output files of a 3D run (Algorithm 4): TetGen's .node, .edge and .face formats, so
+// that TetGen's tools, meshio and ParaView read them, and NAME.lfs.json with the
+// per-subsegment lengths that Theorems 4 and 5 bound.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "delfs/write.h"
+
+namespace delfs {
+
+namespace {
+
+/// Where a vertex lives, as the .node marker: 0 an input point, 1 inside an input
+/// segment, 2 inside an input face.
+int vertex_marker(const MeshVertex3& v) {
+  switch (v.kind) {
+    case VertexKind3::kInputPoint: return 0;
+    case VertexKind3::kSegmentInterior: return 1;
+    case VertexKind3::kFaceInterior: return 2;
+  }
+  return 0;
+}
+
+const char* step2a_name(Step2aSplit split) {
+  return split == Step2aSplit::kFourths ? "fourths" : "halves";
+}
+
+}  // namespace
+
+std::string node_file_3d(const Plc3& plc, const Estimate3dResult& r, std::size_t count) {
+  const std::size_t n = count == 0 ? r.vertices.size() : std::min(count, r.vertices.size());
+  std::string out = fmt::format("# delfs: {} vertices, input points first ({}), then inserted\n",
+                                n, std::min(r.input_points, n));
+  out += fmt::format("{} 3 0 1\n", n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const MeshVertex3& v = r.vertices[i];
+    out += fmt::format("{} {:.17g} {:.17g} {:.17g} {}\n", i + plc.first_id, v.p.x, v.p.y, v.p.z,
+                       vertex_marker(v));
+  }
+  return out;
+}
+
+std::string edge_file_3d(const Plc3& plc, const std::vector<Subsegment3>& subsegments) {
+  std::string out = fmt::format("{} 1\n", subsegments.size());
+  for (std::size_t i = 0; i < subsegments.size(); ++i) {
+    const Subsegment3& s = subsegments[i];
+    out += fmt::format("{} {} {} {}\n", i + plc.first_id, s.a + plc.first_id, s.b + plc.first_id,
+                       s.segment.value + plc.first_id);
+  }
+  return out;
+}
+
+std::string face_file_3d(const Plc3& plc, const std::vector<FaceTriangle>& triangles) {
+  std::string out = fmt::format("{} 1\n", triangles.size());
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const FaceTriangle& t = triangles[i];
+    out += fmt::format("{} {} {} {} {}\n", i + plc.first_id, t.v[0] + plc.first_id,
+                       t.v[1] + plc.first_id, t.v[2] + plc.first_id, t.face.value + plc.first_id);
+  }
+  return out;
+}
+
+std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInfo& info) {
+  using nlohmann::ordered_json;
+  ordered_json j;
+  j["delfs"] = "0.1.0";
+  j["input"] = info.input;
+  j["dimension"] = 3;
+  j["algorithm"] = "4";
+  j["status"] = run_status_name(r.status);
+  j["partial"] = r.status != RunStatus::kComplete;
+  if (!r.stop_message.empty()) j["stop_message"] = r.stop_message;
+  if (!r.stopped_in_step.empty()) j["stopped_in_step"] = r.stopped_in_step;
+  j["options"] = info.command_line;
+  j["estimate"] =
+      "|s| for every subsegment s of the final mesh; N(q0): distance from input point q0 to "
+      "its nearest neighbour in the final mesh";
+  j["bounds"] = {{"theorem", "Theorems 4 and 5"},
+                 {"lower", "min(fs_1(s)/16, lfs(s)/4) <= |s|"},
+                 {"upper", "|s| <= min(sqrt(2) fs_1(s), 5/3 lfs(s))"}};
+  j["first_id"] = plc.first_id;
+  j["counts"] = {{"input_points", plc.points.size()},
+                 {"input_segments", plc.segments.size()},
+                 {"input_faces", plc.faces.size()},
+                 {"vertices", r.vertices.size()},
+                 {"inserted", r.vertices.size() - std::min(r.input_points, r.vertices.size())},
+                 {"subsegments", r.subsegments.size()},
+                 {"face_triangles", r.face_triangles.size()},
+                 {"unsafe_triangles", r.unsafe_triangles}};
+  double seconds_refine = 0;
+  for (const StepSnapshot& step : r.steps) seconds_refine += step.seconds;
+  j["seconds"] = {{"read", info.seconds_read},
+                  {"validate", info.seconds_validate},
+                  {"refine", seconds_refine}};
+  j["step2a"] = step2a_name(r.step2a);
+  ordered_json steps = ordered_json::array();
+  for (const StepSnapshot& step : r.steps) {
+    steps.push_back({{"step", step.step},
+                     {"vertices", step.vertices},
+                     {"inserted", step.inserted},
+                     {"seconds", step.seconds}});
+  }
+  j["steps"] = std::move(steps);
+  ordered_json points = ordered_json::array();
+  for (std::size_t i = 0; i < r.input_points && i < plc.points.size(); ++i) {
+    ordered_json p;
+    p["id"] = i + plc.first_id;
+    p["x"] = plc.points[i].x;
+    p["y"] = plc.points[i].y;
+    p["z"] = plc.points[i].z;
+    // A run that stopped early may not have measured every point.
+    if (i < r.nearest_distance.size()) {
+      p["estimate"] = r.nearest_distance[i];
+    } else {
+      p["estimate"] = nullptr;
+    }
+    points.push_back(std::move(p));
+  }
+  j["points"] = std::move(points);
+  ordered_json subsegments = ordered_json::array();
+  for (const Subsegment3& s : r.subsegments) {
+    const Point3& a = r.vertices[s.a].p;
+    const Point3& b = r.vertices[s.b].p;
+    const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
+    ordered_json e;
+    e["segment"] = s.segment.value + plc.first_id;
+    e["a"] = s.a + plc.first_id;
+    e["b"] = s.b + plc.first_id;
+    e["length"] = std::sqrt(dx * dx + dy * dy + dz * dz);
+    // An end segment has an input point as an end (Section 5, Step 2a).
+    e["end_segment"] = s.a < r.input_points || s.b < r.input_points;
+    subsegments.push_back(std::move(e));
+  }
+  j["subsegments"] = std::move(subsegments);
+  return j.dump(1) + "\n";
+}
+
+}  // namespace delfs
