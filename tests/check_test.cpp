@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <numbers>
-#include <sstream>
+#include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -287,7 +287,10 @@ struct ExampleShape {
   std::size_t points, segments, faces;
 };
 constexpr ExampleShape kShapes[] = {
-    {"three-squares", 12, 12, 3}, {"pyramid", 5, 8, 5}, {"wheel", 46, 65, 21}, {"nonconvex", 16, 16, 2}};
+    {"three-squares", 12, 12, 3},
+    {"pyramid", 5, 8, 5},
+    {"wheel", 46, 65, 21},
+    {"nonconvex", 16, 16, 2}};
 
 TEST(Examples, NamesAreTheFourExamples) {
   std::vector<std::string> names;
@@ -440,6 +443,22 @@ TEST(Examples, CommittedPolyFilesAreCurrent) {
   }
 }
 
+// Table 1 of the paper: Step 1a adds 202 - 72 = 130 vertices, two on each of 65 segments;
+// our wheel has those 65 segments (its 46 points are Table 1's 72 minus 26 that lie on no
+// segment; see examples.cpp). A vertex budget of 176 lets Step 1a finish and stops 1b.
+TEST(Examples, WheelStep1aAddsTable1sCount) {
+  const Plc3 plc = *paper_example("wheel");
+  Estimate3dOptions options;
+  options.max_vertices = 176;
+  const Result<Estimate3dResult> result = estimate_3d(plc, options);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  ASSERT_GE(result->steps.size(), 2u);
+  EXPECT_EQ(result->steps[0].step, "0");
+  EXPECT_EQ(result->steps[0].vertices, 72u - 26u);
+  EXPECT_EQ(result->steps[1].step, "1a");
+  EXPECT_EQ(result->steps[1].vertices - result->steps[0].vertices, 202u - 72u);
+}
+
 // Theorems 4 and 5 on Algorithm 4's own output for the descriptive example, through both
 // overloads: the result's subsegments, and subsegments recovered from bare vertices.
 TEST(Examples, ThreeSquaresEstimateSatisfiesTheorems4And5) {
@@ -453,9 +472,13 @@ TEST(Examples, ThreeSquaresEstimateSatisfiesTheorems4And5) {
   for (const Subsegment3& s : result->subsegments) subsegments.push_back({s.a, s.b, s.segment});
   const CheckReport3d report = check_3d(plc, vertices, subsegments);
   ASSERT_EQ(report.bounds.size(), 4u);
-  for (const BoundCheck& b : report.bounds) {
-    std::printf("[ bound    ] %s: worst ratio %.4f at subsegment %lld (%s)\n", b.name.c_str(),
-                b.worst_ratio, static_cast<long long>(b.worst_item), b.holds ? "holds" : "FAILS");
+  for (std::size_t i = 0; i < report.bounds.size(); ++i) {
+    // Each lower bound alone is informative: Theorem 4 needs the smaller of the two.
+    const BoundCheck& b = report.bounds[i];
+    const bool informative = i == kLowerFs1 || i == kLowerLfs;
+    std::printf("[ bound    ] %s: worst ratio %.4f at subsegment %lld (%s%s)\n", b.name.c_str(),
+                b.worst_ratio, static_cast<long long>(b.worst_item), b.holds ? "holds" : "fails",
+                informative ? ", informative" : "");
   }
   std::printf("[ bound    ] min(fs_1/16, lfs/4) <= |s|: worst ratio %.4f at subsegment %lld\n",
               report.lower_worst_ratio, static_cast<long long>(report.lower_worst_item));

@@ -155,4 +155,78 @@ TEST(Cli, OutputIsDeterministic) {
   }
 }
 
+TEST(Cli, ExampleThenEstimate3dThenCheck) {
+  const fs::path d = fresh_dir("three_squares");
+  CliRun e = run_delfs("example three-squares -o " + d.string());
+  ASSERT_EQ(e.code, 0) << e.err;
+  ASSERT_TRUE(fs::exists(d / "three-squares.poly"));
+  CliRun r = run_delfs("estimate " + (d / "three-squares.poly").string() + " --snapshots");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("vertices after each step: 0: 12 1a: 36"), std::string::npos) << r.out;
+  for (const char* suffix : {".1.node", ".1.edge", ".1.face", ".lfs.json", ".overview.svg",
+                             ".step-0.svg", ".step-2b.svg", ".face-1.step-0.svg", ".face-3.step-2b.svg",
+                             ".step-1b.node", ".step-1b.edge", ".step-1b.face"}) {
+    EXPECT_TRUE(fs::exists(d / (std::string("three-squares") + suffix))) << suffix;
+  }
+  std::ifstream in(d / "three-squares.lfs.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["dimension"], 3);
+  EXPECT_EQ(j["steps"].size(), 5u);
+  EXPECT_EQ(j["steps"][0]["vertices"], 12);
+  EXPECT_EQ(j["status"], "complete");
+  CliRun c = run_delfs("check " + (d / "three-squares.poly").string() + " " +
+                       (d / "three-squares.1.node").string());
+  EXPECT_EQ(c.code, 0) << c.out << c.err;
+  EXPECT_NE(c.out.find("|s| <= 5/3 lfs"), std::string::npos) << c.out;
+  // The Step 0 snapshot (the input points alone) is no estimate: the check fails.
+  CliRun c0 = run_delfs("check " + (d / "three-squares.poly").string() + " " +
+                        (d / "three-squares.step-0.node").string());
+  EXPECT_EQ(c0.code, 1) << c0.out << c0.err;
+}
+
+TEST(Cli, Estimate3dStepTwoAHalvesIsSmaller) {
+  const fs::path d = fresh_dir("halves");
+  ASSERT_EQ(run_delfs("example pyramid -q -o " + d.string()).code, 0);
+  ASSERT_EQ(run_delfs("estimate -q --no-svg " + (d / "pyramid.poly").string()).code, 0);
+  std::ifstream a(d / "pyramid.lfs.json");
+  const std::size_t fourths = nlohmann::json::parse(a)["counts"]["vertices"];
+  ASSERT_EQ(run_delfs("estimate -q --no-svg --step2a halves " + (d / "pyramid.poly").string()).code, 0);
+  std::ifstream b(d / "pyramid.lfs.json");
+  const std::size_t halves = nlohmann::json::parse(b)["counts"]["vertices"];
+  EXPECT_LT(halves, fourths);
+  EXPECT_EQ(run_delfs("check -q " + (d / "pyramid.poly").string() + " " + (d / "pyramid.1.node").string()).code, 0);
+}
+
+TEST(Cli, RealOffFileAndRejectedOnes) {
+  const fs::path d = fresh_dir("off");
+  CliRun r = run_delfs("estimate -q " + kData + "/3d/cube.off -o " + d.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(run_delfs("check -q " + kData + "/3d/cube.off " + (d / "cube.1.node").string()).code, 0);
+  CliRun bad = run_delfs("estimate " + kData + "/3d/degtri_four.off -o " + d.string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("zero area"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(d / "degtri_four.1.node"));
+  CliRun mpi = run_delfs("estimate " + kData + "/3d/mpi.off -o " + d.string());
+  EXPECT_EQ(mpi.code, 2);
+  EXPECT_NE(mpi.err.find("not planar"), std::string::npos) << mpi.err;
+}
+
+TEST(Cli, Budget3dNamesTheStep) {
+  const fs::path d = fresh_dir("budget3d");
+  ASSERT_EQ(run_delfs("example wheel -q -o " + d.string()).code, 0);
+  CliRun r = run_delfs("estimate --max-vertices 300 " + (d / "wheel.poly").string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("Step 1b"), std::string::npos) << r.err;
+  std::ifstream in(d / "wheel.lfs.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["partial"], true);
+  EXPECT_EQ(j["stopped_in_step"], "1b");
+}
+
+TEST(Cli, UnknownExampleIsRefused) {
+  CliRun r = run_delfs("example teapot");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("three-squares"), std::string::npos) << r.err;
+}
+
 }  // namespace

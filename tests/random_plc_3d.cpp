@@ -52,7 +52,8 @@ Plc3 dihedral(std::mt19937& rng) {
   Plc3Builder b;
   // Two quads sharing the edge (0,0,0)-(L,0,0) at a dihedral angle of 1 to 60 degrees.
   const double len = 0.5 + u(rng), w1 = 0.3 + u(rng), w2 = 0.3 + u(rng);
-  const double theta = (1.0 + 59.0 * std::pow(u(rng), 2)) * kDegree;
+  // Log-uniform in [1, 60] degrees: a quarter of the draws are under 3 degrees.
+  const double theta = std::pow(60.0, u(rng)) * kDegree;
   const auto p0 = b.point(0, 0, 0), p1 = b.point(len, 0, 0);
   const auto a2 = b.point(len, w1, 0), a3 = b.point(0, w1, 0);
   const auto b2 = b.point(len, w2 * std::cos(theta), w2 * std::sin(theta));

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -117,6 +118,326 @@ TEST(Algorithm4, TwoParallelSquares) {
   Worst3 worst;
   expect_theorems(plc, r, worst);
   worst.print("two squares");
+}
+
+TEST(Algorithm4, PaperExamplesFourths) {
+  for (const std::string& name : paper_example_names()) {
+    std::optional<Plc3> plc = paper_example(name);
+    ASSERT_TRUE(plc.has_value()) << name;
+    plc->source = name;
+    ASSERT_FALSE(validate(*plc)) << name;
+    const Estimate3dResult r = run(*plc);
+    std::printf("[ steps    ] %s (fourths):", name.c_str());
+    for (const StepSnapshot& s : r.steps) std::printf(" %s: %zu", s.step.c_str(), s.vertices);
+    std::printf("\n");
+    Worst3 worst;
+    expect_theorems(*plc, r, worst);
+    worst.print(name + ", Step 2a in fourths");
+  }
+}
+
+// The paper reports that splitting into halves in Step 2a also terminates in practice and
+// shrinks the output; its proof of Theorem 5 uses fourths (Lemma 8). We check the same
+// bounds on halves too and keep the test: so far they hold on every example.
+TEST(Algorithm4, PaperExamplesHalves) {
+  for (const std::string& name : paper_example_names()) {
+    std::optional<Plc3> plc = paper_example(name);
+    ASSERT_TRUE(plc.has_value());
+    plc->source = name;
+    const Estimate3dResult fourths = run(*plc), halves = run(*plc, Step2aSplit::kHalves);
+    std::printf("[ steps    ] %s (halves):", name.c_str());
+    for (const StepSnapshot& s : halves.steps) std::printf(" %s: %zu", s.step.c_str(), s.vertices);
+    std::printf("\n");
+    EXPECT_LT(halves.vertices.size(), fourths.vertices.size()) << name;
+    Worst3 worst;
+    expect_theorems(*plc, halves, worst);
+    worst.print(name + ", Step 2a in halves");
+  }
+}
+
+// Regression: the wheel with its gap lowered from 0.08 to 0.065. With Step 2b's segment
+// rule as the paper states it (the ends of s only), Step 2b split the end segment of one
+// spoke's bottom edge at the axis (its lfs, the gap, is under its length) but not its
+// neighbours'; the new non-end piece then had its fs_1 realized by the neighbouring
+// spoke's long end segment, 18 degrees away, with no vertex on it near enough to be seen:
+// |s| = 0.0167 > sqrt(2) fs_1 = sqrt(2) 0.0103 on three subsegments. Lemma 12's proof
+// relies on adjacent end segments having equal lengths; with the spindle in Step 2b's
+// rule (as in Step 1b's) they are split together and the bound holds.
+TEST(Algorithm4, WheelWithLowerGapKeepsTheFs1UpperBound) {
+  std::optional<Plc3> plc = paper_example("wheel");
+  ASSERT_TRUE(plc.has_value());
+  std::size_t moved = 0;
+  for (Point3& p : plc->points) {
+    if (p.z == 0.08) p.z = 0.065, ++moved;
+    if (p.z == 0.88) p.z = 0.865, ++moved;
+  }
+  ASSERT_EQ(moved, 42u);  // the axis ends and both corners of every spoke's outer edge
+  plc->source = "wheel, gap 0.065";
+  ASSERT_FALSE(validate(*plc));
+  Worst3 worst;
+  expect_theorems(*plc, run(*plc), worst);
+  worst.print("wheel, gap 0.065");
+}
+
+// Every real 3D file that is a valid PLC (the two that are not are rejected in
+// validate_test: degtri_four.off has a zero-area face, mpi.off non-planar faces).
+TEST(Algorithm4, TheoremsOnRealFiles) {
+  Worst3 worst;
+  for (const char* name : {"L.smesh", "bar2.poly", "cube.off", "cubes.off", "example.poly",
+                           "schoenhardt.poly", "slit-1.smesh", "spike-1-10.smesh", "step.off",
+                           }) {
+    Result<Plc3> plc = read_plc3(std::string(DELFS_DATA_DIR) + "/3d/" + name);
+    ASSERT_TRUE(plc.ok()) << name;
+    ASSERT_FALSE(validate(*plc)) << name;
+    plc->source = name;
+    const Estimate3dResult r = run(*plc);
+    std::printf("[ steps    ] %s:", name);
+    for (const StepSnapshot& s : r.steps) std::printf(" %s: %zu", s.step.c_str(), s.vertices);
+    std::printf("\n");
+    expect_theorems(*plc, r, worst);
+  }
+  worst.print("Algorithm 4, real files");
+}
+
+// A 1-degree dihedral wedge: Step 2b refines the faces towards the shared edges (a large
+// mesh: about a quarter of a million vertices) and terminates with the bounds.
+TEST(Algorithm4, OneDegreeWedgeRealFile) {
+  Result<Plc3> plc = read_plc3(std::string(DELFS_DATA_DIR) + "/3d/wedge-1.smesh");
+  ASSERT_TRUE(plc.ok());
+  plc->source = "wedge-1.smesh";
+  const Estimate3dResult r = run(*plc);
+  Worst3 worst;
+  expect_theorems(*plc, r, worst);
+  worst.print("wedge-1.smesh");
+}
+
+// Scaling by a power of two changes no predicate and no rounding: the same mesh, every
+// length scaled exactly. Rotations and translations (where rounding keeps the faces
+// exactly planar, so the copy is still a valid PLC) keep the theorems.
+TEST(Algorithm4, TransformedCopies) {
+  Worst3 worst;
+  std::size_t rotated_checked = 0;
+  for (Family3d family : {Family3d::kParallel, Family3d::kNonConvex, Family3d::kFreeSegments}) {
+    for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+      const Plc3 plc = testing::random_plc_3d(family, seed);
+      const Estimate3dResult base = run(plc);
+      const Plc3 scaled = testing::transformed(plc, 0.25, 0, {0, 0, 0});
+      const Estimate3dResult r = run(scaled);
+      ASSERT_EQ(r.vertices.size(), base.vertices.size()) << plc.source;
+      for (std::size_t i = 0; i < r.vertices.size(); ++i) {
+        EXPECT_EQ(r.vertices[i].p.x, 0.25 * base.vertices[i].p.x);
+        EXPECT_EQ(r.vertices[i].p.z, 0.25 * base.vertices[i].p.z);
+      }
+      for (double theta : {0.0, 0.5, 2.0}) {
+        Plc3 copy = testing::transformed(plc, 3.0, theta, {10.5, -2.25, 7});
+        if (validate(copy)) continue;
+        copy.source = plc.source + " transformed";
+        expect_theorems(copy, run(copy), worst);
+        if (theta != 0) ++rotated_checked;
+      }
+    }
+  }
+  EXPECT_GE(rotated_checked, 3u);
+  worst.print("Algorithm 4, transformed copies");
+}
+
+// --- Each step's rule alone, on the meshes of hand-made PLCs. ---
+
+// Runs Steps 1a .. `last` on a fresh mesh.
+struct Stepped {
+  explicit Stepped(const Plc3& plc) : mesh(plc), ctx(mesh, options, result) {}
+  void through(const std::string& last) {
+    const std::pair<const char*, void (*)(refine3d::StepContext&)> steps[] = {
+        {"1a", refine3d::step1a}, {"1b", refine3d::step1b}, {"2a", refine3d::step2a},
+        {"2b", refine3d::step2b}};
+    for (const auto& [name, fn] : steps) {
+      ctx.begin(name);
+      fn(ctx);
+      if (last == name) break;
+    }
+  }
+  Estimate3dOptions options;
+  Estimate3dResult result;
+  refine3d::Mesh3d mesh;
+  refine3d::StepContext ctx;
+};
+
+double length(const refine3d::Mesh3d& mesh, const Sub& s) {
+  return std::sqrt(CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)));
+}
+
+double nearest(const refine3d::Mesh3d& mesh, VertexIndex q) {
+  std::vector<VertexIndex> nb;
+  mesh.neighbours(q, nb);
+  double best = std::numeric_limits<double>::infinity();
+  for (VertexIndex p : nb) best = std::min(best, std::sqrt(CGAL::squared_distance(mesh.point(q), mesh.point(p))));
+  return best;
+}
+
+TEST(Step1a, SplitsEverySegmentAtAThirdOfTheNearestNeighbourDistance) {
+  const Plc3 plc = two_squares(0.05);
+  Stepped run(plc);
+  std::vector<double> n0;
+  for (VertexIndex q = 0; q < plc.points.size(); ++q) n0.push_back(nearest(run.mesh, q));
+  run.through("1a");
+  EXPECT_EQ(run.mesh.vertex_count(), plc.points.size() + 2 * plc.segments.size());
+  for (VertexIndex q = 0; q < plc.points.size(); ++q) {
+    for (SegmentId s : run.mesh.chains().segments_at(q)) {
+      const Sub e = run.mesh.chains().end_sub_at(q, s);
+      EXPECT_NEAR(length(run.mesh, e), n0[q] / 3, 1e-15) << "point " << q;
+    }
+    // Afterwards N(q0) = lfs_0(q0) / 3.
+    EXPECT_NEAR(nearest(run.mesh, q), n0[q] / 3, 1e-15) << "point " << q;
+  }
+}
+
+TEST(Step1b, LongestFirstWithDeterministicTies) {
+  refine3d::LongestFirst order;  // a max-heap comparator: "x before y" is order(y, x)
+  const refine3d::SubEntry longer{4.0, Sub{0, 1, SegmentId{3}}};
+  const refine3d::SubEntry shorter{1.0, Sub{0, 1, SegmentId{0}}};
+  const refine3d::SubEntry tie_low{4.0, Sub{0, 1, SegmentId{2}}};
+  EXPECT_TRUE(order(shorter, longer));
+  EXPECT_FALSE(order(longer, shorter));
+  EXPECT_TRUE(order(longer, tie_low));  // equal length: the lower segment id comes first
+  // Step 1b's output satisfies Lemma 7 on its own: |s| <= sqrt(2) fs_1(s).
+  const Plc3 plc = testing::random_plc_3d(Family3d::kNonConvex, 3);
+  Stepped run(plc);
+  run.through("1b");
+  Oracle oracle(plc);
+  for (const Subsegment3& s : run.mesh.subsegments()) {
+    const CPoint3 &a = run.mesh.point(s.a), &b = run.mesh.point(s.b);
+    const bool end = s.a < plc.points.size() || s.b < plc.points.size();
+    const double fs1 = oracle.fs_1({a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}, end).value;
+    EXPECT_LE(length(run.mesh, Sub{s.a, s.b, s.segment}), kUpperFs1 * fs1 * (1 + kCheckSlack));
+    // Lemma 6: |s| >= fs_1 / 4 throughout Step 1b.
+    EXPECT_GE(length(run.mesh, Sub{s.a, s.b, s.segment}), fs1 / 4 * (1 - kCheckSlack));
+  }
+}
+
+TEST(Step2a, SplitsEverySubsegmentIntoFourthsOrHalves) {
+  const Plc3 plc = two_squares(0.05);
+  for (Step2aSplit split : {Step2aSplit::kFourths, Step2aSplit::kHalves}) {
+    Stepped one(plc), two(plc);
+    two.options.step2a = split;
+    one.through("1b");
+    two.through("2a");
+    const std::size_t k = split == Step2aSplit::kFourths ? 4 : 2;
+    EXPECT_EQ(two.mesh.subsegments().size(), k * one.mesh.subsegments().size());
+  }
+}
+
+TEST(Witness, FromLabels) {
+  // Square A (points 0-3, segments 0-3 in order) and square B above it (points 4-7).
+  const Plc3 plc = two_squares(0.05);
+  Stepped run(plc);
+  run.through("2a");
+  const refine3d::Mesh3d& mesh = run.mesh;
+  const Sub end_at_0 = mesh.chains().end_sub_at(0, SegmentId{0});  // on segment 0 = (0, 1)
+  // Input points: a witness for both unless an end of s (1-fs) or of S (lfs).
+  EXPECT_FALSE(refine3d::is_1fs_witness(mesh, 0, end_at_0));
+  EXPECT_TRUE(refine3d::is_1fs_witness(mesh, 2, end_at_0));
+  EXPECT_FALSE(refine3d::is_lfs_witness(mesh, 1, end_at_0));  // an end of S, not of s
+  EXPECT_TRUE(refine3d::is_1fs_witness(mesh, 1, end_at_0));
+  // A vertex inside segment 3 = (3, 0), which holds point 0, an end of s.
+  const Sub on_3 = mesh.chains().end_sub_at(3, SegmentId{3});
+  const VertexIndex inside_3 = on_3.b == 3 ? on_3.a : on_3.b;
+  ASSERT_FALSE(mesh.is_input_point(inside_3));
+  EXPECT_FALSE(refine3d::is_1fs_witness(mesh, inside_3, end_at_0));
+  EXPECT_FALSE(refine3d::is_lfs_witness(mesh, inside_3, end_at_0));
+  // ... but it is a 1-fs witness for a piece of segment 0 away from point 0.
+  const Sub middle{end_at_0.b, mesh.chains().successor(end_at_0.b, SegmentId{0}), SegmentId{0}};
+  EXPECT_TRUE(refine3d::is_1fs_witness(mesh, inside_3, middle));
+  EXPECT_FALSE(refine3d::is_lfs_witness(mesh, inside_3, middle));  // segments 0, 3 share point 0
+  // Vertices of square B: disjoint from every feature of A.
+  const Sub on_b = mesh.chains().end_sub_at(4, SegmentId{4});
+  const VertexIndex inside_b = on_b.b == 4 ? on_b.a : on_b.b;
+  EXPECT_TRUE(refine3d::is_1fs_witness(mesh, inside_b, end_at_0));
+  EXPECT_TRUE(refine3d::is_lfs_witness(mesh, inside_b, end_at_0));
+  EXPECT_TRUE(mesh.on_face(inside_b, FaceId{1}));
+  EXPECT_FALSE(mesh.on_face(inside_b, FaceId{0}));
+  EXPECT_TRUE(mesh.on_face(0, FaceId{0}));
+}
+
+TEST(Step2b, FaceVerticesAreLfsWitnessesOnlyForSegmentsOffTheirFace) {
+  const Plc3 plc = two_squares(0.05);
+  Stepped run(plc);
+  run.through("2b");
+  const refine3d::Mesh3d& mesh = run.mesh;
+  std::size_t face_vertices = 0;
+  const Sub on_a = mesh.chains().end_sub_at(0, SegmentId{0});
+  for (VertexIndex v = 0; v < mesh.vertex_count(); ++v) {
+    if (mesh.kind(v) != VertexKind3::kFaceInterior) continue;
+    ++face_vertices;
+    EXPECT_FALSE(refine3d::is_1fs_witness(mesh, v, on_a));  // faces have dimension 2
+    EXPECT_EQ(refine3d::is_lfs_witness(mesh, v, on_a), mesh.feature(v) == 1);
+  }
+  EXPECT_GT(face_vertices, 0u);  // Step 2b realized the gap between the squares
+}
+
+// The safety rule: a circumcentre outside the face, or one near a subsegment end of the face
+// that would be its Delaunay neighbour, is not inserted; one deep inside is.
+TEST(Step2b, SafetyRule) {
+  const Plc3 plc = two_squares(0.05);
+  Stepped run(plc);
+  run.through("2a");
+  const refine3d::Mesh3d& mesh = run.mesh;
+  double longest = 0;
+  for (const Subsegment3& s : mesh.subsegments()) longest = std::max(longest, length(mesh, Sub{s.a, s.b, s.segment}));
+  std::vector<VertexIndex> scratch;
+  std::size_t safe = 0, unsafe_outside = 0, checked_inner = 0;
+  const refine3d::FaceMesh& fm = mesh.face_mesh(FaceId{0});
+  for (auto t = fm.cdt().finite_faces_begin(); t != fm.cdt().finite_faces_end(); ++t) {
+    if (!refine3d::FaceMesh::inside(t)) continue;
+    const CPoint3 c = CGAL::circumcenter(mesh.point(t->vertex(0)->info()), mesh.point(t->vertex(1)->info()),
+                                         mesh.point(t->vertex(2)->info()));
+    refine3d::Location3 where;
+    CPoint2 plane;
+    refine3d::FaceMesh::FaceHandle in;
+    const bool ok = refine3d::step2b_triangle_safe(mesh, FaceId{0}, t, c, where, plane, in, scratch);
+    // Face 0 is [0,1]^2 at z = 0.
+    const bool outside = c.x() < 0 || c.x() > 1 || c.y() < 0 || c.y() > 1;
+    if (outside) {
+      EXPECT_FALSE(ok);
+      ++unsafe_outside;
+    }
+    const double margin = std::min({c.x(), 1 - c.x(), c.y(), 1 - c.y()});
+    if (!outside && margin > 2 * longest) {
+      ++checked_inner;
+      EXPECT_TRUE(ok) << c;  // no subsegment end of the face within |s| of it
+    }
+    if (ok) {
+      ++safe;
+      // A safe circumcentre has no future neighbour q ending a subsegment s of face 0 with
+      // |c - q| < |s|: checked here against every subsegment of the face (no locality).
+      mesh.future_neighbours(c, where, scratch);
+      for (VertexIndex q : scratch) {
+        mesh.chains().for_each_incident_sub(q, [&](const Sub& s) {
+          if (s.segment.value < 4) EXPECT_FALSE(closer_than(c, mesh.point(q), mesh.point(s.a), mesh.point(s.b)));
+        });
+      }
+    }
+  }
+  EXPECT_GT(safe, 0u);
+  EXPECT_GT(checked_inner + unsafe_outside, 0u);
+}
+
+TEST(Algorithm4, DeterministicAndBudgeted) {
+  const Plc3 plc = testing::random_plc_3d(Family3d::kHoles, 2);
+  const Estimate3dResult a = run(plc), b = run(plc);
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) {
+    EXPECT_EQ(a.vertices[i].p.x, b.vertices[i].p.x);
+    EXPECT_EQ(a.vertices[i].p.y, b.vertices[i].p.y);
+    EXPECT_EQ(a.vertices[i].p.z, b.vertices[i].p.z);
+  }
+  Estimate3dOptions options;
+  options.max_vertices = a.steps[2].vertices + 5;  // stops inside Step 2a
+  Result<Estimate3dResult> r = estimate_3d(plc, options);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->status, RunStatus::kVertexBudget);
+  EXPECT_EQ(r->stopped_in_step, "2a");
+  EXPECT_EQ(r->vertices.size(), options.max_vertices);
+  EXPECT_NE(r->stop_message.find("Step 2a"), std::string::npos);
 }
 
 class RandomPlc3 : public ::testing::TestWithParam<Family3d> {};

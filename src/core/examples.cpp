@@ -22,27 +22,30 @@
 //   that "the algorithm still terminates even in the presence of acute angles in the
 //   input".
 //     square [-1, 1]^2 at z = 0
-//     axis   (0, 0, g) to (0, 0, g + h), with g = kWheelGap, h = kWheelHeight
+//     axis   (0, 0, g) to (0, 0, g + h), with g = 0.08 and h = 0.8
 //     spoke k (k = 0..19): the rectangle with corners (0, 0, g), (0, 0, g + h),
 //            (r cos t, r sin t, g + h), (r cos t, r sin t, g), t = k * 18 degrees,
-//            r = kWheelRadius
-//   So the wheel lies flat above the square with its axis vertical; each spoke stands in a
+//            r = 0.8 (kWheelGap, kWheelHeight, kWheelRadius below)
+//   So the wheel is centred above the square with its axis vertical; each spoke stands in a
 //   vertical half-plane through the axis, its inner edge is the axis (the centre of the
 //   wheel, at the bottom when the spoke is drawn with its radial direction up) and the
 //   square lies below it along the axis (to the left in that drawing). Adjacent spokes
-//   meet along the axis at 18-degree dihedral angles: the acute input angles. Spokes
-//   k and k + 10 are made exactly opposite (coordinates negated), so they lie in one plane.
+//   meet along the axis at 18-degree dihedral angles: the acute input angles. The spokes are
+//   placed with exact quarter turns, so spokes k and k + 10 lie exactly in one plane.
 //   42 + 4 = 46 points, 61 + 4 = 65 segments, 21 faces.
 //   Table 1 (72, 202, 518, 2051, 11351 vertices after Steps 0, 1a, 1b, 2a, 2b) fits this
-//   wheel's combinatorics but not its point count: Step 1a splits every segment once near
-//   each end, so 202 - 72 = 130 says 65 segments, which is exactly the shared-axis wheel
-//   plus the square (20 spokes with 3 edges of their own and the axis); Step 2a splits each
-//   of the 65 + (518 - 72) = 511 subsegments into fourths, 3 * 511 = 2051 - 518, which
-//   agrees again. The 72 - 46 = 26 further points lie on no segment; we take them to be
-//   the paper's implementation's (for instance a bounding lattice of the Delaunay
-//   tetrahedralization) and do not model them, so this wheel is expected to give 46 and
-//   176 = 46 + 2 * 65 after Steps 0 and 1a, and counts of the same size as Table 1's
-//   minus 26 after the later steps, which depend on coordinates the paper does not give.
+//   wheel's combinatorics but not its point count. Step 1a splits every segment once near
+//   each end, so 202 - 72 = 130 says 65 segments: exactly the shared-axis wheel plus the
+//   square (20 spokes with 3 edges of their own, and the axis). Step 2a splits each of the
+//   65 + (518 - 72) = 511 subsegments into fourths, and 3 * 511 = 2051 - 518 agrees again.
+//   The other 72 - 46 = 26 points then lie on no segment; we take them to belong to the
+//   paper's implementation (a bounding lattice of its Delaunay tetrahedralization, say)
+//   and do not model them. So this wheel gives 46 and 176 = 46 + 2 * 65 after Steps 0 and
+//   1a whatever its sizes, and Table 1's later counts minus 26 (492, 2025, 11325) are what
+//   Steps 1b, 2a and 2b can be compared with. The sizes are ours: square spokes
+//   (h = r = 0.8), because thin ones refine far more in Step 1b than Table 1 shows
+//   (h = 0.2 gave 745 after Step 1b), and a gap g = 0.08, 4% of the square's side. When
+//   they were chosen, delfs gave 46, 176, 504, 2073, 10319 after the five steps.
 //
 // nonconvex (Example 3, Figures 28-29): "a PLC containing two non-convex faces".
 //     face A, at z = 0: the U with outline [0, 3] x [0, 2] minus the notch [1, 2] x [1, 2]
@@ -68,8 +71,8 @@
 namespace delfs {
 namespace {
 
-constexpr double kWheelGap = 0.05;     // height of the wheel above the square (2.5% of 2)
-constexpr double kWheelHeight = 0.2;   // extent of a spoke along the axis
+constexpr double kWheelGap = 0.08;     // height of the wheel above the square (4% of 2)
+constexpr double kWheelHeight = 0.8;   // extent of a spoke along the axis
 constexpr double kWheelRadius = 0.8;   // extent of a spoke from the axis
 constexpr int kWheelSpokes = 20;
 
@@ -80,7 +83,9 @@ class Builder {
     plc_.points.push_back({x, y, z});
     return static_cast<std::uint32_t>(plc_.points.size() - 1);
   }
-  void face(std::initializer_list<std::uint32_t> corners) { face(std::vector<std::uint32_t>(corners)); }
+  void face(std::initializer_list<std::uint32_t> corners) {
+    face(std::vector<std::uint32_t>(corners));
+  }
   void face(const std::vector<std::uint32_t>& corners) {
     Polygon3 polygon;
     for (std::uint32_t c : corners) polygon.corners.push_back(PointId{c});
@@ -129,16 +134,19 @@ Plc3 wheel() {
   horizontal_rectangle(b, -1, 1, -1, 1, 0);
   const double bottom = kWheelGap, top = kWheelGap + kWheelHeight;
   const std::uint32_t axis_bottom = b.point(0, 0, bottom), axis_top = b.point(0, 0, top);
-  // Outer corners of spoke k; the second half negates the first, so that opposite spokes
-  // are exactly coplanar instead of almost.
-  constexpr int kHalf = kWheelSpokes / 2;
+  // Outer corners of spoke k. Only the first quarter comes from cos and sin; the others
+  // are it turned by exact quarter turns, (x, y) -> (-y, x), so that the wheel's symmetry
+  // is exact: opposite spokes are exactly coplanar, and spoke 5 is exactly on the y axis.
+  constexpr int kQuarter = kWheelSpokes / 4;
   double cx[kWheelSpokes], cy[kWheelSpokes];
-  for (int k = 0; k < kHalf; ++k) {
+  for (int k = 0; k < kQuarter; ++k) {
     const double t = 2 * std::numbers::pi * k / kWheelSpokes;
     cx[k] = kWheelRadius * std::cos(t);
     cy[k] = kWheelRadius * std::sin(t);
-    cx[k + kHalf] = -cx[k];
-    cy[k + kHalf] = -cy[k];
+  }
+  for (int k = kQuarter; k < kWheelSpokes; ++k) {
+    cx[k] = 0.0 - cy[k - kQuarter];  // not -y, which would write 0 as -0
+    cy[k] = cx[k - kQuarter];
   }
   for (int k = 0; k < kWheelSpokes; ++k) {
     const std::uint32_t outer_top = b.point(cx[k], cy[k], top);
@@ -215,7 +223,9 @@ std::string tetgen_poly_text(const Plc3& plc, const std::string& title) {
 
   out += "# part 1: points (1-based)\n";
   out += std::to_string(plc.points.size()) + " 3 0 0\n";
-  for (std::size_t i = 0; i < plc.points.size(); ++i) out += point_text(i + 1, plc.points[i]) + "\n";
+  for (std::size_t i = 0; i < plc.points.size(); ++i) {
+    out += point_text(i + 1, plc.points[i]) + "\n";
+  }
 
   bool markers = false;
   for (const Face3& face : plc.faces) markers = markers || face.marker != 0;
@@ -234,7 +244,9 @@ std::string tetgen_poly_text(const Plc3& plc, const std::string& title) {
       for (PointId c : polygon.corners) out += " " + std::to_string(c.value + 1);
       out += "\n";
     }
-    for (std::size_t h = 0; h < face.holes.size(); ++h) out += point_text(h + 1, face.holes[h]) + "\n";
+    for (std::size_t h = 0; h < face.holes.size(); ++h) {
+      out += point_text(h + 1, face.holes[h]) + "\n";
+    }
   }
 
   out += "# part 3: volume holes\n";

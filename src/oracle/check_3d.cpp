@@ -143,7 +143,8 @@ CheckReport3d check_3d(const Plc3& plc, const std::vector<Point3>& vertices, std
         // compared with a computed length; both are squared the same way.
         const double squared_distance =
             CGAL::squared_distance(to_cgal(vertices[v]), Kernel::Segment_3(a, b));
-        const double allowed = kOnSegmentTolerance * kOnSegmentTolerance * CGAL::squared_distance(a, b);
+        const double allowed =
+            kOnSegmentTolerance * kOnSegmentTolerance * CGAL::squared_distance(a, b);
         if (squared_distance <= allowed) on_segment.emplace_back(v, s);
       });
   std::sort(on_segment.begin(), on_segment.end());

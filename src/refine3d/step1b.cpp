@@ -46,18 +46,8 @@ void step1b(StepContext& ctx) {
   auto offer_new_neighbour = [&](VertexIndex v, VertexIndex m) {
     const CPoint3& pv = mesh.point(v);
     const CPoint3& pm = mesh.point(m);
-    auto test = [&](const Sub& s) {
+    for_each_spindle_reaching(mesh, v, [&](const Sub& s) {
       if (closer_than(pv, pm, mesh.point(s.a), mesh.point(s.b)) && is_1fs_witness(mesh, m, s)) push(s);
-    };
-    chains.for_each_incident_sub(v, [&](const Sub& t) {
-      test(t);  // v is an end of t, and t is in Spind(t)
-      for (VertexIndex q0 : {t.a, t.b}) {
-        if (!mesh.is_input_point(q0)) continue;
-        // t is in the spindle of every end segment at q0.
-        chains.for_each_incident_sub(q0, [&](const Sub& e) {
-          if (!(e == t)) test(e);
-        });
-      }
     });
   };
   for (std::uint32_t s = 0; s < mesh.plc().segments.size(); ++s) {

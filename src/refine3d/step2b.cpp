@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Step 2b (Section 5): estimate lfs on all segments. Face triangles first (any order; we
 // take them first in, first out), then segments, longest first.
-// - A segment s is unacceptable when an end q has a Delaunay neighbour p with
-//   |q - p| < |s| that is an lfs witness or a 1-fs witness for s; split at its midpoint.
+// - A segment s is unacceptable when an end q of a segment in Spind(s) has a Delaunay
+//   neighbour p with |q - p| < |s| that is an lfs witness or a 1-fs witness for s (the
+//   paper says an end of s; see steps.h for why the spindle); split at its midpoint.
 // - A triangle t of face f is unacceptable when a vertex q of t has a Delaunay neighbour p
 //   not on f with |p - q| < 2 R_t; split at its circumcentre c unless that is unsafe: c
 //   would have a Delaunay neighbour q that is an end of a subsegment s of f with
@@ -21,16 +22,21 @@ namespace delfs::refine3d {
 bool step2b_segment_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch) {
   const CPoint3& a = mesh.point(s.a);
   const CPoint3& b = mesh.point(s.b);
-  for (VertexIndex q : {s.a, s.b}) {
-    mesh.neighbours(q, scratch);
-    for (VertexIndex p : scratch) {
-      if (closer_than(mesh.point(q), mesh.point(p), a, b) &&
-          (is_lfs_witness(mesh, p, s) || is_1fs_witness(mesh, p, s))) {
-        return true;
+  bool found = false;
+  for_each_in_spindle(mesh, s, [&](const Sub& member) {
+    for (VertexIndex q : {member.a, member.b}) {
+      if (found) return;
+      mesh.neighbours(q, scratch);
+      for (VertexIndex p : scratch) {
+        if (closer_than(mesh.point(q), mesh.point(p), a, b) &&
+            (is_lfs_witness(mesh, p, s) || is_1fs_witness(mesh, p, s))) {
+          found = true;
+          return;
+        }
       }
     }
-  }
-  return false;
+  });
+  return found;
 }
 
 bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array<VertexIndex, 3>& t,
@@ -139,6 +145,12 @@ void step2b(StepContext& ctx) {
   auto after_insert = [&](VertexIndex m) {
     ctx.inserted(segments.size() + triangles.size());
     mesh.chains().for_each_incident_sub(m, offer_segment);
+    // A split end segment at q0 changes the spindle of every end segment at q0.
+    mesh.chains().for_each_incident_sub(m, [&](const Sub& half) {
+      for (VertexIndex q0 : {half.a, half.b}) {
+        if (mesh.is_input_point(q0)) mesh.chains().for_each_incident_sub(q0, offer_segment);
+      }
+    });
     for (const auto& [f, h] : mesh.face_handles(m)) {
       mesh.face_mesh(f).for_each_inside_triangle_at(h, [&](FaceMesh::FaceHandle t) { offer_triangle(f, t); });
     }
@@ -146,7 +158,7 @@ void step2b(StepContext& ctx) {
     mesh.neighbours(m, near);
     for (VertexIndex v : near) {
       const CPoint3& pv = mesh.point(v);
-      mesh.chains().for_each_incident_sub(v, [&](const Sub& s) {
+      for_each_spindle_reaching(mesh, v, [&](const Sub& s) {
         if (closer_than(pv, pm, mesh.point(s.a), mesh.point(s.b)) &&
             (is_lfs_witness(mesh, m, s) || is_1fs_witness(mesh, m, s))) {
           push_segment(s);

@@ -62,6 +62,23 @@ void for_each_in_spindle(const Mesh3d& mesh, const Sub& s, F&& f) {
   }
 }
 
+/// Calls f(Sub) for every subsegment s such that v is an end of a member of Spind(s):
+/// the subsegments at v, and, for each of those that is an end segment at an input point
+/// q0, every end subsegment at q0. These are the subsegments whose spindle rule can see a
+/// new Delaunay neighbour of v. A subsegment may be reported more than once.
+template <class F>
+void for_each_spindle_reaching(const Mesh3d& mesh, VertexIndex v, F&& f) {
+  mesh.chains().for_each_incident_sub(v, [&](const Sub& t) {
+    f(t);
+    for (VertexIndex q0 : {t.a, t.b}) {
+      if (!mesh.is_input_point(q0)) continue;
+      mesh.chains().for_each_incident_sub(q0, [&](const Sub& e) {
+        if (!(e == t)) f(e);
+      });
+    }
+  });
+}
+
 /// Step 1a's split point on the segment from input point q0 towards its other end `far`:
 /// at distance N(q0)/3 from q0.
 CPoint3 step1a_point(const CPoint3& q0, const CPoint3& far, double n_q0);
@@ -70,8 +87,11 @@ CPoint3 step1a_point(const CPoint3& q0, const CPoint3& far, double n_q0);
 /// |q - p| < |s| that is a 1-fs witness for s.
 bool step1b_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch);
 
-/// Step 2b, segments: an end q of s has a Delaunay neighbour p with |q - p| < |s| that
-/// is an lfs witness or a 1-fs witness for s.
+/// Step 2b, segments: an end q of a segment in Spind(s) has a Delaunay neighbour p with
+/// |q - p| < |s| that is an lfs witness or a 1-fs witness for s. The paper states this
+/// rule with the ends of s alone; we use the spindle as in Step 1b, so that the end
+/// segments at an input point are split together and keep equal lengths, which the proof
+/// of Lemma 12 relies on (README, "Notes on the algorithm").
 bool step2b_segment_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch);
 
 /// Step 2b, triangles: a vertex q of t (in face f) has a Delaunay neighbour p not on f with
