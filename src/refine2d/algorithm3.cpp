@@ -6,15 +6,9 @@ namespace delfs::refine2d {
 
 bool is_1fs_witness(const Mesh2d& mesh, VertexIndex p, const Sub& s) {
   if (mesh.is_input_point(p)) return p != s.a && p != s.b;
-  // p inside input segment S': a witness iff S' is not s's own segment and holds no end
-  // of s. Only an input-point end of s can lie on another segment (valid PLC).
   const SegmentId other{mesh.feature(p)};
-  if (other == s.segment) return false;
-  const Segment& seg = mesh.plc().segments[other.value];
-  for (VertexIndex q : {s.a, s.b}) {
-    if (mesh.is_input_point(q) && (seg.a.value == q || seg.b.value == q)) return false;
-  }
-  return true;
+  return segment_point_is_1fs_witness(other, mesh.plc().segments[other.value], s,
+                                      mesh.input_point_count());
 }
 
 bool longer_than_twice_spindle_min(const Mesh2d& mesh, const Sub& s) {

@@ -37,21 +37,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Queue entry. Priority (a fixed rule, ALGORITHMS.md §5.5): longer first, then lower
-// segment id, then lower end indices. The length is only used to order, never to decide.
-struct Entry {
-  double squared_length;
-  Sub sub;
-};
-struct EntryOrder {
-  bool operator()(const Entry& x, const Entry& y) const {
-    if (x.squared_length != y.squared_length) return x.squared_length < y.squared_length;
-    if (x.sub.segment != y.sub.segment) return y.sub.segment < x.sub.segment;
-    if (x.sub.a != y.sub.a) return y.sub.a < x.sub.a;
-    return y.sub.b < x.sub.b;
-  }
-};
-
 // Angular order of directions from q (exact): upper half-plane first, then by orientation.
 bool direction_before(const CPoint2& q, const CPoint2& a, const CPoint2& b) {
   auto lower = [&](const CPoint2& p) {
@@ -141,10 +126,10 @@ Result<Estimate2dResult> estimate_2d(const Plc2& plc, const Estimate2dOptions& o
   }
 
   const auto t1 = Clock::now();
-  std::priority_queue<Entry, std::vector<Entry>, EntryOrder> queue;
+  std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> queue;
   auto offer = [&](const Sub& s) {
     if (mesh.alive(s) && rule->is_unacceptable(mesh, s)) {
-      queue.push(Entry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
+      queue.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
     }
   };
   // Queue all unacceptable simplices (each input segment is one subsegment now).
@@ -154,7 +139,7 @@ Result<Estimate2dResult> estimate_2d(const Plc2& plc, const Estimate2dOptions& o
   const std::function<void(const Sub&)> offer_fn = offer;
   std::size_t iterations = 0;
   while (!queue.empty()) {
-    const Entry e = queue.top();
+    const SubEntry e = queue.top();
     queue.pop();
     // The popped subsegment may be gone (split) or fixed since it was queued.
     if (!mesh.alive(e.sub) || !rule->is_unacceptable(mesh, e.sub)) continue;

@@ -178,8 +178,8 @@ void FaceMesh::update_status_around(VertexHandle m, const Sides& sides) {
   if (!all_known) mark_by_flood_fill();
 }
 
-FaceMesh::FaceHandle FaceMesh::locate_visible(const CPoint2& c, FaceHandle from) const {
-  if (cdt_.is_infinite(from)) return FaceHandle();
+FaceMesh::Spot FaceMesh::locate_visible(const CPoint2& c, FaceHandle from) const {
+  if (cdt_.is_infinite(from)) return {};
   const CPoint2& p0 = from->vertex(0)->point();
   const CPoint2& p1 = from->vertex(1)->point();
   const CPoint2& p2 = from->vertex(2)->point();
@@ -187,41 +187,49 @@ FaceMesh::FaceHandle FaceMesh::locate_visible(const CPoint2& c, FaceHandle from)
   for (int i = 0; i < 3; ++i) {
     if (CGAL::orientation(from->vertex(FaceCdt2::ccw(i))->point(),
                           from->vertex(FaceCdt2::cw(i))->point(), g) != CGAL::LEFT_TURN) {
-      return FaceHandle();  // a sliver whose rounded centroid is not inside it
+      return {};  // a sliver whose rounded centroid is not inside it
     }
   }
   FaceHandle cur = from;
   for (std::size_t steps = 0; steps <= cdt_.number_of_faces(); ++steps) {
-    int exit = -1;
-    bool on_boundary = false;
+    int exit = -1, on_edge = -1, on_count = 0;
     for (int i = 0; i < 3; ++i) {
       const CPoint2& p = cur->vertex(FaceCdt2::ccw(i))->point();
       const CPoint2& q = cur->vertex(FaceCdt2::cw(i))->point();
       const CGAL::Orientation side = CGAL::orientation(p, q, c);
-      if (side == CGAL::COLLINEAR) on_boundary = true;
+      if (side == CGAL::COLLINEAR) {
+        on_edge = i;
+        ++on_count;
+      }
       if (side != CGAL::RIGHT_TURN) continue;
       const CGAL::Orientation op = CGAL::orientation(g, c, p), oq = CGAL::orientation(g, c, q);
-      if (op == CGAL::COLLINEAR || oq == CGAL::COLLINEAR) return FaceHandle();  // through a vertex
+      if (op == CGAL::COLLINEAR || oq == CGAL::COLLINEAR) return {};  // through a vertex
       if (op != oq) exit = i;
     }
     if (exit < 0) {
-      // c is in the closed triangle; on its boundary it is not strictly inside anything.
-      if (on_boundary || !cur->info().inside) return FaceHandle();
-      return cur;
+      // c is in the closed triangle: inside it, on one of its edges, or on a vertex.
+      if (!cur->info().inside || on_count > 1) return {};
+      if (on_count == 1) {
+        if (cur->is_constrained(on_edge)) return {};  // on a constraint
+        return {cur, on_edge};
+      }
+      return {cur, -1};
     }
-    if (cur->is_constrained(exit)) return FaceHandle();  // across a constraint: unsafe
+    if (cur->is_constrained(exit)) return {};  // across a constraint: unsafe
     cur = cur->neighbor(exit);
-    if (cdt_.is_infinite(cur)) return FaceHandle();
+    if (cdt_.is_infinite(cur)) return {};
   }
-  return FaceHandle();
+  return {};
 }
 
-FaceMesh::VertexHandle FaceMesh::insert_in_triangle(VertexIndex m, const CPoint2& c,
-                                                    FaceHandle in) {
-  const bool inside = in->info().inside;
-  const VertexHandle vm = cdt_.insert(c, FaceCdt2::FACE, in, 0);
+FaceMesh::VertexHandle FaceMesh::insert_at(VertexIndex m, const CPoint2& c, const Spot& spot) {
+  // c lies strictly inside a region bounded by constraints (in a triangle, or on an
+  // unconstrained edge between two triangles of the same region): all its new triangles
+  // are in that region.
+  const bool inside = spot.face->info().inside;
+  const VertexHandle vm = spot.edge < 0 ? cdt_.insert(c, FaceCdt2::FACE, spot.face, 0)
+                                        : cdt_.insert(c, FaceCdt2::EDGE, spot.face, spot.edge);
   vm->info() = m;
-  // m is strictly inside a region bounded by constraints: all its triangles are in it.
   auto t = cdt_.incident_faces(vm), done = t;
   do t->info().inside = inside && !cdt_.is_infinite(t); while (++t != done);
   return vm;

@@ -58,14 +58,23 @@ class FaceMesh {
   VertexHandle insert_on_constraint(VertexIndex m, const CPoint3& p, VertexHandle va,
                                     VertexHandle vb);
 
-  /// Where a candidate point (a circumcentre) falls, walking straight from triangle
-  /// `from`: the triangle holding it, or a null handle when the walk leaves the face,
-  /// crosses a constraint, or meets a vertex or an edge exactly (ALGORITHMS.md §5.2).
-  FaceHandle locate_visible(const CPoint2& c, FaceHandle from) const;
+  /// Where a candidate point falls: inside `face`, or on its unconstrained edge `edge`.
+  struct Spot {
+    FaceHandle face;
+    int edge = -1;  ///< 0..2 when the point is on that edge of `face`
+    explicit operator bool() const { return face != FaceHandle(); }
+  };
 
-  /// Inserts vertex m (at plane point c) inside triangle `in` (from
-  /// locate_visible); the new triangles inherit `in`'s status.
-  VertexHandle insert_in_triangle(VertexIndex m, const CPoint2& c, FaceHandle in);
+  /// Where a candidate point (a circumcentre) falls, walking straight from triangle
+  /// `from`'s centroid: the triangle holding it (or the unconstrained edge it is on), or a
+  /// null spot when the walk leaves the face, crosses or meets a constraint, or meets a
+  /// vertex (ALGORITHMS.md §5.2). A constrained Delaunay triangle sees no vertex inside its
+  /// circumcircle, so a walk to its circumcentre meets a vertex only behind a constraint.
+  Spot locate_visible(const CPoint2& c, FaceHandle from) const;
+
+  /// Inserts vertex m at plane point c at `spot` (from locate_visible, inside the face);
+  /// the new triangles inherit the status of the triangle(s) it falls in.
+  VertexHandle insert_at(VertexIndex m, const CPoint2& c, const Spot& spot);
 
   /// Is this finite triangle inside the face?
   static bool inside(FaceHandle t) { return t->info().inside; }

@@ -117,7 +117,7 @@ VertexIndex Mesh3d::insert_on_segment(const Sub& s, const CPoint3& p) {
 }
 
 VertexIndex Mesh3d::insert_in_face(FaceId f, const CPoint3& p, const Location3& where,
-                                   const CPoint2& c, FaceMesh::FaceHandle in) {
+                                   const CPoint2& c, const FaceMesh::Spot& spot) {
   DELFS_ASSERT(where.type != Delaunay3::VERTEX);
   const VertexIndex m = static_cast<VertexIndex>(records_.size());
   Record r;
@@ -126,7 +126,7 @@ VertexIndex Mesh3d::insert_in_face(FaceId f, const CPoint3& p, const Location3& 
   r.feature = f.value;
   r.handle = dt_.insert(p, where.type, where.cell, where.li, where.lj);
   r.handle->info() = m;
-  r.faces.emplace_back(f, faces_[f.value]->insert_in_triangle(m, c, in));
+  r.faces.emplace_back(f, faces_[f.value]->insert_at(m, c, spot));
   records_.push_back(std::move(r));
   chains_.add_off_segment_vertex();
   return m;

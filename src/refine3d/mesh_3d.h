@@ -78,9 +78,9 @@ class Mesh3d {
   /// vertices of its conflict zone), without inserting it (ALGORITHMS.md §5.3).
   void future_neighbours(const CPoint3& p, const Location3& where, std::vector<VertexIndex>& out) const;
   /// Inserts a new vertex at p inside face f: in the 3D mesh at `where`, and in f's mesh
-  /// inside triangle `in` at plane point c.
+  /// at plane point c, at `spot`.
   VertexIndex insert_in_face(FaceId f, const CPoint3& p, const Location3& where, const CPoint2& c,
-                             FaceMesh::FaceHandle in);
+                             const FaceMesh::Spot& spot);
 
   /// N(q0) for every input point, and the final lists.
   void export_result(Estimate3dResult& out, bool tetrahedra) const;

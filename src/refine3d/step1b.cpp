@@ -10,22 +10,7 @@
 namespace delfs::refine3d {
 
 bool step1b_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch) {
-  const CPoint3& a = mesh.point(s.a);
-  const CPoint3& b = mesh.point(s.b);
-  bool found = false;
-  for_each_in_spindle(mesh, s, [&](const Sub& member) {
-    for (VertexIndex q : {member.a, member.b}) {
-      if (found) return;
-      mesh.neighbours(q, scratch);
-      for (VertexIndex p : scratch) {
-        if (closer_than(mesh.point(q), mesh.point(p), a, b) && is_1fs_witness(mesh, p, s)) {
-          found = true;
-          return;
-        }
-      }
-    }
-  });
-  return found;
+  return spindle_sees_witness(mesh, s, scratch, [&](VertexIndex p) { return is_1fs_witness(mesh, p, s); });
 }
 
 void step1b(StepContext& ctx) {

@@ -20,23 +20,9 @@
 namespace delfs::refine3d {
 
 bool step2b_segment_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch) {
-  const CPoint3& a = mesh.point(s.a);
-  const CPoint3& b = mesh.point(s.b);
-  bool found = false;
-  for_each_in_spindle(mesh, s, [&](const Sub& member) {
-    for (VertexIndex q : {member.a, member.b}) {
-      if (found) return;
-      mesh.neighbours(q, scratch);
-      for (VertexIndex p : scratch) {
-        if (closer_than(mesh.point(q), mesh.point(p), a, b) &&
-            (is_lfs_witness(mesh, p, s) || is_1fs_witness(mesh, p, s))) {
-          found = true;
-          return;
-        }
-      }
-    }
+  return spindle_sees_witness(mesh, s, scratch, [&](VertexIndex p) {
+    return is_lfs_witness(mesh, p, s) || is_1fs_witness(mesh, p, s);
   });
-  return found;
 }
 
 bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array<VertexIndex, 3>& t,
@@ -56,12 +42,12 @@ bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array
 }
 
 bool step2b_triangle_safe(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, const CPoint3& c,
-                          Location3& where, CPoint2& plane, FaceMesh::FaceHandle& in,
+                          Location3& where, CPoint2& plane, FaceMesh::Spot& spot,
                           std::vector<VertexIndex>& scratch) {
   const FaceMesh& fm = mesh.face_mesh(f);
   plane = fm.to_plane(c);
-  in = fm.locate_visible(plane, t);
-  if (in == FaceMesh::FaceHandle()) return false;  // outside f or across a constraint
+  spot = fm.locate_visible(plane, t);
+  if (!spot) return false;  // outside f, across or on a constraint, or on a vertex
   where = mesh.locate(c, t->vertex(0)->info());
   if (where.type == Delaunay3::VERTEX) return false;
   mesh.future_neighbours(c, where, scratch);
@@ -191,13 +177,13 @@ void step2b(StepContext& ctx) {
       const CPoint3 c = CGAL::circumcenter(mesh.point(k.v[0]), mesh.point(k.v[1]), mesh.point(k.v[2]));
       Location3 where;
       CPoint2 plane;
-      FaceMesh::FaceHandle in;
-      if (!step2b_triangle_safe(mesh, f, t, c, where, plane, in, scratch)) {
+      FaceMesh::Spot spot;
+      if (!step2b_triangle_safe(mesh, f, t, c, where, plane, spot, scratch)) {
         ++ctx.result.unsafe_triangles;  // dropped, not split
         continue;
       }
       if (!ctx.may_insert(segments.size() + triangles.size())) return;
-      after_insert(mesh.insert_in_face(f, c, where, plane, in));
+      after_insert(mesh.insert_in_face(f, c, where, plane, spot));
       continue;
     }
     const SubEntry e = segments.top();

@@ -79,6 +79,29 @@ void for_each_spindle_reaching(const Mesh3d& mesh, VertexIndex v, F&& f) {
   });
 }
 
+/// Does an end q of a member of Spind(s) have a Delaunay neighbour p with |q - p| < |s|
+/// for which `witness(p)` holds? The shared shape of Step 1b's and Step 2b's segment rules.
+template <class Witness>
+bool spindle_sees_witness(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch,
+                          Witness&& witness) {
+  const CPoint3& a = mesh.point(s.a);
+  const CPoint3& b = mesh.point(s.b);
+  bool found = false;
+  for_each_in_spindle(mesh, s, [&](const Sub& member) {
+    for (VertexIndex q : {member.a, member.b}) {
+      if (found) return;
+      mesh.neighbours(q, scratch);
+      for (VertexIndex p : scratch) {
+        if (closer_than(mesh.point(q), mesh.point(p), a, b) && witness(p)) {
+          found = true;
+          return;
+        }
+      }
+    }
+  });
+  return found;
+}
+
 /// Step 1a's split point on the segment from input point q0 towards its other end `far`:
 /// at distance N(q0)/3 from q0.
 CPoint3 step1a_point(const CPoint3& q0, const CPoint3& far, double n_q0);
@@ -102,9 +125,9 @@ bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array
 /// Step 2b's safety rule for triangle t of face f with circumcentre c (3D): unsafe when c
 /// falls outside the face or across a constraint (ALGORITHMS.md §5.2), onto a vertex, or
 /// when a vertex of its future conflict zone is an end q of a subsegment s of f with
-/// |c - q| < |s|. When safe, `where`, `plane` and `in` say where to insert it.
+/// |c - q| < |s|. When safe, `where`, `plane` and `spot` say where to insert it.
 bool step2b_triangle_safe(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, const CPoint3& c,
-                          Location3& where, CPoint2& plane, FaceMesh::FaceHandle& in,
+                          Location3& where, CPoint2& plane, FaceMesh::Spot& spot,
                           std::vector<VertexIndex>& scratch);
 
 void step1a(StepContext& ctx);
@@ -116,20 +139,5 @@ void step2b(StepContext& ctx);
 inline CPoint3 midpoint3(const CPoint3& a, const CPoint3& b) {
   return CPoint3((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, (a.z() + b.z()) / 2);
 }
-
-/// Longest-first order for subsegment queues (ALGORITHMS.md §5.5: ties by segment id, then
-/// by end indices, so runs are deterministic). The length orders; it decides nothing.
-struct SubEntry {
-  double squared_length;
-  Sub sub;
-};
-struct LongestFirst {
-  bool operator()(const SubEntry& x, const SubEntry& y) const {
-    if (x.squared_length != y.squared_length) return x.squared_length < y.squared_length;
-    if (x.sub.segment != y.sub.segment) return y.sub.segment < x.sub.segment;
-    if (x.sub.a != y.sub.a) return y.sub.a < x.sub.a;
-    return y.sub.b < x.sub.b;
-  }
-};
 
 }  // namespace delfs::refine3d

@@ -10,15 +10,9 @@ bool is_1fs_witness(const Mesh3d& mesh, VertexIndex p, const Sub& s) {
     case VertexKind3::kInputPoint: return p != s.a && p != s.b;
     case VertexKind3::kFaceInterior: return false;  // faces have dimension 2
     case VertexKind3::kSegmentInterior: {
-      // Inside S': disjoint from s unless S' is s's own segment or holds an end of s
-      // (only an input-point end of s can lie on another segment).
       const SegmentId other{mesh.feature(p)};
-      if (other == s.segment) return false;
-      const Segment& seg = mesh.plc().segments[other.value];
-      for (VertexIndex q : {s.a, s.b}) {
-        if (mesh.is_input_point(q) && (seg.a.value == q || seg.b.value == q)) return false;
-      }
-      return true;
+      return segment_point_is_1fs_witness(other, mesh.plc().segments[other.value], s,
+                                          mesh.input_point_count());
     }
   }
   return false;
