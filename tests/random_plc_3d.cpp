@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "random_plc_3d.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -51,9 +52,12 @@ Plc3 dihedral(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0, 1);
   Plc3Builder b;
   // Two quads sharing the edge (0,0,0)-(L,0,0) at a dihedral angle of 1 to 60 degrees.
-  const double len = 0.5 + u(rng), w1 = 0.3 + u(rng), w2 = 0.3 + u(rng);
-  // Log-uniform in [1, 60] degrees: a quarter of the draws are under 3 degrees.
+  // Log-uniform in [1, 60] degrees: a quarter of the draws are under 3 degrees. Step 2b
+  // refines the faces towards the shared edge about as 1/theta^2 (README, "Cost"), so
+  // the faces of the sharpest wedges are kept short to bound the suite's time.
   const double theta = std::pow(60.0, u(rng)) * kDegree;
+  const double size = theta < 5 * kDegree ? 0.25 : 1.0;
+  const double len = size * (0.5 + u(rng)), w1 = size * (0.3 + u(rng)), w2 = size * (0.3 + u(rng));
   const auto p0 = b.point(0, 0, 0), p1 = b.point(len, 0, 0);
   const auto a2 = b.point(len, w1, 0), a3 = b.point(0, w1, 0);
   const auto b2 = b.point(len, w2 * std::cos(theta), w2 * std::sin(theta));
@@ -72,7 +76,10 @@ Plc3 parallel(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0, 1);
   Plc3Builder b;
   const double gap = std::pow(10.0, -1.0 - 2.0 * u(rng));  // 1e-1 .. 1e-3
-  const double dx = 0.5 * u(rng), dy = 0.5 * u(rng), s = 0.3 + 0.7 * u(rng);
+  // Step 2b resolves the gap over the whole overlap, with about (overlap / gap)^2
+  // triangles: the upper square's side is kept under 100 gaps to bound the suite's time.
+  const double dx = 0.5 * u(rng), dy = 0.5 * u(rng);
+  const double s = std::min(0.3 + 0.7 * u(rng), 100 * gap * (0.5 + 0.5 * u(rng)));
   const auto a0 = b.point(0, 0, 0), a1 = b.point(1, 0, 0), a2 = b.point(1, 1, 0), a3 = b.point(0, 1, 0);
   b.face({a0, a1, a2, a3});
   const auto c0 = b.point(dx, dy, gap), c1 = b.point(dx + s, dy, gap);
