@@ -41,6 +41,7 @@ add_library(delfs_core STATIC
   src/refine2d/algorithm3.cpp
   src/refine3d/face_mesh.cpp
   src/refine3d/mesh_3d.cpp
+  src/refine3d/step0.cpp
   src/refine3d/witness.cpp
   src/refine3d/step1a.cpp
   src/refine3d/step1b.cpp

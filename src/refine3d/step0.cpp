@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Step 0 (Section 5): the Delaunay tetrahedralization of the input points, and for every
+// face the constrained Delaunay triangulation of its points with its segments as
+// constraints (the mesh each later step refines). After it, for every input point,
+// lfs_2(q0) <= lfs_1(q0) <= lfs_0(q0) = N(q0).
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "refine3d/mesh_3d.h"
+
+namespace delfs::refine3d {
+
+Mesh3d::Mesh3d(const Plc3& plc)
+    : plc_(plc), chains_(plc.segments, plc.points.size()), segment_faces_(plc.segments.size()) {
+  records_.reserve(plc.points.size() * 4);
+  std::vector<std::pair<CPoint3, VertexIndex>> batch;
+  batch.reserve(plc.points.size());
+  for (std::uint32_t i = 0; i < plc.points.size(); ++i) {
+    Record r;
+    r.p = to_cgal(plc.points[i]);
+    r.kind = VertexKind3::kInputPoint;
+    r.feature = i;
+    records_.push_back(std::move(r));
+    batch.emplace_back(records_.back().p, i);
+  }
+  // Step 0: batch insertion with spatial sorting.
+  dt_.insert(batch.begin(), batch.end());
+  for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v) {
+    records_[v->info()].handle = v;
+  }
+  faces_.reserve(plc.faces.size());
+  std::vector<FaceMesh::VertexHandle> handles;
+  for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
+    faces_.push_back(std::make_unique<FaceMesh>(plc, FaceId{f}, handles));
+    const Face3& face = plc.faces[f];
+    for (std::size_t k = 0; k < face.points.size(); ++k) {
+      records_[face.points[k].value].faces.emplace_back(FaceId{f}, handles[k]);
+    }
+    for (SegmentId s : face.segments) segment_faces_[s.value].push_back(FaceId{f});
+  }
+}
+
+}  // namespace delfs::refine3d
