@@ -34,6 +34,7 @@ add_library(delfs_core STATIC
   src/oracle/oracle.cpp
   src/oracle/check.cpp
   src/oracle/check_3d.cpp
+  src/oracle/report.cpp
   src/core/examples.cpp
   src/refine2d/mesh_2d.cpp
   src/refine2d/estimate_2d.cpp
@@ -48,6 +49,7 @@ add_library(delfs_core STATIC
   src/refine3d/step2a.cpp
   src/refine3d/step2b.cpp
   src/refine3d/estimate_3d.cpp
+  src/core/sizing.cpp
 )
 target_include_directories(delfs_core PUBLIC include PRIVATE src)
 target_link_libraries(delfs_core PUBLIC CGAL::CGAL)
@@ -65,6 +67,10 @@ add_library(delfs_io STATIC
   src/io/svg.cpp
   src/io/write_3d.cpp
   src/io/svg_3d.cpp
+  src/io/vtu.cpp
+  src/io/sizing_files.cpp
+  src/io/report_io.cpp
+  src/io/plot.cpp
 )
 target_include_directories(delfs_io PUBLIC include PRIVATE src)
 target_link_libraries(delfs_io PUBLIC delfs_core PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
@@ -103,4 +109,10 @@ if(DELFS_BUILD_TESTS)
   delfs_test(check_test tests/check_test.cpp)
   delfs_test(cli_test tests/cli_test.cpp)
   add_dependencies(cli_test delfs)
+  delfs_test(outputs_test tests/outputs_test.cpp)
+  add_dependencies(outputs_test delfs)
+  delfs_test(report_test tests/report_test.cpp)
+  add_dependencies(report_test delfs)
+  delfs_test(robustness_test tests/robustness_test.cpp)
+  add_dependencies(robustness_test delfs)
 endif()

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # A thin front over CMake (see CMakePresets.json). `make demo` and `make test` each
 # install any missing Debian package first (scripts/install-deps.sh), then build.
-.PHONY: all deps build demo test clean
+.PHONY: all deps build demo test test-sanitize fuzz clean
 
 all: build
 
@@ -17,6 +17,18 @@ demo: build
 
 test: build
 	@ctest --preset release
+
+# The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer (gcc).
+test-sanitize: deps
+	@cmake --preset sanitize >/dev/null
+	@cmake --build --preset sanitize
+	@ctest --preset sanitize
+
+# libFuzzer targets (clang), each run FUZZ_SECONDS on a seed corpus (scripts/fuzz.sh).
+FUZZ_SECONDS ?= 60
+fuzz:
+	@scripts/install-deps.sh --fuzz
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz.sh
 
 clean:
 	rm -rf build out

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages delfs needs to build and test, if any is missing.
 # Idempotent: does nothing (and needs no network) when everything is there.
-# Usage: scripts/install-deps.sh [--tools]   (--tools adds tetgen, gmsh, python3-meshio)
+# Usage: scripts/install-deps.sh [--fuzz]
+# tetgen, gmsh and python3-meshio are the real tools the output tests run on our files.
 set -euo pipefail
 pkgs=(build-essential cmake ninja-build libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-      libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev python3)
-if [ "${1:-}" = "--tools" ]; then pkgs+=(tetgen gmsh python3-meshio); fi
+      libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev python3
+      tetgen gmsh python3-meshio)
+# --fuzz adds clang and its runtime (libFuzzer, sanitizers) for `make fuzz`.
+if [ "${1:-}" = "--fuzz" ]; then pkgs+=(clang libclang-rt-14-dev); fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -20,6 +20,8 @@
 #include "delfs/estimate_3d.h"
 #include "delfs/examples.h"
 #include "delfs/io.h"
+#include "delfs/sizing.h"
+#include "delfs/report.h"
 #include "delfs/validate.h"
 #include "delfs/write.h"
 
@@ -52,7 +54,10 @@ class ProgressPrinter {
   void operator()(const Progress& p) {
     if (quiet_) return;
     const double t = seconds_since(start_);
-    if (t < 1.0 || t - last_ < (tty_ ? 0.2 : 5.0)) return;
+    // The first line comes after about a second on a terminal and in a log alike; later
+    // ones every 0.2 s (updating in place) or every 5 s (one plain line each).
+    if (t < 1.0 || (printed_ && t - last_ < (tty_ ? 0.2 : 5.0))) return;
+    printed_ = true;
     const double rate = (p.vertices - last_vertices_) / std::max(t - last_, 1e-9);
     last_ = t;
     last_vertices_ = p.vertices;
@@ -73,6 +78,7 @@ class ProgressPrinter {
  private:
   bool quiet_, tty_;
   bool shown_ = false;
+  bool printed_ = false;
   Clock::time_point start_ = Clock::now();
   double last_ = 0;
   std::size_t last_vertices_ = 0;
@@ -87,6 +93,12 @@ struct EstimateArgs {
   double time_limit = 0;
   bool quiet = false;
   bool no_svg = false;
+  // NAME.vtu and mesher sizing files
+  bool no_vtu = false;
+  bool tets = false;
+  std::string sizing;  // "", "tetgen" or "gmsh"
+  double gradation = kDefaultGradation;
+  bool timings = false;  // seconds in NAME.lfs.json (off: outputs byte-identical run to run)
   // 3D
   std::string step2a = "fourths";
   bool snapshots = false;
@@ -139,10 +151,21 @@ int report_partial(const std::string& message) {
   return kExitBudget;
 }
 
+/// Thin spots shown after every estimate (the full list: `delfs report`).
+constexpr std::size_t kSummarySpots = 5;
+
+void print_thin_summary(const std::vector<ThinSpot>& spots, int dimension, int first_id,
+                        const std::string& json_path) {
+  if (spots.empty()) return;
+  std::printf("  thinnest spots (delfs report %s for more):\n%s", json_path.c_str(),
+              thin_spots_table(spots, dimension, first_id).c_str());
+}
+
 int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
   RunInfo info;
   info.input = args.input;
   info.command_line = command_line;
+  info.timings = args.timings;
   auto t = Clock::now();
   Result<Plc2> plc = read_plc2(args.input);
   if (!plc) return fail(plc.error());
@@ -177,6 +200,14 @@ int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
                                   {".1.ele", ele_file_2d(*plc, *r)},
                                   {".1.edge", edge_file_2d(*plc, *r)}};
   if (!args.no_svg) outs.push_back({".svg", svg_2d(*plc, *r)});
+  if (!args.no_vtu || !args.sizing.empty()) {
+    const std::vector<double> h = sizing_2d(*r, args.gradation);
+    if (!args.no_vtu) outs.push_back({".vtu", vtu_2d(*plc, *r, h)});
+    if (args.sizing == "gmsh") {
+      outs.push_back({".pos", gmsh_pos_2d(*r, h)});
+      outs.push_back({".geo", gmsh_geo_2d(*plc, *r, h, args.gradation)});
+    }
+  }
   info.seconds_write = seconds_since(t);
   outs.push_back({".lfs.json", lfs_json_2d(*plc, *r, info)});
   std::vector<std::string> written;
@@ -194,6 +225,8 @@ int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
                 r->seconds_triangulate + r->seconds_refine);
     std::printf("  lfs estimate N(q0): smallest %.6g, largest %.6g\n", lo, hi);
     for (const std::string& w : written) std::printf("  wrote %s\n", w.c_str());
+    print_thin_summary(find_thin_spots_2d(*plc, r->estimates, kSummarySpots), 2, plc->first_id,
+                       base.string() + ".lfs.json");
   }
   if (r->status != RunStatus::kComplete) return report_partial(r->stop_message);
   return kExitOk;
@@ -218,6 +251,7 @@ int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
   RunInfo info;
   info.input = args.input;
   info.command_line = command_line;
+  info.timings = args.timings;
   Result<Plc3> plc = read_valid_plc3(args.input, args, &info);
   if (!plc) return fail(plc.error());
 
@@ -227,6 +261,8 @@ int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
   options.time_limit_seconds = args.time_limit;
   const bool pictures = !args.no_svg && plc->faces.size() <= args.picture_faces;
   options.keep_snapshots = args.snapshots || pictures;
+  // The sizing function's graph includes the tetrahedra's edges (sizing.h).
+  options.keep_tetrahedra = args.tets || !args.no_vtu || !args.sizing.empty();
   ProgressPrinter progress(args.quiet);
   options.progress = [&](const Progress& p) { progress(p); };
   Result<Estimate3dResult> r = estimate_3d(*plc, options);
@@ -239,6 +275,17 @@ int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
                                   {".1.edge", edge_file_3d(*plc, r->subsegments)},
                                   {".1.face", face_file_3d(*plc, r->face_triangles)}};
   if (!args.no_svg) outs.push_back({".overview.svg", svg_overview_3d(*plc, *r)});
+  if (!args.no_vtu || !args.sizing.empty()) {
+    const std::vector<double> h = sizing_3d(*r, args.gradation);
+    if (!args.no_vtu) outs.push_back({".vtu", vtu_3d(*plc, *r, h, args.tets)});
+    if (args.sizing == "tetgen") {
+      outs.push_back({".1.smesh", tetgen_smesh_3d(*plc, *r)});
+      outs.push_back({".1.mtr", tetgen_mtr_3d(*plc, *r, h, args.gradation)});
+    } else if (args.sizing == "gmsh") {
+      outs.push_back({".pos", gmsh_pos_3d(*r, h)});
+      outs.push_back({".geo", gmsh_geo_3d(*plc, *r, h, args.gradation)});
+    }
+  }
   for (const StepSnapshot& step : r->steps) {
     if (args.snapshots) {
       outs.push_back({".step-" + step.step + ".node", node_file_3d(*plc, *r, step.vertices)});
@@ -283,6 +330,8 @@ int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
       std::printf("  (per-face pictures are written for inputs of at most %zu faces: "
                   "--picture-faces)\n", args.picture_faces);
     }
+    print_thin_summary(find_thin_spots_3d(*plc, thin_items_3d(*r), kSummarySpots), 3,
+                       plc->first_id, base.string() + ".lfs.json");
   }
   if (r->status != RunStatus::kComplete) return report_partial(r->stop_message);
   return kExitOk;
@@ -291,6 +340,11 @@ int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
 int run_estimate(const EstimateArgs& args, const std::string& command_line) {
   Result<InputDimension> dim = detect_dimension(args.input);
   if (!dim) return fail(dim.error());
+  if (*dim != InputDimension::k3 && args.sizing == "tetgen") {
+    std::fprintf(stderr, "delfs: error: --sizing tetgen needs a 3D input (TetGen meshes "
+                 "volumes); use --sizing gmsh for a 2D input.\n");
+    return kExitBadInput;
+  }
   if (*dim == InputDimension::k3) return run_estimate_3d(args, command_line);
   return run_estimate_2d(args, command_line);
 }
@@ -324,7 +378,20 @@ std::optional<Error> check_input_points_first(const PlcIn& plc, const PlcOut& ou
   return std::nullopt;
 }
 
-int run_check_2d(const std::string& input, const std::string& node_path, bool quiet) {
+/// `check --plot FILE.svg`: writes the ratio plot; an exit code (0 when written or not asked).
+int write_ratio_plot(const std::string& path, const std::string& svg, bool quiet) {
+  if (path.empty()) return kExitOk;
+  const std::string err = write_text_file(path, svg);
+  if (!err.empty()) {
+    std::fprintf(stderr, "delfs: error: %s\n", err.c_str());
+    return kExitWrite;
+  }
+  if (!quiet) std::printf("  wrote %s\n", path.c_str());
+  return kExitOk;
+}
+
+int run_check_2d(const std::string& input, const std::string& node_path, bool quiet,
+                 const std::string& plot) {
   Result<Plc2> plc = read_plc2(input);
   if (!plc) return fail(plc.error());
   if (auto e = validate(*plc)) return fail(*e);
@@ -338,11 +405,12 @@ int run_check_2d(const std::string& input, const std::string& node_path, bool qu
     std::printf("  %-26s %-9s %-13s\n", "bound (Theorems 1-3)", "constant", "worst ratio");
     for (const BoundCheck& b : report.bounds) print_bound(b, "at point");
   }
+  if (const int code = write_ratio_plot(plot, ratio_plot_svg_2d(report), quiet)) return code;
   return report.all_hold() ? kExitOk : kExitCheckFailed;
 }
 
 int run_check_3d(const std::string& input, const std::string& node_path, const EstimateArgs& args,
-                 bool quiet) {
+                 bool quiet, const std::string& plot) {
   Result<Plc3> plc = read_valid_plc3(input, args, nullptr);
   if (!plc) return fail(plc.error());
   Result<Plc3> out = read_plc3(node_path);
@@ -364,15 +432,48 @@ int run_check_3d(const std::string& input, const std::string& node_path, const E
     std::printf("  (Theorem 4 needs one of its two lower bounds per subsegment: the first line; "
                 "the next two show each alone)\n");
   }
+  if (const int code = write_ratio_plot(plot, ratio_plot_svg_3d(report), quiet)) return code;
   return report.all_hold() ? kExitOk : kExitCheckFailed;
 }
 
 int run_check(const std::string& input, const std::string& node_path, const EstimateArgs& args,
-              bool quiet) {
+              bool quiet, const std::string& plot) {
   Result<InputDimension> dim = detect_dimension(input);
   if (!dim) return fail(dim.error());
-  if (*dim == InputDimension::k3) return run_check_3d(input, node_path, args, quiet);
-  return run_check_2d(input, node_path, quiet);
+  if (*dim == InputDimension::k3) return run_check_3d(input, node_path, args, quiet, plot);
+  return run_check_2d(input, node_path, quiet, plot);
+}
+
+/// NAME.report.json beside NAME.lfs.json (or RESULT.report.json for another name).
+std::string default_report_path(const std::string& json_path) {
+  const std::string suffix = ".lfs.json";
+  std::string base = json_path;
+  if (base.size() > suffix.size() && base.compare(base.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    base.resize(base.size() - suffix.size());
+  } else {
+    base = (fs::path(base).parent_path() / fs::path(base).stem()).string();
+  }
+  return base + ".report.json";
+}
+
+int run_report(const std::string& json_path, std::size_t top, const std::string& out_path,
+               bool quiet) {
+  Result<ThinReport> report = thin_report_from_json(json_path, top);
+  if (!report) return fail(report.error());
+  const std::string path = out_path.empty() ? default_report_path(json_path) : out_path;
+  const std::string err = write_text_file(path, thin_report_json(*report));
+  if (!err.empty()) {
+    std::fprintf(stderr, "delfs: error: %s\n", err.c_str());
+    return kExitWrite;
+  }
+  if (!quiet) {
+    std::printf("%s (input %s): the %zu thinnest of %zu %s\n%s  wrote %s\n", json_path.c_str(),
+                report->input.c_str(), report->spots.size(), report->items,
+                report->dimension == 2 ? "input points" : "subsegments",
+                thin_spots_table(report->spots, report->dimension, report->first_id).c_str(),
+                path.c_str());
+  }
+  return kExitOk;
 }
 
 int run_example(const std::string& name, const std::string& out_dir, bool quiet) {
@@ -431,6 +532,19 @@ int main(int argc, char** argv) {
                        "stop (exit 3, partial result) after this many seconds of refinement")
       ->check(CLI::NonNegativeNumber);
   estimate->add_flag("--no-svg", est.no_svg, "do not write the SVG pictures");
+  estimate->add_flag("--no-vtu", est.no_vtu, "do not write NAME.vtu (ParaView, meshio)");
+  estimate->add_flag("--tets", est.tets, "3D: NAME.vtu also holds the Delaunay tetrahedra");
+  estimate->add_option("--sizing", est.sizing,
+                       "also write a sizing field for a mesher: tetgen (3D: NAME.1.smesh, "
+                       "NAME.1.mtr) or gmsh (NAME.geo, NAME.pos)")
+      ->check(CLI::IsMember({"tetgen", "gmsh"}));
+  estimate->add_option("--gradation", est.gradation,
+                       "gradation g of the sizing function (its slope along the mesh)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  estimate->add_flag("--timings", est.timings,
+                     "write the seconds of each phase into NAME.lfs.json (they differ from run "
+                     "to run; without them the outputs are byte-identical)");
   estimate->add_option("--step2a", est.step2a,
                        "3D: Step 2a splits subsegments into fourths (the paper's proof, default) "
                        "or halves (about half the output)")
@@ -460,6 +574,21 @@ int main(int argc, char** argv) {
                   "3D: merge coplanar faces as estimate did");
   check->add_option("--weld-tolerance", check_args.weld_tolerance, "STL: as for estimate")
       ->check(CLI::NonNegativeNumber);
+  std::string check_plot;
+  check->add_option("--plot", check_plot,
+                    "write an SVG plot of estimate/reference for every item against the bounds");
+
+  std::string report_json, report_out;
+  std::size_t report_top = 10;
+  bool report_quiet = false;
+  auto* report = app.add_subcommand(
+      "report", "List the thinnest spots of a result and the input features that make them thin.");
+  report->add_option("result", report_json, "the NAME.lfs.json that estimate wrote")->required();
+  report->add_option("--top", report_top, "how many spots")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  report->add_option("--json", report_out,
+                     "write the report as JSON here (default: NAME.report.json beside the result)");
+  report->add_flag("-q,--quiet", report_quiet, "print nothing; write the JSON only");
 
   std::string example_name, example_dir;
   bool example_quiet = false;
@@ -485,7 +614,8 @@ int main(int argc, char** argv) {
   std::string command_line;
   for (int i = 1; i < argc; ++i) command_line += (i > 1 ? " " : "") + std::string(argv[i]);
   if (*estimate) return run_estimate(est, command_line);
-  if (*check) return run_check(check_input, check_node, check_args, check_quiet);
+  if (*check) return run_check(check_input, check_node, check_args, check_quiet, check_plot);
+  if (*report) return run_report(report_json, report_top, report_out, report_quiet);
   if (*example) return run_example(example_name, example_dir, example_quiet);
   return kExitBadInput;
 }

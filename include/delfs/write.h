@@ -7,7 +7,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "delfs/check.h"
 #include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
 #include "delfs/plc.h"
@@ -21,6 +23,10 @@ struct RunInfo {
   double seconds_read = 0;
   double seconds_validate = 0;
   double seconds_write = 0;
+  /// Write the "seconds" fields into NAME.lfs.json. They differ from run to run, so the
+  /// command line leaves them out unless asked (`--timings`): its outputs are then
+  /// byte-identical for the same input and options.
+  bool timings = true;
 };
 
 /// NAME.1.node: "<n> 2 0 1", then "id x y marker" for every final vertex. The marker is
@@ -61,6 +67,53 @@ std::string svg_faces_page_3d(const Plc3& plc, const Estimate3dResult& r,
 /// A 3D overview: an oblique projection of the final face triangulations and
 /// subsegments, hidden-line free (painter's order), input points black.
 std::string svg_overview_3d(const Plc3& plc, const Estimate3dResult& r);
+
+// --- `delfs check --plot` ---
+/// The ratio N(q0)/lfs(q0) of every input point against lfs(q0), log axes, with the bounds
+/// 1/2 and sqrt(2) as dashed lines; one marker (class "item") per point, red (class
+/// "item fail") where a bound fails.
+std::string ratio_plot_svg_2d(const CheckReport2d& report);
+/// Two panels: |s|/fs_1(s) against fs_1(s) (bounds 1/16, sqrt(2)) and |s|/lfs(s) against
+/// lfs(s) (bounds 1/4, 5/3), one marker per subsegment in each; red where Theorem 5's bound
+/// of that panel fails or both of Theorem 4's lower bounds fail.
+std::string ratio_plot_svg_3d(const CheckReport3d& report);
+
+// --- ParaView / meshio and mesher sizing files (src/io/vtu.cpp, src/io/sizing_files.cpp) ---
+/// NAME.vtu: VTK XML UnstructuredGrid, ASCII. Points: every final vertex (z = 0 in 2D).
+/// Point data: "estimate" = the local spacing s(v) of sizing.h (N(q0) at a 2D input
+/// point), "sizing" = `sizing` (h(v)), "feature_kind" (0 input point, 1 inside a segment,
+/// 2 inside a face), "feature_id" (that feature's id, file numbering). Cells: the Delaunay
+/// triangles then the subsegments (VTK_LINE). Cell data: "subsegment_length" (0 for
+/// triangles), "segment_id" (file numbering; -1 for triangles).
+std::string vtu_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing);
+/// NAME.vtu, 3D: cells are the face triangles (cell data "face_id"), the subsegments
+/// ("segment_id", "subsegment_length") and, with `with_tetrahedra`, r.tetrahedra
+/// (VTK_TETRA); ids not applying to a cell are -1, the length 0.
+std::string vtu_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector<double>& sizing,
+                   bool with_tetrahedra = true);
+/// True when the input has a face and every input segment borders two faces or more; the
+/// TetGen and gmsh files of other inputs add an enclosing box (README, "Sizing function").
+bool plc_encloses_volume(const Plc3& plc);
+/// NAME.1.smesh for TetGen: nodes = every final vertex (then the 8 box corners when the
+/// input is not closed), facets = the final face triangles (marker = face id, file
+/// numbering), the subsegments of free segments, and the box sides (marker -1).
+std::string tetgen_smesh_3d(const Plc3& plc, const Estimate3dResult& r);
+/// NAME.1.mtr for TetGen (-m): "<n> 1" then the size at every node of the .smesh.
+std::string tetgen_mtr_3d(const Plc3& plc, const Estimate3dResult& r,
+                          const std::vector<double>& sizing, double gradation);
+/// NAME.pos for `gmsh -bgm`: the sizing on the final Delaunay triangles (ST, z = 0).
+std::string gmsh_pos_2d(const Estimate2dResult& r, const std::vector<double>& sizing);
+/// NAME.pos for `gmsh -bgm`: the sizing on r.tetrahedra (SS; keep_tetrahedra).
+std::string gmsh_pos_3d(const Estimate3dResult& r, const std::vector<double>& sizing);
+/// NAME.geo (2D): a rectangle around the input with every input point and segment
+/// embedded; point sizes from `sizing` (box corners: its g-Lipschitz extension).
+std::string gmsh_geo_2d(const Plc2& plc, const Estimate2dResult& r,
+                        const std::vector<double>& sizing, double gradation);
+/// NAME.geo (3D): points, lines (input segments), curve loops and plane surfaces (faces),
+/// and the volume they close, or, for an input that does not close a volume, a box
+/// volume with the faces, free segments and free points embedded in it.
+std::string gmsh_geo_3d(const Plc3& plc, const Estimate3dResult& r,
+                        const std::vector<double>& sizing, double gradation);
 
 /// Writes `content` to `path`; on failure returns a sentence saying why.
 std::string write_text_file(const std::string& path, const std::string& content);

@@ -20,6 +20,7 @@ Error cannot_open(const std::string& path, std::string message) {
   error.kind = PlcError::kCannotOpen;
   error.file = path;
   error.message = std::move(message);
+  if (!error.message.empty() && error.message.back() != '.') error.message += '.';
   return error;
 }
 
@@ -30,9 +31,9 @@ Error unsupported(const std::string& path, std::string_view expected) {
   error.file = path;
   error.message =
       extension.empty()
-          ? fmt::format("the file name has no extension, so its format is unknown; expected {}",
+          ? fmt::format("the file name has no extension, so its format is unknown; expected {}.",
                         expected)
-          : fmt::format("the extension '{}' is not a supported format; expected {}", extension,
+          : fmt::format("the extension '{}' is not a supported format; expected {}.", extension,
                         expected);
   return error;
 }

@@ -141,7 +141,7 @@ void add_triangle(Plc3& plc, const std::array<PointId, 3>& corners, std::size_t 
     error.file = source;
     error.line = line;
     error.ids = {static_cast<std::int64_t>(t)};
-    error.message = fmt::format("triangle {} has only {} distinct {} after welding", t, distinct,
+    error.message = fmt::format("triangle {} has only {} distinct {} after welding.", t, distinct,
                                 distinct == 1 ? "corner" : "corners");
     throw io_detail::ReadFailure{std::move(error)};
   }
@@ -159,6 +159,8 @@ Error make_error(PlcError kind, const std::string& source, std::string message) 
   error.kind = kind;
   error.file = source;
   error.message = std::move(message);
+  // One sentence, as for the text readers (TextScanner::fail).
+  if (!error.message.empty() && error.message.back() != '.') error.message += '.';
   return error;
 }
 

@@ -48,7 +48,9 @@ std::string quote_field(std::string_view field) {
   std::string out = "'";
   for (char c : field.substr(0, kShown)) {
     const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte == 0x7f) {
+    // Bytes outside printable ASCII are escaped so a message about binary garbage stays
+    // one readable line (and valid UTF-8) on any terminal.
+    if (byte < 0x20 || byte >= 0x7f) {
       out += fmt::format("\\x{:02x}", byte);
     } else {
       out += c;
@@ -125,6 +127,8 @@ void TextScanner::fail(PlcError kind, std::size_t line, std::string message,
   error.line = line;
   error.ids = std::move(ids);
   error.message = std::move(message);
+  // Every message is one sentence; the readers' phrases are written without the stop.
+  if (!error.message.empty() && error.message.back() != '.') error.message += '.';
   throw ReadFailure{std::move(error)};
 }
 

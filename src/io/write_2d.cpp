@@ -76,10 +76,12 @@ std::string lfs_json_2d(const Plc2& plc, const Estimate2dResult& r, const RunInf
                  {"inserted", r.vertices.size() - r.input_points},
                  {"triangles", r.triangles.size()},
                  {"subsegments", r.subsegments.size()}};
-  j["seconds"] = {{"read", info.seconds_read},
-                  {"validate", info.seconds_validate},
-                  {"triangulate", r.seconds_triangulate},
-                  {"refine", r.seconds_refine}};
+  if (info.timings) {
+    j["seconds"] = {{"read", info.seconds_read},
+                    {"validate", info.seconds_validate},
+                    {"triangulate", r.seconds_triangulate},
+                    {"refine", r.seconds_refine}};
+  }
   ordered_json points = ordered_json::array();
   for (std::size_t i = 0; i < r.input_points; ++i) {
     ordered_json p;

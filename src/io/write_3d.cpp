@@ -93,16 +93,18 @@ std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInf
                  {"unsafe_triangles", r.unsafe_triangles}};
   double seconds_refine = 0;
   for (const StepSnapshot& step : r.steps) seconds_refine += step.seconds;
-  j["seconds"] = {{"read", info.seconds_read},
-                  {"validate", info.seconds_validate},
-                  {"refine", seconds_refine}};
+  if (info.timings) {
+    j["seconds"] = {{"read", info.seconds_read},
+                    {"validate", info.seconds_validate},
+                    {"refine", seconds_refine}};
+  }
   j["step2a"] = step2a_name(r.step2a);
   ordered_json steps = ordered_json::array();
   for (const StepSnapshot& step : r.steps) {
-    steps.push_back({{"step", step.step},
-                     {"vertices", step.vertices},
-                     {"inserted", step.inserted},
-                     {"seconds", step.seconds}});
+    ordered_json s = {
+        {"step", step.step}, {"vertices", step.vertices}, {"inserted", step.inserted}};
+    if (info.timings) s["seconds"] = step.seconds;
+    steps.push_back(std::move(s));
   }
   j["steps"] = std::move(steps);
   ordered_json points = ordered_json::array();

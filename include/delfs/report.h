@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file report.h
+/// The thin-feature report (`delfs report`, and the summary after `delfs estimate`): where a
+/// model is thin and why. The smallest estimates (2D: N(q0) per input point; 3D: |s| per
+/// subsegment) are taken in increasing order; items closer to an already examined item
+/// than the larger of their two estimates are folded into it (one thin gap is one spot, not
+/// fifty), and for each remaining item the oracle names the pair of input features that
+/// realizes lfs there (2D: lfs at the point; 3D: lfs on the subsegment). In 3D fs_1 of the
+/// subsegment (Definition 3) is computed too and reported beside lfs when it is the smaller
+/// one, i.e. when the subsegment is short because of an input angle rather than a gap.
+/// Spots whose lfs is realized by the same pair of features are reported once, at their
+/// smallest estimate.
+///
+/// The finding (`find_thin_spots_*`) is in delfs::core; reading a result file back and the
+/// table and JSON texts are in delfs::io.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "delfs/error.h"
+#include "delfs/estimate_3d.h"
+#include "delfs/oracle.h"
+#include "delfs/plc.h"
+
+namespace delfs {
+
+/// Which feature size explains a thin spot.
+enum class ThinMeasure { kLfs, kFs1 };
+
+/// One thin spot of a model.
+struct ThinSpot {
+  std::size_t item = 0;      ///< 2D: input point (PointId value); 3D: subsegment index (0-based)
+  Point3 location;           ///< 2D: the input point (z = 0); 3D: the subsegment's midpoint
+  double estimate = 0;       ///< N(q0) (2D) or |s| (3D), model units
+  /// The smaller of lfs and fs_1 (2D: always lfs): the bound of Theorems 1-5 that holds
+  /// the estimate down.
+  ThinMeasure measure = ThinMeasure::kLfs;
+  OracleValue reason;        ///< lfs: its value, the pair of features and the point attaining it
+  OracleValue fs_1;          ///< 3D: fs_1 of the subsegment, its pair and point (2D: unset)
+  SegmentId segment;         ///< 3D: the input segment the subsegment lies on
+  bool end_segment = false;  ///< 3D: the subsegment has an input point as an end
+  std::size_t merged = 0;    ///< other items folded into this spot
+};
+
+/// A subsegment as the report sees it: its ends and the input segment it lies on.
+struct ThinItem3 {
+  Point3 a, b;
+  SegmentId segment;
+  bool end_segment = false;
+};
+
+/// At most this many oracle queries (per measure) are made for `top` spots: the folding
+/// by feature pair may need more than `top` candidates, but never an unbounded number.
+std::size_t thin_spot_query_budget(std::size_t top);
+
+/// The `top` thinnest spots of a 2D result: `estimates[i]` is N(q0) of input point i.
+/// Precondition: `plc` is valid; estimates.size() <= plc.points.size().
+std::vector<ThinSpot> find_thin_spots_2d(const Plc2& plc, const std::vector<double>& estimates,
+                                         std::size_t top);
+
+/// The `top` thinnest spots of a 3D result given its subsegments.
+/// Precondition: `plc` is valid and its topology built.
+std::vector<ThinSpot> find_thin_spots_3d(const Plc3& plc, const std::vector<ThinItem3>& items,
+                                         std::size_t top);
+
+/// The subsegments of a run in memory as report items.
+std::vector<ThinItem3> thin_items_3d(const Estimate3dResult& r);
+
+// --- delfs::io ---
+
+/// "point 3", "segment 40", "face 12": the kind and the id in the file's numbering.
+std::string feature_name(const FeatureRef& feature, int first_id);
+
+/// One sentence per spot, e.g. "face 12 and segment 40, lfs 0.0012 near (1.2, 0.4, 3)",
+/// followed by "; fs_1 0.0003 (segment 40 and point 7) is smaller" when it is.
+std::string thin_spot_sentence(const ThinSpot& spot, int dimension, int first_id);
+
+/// A report read back from a result: what it was computed from, and the spots.
+struct ThinReport {
+  std::string json_path;     ///< the NAME.lfs.json it was computed from
+  std::string input;         ///< the input PLC named in that file
+  int dimension = 2;
+  int first_id = 0;
+  std::size_t items = 0;     ///< input points (2D) or subsegments (3D) in the result
+  std::vector<ThinSpot> spots;
+};
+
+/// Reads NAME.lfs.json (as `estimate` writes it), re-reads and validates its input with the
+/// recorded options (--merge-coplanar, --weld-tolerance), and finds the `top` thinnest
+/// spots. 3D subsegment ends are placed on their input segment from the lengths in the
+/// file (subsegments are listed along each segment from its first end), so only the JSON
+/// and the input are needed. Errors: the JSON is missing or malformed (kCannotOpen,
+/// kSyntax), or the input cannot be read, is invalid, or does not match the result.
+Result<ThinReport> thin_report_from_json(const std::string& json_path, std::size_t top);
+
+/// The spots as a table (one row per spot: rank, estimate, feature size, the pair of
+/// features, where), preceded by a heading line.
+std::string thin_spots_table(const std::vector<ThinSpot>& spots, int dimension, int first_id);
+
+/// The report as JSON: {"input", "dimension", "first_id", "items", "spots": [{rank, point
+/// (2D) or subsegment and segment (3D), location, estimate, measure (the smaller of lfs
+/// and fs_1), feature_size (its value), lfs, first: {kind, id}, second: {kind, id} (the
+/// pair realizing lfs), where, fs_1 (3D: {value, first, second, where}), merged, sentence}]}.
+std::string thin_report_json(const ThinReport& report);
+
+}  // namespace delfs

@@ -1,0 +1,280 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The thin-feature report read back from NAME.lfs.json, and its table and JSON texts
+// (report.h). The finding itself is in src/oracle/report.cpp.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "delfs/io.h"
+#include "delfs/report.h"
+#include "delfs/validate.h"
+
+namespace delfs {
+namespace {
+
+using nlohmann::json;
+
+const char* kind_name(FeatureRef::Kind kind) {
+  switch (kind) {
+    case FeatureRef::Kind::kPoint: return "point";
+    case FeatureRef::Kind::kSegment: return "segment";
+    case FeatureRef::Kind::kFace: return "face";
+  }
+  return "feature";
+}
+
+const char* measure_name(ThinMeasure m) { return m == ThinMeasure::kFs1 ? "fs_1" : "lfs"; }
+
+std::string coordinates(const Point3& p, int dimension) {
+  if (dimension == 2) return fmt::format("({:.6g}, {:.6g})", p.x, p.y);
+  return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x, p.y, p.z);
+}
+
+Error json_error(const std::string& path, const std::string& message) {
+  return Error{PlcError::kSyntax, path, 0, {}, message};
+}
+
+/// The options `estimate` recorded that change how the input is read: the words after
+/// --merge-coplanar and --weld-tolerance (also in the --weld-tolerance=T spelling).
+Read3Options recorded_read_options(const std::string& command_line, bool& merge_coplanar) {
+  Read3Options options;
+  merge_coplanar = false;
+  std::istringstream words(command_line);
+  std::string word;
+  while (words >> word) {
+    if (word == "--merge-coplanar") {
+      merge_coplanar = true;
+    } else if (word == "--weld-tolerance") {
+      std::string value;
+      if (words >> value) options.stl_weld_tolerance = std::strtod(value.c_str(), nullptr);
+    } else if (word.rfind("--weld-tolerance=", 0) == 0) {
+      options.stl_weld_tolerance = std::strtod(word.c_str() + 17, nullptr);
+    }
+  }
+  return options;
+}
+
+/// The input as recorded (relative to where estimate ran), or failing that the file of that
+/// name beside the JSON (where estimate writes by default).
+std::string locate_input(const std::string& recorded, const std::string& json_path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(recorded, ec)) return recorded;
+  const fs::path beside = fs::path(json_path).parent_path() / fs::path(recorded).filename();
+  if (fs::exists(beside, ec)) return beside.string();
+  return recorded;
+}
+
+/// Reads an unsigned id field; false when it is missing or not a non-negative integer.
+bool read_id(const json& record, const char* key, std::int64_t& out) {
+  const auto it = record.find(key);
+  if (it == record.end() || !it->is_number_integer()) return false;
+  out = it->get<std::int64_t>();
+  return true;
+}
+
+Result<ThinReport> report_2d(ThinReport report, const json& j, std::size_t top) {
+  Result<Plc2> plc = read_plc2(report.input);
+  if (!plc) return plc.error();
+  if (auto e = validate(*plc)) return *e;
+  const json& points = j.at("points");
+  std::vector<double> estimates(plc->points.size(), INFINITY);
+  for (const json& p : points) {
+    std::int64_t id = 0;
+    if (!read_id(p, "id", id) || id - plc->first_id < 0 ||
+        id - plc->first_id >= static_cast<std::int64_t>(plc->points.size())) {
+      return json_error(report.json_path,
+                        fmt::format("a point record's id does not name a point of {}.", report.input));
+    }
+    const auto e = p.find("estimate");
+    if (e != p.end() && e->is_number()) estimates[id - plc->first_id] = e->get<double>();
+  }
+  report.first_id = plc->first_id;
+  report.items = points.size();
+  report.spots = find_thin_spots_2d(*plc, estimates, top);
+  return report;
+}
+
+Result<ThinReport> report_3d(ThinReport report, const json& j, std::size_t top) {
+  bool merge = false;
+  const Read3Options read = recorded_read_options(j.value("options", std::string()), merge);
+  Result<Plc3> plc = read_plc3(report.input, read);
+  if (!plc) return plc.error();
+  if (merge) merge_coplanar_faces(*plc);
+  if (auto e = validate(*plc)) return *e;
+  const std::int64_t base = plc->first_id;
+  const std::int64_t input_points = static_cast<std::int64_t>(plc->points.size());
+  std::vector<ThinItem3> items;
+  // Subsegments come segment by segment, each along its segment from the first end, so
+  // the inserted ends are at the running sum of lengths. Ends that are input points take
+  // the input's exact coordinates.
+  std::int64_t current = -1;
+  Point3 start, end;
+  double along = 0, total = 1;
+  auto place = [&](std::int64_t vertex, double at) {
+    if (vertex - base >= 0 && vertex - base < input_points) return plc->points[vertex - base];
+    const double t = at / total;
+    return Point3{start.x + t * (end.x - start.x), start.y + t * (end.y - start.y),
+                  start.z + t * (end.z - start.z)};
+  };
+  for (const json& e : j.at("subsegments")) {
+    std::int64_t segment = 0, a = 0, b = 0;
+    const auto length = e.find("length");
+    if (!read_id(e, "segment", segment) || !read_id(e, "a", a) || !read_id(e, "b", b) ||
+        length == e.end() || !length->is_number() || segment - base < 0 ||
+        segment - base >= static_cast<std::int64_t>(plc->segments.size())) {
+      return json_error(report.json_path,
+                        fmt::format("a subsegment record does not name a segment of {} with "
+                                    "ends and a length.",
+                                    report.input));
+    }
+    const Segment& s = plc->segments[segment - base];
+    if (segment != current) {
+      current = segment;
+      along = 0;
+      // The walk starts at whichever end of the input segment the first subsegment names.
+      const bool reversed = a - base == s.b.value;
+      start = plc->points[reversed ? s.b.value : s.a.value];
+      end = plc->points[reversed ? s.a.value : s.b.value];
+      total = std::sqrt((end.x - start.x) * (end.x - start.x) +
+                        (end.y - start.y) * (end.y - start.y) +
+                        (end.z - start.z) * (end.z - start.z));
+    }
+    ThinItem3 item;
+    item.a = place(a, along);
+    along += length->get<double>();
+    item.b = place(b, along);
+    item.segment = SegmentId{static_cast<std::uint32_t>(segment - base)};
+    item.end_segment = e.value("end_segment", false);
+    items.push_back(item);
+  }
+  report.first_id = plc->first_id;
+  report.items = items.size();
+  report.spots = find_thin_spots_3d(*plc, items, top);
+  return report;
+}
+
+}  // namespace
+
+std::string feature_name(const FeatureRef& feature, int first_id) {
+  return fmt::format("{} {}", kind_name(feature.kind), feature.id + first_id);
+}
+
+/// "; fs_1 0.0003 (segment 40 and point 7) is smaller", or nothing when lfs is the smaller.
+std::string fs_1_note(const ThinSpot& spot, int first_id) {
+  if (spot.measure != ThinMeasure::kFs1) return {};
+  return fmt::format("; fs_1 {:.6g} ({} and {}) is smaller", spot.fs_1.value,
+                     feature_name(spot.fs_1.first, first_id),
+                     feature_name(spot.fs_1.second, first_id));
+}
+
+std::string thin_spot_sentence(const ThinSpot& spot, int dimension, int first_id) {
+  return fmt::format("{} and {}, lfs {:.6g} near {}{}", feature_name(spot.reason.first, first_id),
+                     feature_name(spot.reason.second, first_id), spot.reason.value,
+                     coordinates(spot.reason.where, dimension), fs_1_note(spot, first_id));
+}
+
+std::string thin_spots_table(const std::vector<ThinSpot>& spots, int dimension, int first_id) {
+  std::string out = fmt::format("  {:>4}  {:<12} {:<12} {:<30} {}\n", "rank",
+                                dimension == 2 ? "N(q0)" : "|s|", "lfs", "input features", "near");
+  for (std::size_t k = 0; k < spots.size(); ++k) {
+    const ThinSpot& s = spots[k];
+    const std::string pair = fmt::format("{} and {}", feature_name(s.reason.first, first_id),
+                                         feature_name(s.reason.second, first_id));
+    const std::string item =
+        dimension == 2 ? fmt::format("at point {}", s.item + first_id)
+                       : fmt::format("on segment {}", s.segment.value + first_id);
+    out += fmt::format("  {:>4}  {:<12.6g} {:<12.6g} {:<30} {} ({}{}){}\n", k + 1, s.estimate,
+                       s.reason.value, pair, coordinates(s.reason.where, dimension), item,
+                       s.merged > 0 ? fmt::format(", {} more nearby", s.merged) : "",
+                       fs_1_note(s, first_id));
+  }
+  return out;
+}
+
+std::string thin_report_json(const ThinReport& report) {
+  using nlohmann::ordered_json;
+  ordered_json j;
+  j["delfs"] = "0.1.0";
+  j["result"] = report.json_path;
+  j["input"] = report.input;
+  j["dimension"] = report.dimension;
+  j["first_id"] = report.first_id;
+  j["items"] = report.items;
+  j["estimate"] = report.dimension == 2 ? "N(q0) at an input point" : "|s| of a subsegment";
+  auto point = [&](const Point3& p) {
+    ordered_json a = ordered_json::array({p.x, p.y});
+    if (report.dimension == 3) a.push_back(p.z);
+    return a;
+  };
+  auto feature = [&](const FeatureRef& f) {
+    return ordered_json{{"kind", kind_name(f.kind)}, {"id", f.id + report.first_id}};
+  };
+  ordered_json spots = ordered_json::array();
+  for (std::size_t k = 0; k < report.spots.size(); ++k) {
+    const ThinSpot& s = report.spots[k];
+    ordered_json o;
+    o["rank"] = k + 1;
+    if (report.dimension == 2) {
+      o["point"] = s.item + report.first_id;
+    } else {
+      o["subsegment"] = s.item + report.first_id;
+      o["segment"] = s.segment.value + report.first_id;
+      o["end_segment"] = s.end_segment;
+    }
+    o["location"] = point(s.location);
+    o["estimate"] = s.estimate;
+    o["measure"] = measure_name(s.measure);
+    o["feature_size"] = s.measure == ThinMeasure::kFs1 ? s.fs_1.value : s.reason.value;
+    o["lfs"] = s.reason.value;
+    o["first"] = feature(s.reason.first);
+    o["second"] = feature(s.reason.second);
+    o["where"] = point(s.reason.where);
+    if (report.dimension == 3) {
+      o["fs_1"] = {{"value", s.fs_1.value},
+                   {"first", feature(s.fs_1.first)},
+                   {"second", feature(s.fs_1.second)},
+                   {"where", point(s.fs_1.where)}};
+    }
+    o["merged"] = s.merged;
+    o["sentence"] = thin_spot_sentence(s, report.dimension, report.first_id);
+    spots.push_back(std::move(o));
+  }
+  j["spots"] = std::move(spots);
+  return j.dump(1) + "\n";
+}
+
+Result<ThinReport> thin_report_from_json(const std::string& json_path, std::size_t top) {
+  Result<std::string> text = read_file(json_path);
+  if (!text) return text.error();
+  const json j = json::parse(*text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) {
+    return json_error(json_path, "is not JSON; give the NAME.lfs.json that delfs estimate wrote.");
+  }
+  const auto input = j.find("input");
+  const auto dimension = j.find("dimension");
+  if (input == j.end() || !input->is_string() || dimension == j.end() ||
+      !dimension->is_number_integer() ||
+      (*dimension != 2 && *dimension != 3) || !j.contains(*dimension == 2 ? "points" : "subsegments")) {
+    return json_error(json_path,
+                      "has no input, dimension and points or subsegments; give the NAME.lfs.json "
+                      "that delfs estimate wrote.");
+  }
+  ThinReport report;
+  report.json_path = json_path;
+  report.input = locate_input(input->get<std::string>(), json_path);
+  report.dimension = dimension->get<int>();
+  try {
+    if (report.dimension == 2) return report_2d(std::move(report), j, top);
+    return report_3d(std::move(report), j, top);
+  } catch (const json::exception&) {
+    return json_error(json_path, "has a points or subsegments section that is not a list of "
+                                 "records; give the NAME.lfs.json that delfs estimate wrote.");
+  }
+}
+
+}  // namespace delfs

@@ -1,0 +1,371 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Sizing files for meshers: TetGen's .smesh + .mtr and gmsh's .geo + .pos background
+// mesh, both carrying the sizing function of sizing.h (README, "Sizing function").
+//
+// TetGen's -p removes every tetrahedron it can reach from the convex hull without crossing
+// a facet, and gmsh needs a closed surface loop to make a volume; an input whose faces do
+// not close a volume (three separate squares) would mesh to nothing. Such an input is
+// therefore put inside a box, the bounding box of its points enlarged by 10% of its
+// diagonal on every side, whose size at the corners is the sizing function's g-Lipschitz
+// extension. An input is taken as closed when it has a face and every input segment
+// borders at least two faces (free segments and the rim of an open surface do not).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "delfs/sizing.h"
+#include "delfs/write.h"
+
+namespace delfs {
+
+namespace {
+
+std::string real(double x) { return fmt::format("{:.17g}", x); }
+
+struct Box {
+  Point3 lo, hi;
+};
+
+template <class P>
+Box enlarged_box(const std::vector<P>& points, double z_lo, double z_hi) {
+  Box b;
+  b.lo = {points[0].x, points[0].y, z_lo};
+  b.hi = b.lo;
+  for (const P& p : points) {
+    b.lo.x = std::min(b.lo.x, p.x);
+    b.lo.y = std::min(b.lo.y, p.y);
+    b.hi.x = std::max(b.hi.x, p.x);
+    b.hi.y = std::max(b.hi.y, p.y);
+  }
+  b.lo.z = z_lo;
+  b.hi.z = z_hi;
+  const double dx = b.hi.x - b.lo.x, dy = b.hi.y - b.lo.y, dz = b.hi.z - b.lo.z;
+  const double margin = 0.1 * std::sqrt(dx * dx + dy * dy + dz * dz);
+  b.lo = {b.lo.x - margin, b.lo.y - margin, b.lo.z - (dz > 0 ? margin : 0)};
+  b.hi = {b.hi.x + margin, b.hi.y + margin, b.hi.z + (dz > 0 ? margin : 0)};
+  return b;
+}
+
+Box box_3d(const Plc3& plc) {
+  double z_lo = plc.points[0].z, z_hi = z_lo;
+  for (const Point3& p : plc.points) {
+    z_lo = std::min(z_lo, p.z);
+    z_hi = std::max(z_hi, p.z);
+  }
+  Box b = enlarged_box(plc.points, z_lo, z_hi);
+  if (!(z_hi > z_lo)) {
+    // A flat input still needs a box with volume: the margin of the other two sides.
+    const double margin = plc.points.empty() ? 1 : (b.hi.x - b.lo.x) * 0.1;
+    b.lo.z -= margin;
+    b.hi.z += margin;
+  }
+  return b;
+}
+
+/// The eight corners, x fastest: corner k has x = hi when bit 0 of k is set, y bit 1, z bit 2.
+std::array<Point3, 8> corners(const Box& b) {
+  std::array<Point3, 8> c;
+  for (int k = 0; k < 8; ++k) {
+    c[k] = {(k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z};
+  }
+  return c;
+}
+
+/// The six box sides as corner indices, counter-clockwise seen from outside.
+constexpr std::array<std::array<int, 4>, 6> kBoxSides = {{
+    {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}};
+
+std::vector<Point3> vertex_points(const Estimate3dResult& r) {
+  std::vector<Point3> p;
+  p.reserve(r.vertices.size());
+  for (const MeshVertex3& v : r.vertices) p.push_back(v.p);
+  return p;
+}
+
+std::vector<Point3> vertex_points(const Estimate2dResult& r) {
+  std::vector<Point3> p;
+  p.reserve(r.vertices.size());
+  for (const MeshVertex2& v : r.vertices) p.push_back({v.p.x, v.p.y, 0});
+  return p;
+}
+
+/// Segments that are on no face (free segments), by id.
+std::vector<bool> free_segments(const Plc3& plc) {
+  std::vector<int> faces_at(plc.segments.size(), 0);
+  for (const Face3& f : plc.faces) {
+    for (SegmentId s : f.segments) ++faces_at[s.value];
+  }
+  std::vector<bool> out(plc.segments.size());
+  for (std::size_t s = 0; s < out.size(); ++s) out[s] = faces_at[s] == 0;
+  return out;
+}
+
+}  // namespace
+
+bool plc_encloses_volume(const Plc3& plc) {
+  if (plc.faces.empty()) return false;
+  std::vector<int> faces_at(plc.segments.size(), 0);
+  for (const Face3& f : plc.faces) {
+    for (SegmentId s : f.segments) ++faces_at[s.value];
+  }
+  return std::all_of(faces_at.begin(), faces_at.end(), [](int k) { return k >= 2; });
+}
+
+std::string tetgen_smesh_3d(const Plc3& plc, const Estimate3dResult& r) {
+  const bool boxed = !plc_encloses_volume(plc);
+  const std::vector<bool> free = free_segments(plc);
+  std::size_t free_pieces = 0;
+  for (const Subsegment3& s : r.subsegments) free_pieces += free[s.segment.value] ? 1 : 0;
+  const std::size_t n = r.vertices.size() + (boxed ? 8 : 0);
+  const int base = plc.first_id;
+  std::string out = fmt::format(
+      "# delfs: the refined PLC; facets = the final face triangles (marker = face id){}\n",
+      boxed ? ", free subsegments, and an enclosing box (marker -1: the input does not close a "
+              "volume)"
+            : " and free subsegments");
+  out += fmt::format("{} 3 0 0\n", n);
+  for (std::size_t i = 0; i < r.vertices.size(); ++i) {
+    const Point3& p = r.vertices[i].p;
+    out += fmt::format("{} {} {} {}\n", i + base, real(p.x), real(p.y), real(p.z));
+  }
+  if (boxed) {
+    const auto c = corners(box_3d(plc));
+    for (int k = 0; k < 8; ++k) {
+      out += fmt::format("{} {} {} {}\n", r.vertices.size() + k + base, real(c[k].x),
+                         real(c[k].y), real(c[k].z));
+    }
+  }
+  out += fmt::format("{} 1\n", r.face_triangles.size() + free_pieces + (boxed ? 6 : 0));
+  for (const FaceTriangle& t : r.face_triangles) {
+    out += fmt::format("3 {} {} {} {}\n", t.v[0] + base, t.v[1] + base, t.v[2] + base,
+                       t.face.value + base);
+  }
+  for (const Subsegment3& s : r.subsegments) {
+    if (free[s.segment.value]) out += fmt::format("2 {} {} 0\n", s.a + base, s.b + base);
+  }
+  if (boxed) {
+    for (const auto& side : kBoxSides) {
+      out += "4";
+      for (int k : side) out += fmt::format(" {}", r.vertices.size() + k + base);
+      out += " -1\n";
+    }
+  }
+  out += "0\n0\n";
+  return out;
+}
+
+std::string tetgen_mtr_3d(const Plc3& plc, const Estimate3dResult& r,
+                          const std::vector<double>& sizing, double gradation) {
+  const bool boxed = !plc_encloses_volume(plc);
+  std::string out = fmt::format("{} 1\n", r.vertices.size() + (boxed ? 8 : 0));
+  for (std::size_t i = 0; i < r.vertices.size(); ++i) out += real(sizing[i]) + "\n";
+  if (boxed) {
+    const std::vector<Point3> points = vertex_points(r);
+    for (const Point3& c : corners(box_3d(plc))) {
+      out += real(sizing_at(points, sizing, gradation, c)) + "\n";
+    }
+  }
+  return out;
+}
+
+std::string gmsh_pos_2d(const Estimate2dResult& r, const std::vector<double>& sizing) {
+  std::string out = "// delfs: the sizing function on the final Delaunay triangles\n";
+  out += "View \"sizing\" {\n";
+  for (const auto& t : r.triangles) {
+    const Point2 &a = r.vertices[t[0]].p, &b = r.vertices[t[1]].p, &c = r.vertices[t[2]].p;
+    out += fmt::format("ST({},{},0,{},{},0,{},{},0){{{},{},{}}};\n", real(a.x), real(a.y),
+                       real(b.x), real(b.y), real(c.x), real(c.y), real(sizing[t[0]]),
+                       real(sizing[t[1]]), real(sizing[t[2]]));
+  }
+  out += "};\n";
+  return out;
+}
+
+std::string gmsh_pos_3d(const Estimate3dResult& r, const std::vector<double>& sizing) {
+  std::string out = "// delfs: the sizing function on the final Delaunay tetrahedra\n";
+  out += "View \"sizing\" {\n";
+  for (const auto& t : r.tetrahedra) {
+    out += "SS(";
+    for (int i = 0; i < 4; ++i) {
+      const Point3& p = r.vertices[t[i]].p;
+      out += fmt::format("{}{},{},{}", i ? "," : "", real(p.x), real(p.y), real(p.z));
+    }
+    out += fmt::format("){{{},{},{},{}}};\n", real(sizing[t[0]]), real(sizing[t[1]]),
+                       real(sizing[t[2]]), real(sizing[t[3]]));
+  }
+  out += "};\n";
+  return out;
+}
+
+std::string gmsh_geo_2d(const Plc2& plc, const Estimate2dResult& r,
+                        const std::vector<double>& sizing, double gradation) {
+  // The domain is a rectangle around the input with every input point and segment
+  // embedded: a Triangle .poly need not bound a region, and this meshes any PLC.
+  const std::size_t n = plc.points.size();
+  std::string out = "// delfs: the input's points and segments, embedded in an enclosing rectangle\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    out += fmt::format("Point({}) = {{{}, {}, 0, {}}};\n", i + 1, real(plc.points[i].x),
+                       real(plc.points[i].y), real(sizing[i]));
+  }
+  const Box b = enlarged_box(plc.points, 0, 0);
+  const std::vector<Point3> points = vertex_points(r);
+  const Point3 rect[4] = {{b.lo.x, b.lo.y, 0}, {b.hi.x, b.lo.y, 0}, {b.hi.x, b.hi.y, 0},
+                          {b.lo.x, b.hi.y, 0}};
+  for (int k = 0; k < 4; ++k) {
+    out += fmt::format("Point({}) = {{{}, {}, 0, {}}};\n", n + k + 1, real(rect[k].x),
+                       real(rect[k].y), real(sizing_at(points, sizing, gradation, rect[k])));
+  }
+  for (std::size_t s = 0; s < plc.segments.size(); ++s) {
+    out += fmt::format("Line({}) = {{{}, {}}};\n", s + 1, plc.segments[s].a.value + 1,
+                       plc.segments[s].b.value + 1);
+  }
+  const std::size_t m = plc.segments.size();
+  for (int k = 0; k < 4; ++k) {
+    out += fmt::format("Line({}) = {{{}, {}}};\n", m + k + 1, n + k + 1, n + (k + 1) % 4 + 1);
+  }
+  out += fmt::format("Curve Loop(1) = {{{}, {}, {}, {}}};\nPlane Surface(1) = {{1}};\n", m + 1,
+                     m + 2, m + 3, m + 4);
+  if (m > 0) out += fmt::format("Curve{{1:{}}} In Surface{{1}};\n", m);
+  out += fmt::format("Point{{1:{}}} In Surface{{1}};\n", n);
+  return out;
+}
+
+std::string gmsh_geo_3d(const Plc3& plc, const Estimate3dResult& r,
+                        const std::vector<double>& sizing, double gradation) {
+  const bool boxed = !plc_encloses_volume(plc);
+  const std::size_t n = plc.points.size();
+  std::string out = boxed ? "// delfs: the input's faces, segments and points, embedded in an "
+                            "enclosing box (they do not close a volume)\n"
+                          : "// delfs: the input's faces bound the volume\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point3& p = plc.points[i];
+    out += fmt::format("Point({}) = {{{}, {}, {}, {}}};\n", i + 1, real(p.x), real(p.y),
+                       real(p.z), real(sizing[i]));
+  }
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> segment_of;
+  for (std::size_t s = 0; s < plc.segments.size(); ++s) {
+    const Segment& seg = plc.segments[s];
+    out += fmt::format("Line({}) = {{{}, {}}};\n", s + 1, seg.a.value + 1, seg.b.value + 1);
+    segment_of[{seg.a.value, seg.b.value}] = s + 1;
+  }
+  // Gmsh's line ids are signed by direction along a curve loop.
+  auto signed_line = [&](PointId a, PointId b) -> long long {
+    if (auto it = segment_of.find({a.value, b.value}); it != segment_of.end()) {
+      return static_cast<long long>(it->second);
+    }
+    return -static_cast<long long>(segment_of.at({b.value, a.value}));
+  };
+  std::size_t loop_id = 0;
+  std::string embeds;
+  for (std::size_t f = 0; f < plc.faces.size(); ++f) {
+    const Face3& face = plc.faces[f];
+    // The polygon of largest area is the outer boundary; the others are holes when the
+    // face has hole points, and curves embedded in the surface otherwise.
+    std::vector<std::pair<double, std::size_t>> loops;
+    for (std::size_t k = 0; k < face.polygons.size(); ++k) {
+      const auto& c = face.polygons[k].corners;
+      if (c.size() < 3) continue;
+      Point3 area{0, 0, 0};
+      const Point3& o = plc.points[c[0].value];
+      for (std::size_t i = 1; i + 1 < c.size(); ++i) {
+        const Point3& p = plc.points[c[i].value];
+        const Point3& q = plc.points[c[i + 1].value];
+        const Point3 u{p.x - o.x, p.y - o.y, p.z - o.z}, v{q.x - o.x, q.y - o.y, q.z - o.z};
+        area.x += u.y * v.z - u.z * v.y;
+        area.y += u.z * v.x - u.x * v.z;
+        area.z += u.x * v.y - u.y * v.x;
+      }
+      loops.push_back({std::sqrt(area.x * area.x + area.y * area.y + area.z * area.z), k});
+    }
+    std::stable_sort(loops.begin(), loops.end(),
+                     [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::vector<std::size_t> surface_loops;
+    for (std::size_t j = 0; j < loops.size(); ++j) {
+      const auto& c = face.polygons[loops[j].second].corners;
+      if (j > 0 && face.holes.empty()) {
+        for (std::size_t i = 0; i < c.size(); ++i) {
+          embeds += fmt::format("Curve{{{}}} In Surface{{{}}};\n",
+                                std::llabs(signed_line(c[i], c[(i + 1) % c.size()])), f + 1);
+        }
+        continue;
+      }
+      out += fmt::format("Curve Loop({}) = {{", ++loop_id);
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        out += fmt::format("{}{}", i ? ", " : "", signed_line(c[i], c[(i + 1) % c.size()]));
+      }
+      out += "};\n";
+      surface_loops.push_back(loop_id);
+    }
+    out += fmt::format("Plane Surface({}) = {{", f + 1);
+    for (std::size_t j = 0; j < surface_loops.size(); ++j) {
+      out += fmt::format("{}{}", j ? ", " : "", surface_loops[j]);
+    }
+    out += "};\n";
+    for (const Polygon3& poly : face.polygons) {
+      if (poly.corners.size() == 2) {
+        embeds += fmt::format("Curve{{{}}} In Surface{{{}}};\n",
+                              std::llabs(signed_line(poly.corners[0], poly.corners[1])), f + 1);
+      } else if (poly.corners.size() == 1) {
+        embeds += fmt::format("Point{{{}}} In Surface{{{}}};\n", poly.corners[0].value + 1, f + 1);
+      }
+    }
+  }
+  out += embeds;
+  const std::size_t faces = plc.faces.size();
+  std::vector<bool> on_face(n, false), segment_on_face(plc.segments.size(), false);
+  for (const Face3& f : plc.faces) {
+    for (PointId p : f.points) on_face[p.value] = true;
+    for (SegmentId s : f.segments) segment_on_face[s.value] = true;
+  }
+  std::string volume_embeds;
+  for (std::size_t s = 0; s < plc.segments.size(); ++s) {
+    if (!segment_on_face[s]) volume_embeds += fmt::format("Curve{{{}}} In Volume{{1}};\n", s + 1);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    bool on_segment = false;
+    for (const Segment& s : plc.segments) on_segment = on_segment || s.a.value == i || s.b.value == i;
+    if (!on_face[i] && !on_segment) volume_embeds += fmt::format("Point{{{}}} In Volume{{1}};\n", i + 1);
+  }
+  if (!boxed) {
+    out += fmt::format("Surface Loop(1) = {{1:{}}};\nVolume(1) = {{1}};\n", faces);
+    out += volume_embeds;
+    return out;
+  }
+  const auto c = corners(box_3d(plc));
+  const std::vector<Point3> points = vertex_points(r);
+  const std::size_t p0 = n + 1, l0 = plc.segments.size() + 1;
+  for (int k = 0; k < 8; ++k) {
+    out += fmt::format("Point({}) = {{{}, {}, {}, {}}};\n", p0 + k, real(c[k].x), real(c[k].y),
+                       real(c[k].z), real(sizing_at(points, sizing, gradation, c[k])));
+  }
+  // The twelve box edges, and each side as a loop of them.
+  std::map<std::pair<int, int>, std::size_t> edge_id;
+  std::size_t next_line = l0;
+  std::string loops_text;
+  for (std::size_t s = 0; s < kBoxSides.size(); ++s) {
+    std::string loop;
+    for (int i = 0; i < 4; ++i) {
+      const int a = kBoxSides[s][i], b = kBoxSides[s][(i + 1) % 4];
+      long long id;
+      if (auto it = edge_id.find({b, a}); it != edge_id.end()) {
+        id = -static_cast<long long>(it->second);
+      } else {
+        edge_id[{a, b}] = next_line;
+        out += fmt::format("Line({}) = {{{}, {}}};\n", next_line, p0 + a, p0 + b);
+        id = static_cast<long long>(next_line++);
+      }
+      loop += fmt::format("{}{}", i ? ", " : "", id);
+    }
+    loops_text += fmt::format("Curve Loop({}) = {{{}}};\nPlane Surface({}) = {{{}}};\n",
+                              loop_id + s + 1, loop, faces + s + 1, loop_id + s + 1);
+  }
+  out += loops_text;
+  out += fmt::format("Surface Loop(1) = {{{}:{}}};\nVolume(1) = {{1}};\n", faces + 1, faces + 6);
+  if (faces > 0) out += fmt::format("Surface{{1:{}}} In Volume{{1}};\n", faces);
+  out += volume_embeds;
+  return out;
+}
+
+}  // namespace delfs

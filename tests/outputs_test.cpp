@@ -1,0 +1,450 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The sizing function against the oracle's lfs, and the output files for other tools
+// checked with the real programs: meshio reads every .vtu, Debian's tetgen and gmsh mesh
+// our sizing files and the meshes they make are graded.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "delfs/estimate_2d.h"
+#include "delfs/estimate_3d.h"
+#include "delfs/examples.h"
+#include "delfs/io.h"
+#include "delfs/oracle.h"
+#include "delfs/sizing.h"
+#include "delfs/validate.h"
+
+namespace fs = std::filesystem;
+using namespace delfs;
+
+namespace {
+
+const std::string kData = DELFS_DATA_DIR;
+
+// The sizing function's constants (README, "Sizing function"), for the default gradation
+// g = 0.5. Upper bounds are Theorems 1-5 (h <= s); lower bounds are measured, with margin.
+constexpr double kUpper2d = 1.4142135623730951 * (1 + 1e-9);  // h(q0) <= N(q0) <= sqrt(2) lfs
+constexpr double kLower2d = 0.3;  // h(q0) >= 0.3 lfs(q0): measured (worst 0.3346, la.poly)
+constexpr double kUpper3d = 5.0 / 3.0 * (1 + 1e-9);            // h(a) <= |s| <= 5/3 lfs(s)
+// In 3D no constant bounds h below by lfs (Theorem 4's lower bound is min(fs_1/16, lfs/4),
+// and fs_1 can be far below lfs, as on spike-1-10.smesh); h is bounded below by
+// min(fs_1(s), lfs(s)) only as measured: worst 0.0104 on slit-1.smesh and 0.00071 at the
+// 0.62-degree apex of spike-1-10.smesh, 0.02 or more elsewhere; no constant is proven.
+constexpr double kLower3d = 5e-4;
+
+struct Ratios {
+  double lo = 1e300, hi = 0;
+  double lo_lfs = 1e300;  // 3D: the smallest h / lfs alone (reported, not bounded)
+  void add(double r) {
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+};
+
+Ratios ratios_2d(const std::string& path) {
+  Result<Plc2> plc = read_plc2(path);
+  EXPECT_TRUE(static_cast<bool>(plc)) << path;
+  Ratios out;
+  if (!plc) return out;
+  EXPECT_FALSE(validate(*plc).has_value()) << path;
+  Result<Estimate2dResult> r = estimate_2d(*plc);
+  EXPECT_TRUE(static_cast<bool>(r)) << path;
+  if (!r) return out;
+  const std::vector<double> h = sizing_2d(*r);
+  const Oracle oracle(*plc);
+  for (std::uint32_t i = 0; i < plc->points.size(); ++i) {
+    out.add(h[i] / oracle.lfs_at_point(PointId{i}).value);
+  }
+  return out;
+}
+
+Ratios ratios_3d(const Plc3& plc) {
+  Estimate3dOptions options;
+  options.keep_tetrahedra = true;
+  Result<Estimate3dResult> r = estimate_3d(plc, options);
+  EXPECT_TRUE(static_cast<bool>(r));
+  Ratios out;
+  if (!r) return out;
+  const std::vector<double> h = sizing_3d(*r);
+  const Oracle oracle(plc);
+  for (const Subsegment3& s : r->subsegments) {
+    const Point3 &a = r->vertices[s.a].p, &b = r->vertices[s.b].p;
+    const double lfs = oracle.lfs(a, b).value;
+    const bool end_segment = r->vertices[s.a].kind == VertexKind3::kInputPoint ||
+                             r->vertices[s.b].kind == VertexKind3::kInputPoint;
+    const double fs1 = oracle.fs_1(a, b, end_segment).value;
+    const double hs = std::min(h[s.a], h[s.b]);
+    out.hi = std::max(out.hi, hs / lfs);
+    out.lo = std::min(out.lo, hs / std::min(fs1, lfs));
+    out.lo_lfs = std::min(out.lo_lfs, hs / lfs);
+  }
+  return out;
+}
+
+Plc3 read_3d(const std::string& name) {
+  Result<Plc3> plc = read_plc3(kData + "/3d/" + name);
+  EXPECT_TRUE(static_cast<bool>(plc)) << name;
+  EXPECT_FALSE(validate(*plc).has_value()) << name;
+  return *plc;
+}
+
+}  // namespace
+
+TEST(Sizing, StaysWithinConstantFactorsOfLfsAtTheInputPoints2d) {
+  for (const char* name : {"A.poly", "box.poly", "double_hex.poly", "double_hex3.poly",
+                           "face.poly", "fish-and-rectangle.poly", "la.poly", "spiral.node",
+                           "square_circle_hole.poly"}) {
+    const Ratios r = ratios_2d(kData + "/2d/" + name);
+    std::printf("2d %-26s h/lfs in [%.4f, %.4f]\n", name, r.lo, r.hi);
+    EXPECT_GE(r.lo, kLower2d) << name;
+    EXPECT_LE(r.hi, kUpper2d) << name;
+  }
+}
+
+TEST(Sizing, StaysWithinConstantFactorsOfLfsOnTheSubsegments3d) {
+  std::vector<std::pair<std::string, Plc3>> inputs;
+  for (const std::string& name : paper_example_names()) inputs.push_back({name, *paper_example(name)});
+  // The oracle's fs_1 on every subsegment is slow on the larger results (slit-1.smesh,
+  // example.poly, step.off, cubes.off); those were measured once (README) and are left out.
+  for (const char* name : {"cube.off", "L.smesh", "bar2.poly", "schoenhardt.poly",
+                           "spike-1-10.smesh"}) {
+    inputs.push_back({name, read_3d(name)});
+  }
+  for (const auto& [name, plc] : inputs) {
+    const Ratios r = ratios_3d(plc);
+    std::printf("3d %-26s h/min(fs_1,lfs) >= %.4f, h/lfs in [%.4f, %.4f]\n", name.c_str(), r.lo,
+                r.lo_lfs, r.hi);
+    EXPECT_GE(r.lo, kLower3d) << name;
+    EXPECT_LE(r.hi, kUpper3d) << name;
+  }
+}
+
+namespace {
+
+/// A fresh folder for one test's files.
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("delfs_outputs_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+int run(const std::string& command) { return std::system((command + " >/dev/null 2>&1").c_str()); }
+
+std::string delfs_binary() { return DELFS_BINARY; }
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// The first number of the first non-comment line of a Triangle/TetGen file (its count).
+long long header_count(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    return std::stoll(line);
+  }
+  return -1;
+}
+
+struct Element {
+  Point3 centroid;
+  double size = 0;     ///< mean edge length
+  double measure = 0;  ///< volume (tetrahedra) or area (triangles)
+};
+
+Point3 sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+double norm(const Point3& a) { return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z); }
+Point3 cross(const Point3& a, const Point3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+Element element(const std::vector<Point3>& p) {
+  Element e;
+  for (const Point3& q : p) {
+    e.centroid.x += q.x / p.size();
+    e.centroid.y += q.y / p.size();
+    e.centroid.z += q.z / p.size();
+  }
+  int edges = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t j = i + 1; j < p.size(); ++j, ++edges) e.size += norm(sub(p[i], p[j]));
+  }
+  e.size /= edges;
+  const Point3 u = sub(p[1], p[0]), v = sub(p[2], p[0]);
+  if (p.size() == 3) {
+    e.measure = norm(cross(u, v)) / 2;
+  } else {
+    const Point3 w = sub(p[3], p[0]), c = cross(u, v);
+    e.measure = std::abs(c.x * w.x + c.y * w.y + c.z * w.z) / 6;
+  }
+  return e;
+}
+
+/// TetGen's output NAME.node / NAME.ele (ids from the .node file's first id).
+std::vector<Element> read_tetgen_mesh(const fs::path& node, const fs::path& ele) {
+  std::vector<Point3> points;
+  long long first = 0;
+  {
+    std::ifstream in(node);
+    std::string line;
+    long long n = -1;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream ss(line);
+      if (n < 0) {
+        ss >> n;
+        continue;
+      }
+      long long id;
+      Point3 p;
+      ss >> id >> p.x >> p.y >> p.z;
+      if (points.empty()) first = id;
+      points.push_back(p);
+      if (static_cast<long long>(points.size()) == n) break;
+    }
+  }
+  std::vector<Element> out;
+  std::ifstream in(ele);
+  std::string line;
+  long long n = -1;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    if (n < 0) {
+      ss >> n;
+      continue;
+    }
+    long long id, a, b, c, d;
+    ss >> id >> a >> b >> c >> d;
+    out.push_back(element({points[a - first], points[b - first], points[c - first], points[d - first]}));
+    if (static_cast<long long>(out.size()) == n) break;
+  }
+  return out;
+}
+
+/// Gmsh's .msh version 2 ASCII: the triangles (dim 2) or tetrahedra (dim 3).
+std::vector<Element> read_msh2(const fs::path& path, int dim) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<Point3> points;
+  std::vector<long long> tag_to_index;
+  std::vector<Element> out;
+  while (std::getline(in, line)) {
+    if (line == "$Nodes") {
+      long long n;
+      in >> n;
+      for (long long i = 0; i < n; ++i) {
+        long long tag;
+        Point3 p;
+        in >> tag >> p.x >> p.y >> p.z;
+        if (tag >= static_cast<long long>(tag_to_index.size())) tag_to_index.resize(tag + 1, -1);
+        tag_to_index[tag] = static_cast<long long>(points.size());
+        points.push_back(p);
+      }
+    } else if (line == "$Elements") {
+      long long n;
+      in >> n;
+      std::getline(in, line);
+      for (long long i = 0; i < n; ++i) {
+        std::getline(in, line);
+        std::istringstream ss(line);
+        long long id, type, tags;
+        ss >> id >> type >> tags;
+        for (long long k = 0; k < tags; ++k) ss >> id;
+        const int corners = type == 2 ? 3 : type == 4 ? 4 : 0;
+        if (corners == 0 || (dim == 2) != (corners == 3)) continue;
+        std::vector<Point3> p;
+        for (int k = 0; k < corners; ++k) {
+          long long tag;
+          ss >> tag;
+          p.push_back(points[tag_to_index[tag]]);
+        }
+        out.push_back(element(p));
+      }
+    }
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+/// The grading the issue asks for: elements within `radius` of `near` are at least 5
+/// times smaller (median mean edge length) than those within `radius` of `far`, and the
+/// element count is at least 10 times below a uniform mesh of the same domain at the
+/// near size (regular simplices of that edge length).
+void expect_graded(const std::vector<Element>& mesh, int dim, const Point3& near,
+                   const Point3& far, double near_radius, double far_radius,
+                   const std::string& what) {
+  ASSERT_FALSE(mesh.empty()) << what;
+  std::vector<double> near_sizes, far_sizes;
+  double total = 0;
+  for (const Element& e : mesh) {
+    total += e.measure;
+    if (norm(sub(e.centroid, near)) < near_radius) near_sizes.push_back(e.size);
+    if (norm(sub(e.centroid, far)) < far_radius) far_sizes.push_back(e.size);
+  }
+  ASSERT_FALSE(near_sizes.empty()) << what;
+  ASSERT_FALSE(far_sizes.empty()) << what;
+  const double small = median(near_sizes), large = median(far_sizes);
+  const double regular = dim == 3 ? small * small * small / (6 * std::sqrt(2.0))
+                                  : std::sqrt(3.0) / 4 * small * small;
+  const double uniform = total / regular;
+  std::printf("%s: %zu elements (uniform at the near size: %.0f), near size %.4g, far %.4g\n",
+              what.c_str(), mesh.size(), uniform, small, large);
+  EXPECT_GE(large, 5 * small) << what;
+  EXPECT_LE(10.0 * static_cast<double>(mesh.size()), uniform) << what;
+}
+
+struct Case3d {
+  std::string name;   ///< output NAME
+  std::string input;  ///< path of the input
+  Point3 near, far;
+  double near_radius, far_radius;
+};
+
+std::vector<Case3d> tetgen_cases(const fs::path& dir) {
+  EXPECT_EQ(run(delfs_binary() + " example three-squares -o " + dir.string()), 0);
+  EXPECT_EQ(run(delfs_binary() + " example wheel -o " + dir.string()), 0);
+  return {
+      // The 0.2 gap between the two small squares, 0.1 above the big one; far: a box corner.
+      {"three-squares", (dir / "three-squares.poly").string(), {2, 2, 0.1}, {4.4, 4.4, 0.5}, 0.3, 0.3},
+      // The axis, where 20 spokes meet 0.08 above the square; far: a box corner.
+      {"wheel", (dir / "wheel.poly").string(), {0, 0, 0.1}, {1.1, 1.1, -0.1}, 0.25, 0.25},
+      // The slit's walls, 0.035 apart at the top; far: the cube's opposite bottom corner.
+      {"slit-1", kData + "/3d/slit-1.smesh", {0.5, 0.5, 0.97}, {0.1, 0.1, 0.1}, 0.04, 0.12},
+  };
+}
+
+}  // namespace
+
+TEST(Vtu, MeshioReadsThe2dAnd3dFilesWithTheirCountsAndArrays) {
+  const fs::path dir = temp_dir("vtu");
+  ASSERT_EQ(run(delfs_binary() + " estimate " + kData + "/2d/la.poly -o " + dir.string() + " -q --no-svg"), 0);
+  ASSERT_EQ(run(delfs_binary() + " example three-squares -o " + dir.string()), 0);
+  ASSERT_EQ(run(delfs_binary() + " estimate " + (dir / "three-squares.poly").string() + " -o " +
+                dir.string() + " -q --no-svg --tets"),
+            0);
+  const fs::path script = dir / "read.py";
+  {
+    std::ofstream py(script);
+    py << "import sys, meshio\n"
+          "m = meshio.read(sys.argv[1])\n"
+          "counts = {}\n"
+          "for block in m.cells: counts[block.type] = counts.get(block.type, 0) + len(block.data)\n"
+          "print('points', len(m.points))\n"
+          "for t in ('triangle', 'line', 'tetra'): print(t, counts.get(t, 0))\n"
+          "print('point_data', ' '.join(sorted(m.point_data)))\n"
+          "print('cell_data', ' '.join(sorted(m.cell_data)))\n";
+  }
+  struct Expect {
+    std::string name;
+    long long points, triangles, lines, tetra;
+    std::string cell_data;
+  };
+  const std::string la = (dir / "la").string(), ts = (dir / "three-squares").string();
+  const std::vector<Expect> expects = {
+      {"la", header_count(la + ".1.node"), header_count(la + ".1.ele"),
+       header_count(la + ".1.edge"), 0, "segment_id subsegment_length"},
+      {"three-squares", header_count(ts + ".1.node"), header_count(ts + ".1.face"),
+       header_count(ts + ".1.edge"), -1, "face_id segment_id subsegment_length"}};
+  for (const Expect& e : expects) {
+    const fs::path out = dir / (e.name + ".meshio.txt");
+    // Debian's python3-meshio is installed for Debian's python, whatever python3 PATH finds.
+    ASSERT_EQ(std::system(("/usr/bin/python3 " + script.string() + " " + (dir / (e.name + ".vtu")).string() +
+                           " > " + out.string()).c_str()),
+              0)
+        << e.name;
+    std::istringstream text(read_text(out));
+    std::string key, line;
+    long long points, triangles, lines, tetra;
+    text >> key >> points >> key >> triangles >> key >> lines >> key >> tetra;
+    std::getline(text, line);
+    std::string point_data, cell_data;
+    std::getline(text, point_data);
+    std::getline(text, cell_data);
+    EXPECT_GT(e.points, 0) << e.name;
+    EXPECT_EQ(points, e.points) << e.name;
+    EXPECT_EQ(triangles, e.triangles) << e.name;
+    EXPECT_EQ(lines, e.lines) << e.name;
+    if (e.tetra < 0) {
+      EXPECT_GT(tetra, 0) << e.name;  // --tets
+    } else {
+      EXPECT_EQ(tetra, e.tetra) << e.name;
+    }
+    EXPECT_EQ(point_data, "point_data estimate feature_id feature_kind sizing") << e.name;
+    EXPECT_EQ(cell_data, "cell_data " + e.cell_data) << e.name;
+  }
+}
+
+TEST(TetGen, MeshesOurSizingFilesGradedToTheSmallFeatures) {
+  const fs::path dir = temp_dir("tetgen");
+  for (const Case3d& c : tetgen_cases(dir)) {
+    const fs::path sub_dir = dir / c.name;
+    ASSERT_EQ(run(delfs_binary() + " estimate " + c.input + " -o " + sub_dir.string() +
+                  " -q --no-svg --no-vtu --sizing tetgen"),
+              0)
+        << c.name;
+    // TetGen names its output after the input: NAME.1.smesh gives NAME.2.node/.ele.
+    ASSERT_EQ(run("cd " + sub_dir.string() + " && tetgen -pqmQ " + c.name + ".1.smesh"), 0) << c.name;
+    const std::vector<Element> mesh = read_tetgen_mesh(sub_dir / (c.name + ".2.node"),
+                                                       sub_dir / (c.name + ".2.ele"));
+    expect_graded(mesh, 3, c.near, c.far, c.near_radius, c.far_radius, "tetgen " + c.name);
+  }
+}
+
+TEST(Gmsh, MeshesOurBackgroundMeshGradedIn2dAnd3d) {
+  const fs::path dir = temp_dir("gmsh");
+  // 2D: la.poly's 4.1-degree angle at point (its smallest feature) against a far corner.
+  ASSERT_EQ(run(delfs_binary() + " estimate " + kData + "/2d/la.poly -o " + dir.string() +
+                " -q --no-svg --no-vtu --sizing gmsh"),
+            0);
+  ASSERT_EQ(run("gmsh -2 " + (dir / "la.geo").string() + " -bgm " + (dir / "la.pos").string() +
+                " -format msh2 -o " + (dir / "la.msh").string()),
+            0);
+  const std::vector<Element> mesh2 = read_msh2(dir / "la.msh", 2);
+  Result<Plc2> la = read_plc2(kData + "/2d/la.poly");
+  ASSERT_TRUE(static_cast<bool>(la));
+  Result<Estimate2dResult> r = estimate_2d(*la);
+  ASSERT_TRUE(static_cast<bool>(r));
+  // Near: the input point of smallest estimate; far: a corner of the enclosing rectangle
+  // (the input's bounding box grown by a tenth of its diagonal).
+  const std::size_t q = std::min_element(r->estimates.begin(), r->estimates.end()) -
+                        r->estimates.begin();
+  Point2 lo = la->points[0], hi = lo;
+  for (const Point2& p : la->points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  const double diagonal = std::hypot(hi.x - lo.x, hi.y - lo.y);
+  expect_graded(mesh2, 2, {la->points[q].x, la->points[q].y, 0},
+                {hi.x + 0.08 * diagonal, hi.y + 0.08 * diagonal, 0}, 4 * r->estimates[q],
+                0.05 * diagonal, "gmsh la.poly");
+  ASSERT_EQ(run(delfs_binary() + " example three-squares -o " + dir.string()), 0);
+  const Case3d c = tetgen_cases(dir)[0];
+  ASSERT_EQ(run(delfs_binary() + " estimate " + c.input + " -o " + dir.string() +
+                " -q --no-svg --no-vtu --sizing gmsh"),
+            0);
+  ASSERT_EQ(run("gmsh -3 " + (dir / "three-squares.geo").string() + " -bgm " +
+                (dir / "three-squares.pos").string() + " -format msh2 -o " +
+                (dir / "three-squares.msh").string()),
+            0);
+  expect_graded(read_msh2(dir / "three-squares.msh", 3), 3, c.near, c.far, c.near_radius, c.far_radius,
+                "gmsh three-squares");
+}

@@ -1,0 +1,358 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The thin-feature report (`delfs report` and the summary after `estimate`), the ratio plot
+// of `delfs check --plot`, and the progress lines of long runs.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "delfs/check.h"
+#include "delfs/io.h"
+#include "delfs/report.h"
+#include "delfs/validate.h"
+#include "delfs/write.h"
+
+namespace fs = std::filesystem;
+using namespace delfs;
+using nlohmann::json;
+
+namespace {
+
+const std::string kData = DELFS_DATA_DIR;
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// A fresh folder per test and process (the tests run as parallel processes).
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "delfs_report_test" /
+                     (name + "-" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+CliRun run_delfs(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string(DELFS_BINARY) + " " + args + " >" + out.string() + " 2>" +
+                          err.string();
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+std::string fmt_double(double x) { return fmt::format("{:.17g}", x); }
+
+/// Rays 1 degree apart from the origin (length 1, at 10..14 degrees) inside a box 10
+/// across: the 1-degree fan of the issue. Points 2..6 are the rays' far ends, segments 1..5
+/// the rays (segment k ends at point k + 1), 1-based.
+std::string fan_poly() {
+  std::string s = "# five rays 1 degree apart inside a box\n10 2 0 0\n1 0 0\n";
+  for (int k = 0; k < 5; ++k) {
+    const double a = (10.0 + k) * std::numbers::pi / 180;
+    s += std::to_string(k + 2) + " " + fmt_double(std::cos(a)) + " " + fmt_double(std::sin(a)) + "\n";
+  }
+  s += "7 -5 -5\n8 5 -5\n9 5 5\n10 -5 5\n9 0\n";
+  for (int k = 0; k < 5; ++k) s += std::to_string(k + 1) + " 1 " + std::to_string(k + 2) + "\n";
+  s += "6 7 8\n7 8 9\n8 9 10\n9 10 7\n0\n";
+  return s;
+}
+
+/// A box [0, 10]^3 of six faces holding two parallel 0.05 x 0.05 squares 1e-3 apart
+/// (faces 7 and 8, points 9-12 and 13-16, 1-based).
+std::string gap_poly() {
+  return "# two squares 1e-3 apart inside a box 10 across\n16 3 0 0\n"
+         "1 0 0 0\n2 10 0 0\n3 10 10 0\n4 0 10 0\n5 0 0 10\n6 10 0 10\n7 10 10 10\n8 0 10 10\n"
+         "9 5 5 5\n10 5.05 5 5\n11 5.05 5.05 5\n12 5 5.05 5\n"
+         "13 5 5 5.001\n14 5.05 5 5.001\n15 5.05 5.05 5.001\n16 5 5.05 5.001\n"
+         "8 0\n1\n4 1 2 3 4\n1\n4 5 6 7 8\n1\n4 1 2 6 5\n1\n4 2 3 7 6\n1\n4 3 4 8 7\n1\n4 4 1 5 8\n"
+         "1\n4 9 10 11 12\n1\n4 13 14 15 16\n0\n0\n";
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+/// True when `feature` (kind and 1-based id from the report JSON) is face `face` of `plc`
+/// or one of its segments or points.
+bool is_part_of_face(const json& feature, const Plc3& plc, std::uint32_t face) {
+  const std::string kind = feature.at("kind");
+  const std::int64_t id = feature.at("id").get<std::int64_t>() - plc.first_id;
+  const Face3& f = plc.faces[face];
+  if (kind == "face") return id == face;
+  if (kind == "segment") {
+    for (const SegmentId s : f.segments) {
+      if (s.value == id) return true;
+    }
+    return false;
+  }
+  for (const PointId p : f.points) {
+    if (p.value == id) return true;
+  }
+  return false;
+}
+
+/// xml.etree parses the file: the SVG is well-formed XML.
+bool well_formed_xml(const fs::path& p) {
+  const std::string cmd = "python3 -c \"import sys, xml.etree.ElementTree as E; "
+                          "r = E.parse(sys.argv[1]).getroot(); "
+                          "sys.exit(0 if r.tag.endswith('svg') else 1)\" " + p.string();
+  return std::system(cmd.c_str()) == 0;
+}
+
+}  // namespace
+
+TEST(Report, NamesTheTwoSquaresOfAThinGap) {
+  const fs::path d = fresh_dir("gap");
+  write(d / "gap.poly", gap_poly());
+  const CliRun est = run_delfs("estimate " + (d / "gap.poly").string() + " --no-svg", d);
+  ASSERT_EQ(est.code, 0) << est.err;
+  // The summary after estimate: a heading and five spots, each naming faces 7 or 8.
+  EXPECT_NE(est.out.find("thinnest spots"), std::string::npos) << est.out;
+  const CliRun r = run_delfs("report " + (d / "gap.lfs.json").string() + " --top 3 --json " +
+                                 (d / "r.json").string(), d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(slurp(d / "r.json"));
+  Result<Plc3> plc = read_plc3((d / "gap.poly").string());
+  ASSERT_TRUE(plc.ok());
+  EXPECT_EQ(j.at("dimension"), 3);
+  ASSERT_EQ(j.at("spots").size(), 3u);
+  for (const json& s : j.at("spots")) {
+    // lfs there is the gap: the pair is the two squares (each feature a square or one of
+    // its segments or points), 1e-3 apart, and the place is between them.
+    const bool lower_upper = is_part_of_face(s.at("first"), *plc, 6) &&
+                             is_part_of_face(s.at("second"), *plc, 7);
+    const bool upper_lower = is_part_of_face(s.at("first"), *plc, 7) &&
+                             is_part_of_face(s.at("second"), *plc, 6);
+    EXPECT_TRUE(lower_upper || upper_lower) << s.dump();
+    EXPECT_NEAR(s.at("lfs").get<double>(), 1e-3, 1e-9) << s.dump();
+    const json& w = s.at("where");
+    EXPECT_GE(w[0].get<double>(), 5 - 1e-12);
+    EXPECT_LE(w[0].get<double>(), 5.05 + 1e-12);
+    EXPECT_GE(w[1].get<double>(), 5 - 1e-12);
+    EXPECT_LE(w[1].get<double>(), 5.05 + 1e-12);
+    EXPECT_GE(w[2].get<double>(), 5 - 1e-12);
+    EXPECT_LE(w[2].get<double>(), 5.001 + 1e-12);
+    EXPECT_LE(s.at("estimate").get<double>(), 5.0 / 3 * s.at("lfs").get<double>() * (1 + 1e-9));
+    EXPECT_NE(s.at("sentence").get<std::string>().find("lfs 0.001 near"), std::string::npos);
+  }
+  // The table names the same first spot.
+  EXPECT_NE(r.out.find(j.at("spots")[0].at("sentence").get<std::string>().substr(0, 20)),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(Report, NamesAFanEndAndItsNeighbouringRay) {
+  const fs::path d = fresh_dir("fan");
+  write(d / "fan.poly", fan_poly());
+  ASSERT_EQ(run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg -q", d).code, 0);
+  const CliRun r = run_delfs("report " + (d / "fan.lfs.json").string(), d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  // Default JSON: NAME.report.json beside the result.
+  const json j = json::parse(slurp(d / "fan.report.json"));
+  EXPECT_EQ(j.at("dimension"), 2);
+  ASSERT_FALSE(j.at("spots").empty());
+  // The far ends of the rays are the thin spots: lfs there is the distance sin(1 deg) to the
+  // neighbouring ray (disjoint from the end point; the end's own ray is not, and the
+  // neighbouring end point is a little farther, 2 sin(0.5 deg)). The apex and the box
+  // corners are far from everything disjoint from them.
+  const double expected = std::sin(std::numbers::pi / 180);
+  for (const json& s : j.at("spots")) {
+    if (s.at("lfs").get<double>() > 0.1) continue;
+    const std::int64_t p = s.at("point");
+    ASSERT_GE(p, 2) << s.dump();
+    ASSERT_LE(p, 6) << s.dump();
+    EXPECT_EQ(s.at("first").at("kind"), "point");
+    EXPECT_EQ(s.at("first").at("id"), p);
+    EXPECT_EQ(s.at("second").at("kind"), "segment");
+    const std::int64_t ray = s.at("second").at("id");
+    EXPECT_TRUE(ray == p - 2 || ray == p) << s.dump();
+    EXPECT_NEAR(s.at("lfs").get<double>(), expected, 1e-12);
+  }
+  const std::int64_t first_point = j.at("spots")[0].at("point");
+  EXPECT_GE(first_point, 2);
+  EXPECT_LE(first_point, 6);
+  EXPECT_NE(r.out.find("point " + std::to_string(first_point) + " and segment"), std::string::npos)
+      << r.out;
+}
+
+TEST(Report, TopIsHonouredAndDefaultsToTen) {
+  const fs::path d = fresh_dir("top");
+  ASSERT_EQ(run_delfs("example three-squares -q -o " + d.string(), d).code, 0);
+  ASSERT_EQ(run_delfs("estimate " + (d / "three-squares.poly").string() + " --no-svg -q", d).code, 0);
+  const std::string result = (d / "three-squares.lfs.json").string();
+  ASSERT_EQ(run_delfs("report " + result + " --top 3 --json " + (d / "3.json").string(), d).code, 0);
+  EXPECT_EQ(json::parse(slurp(d / "3.json")).at("spots").size(), 3u);
+  ASSERT_EQ(run_delfs("report " + result + " -q --json " + (d / "10.json").string(), d).code, 0);
+  const json ten = json::parse(slurp(d / "10.json"));
+  EXPECT_EQ(ten.at("spots").size(), 10u);
+  // Ranked by estimate, smallest first.
+  for (std::size_t k = 1; k < ten.at("spots").size(); ++k) {
+    EXPECT_LE(ten.at("spots")[k - 1].at("estimate").get<double>(),
+              ten.at("spots")[k].at("estimate").get<double>());
+  }
+  EXPECT_EQ(run_delfs("report " + result + " --top 0", d).code, 2);
+}
+
+TEST(Report, RejectsAFileThatIsNotAResult) {
+  const fs::path d = fresh_dir("bad");
+  write(d / "x.lfs.json", "{\"not\": \"a result\"}");
+  const CliRun r = run_delfs("report " + (d / "x.lfs.json").string(), d);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("x.lfs.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "x.report.json"));
+}
+
+TEST(Report, FoldsItemsCloserThanTheirEstimate) {
+  Result<Plc2> plc = parse_triangle_poly(fan_poly(), "fan.poly");
+  ASSERT_TRUE(plc.ok());
+  ASSERT_FALSE(validate(*plc).has_value());
+  // The five ray ends lie within 0.07 of each other: with estimate 0.5 they are one spot;
+  // the apex (1 away, estimate 0.6) and the four corners are spots of their own.
+  std::vector<double> estimates(10, 0.6);
+  for (int k = 1; k <= 5; ++k) estimates[k] = 0.5;
+  const std::vector<ThinSpot> spots = find_thin_spots_2d(*plc, estimates, 10);
+  ASSERT_EQ(spots.size(), 6u);
+  EXPECT_EQ(spots[0].item, 1u);
+  EXPECT_EQ(spots[0].merged, 4u);
+  EXPECT_EQ(spots[1].item, 0u);
+  EXPECT_EQ(find_thin_spots_2d(*plc, estimates, 2).size(), 2u);
+}
+
+TEST(Report, EstimateSummaryListsFiveSpotsAndQuietNone) {
+  const fs::path d = fresh_dir("summary");
+  write(d / "fan.poly", fan_poly());
+  const CliRun r = run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg", d);
+  ASSERT_EQ(r.code, 0);
+  const std::size_t at = r.out.find("thinnest spots");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  // A heading row, then one row per spot, the same spots as `report --top 5` finds.
+  const std::string table = r.out.substr(at);
+  ASSERT_EQ(run_delfs("report " + (d / "fan.lfs.json").string() + " -q --top 5", d).code, 0);
+  const std::size_t spots = json::parse(slurp(d / "fan.report.json")).at("spots").size();
+  ASSERT_GE(spots, 1u);
+  EXPECT_EQ(count(table, " and segment "), spots) << table;
+  EXPECT_NE(table.find("     " + std::to_string(spots) + "  "), std::string::npos) << table;
+  EXPECT_EQ(table.find("     " + std::to_string(spots + 1) + "  "), std::string::npos) << table;
+  const CliRun q = run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg -q", d);
+  EXPECT_EQ(q.code, 0);
+  EXPECT_TRUE(q.out.empty()) << q.out;
+}
+
+TEST(Plot, TwoDimensionalPlotHasAMarkerPerPointAndBothBounds) {
+  const fs::path d = fresh_dir("plot2d");
+  write(d / "fan.poly", fan_poly());
+  ASSERT_EQ(run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg -q", d).code, 0);
+  const CliRun r = run_delfs("check " + (d / "fan.poly").string() + " " +
+                                 (d / "fan.1.node").string() + " --plot " + (d / "p.svg").string(), d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote " + (d / "p.svg").string()), std::string::npos);
+  const std::string svg = slurp(d / "p.svg");
+  EXPECT_TRUE(well_formed_xml(d / "p.svg"));
+  EXPECT_EQ(count(svg, "<circle class=\"item"), 10u);
+  EXPECT_EQ(count(svg, "class=\"item fail\""), 0u);
+  EXPECT_EQ(count(svg, "<line class=\"bound\""), 2u);
+  EXPECT_NE(svg.find(">1/2<"), std::string::npos);
+  EXPECT_NE(svg.find(">sqrt(2)<"), std::string::npos);
+}
+
+TEST(Plot, ThreeDimensionalPlotHasTwoPanelsOfSubsegments) {
+  const fs::path d = fresh_dir("plot3d");
+  ASSERT_EQ(run_delfs("example three-squares -q -o " + d.string(), d).code, 0);
+  ASSERT_EQ(run_delfs("estimate " + (d / "three-squares.poly").string() + " --no-svg -q", d).code, 0);
+  const CliRun r = run_delfs("check " + (d / "three-squares.poly").string() + " " +
+                                 (d / "three-squares.1.node").string() + " --plot " +
+                                 (d / "p.svg").string(), d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::size_t subsegments =
+      json::parse(slurp(d / "three-squares.lfs.json")).at("subsegments").size();
+  const std::string svg = slurp(d / "p.svg");
+  EXPECT_TRUE(well_formed_xml(d / "p.svg"));
+  EXPECT_EQ(count(svg, "<g class=\"panel\""), 2u);
+  EXPECT_EQ(count(svg, "<circle class=\"item"), 2 * subsegments);
+  EXPECT_EQ(count(svg, "class=\"item fail\""), 0u);
+  EXPECT_EQ(count(svg, "<line class=\"bound\""), 4u);
+  for (const char* label : {">1/16<", ">sqrt(2)<", ">1/4<", ">5/3<"}) {
+    EXPECT_NE(svg.find(label), std::string::npos) << label;
+  }
+}
+
+TEST(Plot, FailingPointsAreRed) {
+  Result<Plc2> plc = parse_triangle_poly(fan_poly(), "fan.poly");
+  ASSERT_TRUE(plc.ok());
+  // A vertex 1e-6 from the apex makes N(apex) far below lfs(apex)/2: that point fails.
+  std::vector<Point2> vertices = plc->points;
+  vertices.push_back({1e-6, 0});
+  const CheckReport2d report = check_2d(*plc, vertices);
+  ASSERT_FALSE(report.all_hold());
+  std::size_t failing = 0;
+  for (std::size_t i = 0; i < report.estimates.size(); ++i) {
+    const double ratio = report.estimates[i] / report.lfs[i];
+    if (ratio < 0.5 * (1 - kCheckSlack) || ratio > std::sqrt(2.0) * (1 + kCheckSlack)) ++failing;
+  }
+  ASSERT_GE(failing, 1u);
+  const std::string svg = ratio_plot_svg_2d(report);
+  EXPECT_EQ(count(svg, "<circle class=\"item"), plc->points.size());
+  EXPECT_EQ(count(svg, "class=\"item fail\""), failing);
+  EXPECT_EQ(count(svg, "fill=\"red\""), failing);
+}
+
+TEST(Progress, PlainLinesInALogAndNothingWhenQuiet) {
+  const fs::path d = fresh_dir("progress");
+  // wedge-1 takes about a minute; the time limit stops it after a few seconds (exit 3),
+  // long enough for the first progress line (after about a second).
+  const std::string input = kData + "/3d/wedge-1.smesh";
+  const CliRun r = run_delfs("estimate " + input + " -o " + d.string() + " --no-svg --time-limit 4", d);
+  EXPECT_EQ(r.code, 3) << r.err;
+  const std::regex line(R"(delfs: (0|1a|1b|2a|2b): [0-9]+ vertices, [0-9]+ queued, [0-9]+ vertices/s, [0-9.]+ s\n)");
+  EXPECT_TRUE(std::regex_search(r.err, line)) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos);
+  const CliRun q =
+      run_delfs("estimate " + input + " -o " + d.string() + " --no-svg --time-limit 2 -q", d);
+  EXPECT_EQ(q.code, 3);
+  EXPECT_TRUE(q.out.empty()) << q.out;
+  // Only the budget's one-sentence stop notice, no progress line.
+  EXPECT_FALSE(std::regex_search(q.err, line)) << q.err;
+  EXPECT_EQ(q.err.find("queued"), std::string::npos) << q.err;
+}
+
+TEST(Progress, OneUpdatingLineOnATerminal) {
+  ASSERT_TRUE(fs::exists("/usr/bin/script")) << "util-linux's script is needed for a pseudo-terminal";
+  const fs::path d = fresh_dir("tty");
+  const std::string inner = std::string(DELFS_BINARY) + " estimate " + kData +
+                            "/3d/wedge-1.smesh -o " + d.string() + " --no-svg --time-limit 3";
+  const std::string cmd = "script -qfec '" + inner + "' /dev/null >" + (d / "tty.txt").string() +
+                          " 2>&1 </dev/null";
+  std::system(cmd.c_str());
+  const std::string text = slurp(d / "tty.txt");
+  // The line is rewritten in place: carriage return, the line, clear to its end.
+  const std::regex updating("\r" R"(delfs: (0|1a|1b|2a|2b): [0-9]+ vertices)");
+  EXPECT_TRUE(std::regex_search(text, updating)) << text;
+  EXPECT_NE(text.find("\033[K"), std::string::npos);
+}
