@@ -349,9 +349,12 @@ int run_estimate(const EstimateArgs& args, const std::string& command_line) {
   return run_estimate_2d(args, command_line);
 }
 
-void print_bound(const BoundCheck& b, const char* item_kind) {
-  std::printf("  %-26s %-9.6g %-13.6g %-5s %s %lld (estimate %.6g, reference %.6g)\n",
-              b.name.c_str(), b.bound, b.worst_ratio, b.holds ? "holds" : "FAILS", item_kind,
+/// One row of check's table. `part` marks one half of Theorem 4's two-sided minimum: shown
+/// for information ("met" / "not met"), since only their minimum is the theorem's bound.
+void print_bound(const BoundCheck& b, const char* item_kind, bool part = false) {
+  const char* status = part ? (b.holds ? "met" : "not met") : (b.holds ? "holds" : "FAILS");
+  std::printf("  %-26s %-9.6g %-13.6g %-7s %s %lld (estimate %.6g, reference %.6g)\n",
+              b.name.c_str(), b.bound, b.worst_ratio, status, item_kind,
               static_cast<long long>(b.worst_item), b.worst_estimate, b.worst_reference);
 }
 
@@ -428,9 +431,11 @@ int run_check_3d(const std::string& input, const std::string& node_path, const E
     std::printf("  %-26s %-9s %-13.6g %-5s subsegment %lld\n", "|s| >= min(fs_1/16, lfs/4)", "1",
                 report.lower_worst_ratio, report.lower_holds ? "holds" : "FAILS",
                 static_cast<long long>(report.lower_worst_item));
-    for (const BoundCheck& b : report.bounds) print_bound(b, "subsegment");
+    for (std::size_t i = 0; i < report.bounds.size(); ++i) {
+      print_bound(report.bounds[i], "subsegment", i < 2);
+    }
     std::printf("  (Theorem 4 needs one of its two lower bounds per subsegment: the first line; "
-                "the next two show each alone)\n");
+                "the next two rows show each alone, met or not)\n");
   }
   if (const int code = write_ratio_plot(plot, ratio_plot_svg_3d(report), quiet)) return code;
   return report.all_hold() ? kExitOk : kExitCheckFailed;
