@@ -137,7 +137,10 @@ void step2b(StepContext& ctx) {
         if (mesh.is_input_point(q0)) mesh.chains().for_each_incident_sub(q0, offer_segment);
       }
     });
-    for (const auto& [f, h] : mesh.face_handles(m)) {
+    // Plain pairs, not structured bindings: clang 14 (the fuzz build) cannot capture those.
+    for (const auto& fh : mesh.face_handles(m)) {
+      const FaceId f = fh.first;
+      const FaceMesh::VertexHandle h = fh.second;
       mesh.face_mesh(f).for_each_inside_triangle_at(h, [&](FaceMesh::FaceHandle t) { offer_triangle(f, t); });
     }
     const CPoint3& pm = mesh.point(m);
@@ -150,7 +153,9 @@ void step2b(StepContext& ctx) {
           push_segment(s);
         }
       });
-      for (const auto& [f, h] : mesh.face_handles(v)) {
+      for (const auto& fh : mesh.face_handles(v)) {
+        const FaceId f = fh.first;
+        const FaceMesh::VertexHandle h = fh.second;
         if (mesh.on_face(m, f)) continue;
         mesh.face_mesh(f).for_each_inside_triangle_at(h, [&](FaceMesh::FaceHandle t) {
           if (closer_than_circumdiameter(pm, pv, mesh.point(t->vertex(0)->info()),
