@@ -72,8 +72,10 @@ std::string draw_panel(const Panel& panel, double left_edge) {
     ys.push_back(it.ratio);
   }
   for (const PlotBound& b : panel.bounds) ys.push_back(b.value);
-  const auto [x_lo, x_hi] = log_range(xs);
-  const auto [y_lo, y_hi] = log_range(ys);
+  // Plain variables, not structured bindings: clang 14 (the fuzz build) cannot capture those.
+  const auto x_range = log_range(xs), y_range = log_range(ys);
+  const double x_lo = x_range.first, x_hi = x_range.second;
+  const double y_lo = y_range.first, y_hi = y_range.second;
   const double plot_w = kPanelWidth - kLeft - kRight, plot_h = kPanelHeight - kTop - kBottom;
   const double x0 = left_edge + kLeft, y0 = kTop;
   auto px = [&](double lx) { return x0 + (lx - x_lo) / (x_hi - x_lo) * plot_w; };
