@@ -448,3 +448,240 @@ TEST(Gmsh, MeshesOurBackgroundMeshGradedIn2dAnd3d) {
   expect_graded(read_msh2(dir / "three-squares.msh", 3), 3, c.near, c.far, c.near_radius, c.far_radius,
                 "gmsh three-squares");
 }
+
+// --- `--sizing tetgen` on a 2D input: NAME.1.poly, NAME.1.mtr, NAME.1.area ---
+// Triangle is not packaged in Debian, so these tests check the files' content against
+// delfs's own reader and the in-process estimate rather than a Triangle run.
+
+namespace {
+
+/// The records of a Triangle/TetGen file: every non-blank line with its comment ('#')
+/// removed, split into numbers.
+std::vector<std::vector<double>> number_rows(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream ss(line);
+    std::vector<double> row;
+    double x;
+    while (ss >> x) row.push_back(x);
+    if (!row.empty()) rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+/// The inputs: the example comb (0-based) and two real files (1-based; A.poly has a hole
+/// and point attributes, la.poly regions).
+const std::vector<std::pair<std::string, std::string>>& sizing_2d_inputs() {
+  static const std::vector<std::pair<std::string, std::string>> inputs = {
+      {"comb", std::string(DELFS_SOURCE_DIR) + "/examples/2d/comb.poly"},
+      {"la", kData + "/2d/la.poly"},
+      {"A", kData + "/2d/A.poly"}};
+  return inputs;
+}
+
+/// Runs `delfs estimate INPUT -o DIR -q --sizing tetgen` and returns its exit code; its
+/// stderr goes to DIR/stderr.txt.
+int estimate_with_tetgen_sizing(const std::string& input, const fs::path& dir) {
+  fs::create_directories(dir);
+  const std::string command = delfs_binary() + " estimate " + input + " -o " + dir.string() +
+                              " -q --no-svg --sizing tetgen >/dev/null 2>" +
+                              (dir / "stderr.txt").string();
+  return std::system(command.c_str());
+}
+
+/// The input's PLC and its in-process estimate (the same code the binary runs).
+struct InProcess2d {
+  Plc2 plc;
+  Estimate2dResult r;
+};
+InProcess2d estimate_in_process(const std::string& input) {
+  Result<Plc2> plc = read_plc2(input);
+  EXPECT_TRUE(static_cast<bool>(plc)) << input;
+  if (!plc) return {};
+  Result<Estimate2dResult> r = estimate_2d(*plc);
+  EXPECT_TRUE(static_cast<bool>(r)) << input;
+  if (!r) return {};
+  return {*plc, *r};
+}
+
+}  // namespace
+
+TEST(TriangleFiles, TetgenSizingOn2dInputIsNoLongerRefused) {
+  const fs::path dir = temp_dir("sizing2d_accept");
+  for (const auto& [name, input] : sizing_2d_inputs()) {
+    const fs::path sub_dir = dir / name;
+    EXPECT_EQ(estimate_with_tetgen_sizing(input, sub_dir), 0) << name;
+    const std::string err = read_text(sub_dir / "stderr.txt");
+    EXPECT_EQ(err.find("needs a 3D input"), std::string::npos) << name;
+    EXPECT_EQ(err, "") << name;
+    for (const char* ext : {".1.poly", ".1.mtr", ".1.area"}) {
+      EXPECT_TRUE(fs::exists(sub_dir / (name + ext))) << name << ext;
+    }
+  }
+}
+
+TEST(TriangleFiles, PolyIsTheRefinedPlcNumberedAsTheNodeAndEdgeFiles) {
+  const fs::path dir = temp_dir("sizing2d_poly");
+  for (const auto& [name, input] : sizing_2d_inputs()) {
+    const fs::path sub_dir = dir / name;
+    ASSERT_EQ(estimate_with_tetgen_sizing(input, sub_dir), 0) << name;
+    const fs::path base = sub_dir / name;
+    Result<Plc2> refined = read_triangle_poly(base.string() + ".1.poly");
+    ASSERT_TRUE(static_cast<bool>(refined)) << name << ": " << refined.error().message;
+    EXPECT_FALSE(validate(*refined).has_value()) << name;
+    Result<Plc2> plc = read_plc2(input);
+    ASSERT_TRUE(static_cast<bool>(plc)) << name;
+    EXPECT_EQ(refined->first_id, plc->first_id) << name;
+
+    // Vertices: those of NAME.1.node, line for line (id, coordinates, marker).
+    const auto nodes = number_rows(base.string() + ".1.node");
+    ASSERT_FALSE(nodes.empty()) << name;
+    ASSERT_EQ(static_cast<long long>(refined->points.size()), header_count(base.string() + ".1.node"))
+        << name;
+    ASSERT_EQ(nodes.size(), refined->points.size() + 1) << name;
+    for (std::size_t i = 0; i < refined->points.size(); ++i) {
+      const auto& row = nodes[i + 1];
+      ASSERT_EQ(row.size(), 4u) << name;
+      EXPECT_EQ(row[0], static_cast<double>(i + plc->first_id)) << name;
+      EXPECT_EQ(refined->points[i].x, row[1]) << name << " vertex " << row[0];
+      EXPECT_EQ(refined->points[i].y, row[2]) << name << " vertex " << row[0];
+      ASSERT_EQ(refined->point_markers.size(), refined->points.size()) << name;
+      EXPECT_EQ(refined->point_markers[i], static_cast<int>(row[3])) << name;
+    }
+    // The input points come first, unchanged.
+    for (std::size_t i = 0; i < plc->points.size(); ++i) {
+      EXPECT_EQ(refined->points[i].x, plc->points[i].x) << name;
+      EXPECT_EQ(refined->points[i].y, plc->points[i].y) << name;
+    }
+
+    // Segments: those of NAME.1.edge, line for line, marked with the input segment's id.
+    const auto edges = number_rows(base.string() + ".1.edge");
+    ASSERT_EQ(static_cast<long long>(refined->segments.size()), header_count(base.string() + ".1.edge"))
+        << name;
+    ASSERT_EQ(edges.size(), refined->segments.size() + 1) << name;
+    for (std::size_t i = 0; i < refined->segments.size(); ++i) {
+      const Segment& s = refined->segments[i];
+      EXPECT_EQ(static_cast<double>(s.a.value + plc->first_id), edges[i + 1][1]) << name;
+      EXPECT_EQ(static_cast<double>(s.b.value + plc->first_id), edges[i + 1][2]) << name;
+      EXPECT_EQ(static_cast<double>(s.marker), edges[i + 1][3]) << name;
+    }
+
+    // Every input segment is the union of its subsegments: they chain from its first end
+    // to its last, and their lengths add up to its length (so they are collinear on it).
+    std::vector<std::vector<const Segment*>> pieces(plc->segments.size());
+    for (const Segment& s : refined->segments) {
+      const int id = s.marker - plc->first_id;
+      ASSERT_GE(id, 0) << name;
+      ASSERT_LT(static_cast<std::size_t>(id), plc->segments.size()) << name;
+      pieces[id].push_back(&s);
+    }
+    for (std::size_t k = 0; k < plc->segments.size(); ++k) {
+      const Segment& input_segment = plc->segments[k];
+      ASSERT_FALSE(pieces[k].empty()) << name << " segment " << k + plc->first_id;
+      std::uint32_t at = input_segment.a.value;
+      double sum = 0;
+      for (const Segment* s : pieces[k]) {
+        ASSERT_EQ(s->a.value, at) << name << " segment " << k + plc->first_id;
+        const Point2 &p = refined->points[s->a.value], &q = refined->points[s->b.value];
+        sum += std::hypot(q.x - p.x, q.y - p.y);
+        at = s->b.value;
+      }
+      EXPECT_EQ(at, input_segment.b.value) << name << " segment " << k + plc->first_id;
+      const Point2 &a = plc->points[input_segment.a.value], &b = plc->points[input_segment.b.value];
+      const double length = std::hypot(b.x - a.x, b.y - a.y);
+      EXPECT_NEAR(sum, length, 1e-12 * length) << name << " segment " << k + plc->first_id;
+    }
+
+    // The input's holes (and regions) are kept.
+    ASSERT_EQ(refined->holes.size(), plc->holes.size()) << name;
+    for (std::size_t i = 0; i < plc->holes.size(); ++i) {
+      EXPECT_EQ(refined->holes[i].x, plc->holes[i].x) << name;
+      EXPECT_EQ(refined->holes[i].y, plc->holes[i].y) << name;
+    }
+    EXPECT_EQ(refined->regions.size(), plc->regions.size()) << name;
+
+    // `triangle -r` attaches a segment only to an edge of NAME.1.ele; Algorithm 3 does
+    // not promise a conforming mesh, so this is checked (it holds on these inputs).
+    std::vector<std::pair<long long, long long>> ele_edges;
+    const auto elements = number_rows(base.string() + ".1.ele");
+    for (std::size_t i = 1; i < elements.size(); ++i) {
+      for (int j = 0; j < 3; ++j) {
+        const auto u = static_cast<long long>(elements[i][1 + j]);
+        const auto v = static_cast<long long>(elements[i][1 + (j + 1) % 3]);
+        ele_edges.push_back({std::min(u, v), std::max(u, v)});
+      }
+    }
+    std::sort(ele_edges.begin(), ele_edges.end());
+    for (const Segment& s : refined->segments) {
+      const long long u = s.a.value + plc->first_id, v = s.b.value + plc->first_id;
+      EXPECT_TRUE(std::binary_search(ele_edges.begin(), ele_edges.end(),
+                                     std::pair{std::min(u, v), std::max(u, v)}))
+          << name << ": subsegment " << u << "-" << v << " is not an edge of NAME.1.ele";
+    }
+  }
+}
+
+TEST(TriangleFiles, MtrHoldsTheSizingFunctionAtEveryNode) {
+  const fs::path dir = temp_dir("sizing2d_mtr");
+  for (const auto& [name, input] : sizing_2d_inputs()) {
+    const fs::path sub_dir = dir / name;
+    ASSERT_EQ(estimate_with_tetgen_sizing(input, sub_dir), 0) << name;
+    const fs::path base = sub_dir / name;
+    const InProcess2d run = estimate_in_process(input);
+    const std::vector<double> h = sizing_2d(run.r, kDefaultGradation);
+    const auto mtr = number_rows(base.string() + ".1.mtr");
+    const long long nodes = header_count(base.string() + ".1.node");
+    ASSERT_EQ(static_cast<long long>(run.r.vertices.size()), nodes) << name;
+    ASSERT_EQ(mtr.size(), h.size() + 1) << name;
+    EXPECT_EQ(mtr[0], (std::vector<double>{static_cast<double>(nodes), 1})) << name;
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      ASSERT_EQ(mtr[i + 1].size(), 1u) << name;
+      EXPECT_GT(mtr[i + 1][0], 0) << name << " node " << i + run.plc.first_id;
+      // Written with 17 significant digits: the value reads back bit for bit.
+      EXPECT_EQ(mtr[i + 1][0], h[i]) << name << " node " << i + run.plc.first_id;
+    }
+  }
+}
+
+TEST(TriangleFiles, AreaBoundsEveryTriangleOfTheEleFileByItsSmallestCornerSize) {
+  const fs::path dir = temp_dir("sizing2d_area");
+  for (const auto& [name, input] : sizing_2d_inputs()) {
+    const fs::path sub_dir = dir / name;
+    ASSERT_EQ(estimate_with_tetgen_sizing(input, sub_dir), 0) << name;
+    const fs::path base = sub_dir / name;
+    const auto mtr = number_rows(base.string() + ".1.mtr");
+    const auto elements = number_rows(base.string() + ".1.ele");
+    const auto areas = number_rows(base.string() + ".1.area");
+    ASSERT_FALSE(elements.empty()) << name;
+    ASSERT_GT(elements[0][0], 0) << name;
+    ASSERT_EQ(areas.size(), elements.size()) << name;
+    ASSERT_EQ(areas[0], (std::vector<double>{elements[0][0]})) << name;
+    const double first_id = elements[1][0];
+    for (std::size_t i = 1; i < elements.size(); ++i) {
+      ASSERT_EQ(areas[i].size(), 2u) << name;
+      EXPECT_EQ(areas[i][0], elements[i][0]) << name;
+      double h = 1e300;
+      for (int j = 1; j <= 3; ++j) {
+        h = std::min(h, mtr[static_cast<std::size_t>(elements[i][j] - first_id) + 1][0]);
+      }
+      EXPECT_GT(areas[i][1], 0) << name << " triangle " << elements[i][0];
+      EXPECT_DOUBLE_EQ(areas[i][1], std::sqrt(3.0) / 4 * h * h) << name << " triangle " << elements[i][0];
+    }
+  }
+}
+
+TEST(TriangleFiles, AreByteIdenticalRunToRun) {
+  const fs::path dir = temp_dir("sizing2d_repeat");
+  for (const auto& [name, input] : sizing_2d_inputs()) {
+    ASSERT_EQ(estimate_with_tetgen_sizing(input, dir / "first" / name), 0) << name;
+    ASSERT_EQ(estimate_with_tetgen_sizing(input, dir / "second" / name), 0) << name;
+    for (const char* ext : {".1.poly", ".1.mtr", ".1.area"}) {
+      const std::string first = read_text(dir / "first" / name / (name + ext));
+      EXPECT_FALSE(first.empty()) << name << ext;
+      EXPECT_EQ(first, read_text(dir / "second" / name / (name + ext))) << name << ext;
+    }
+  }
+}

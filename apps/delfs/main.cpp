@@ -206,6 +206,12 @@ int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
     if (args.sizing == "gmsh") {
       outs.push_back({".pos", gmsh_pos_2d(*r, h)});
       outs.push_back({".geo", gmsh_geo_2d(*plc, *r, h, args.gradation)});
+    } else if (args.sizing == "tetgen") {
+      // TetGen meshes volumes only; the 2D refined PLC and its sizes are for Triangle
+      // (`triangle -rpqa NAME.1` reads .poly, .ele and .area) and for .mtr readers.
+      outs.push_back({".1.poly", triangle_poly_2d(*plc, *r)});
+      outs.push_back({".1.mtr", tetgen_mtr_2d(*r, h)});
+      outs.push_back({".1.area", triangle_area_2d(*plc, *r, h)});
     }
   }
   info.seconds_write = seconds_since(t);
@@ -340,11 +346,6 @@ int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
 int run_estimate(const EstimateArgs& args, const std::string& command_line) {
   Result<InputDimension> dim = detect_dimension(args.input);
   if (!dim) return fail(dim.error());
-  if (*dim != InputDimension::k3 && args.sizing == "tetgen") {
-    std::fprintf(stderr, "delfs: error: --sizing tetgen needs a 3D input (TetGen meshes "
-                 "volumes); use --sizing gmsh for a 2D input.\n");
-    return kExitBadInput;
-  }
   if (*dim == InputDimension::k3) return run_estimate_3d(args, command_line);
   return run_estimate_2d(args, command_line);
 }
@@ -540,8 +541,9 @@ int main(int argc, char** argv) {
   estimate->add_flag("--no-vtu", est.no_vtu, "do not write NAME.vtu (ParaView, meshio)");
   estimate->add_flag("--tets", est.tets, "3D: NAME.vtu also holds the Delaunay tetrahedra");
   estimate->add_option("--sizing", est.sizing,
-                       "also write a sizing field for a mesher: tetgen (3D: NAME.1.smesh, "
-                       "NAME.1.mtr) or gmsh (NAME.geo, NAME.pos)")
+                       "also write a sizing field for a mesher: tetgen (NAME.1.mtr with the "
+                       "refined PLC, 3D: NAME.1.smesh; 2D: NAME.1.poly and NAME.1.area for "
+                       "Triangle) or gmsh (NAME.geo, NAME.pos)")
       ->check(CLI::IsMember({"tetgen", "gmsh"}));
   estimate->add_option("--gradation", est.gradation,
                        "gradation g of the sizing function (its slope along the mesh)")

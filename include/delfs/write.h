@@ -101,6 +101,19 @@ std::string tetgen_smesh_3d(const Plc3& plc, const Estimate3dResult& r);
 /// NAME.1.mtr for TetGen (-m): "<n> 1" then the size at every node of the .smesh.
 std::string tetgen_mtr_3d(const Plc3& plc, const Estimate3dResult& r,
                           const std::vector<double>& sizing, double gradation);
+/// NAME.1.poly (2D), Triangle's format: the refined PLC. Vertices = every final vertex, as
+/// in NAME.1.node (same text: "<n> 2 0 1", "id x y marker"); segments = the subsegments,
+/// "id a b marker" with marker = the input segment's id (file numbering, as NAME.1.edge);
+/// then the input's holes ("id x y") and regions ("id x y attribute max_area").
+std::string triangle_poly_2d(const Plc2& plc, const Estimate2dResult& r);
+/// NAME.1.mtr (2D), TetGen's .mtr format: "<n> 1" then sizing[v] (h(v), model units) at
+/// every vertex, in the order of NAME.1.node. Precondition: sizing has one value per vertex.
+std::string tetgen_mtr_2d(const Estimate2dResult& r, const std::vector<double>& sizing);
+/// NAME.1.area for `triangle -ra`: "<t>" then "id max_area" for every triangle of
+/// NAME.1.ele (same ids), max_area = (sqrt(3)/4) h^2 with h the smallest sizing at its
+/// three corners: the area of an equilateral triangle of side h (an area, squared units).
+std::string triangle_area_2d(const Plc2& plc, const Estimate2dResult& r,
+                             const std::vector<double>& sizing);
 /// NAME.pos for `gmsh -bgm`: the sizing on the final Delaunay triangles (ST, z = 0).
 std::string gmsh_pos_2d(const Estimate2dResult& r, const std::vector<double>& sizing);
 /// NAME.pos for `gmsh -bgm`: the sizing on r.tetrahedra (SS; keep_tetrahedra).

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Sizing files for meshers: TetGen's .smesh + .mtr and gmsh's .geo + .pos background
-// mesh, both carrying the sizing function of sizing.h (README, "Sizing function").
+// Sizing files for meshers: TetGen's .smesh + .mtr, Triangle's .poly + .area (with a 2D
+// .mtr) and gmsh's .geo + .pos background mesh, all carrying the sizing function of
+// sizing.h (README, "Sizing function").
 //
 // TetGen's -p removes every tetrahedron it can reach from the convex hull without crossing
 // a facet, and gmsh needs a closed surface loop to make a volume; an input whose faces do
@@ -166,6 +167,55 @@ std::string tetgen_mtr_3d(const Plc3& plc, const Estimate3dResult& r,
     for (const Point3& c : corners(box_3d(plc))) {
       out += real(sizing_at(points, sizing, gradation, c)) + "\n";
     }
+  }
+  return out;
+}
+
+std::string triangle_poly_2d(const Plc2& plc, const Estimate2dResult& r) {
+  const int base = plc.first_id;
+  std::string out =
+      "# delfs: the refined PLC; segments = the subsegments (marker = input segment id); the "
+      "input's holes and regions\n";
+  // A .poly's vertex section is a .node file in Triangle's format: writing NAME.1.node's
+  // text here keeps the numbering, coordinates and markers of the two files identical, as
+  // `triangle -r`, which takes the vertices from the .poly and the triangles from
+  // NAME.1.ele, needs.
+  out += node_file_2d(plc, r);
+  out += fmt::format("{} 1\n", r.subsegments.size());
+  for (std::size_t i = 0; i < r.subsegments.size(); ++i) {
+    const Subsegment2& s = r.subsegments[i];
+    out += fmt::format("{} {} {} {}\n", i + base, s.a + base, s.b + base, s.segment.value + base);
+  }
+  out += fmt::format("{}\n", plc.holes.size());
+  for (std::size_t i = 0; i < plc.holes.size(); ++i) {
+    out += fmt::format("{} {} {}\n", i + base, real(plc.holes[i].x), real(plc.holes[i].y));
+  }
+  out += fmt::format("{}\n", plc.regions.size());
+  for (std::size_t i = 0; i < plc.regions.size(); ++i) {
+    const Region2& g = plc.regions[i];
+    out += fmt::format("{} {} {} {} {}\n", i + base, real(g.p.x), real(g.p.y), real(g.attribute),
+                       real(g.max_area));
+  }
+  return out;
+}
+
+std::string tetgen_mtr_2d(const Estimate2dResult& r, const std::vector<double>& sizing) {
+  std::string out = fmt::format("{} 1\n", r.vertices.size());
+  for (std::size_t i = 0; i < r.vertices.size(); ++i) out += real(sizing[i]) + "\n";
+  return out;
+}
+
+std::string triangle_area_2d(const Plc2& plc, const Estimate2dResult& r,
+                             const std::vector<double>& sizing) {
+  // Triangle's -a bounds a triangle's area, not its edges: the bound is the area of the
+  // equilateral triangle of side h, with h the smallest of the three corners' sizes so that
+  // the bound is safe wherever h varies across the triangle.
+  const double equilateral = std::sqrt(3.0) / 4;
+  std::string out = fmt::format("{}\n", r.triangles.size());
+  for (std::size_t i = 0; i < r.triangles.size(); ++i) {
+    const auto& t = r.triangles[i];
+    const double h = std::min({sizing[t[0]], sizing[t[1]], sizing[t[2]]});
+    out += fmt::format("{} {}\n", i + plc.first_id, real(equilateral * h * h));
   }
   return out;
 }
