@@ -3,7 +3,7 @@ cmake_minimum_required(VERSION 3.25)
 project(delfs VERSION 0.1.0 LANGUAGES CXX)
 
 option(DELFS_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(DELFS_BUILD_BENCH "Build the benchmarks" OFF)
+option(DELFS_BUILD_BENCH "Build the benchmark program (bench/, run by make bench)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -82,6 +82,11 @@ add_executable(delfs
 )
 target_include_directories(delfs PRIVATE src)
 target_link_libraries(delfs PRIVATE delfs_io delfs_core fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+
+if(DELFS_BUILD_BENCH)
+  add_executable(delfs-bench bench/delfs_bench.cpp)
+  target_link_libraries(delfs-bench PRIVATE delfs_io delfs_core fmt::fmt nlohmann_json::nlohmann_json)
+endif()
 
 if(DELFS_BUILD_TESTS)
   enable_testing()

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # A thin front over CMake (see CMakePresets.json). `make demo` and `make test` each
 # install any missing Debian package first (scripts/install-deps.sh), then build.
-.PHONY: all deps build demo test test-sanitize fuzz clean
+.PHONY: all deps build demo test test-sanitize fuzz bench clean
 
 all: build
 
@@ -29,6 +29,13 @@ FUZZ_SECONDS ?= 60
 fuzz:
 	@scripts/install-deps.sh --fuzz
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz.sh
+
+# The benchmarks (bench/run.py): writes BENCHMARKS.md and bench/scaling.svg. About an hour
+# on 2 cores; BENCH_ARGS=--quick is a smoke run of a few minutes.
+BENCH_ARGS ?=
+bench: build
+	@scripts/install-deps.sh --bench
+	@python3 bench/run.py $(BENCH_ARGS)
 
 clean:
 	rm -rf build out

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages delfs needs to build and test, if any is missing.
 # Idempotent: does nothing (and needs no network) when everything is there.
-# Usage: scripts/install-deps.sh [--fuzz]
+# Usage: scripts/install-deps.sh [--fuzz | --bench]
 # tetgen, gmsh and python3-meshio are the real tools the output tests run on our files.
 set -euo pipefail
 pkgs=(build-essential cmake ninja-build libcgal-dev libgmp-dev libmpfr-dev libboost-dev
@@ -9,6 +9,8 @@ pkgs=(build-essential cmake ninja-build libcgal-dev libgmp-dev libmpfr-dev libbo
       tetgen gmsh python3-meshio)
 # --fuzz adds clang and its runtime (libFuzzer, sanitizers) for `make fuzz`.
 if [ "${1:-}" = "--fuzz" ]; then pkgs+=(clang libclang-rt-14-dev); fi
+# --bench adds perf, for the profile section of BENCHMARKS.md (`make bench`).
+if [ "${1:-}" = "--bench" ]; then pkgs+=(linux-perf); fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -779,6 +779,28 @@ TEST(OracleRandom3d, MatchesAllPairsBruteForce) {
   }
 }
 
+/// The unindexed oracle (the benchmarks' brute-force reference) finds the same values and
+/// pairs as the indexed one.
+TEST(OracleIndex, NoIndexGivesTheSameValues) {
+  for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    const Plc2 plc2 = random_plc2(seed, 30, 5);
+    const Oracle indexed2(plc2), plain2(plc2, OracleIndex::kNone);
+    for (std::size_t p = 0; p < plc2.points.size(); ++p) {
+      const PointId id{static_cast<std::uint32_t>(p)};
+      EXPECT_DOUBLE_EQ(indexed2.lfs_at_point(id).value, plain2.lfs_at_point(id).value);
+    }
+    const Plc3 plc3 = random_plc3(seed, 5, 2, 3);
+    const Oracle indexed3(plc3), plain3(plc3, OracleIndex::kNone);
+    for (const Segment& s : plc3.segments) {
+      const Point3& a = plc3.points[s.a.value];
+      const Point3& b = plc3.points[s.b.value];
+      EXPECT_NEAR(indexed3.lfs(a, b).value, plain3.lfs(a, b).value, 1e-12);
+      EXPECT_NEAR(indexed3.mfs_1(a, b).value, plain3.mfs_1(a, b).value, 1e-12);
+    }
+  }
+}
+
 TEST(OracleRandom3d, HeightFieldMatchesAllPairsBruteForce) {
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);

@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,43 @@ void expect_conforming(const Estimate2dResult& r) {
           << "vertex " << v << " encroaches subsegment " << s.a << "-" << s.b;
     }
   }
+}
+
+/// The floating-point filter in front of in_diametral_disk / in_diametral_ball agrees with
+/// CGAL's exact predicates, on points exactly on the circle (Thales: a right angle at p),
+/// a few ulps off it, far from it, and at extreme scales.
+TEST(Predicates, DiametralFilterAgreesWithTheExactPredicate) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int decided_inside = 0, decided_outside = 0;
+  for (double scale : {1e-150, 1e-12, 1.0, 1e12, 1e150}) {
+    for (int i = 0; i < 4000; ++i) {
+      const double ax = unit(rng) * scale, ay = unit(rng) * scale;
+      const double bx = unit(rng) * scale, by = unit(rng) * scale;
+      // A point on the circle of diameter ab, rounded, then nudged by 0..3 ulps.
+      const double cx = (ax + bx) / 2, cy = (ay + by) / 2;
+      const double r = std::hypot(bx - ax, by - ay) / 2, t = unit(rng) * 3.2;
+      double px = cx + r * std::cos(t), py = cy + r * std::sin(t);
+      for (int k = 0; k < i % 4; ++k) px = std::nextafter(px, i % 8 < 4 ? 0.0 : 1e300);
+      if (i % 5 == 0) px = cx + 0.5 * (px - cx);  // clearly inside
+      if (i % 7 == 0) py = cy + 3 * (py - cy);    // usually outside
+      const CPoint2 a(ax, ay), b(bx, by), p(px, py);
+      const bool exact2 = Kernel::Side_of_bounded_circle_2()(a, b, p) == CGAL::ON_BOUNDED_SIDE;
+      ASSERT_EQ(in_diametral_disk(a, b, p), exact2) << ax << " " << ay << " " << bx << " " << by;
+      (exact2 ? decided_inside : decided_outside)++;
+      const double z = unit(rng) * scale;
+      const CPoint3 a3(ax, ay, z), b3(bx, by, z), p3(px, py, z);
+      const bool exact3 = Kernel::Side_of_bounded_sphere_3()(a3, b3, p3) == CGAL::ON_BOUNDED_SIDE;
+      ASSERT_EQ(in_diametral_ball(a3, b3, p3), exact3);
+    }
+  }
+  // Both answers occur many times (the draws are near the boundary, on both sides).
+  EXPECT_GT(decided_inside, 2000);
+  EXPECT_GT(decided_outside, 2000);
+  // Exactly on the circle does not count as inside.
+  EXPECT_FALSE(in_diametral_disk(CPoint2(0, 0), CPoint2(2, 0), CPoint2(1, 1)));
+  EXPECT_TRUE(in_diametral_disk(CPoint2(0, 0), CPoint2(2, 0), CPoint2(1, std::nextafter(1.0, 0.0))));
+  EXPECT_FALSE(in_diametral_ball(CPoint3(0, 0, 0), CPoint3(2, 0, 0), CPoint3(1, 0, 1)));
 }
 
 Plc2 read_2d(const std::string& name) {

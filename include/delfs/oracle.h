@@ -47,12 +47,20 @@ struct OracleValue {
   Point3 where;         ///< the point x (on the query segment, or the query point) attaining it
 };
 
+/// How the oracle finds the features near a query. Both give the same values (the test
+/// suite compares them); kNone is the plain brute force, every feature measured at every
+/// query, kept as the reference "what users do today" of the benchmarks.
+enum class OracleIndex {
+  kBvh,   ///< a bounding-volume hierarchy, searched best-first (the default)
+  kNone,  ///< no index: the distance to every feature, then the same best-first walk
+};
+
 class Oracle {
  public:
   /// Preconditions: the PLC is valid (validate() returned no error); for Plc3,
   /// build_topology has been called.
-  explicit Oracle(const Plc2& plc);
-  explicit Oracle(const Plc3& plc);
+  explicit Oracle(const Plc2& plc, OracleIndex index = OracleIndex::kBvh);
+  explicit Oracle(const Plc3& plc, OracleIndex index = OracleIndex::kBvh);
   ~Oracle();
   Oracle(Oracle&&) noexcept;
   Oracle& operator=(Oracle&&) noexcept;

@@ -6,6 +6,8 @@
 /// two computed doubles when one of these answers the question.
 #pragma once
 
+#include <cmath>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/number_type_config.h>
@@ -25,11 +27,33 @@ inline CPoint3 to_cgal(const Point3& p) { return {p.x, p.y, p.z}; }
 /// True when p lies strictly inside the diametral disk of segment ab (2D).
 /// ALGORITHMS.md §5.4: the boundary never counts, in every algorithm, consistently.
 inline bool in_diametral_disk(const CPoint2& a, const CPoint2& b, const CPoint2& p) {
+  // p is inside iff (p - a).(p - b) < 0. A certified floating-point filter first: each
+  // difference is rounded once (relative error u = 2^-53), each product once more, the
+  // sum once more, so the computed value is within 4u S (+ O(u^2)) of the exact one, S the
+  // sum of the products' magnitudes; 1e-15 S (about 9u S) is a safe margin. Only when the
+  // value is within it (or S is so small that underflow could spoil the bound) does CGAL's
+  // exact predicate decide. This is the refinement's most frequent test (BENCHMARKS.md).
+  const double ux = p.x() - a.x(), uy = p.y() - a.y(), vx = p.x() - b.x(), vy = p.y() - b.y();
+  const double d = ux * vx + uy * vy;
+  const double size = std::abs(ux * vx) + std::abs(uy * vy);
+  if (size > 1e-280) {
+    if (d < -1e-15 * size) return true;
+    if (d > 1e-15 * size) return false;
+  }
   return Kernel::Side_of_bounded_circle_2()(a, b, p) == CGAL::ON_BOUNDED_SIDE;
 }
 
 /// True when p lies strictly inside the diametral ball of segment ab (3D).
 inline bool in_diametral_ball(const CPoint3& a, const CPoint3& b, const CPoint3& p) {
+  // The same certified filter as in_diametral_disk, with three products (error 5u S).
+  const double ux = p.x() - a.x(), uy = p.y() - a.y(), uz = p.z() - a.z();
+  const double vx = p.x() - b.x(), vy = p.y() - b.y(), vz = p.z() - b.z();
+  const double d = ux * vx + uy * vy + uz * vz;
+  const double size = std::abs(ux * vx) + std::abs(uy * vy) + std::abs(uz * vz);
+  if (size > 1e-280) {
+    if (d < -1e-15 * size) return true;
+    if (d > 1e-15 * size) return false;
+  }
   return Kernel::Side_of_bounded_sphere_3()(a, b, p) == CGAL::ON_BOUNDED_SIDE;
 }
 

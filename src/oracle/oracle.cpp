@@ -277,7 +277,10 @@ class Bvh {
     std::uint32_t right = 0;  ///< inner: index of the right child
   };
 
-  explicit Bvh(std::vector<Piece> pieces) : pieces_(std::move(pieces)) {
+  /// `leaf_size` pieces at most per leaf; SIZE_MAX makes one leaf of everything, so that
+  /// every query measures its distance to every piece (the unindexed brute force).
+  Bvh(std::vector<Piece> pieces, std::size_t leaf_size)
+      : pieces_(std::move(pieces)), leaf_size_(leaf_size) {
     if (pieces_.empty()) return;
     std::vector<Item> items(pieces_.size());
     for (std::size_t i = 0; i < pieces_.size(); ++i) {
@@ -285,7 +288,7 @@ class Bvh {
       for (int k = 0; k < 3; ++k) items[i].centre[k] = 0.5 * (items[i].box.lo[k] + items[i].box.hi[k]);
       items[i].piece = static_cast<std::uint32_t>(i);
     }
-    nodes_.reserve(2 * pieces_.size() / kLeafSize + 2);
+    nodes_.reserve(2 * pieces_.size() / std::min(leaf_size_, pieces_.size()) + 2);
     build(items, 0, items.size());
     std::vector<Piece> ordered;
     ordered.reserve(pieces_.size());
@@ -297,7 +300,6 @@ class Bvh {
   const std::vector<Node>& nodes() const { return nodes_; }
 
  private:
-  static constexpr std::size_t kLeafSize = 4;
   struct Item {
     Box box;
     std::array<double, 3> centre{};
@@ -313,7 +315,7 @@ class Bvh {
       centres.add(Point3{items[i].centre[0], items[i].centre[1], items[i].centre[2]});
     }
     nodes_[index].box = box;
-    if (end - begin <= kLeafSize) {
+    if (end - begin <= leaf_size_) {
       nodes_[index].first = static_cast<std::uint32_t>(begin);
       nodes_[index].count = static_cast<std::uint32_t>(end - begin);
       return index;
@@ -334,6 +336,7 @@ class Bvh {
   }
 
   std::vector<Piece> pieces_;
+  std::size_t leaf_size_;
   std::vector<Node> nodes_;
 };
 
@@ -644,13 +647,19 @@ struct Oracle::Impl {
   }
 };
 
-Oracle::Oracle(const Plc2& plc) : impl_(std::make_unique<Impl>()) {
+namespace {
+std::size_t leaf_size(OracleIndex index) {
+  return index == OracleIndex::kNone ? std::numeric_limits<std::size_t>::max() : 4;
+}
+}  // namespace
+
+Oracle::Oracle(const Plc2& plc, OracleIndex index) : impl_(std::make_unique<Impl>()) {
   impl_->points.reserve(plc.points.size());
   for (const Point2& p : plc.points) impl_->points.push_back({p.x, p.y, 0.0});
-  impl_->all.emplace(impl_->add_points_and_segments(plc.segments));
+  impl_->all.emplace(impl_->add_points_and_segments(plc.segments), leaf_size(index));
 }
 
-Oracle::Oracle(const Plc3& plc) : impl_(std::make_unique<Impl>()) {
+Oracle::Oracle(const Plc3& plc, OracleIndex index) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.points = plc.points;
   std::vector<Piece> low_pieces = m.add_points_and_segments(plc.segments);
@@ -670,8 +679,8 @@ Oracle::Oracle(const Plc3& plc) : impl_(std::make_unique<Impl>()) {
       pieces.push_back(piece);
     }
   }
-  m.all.emplace(std::move(pieces));
-  m.low.emplace(std::move(low_pieces));
+  m.all.emplace(std::move(pieces), leaf_size(index));
+  m.low.emplace(std::move(low_pieces), leaf_size(index));
 }
 
 Oracle::~Oracle() = default;

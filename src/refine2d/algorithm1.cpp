@@ -20,18 +20,29 @@ bool Algorithm1Rule::is_unacceptable(const Mesh2d& mesh, const Sub& s) const {
   return false;
 }
 
-void Algorithm1Rule::requeue(const Mesh2d& mesh, VertexIndex m, const Sub& split,
-                             const std::function<void(const Sub&)>& offer) const {
-  offer_near(mesh, m, split, offer);
+bool Algorithm1Rule::unacceptable_through(const Mesh2d& mesh, const Sub& s, VertexIndex m) const {
+  return in_diametral_disk(mesh.point(s.a), mesh.point(s.b), mesh.point(m));
 }
 
-void offer_near(const Mesh2d& mesh, VertexIndex m, const Sub& split,
-                const std::function<void(const Sub&)>& offer) {
+void Algorithm1Rule::requeue(const Mesh2d& mesh, VertexIndex m, const Sub& split,
+                             const std::function<void(const Sub&)>& offer,
+                             const std::function<void(const Sub&)>& push) const {
+  offer_near(*this, mesh, m, split, offer, push);
+}
+
+void offer_near(const SegmentRule& rule, const Mesh2d& mesh, VertexIndex m, const Sub& split,
+                const std::function<void(const Sub&)>& offer,
+                const std::function<void(const Sub&)>& push) {
   offer(Sub{split.a, m, split.segment});
   offer(Sub{m, split.b, split.segment});
   // Only edges at m are new, so only subsegments with an end adjacent to m can have
-  // gained an encroaching neighbour.
-  mesh.for_each_neighbour(m, [&](VertexIndex v) { mesh.for_each_incident_sub(v, offer); });
+  // gained an encroaching neighbour, and m is the one they gained. (A subsegment at m
+  // itself is one of the two halves.)
+  mesh.for_each_neighbour(m, [&](VertexIndex v) {
+    mesh.for_each_incident_sub(v, [&](const Sub& s) {
+      if (s.a != m && s.b != m && rule.unacceptable_through(mesh, s, m)) push(s);
+    });
+  });
 }
 
 }  // namespace delfs::refine2d

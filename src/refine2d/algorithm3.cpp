@@ -47,9 +47,15 @@ bool Algorithm3Rule::is_unacceptable(const Mesh2d& mesh, const Sub& s) const {
   return inside_any && longer_than_twice_spindle_min(mesh, s);
 }
 
+bool Algorithm3Rule::unacceptable_through(const Mesh2d& mesh, const Sub& s, VertexIndex m) const {
+  if (!in_diametral_disk(mesh.point(s.a), mesh.point(s.b), mesh.point(m))) return false;
+  return is_1fs_witness(mesh, m, s) || longer_than_twice_spindle_min(mesh, s);
+}
+
 void Algorithm3Rule::requeue(const Mesh2d& mesh, VertexIndex m, const Sub& split,
-                             const std::function<void(const Sub&)>& offer) const {
-  offer_near(mesh, m, split, offer);
+                             const std::function<void(const Sub&)>& offer,
+                             const std::function<void(const Sub&)>& push) const {
+  offer_near(*this, mesh, m, split, offer, push);
   // Splitting an end segment at q0 shortens Spind of every end segment at q0.
   for (VertexIndex q0 : {split.a, split.b}) {
     if (mesh.is_input_point(q0)) mesh.for_each_incident_sub(q0, offer);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numbers>
 #include <queue>
@@ -127,16 +128,18 @@ Result<Estimate2dResult> estimate_2d(const Plc2& plc, const Estimate2dOptions& o
 
   const auto t1 = Clock::now();
   std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> queue;
+  auto push = [&](const Sub& s) {
+    queue.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
+  };
   auto offer = [&](const Sub& s) {
-    if (mesh.alive(s) && rule->is_unacceptable(mesh, s)) {
-      queue.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
-    }
+    if (mesh.alive(s) && rule->is_unacceptable(mesh, s)) push(s);
   };
   // Queue all unacceptable simplices (each input segment is one subsegment now).
   for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
     offer(Sub{plc.segments[s].a.value, plc.segments[s].b.value, SegmentId{s}});
   }
   const std::function<void(const Sub&)> offer_fn = offer;
+  const std::function<void(const Sub&)> push_fn = push;
   std::size_t iterations = 0;
   while (!queue.empty()) {
     const SubEntry e = queue.top();
@@ -154,8 +157,10 @@ Result<Estimate2dResult> estimate_2d(const Plc2& plc, const Estimate2dOptions& o
     if (options.time_limit_seconds > 0 && (++iterations & 255) == 0 &&
         seconds_since(t1) > options.time_limit_seconds) {
       result.status = RunStatus::kTimeBudget;
-      result.stop_message = "time limit of " + std::to_string(options.time_limit_seconds) +
-                            " s reached in the refinement step with " +
+      char limit[32];
+      std::snprintf(limit, sizeof limit, "%g s", options.time_limit_seconds);
+      result.stop_message = "time limit of " + std::string(limit) +
+                            " reached in the refinement step with " +
                             std::to_string(mesh.vertex_count()) + " vertices, after " +
                             std::to_string(result.splits) + " splits";
       break;
@@ -172,7 +177,7 @@ Result<Estimate2dResult> estimate_2d(const Plc2& plc, const Estimate2dOptions& o
       break;
     }
     ++result.splits;
-    rule->requeue(mesh, m, e.sub, offer_fn);
+    rule->requeue(mesh, m, e.sub, offer_fn, push_fn);
     if (options.progress && (result.splits & 4095) == 0) {
       options.progress(Progress{"refine", mesh.vertex_count(), queue.size(), seconds_since(t1)});
     }

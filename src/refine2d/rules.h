@@ -17,27 +17,37 @@ class SegmentRule {
   virtual ~SegmentRule() = default;
   /// Is s (alive) unacceptable in the current mesh?
   virtual bool is_unacceptable(const Mesh2d& mesh, const Sub& s) const = 0;
-  /// After midpoint m split `split`, offer every subsegment whose acceptability may have
+  /// Would s, acceptable before m was inserted, be unacceptable now because of m alone?
+  /// (m is a new Delaunay neighbour of an end of s, and the only one: insertion only
+  /// removes the ends' other neighbours.)
+  virtual bool unacceptable_through(const Mesh2d& mesh, const Sub& s, VertexIndex m) const = 0;
+  /// After midpoint m split `split`, queue every subsegment whose acceptability may have
   /// changed. Only simplices with a vertex that is a Delaunay neighbour of m (or, for
-  /// spindles, at an end of the split subsegment) can have changed: no rescan.
+  /// spindles, at an end of the split subsegment) can have changed: no rescan. `offer`
+  /// tests a subsegment in full and queues it if unacceptable; `push` queues it as is.
   virtual void requeue(const Mesh2d& mesh, VertexIndex m, const Sub& split,
-                       const std::function<void(const Sub&)>& offer) const = 0;
+                       const std::function<void(const Sub&)>& offer,
+                       const std::function<void(const Sub&)>& push) const = 0;
 };
 
 /// Algorithm 1 (Ruppert, conformity only).
 class Algorithm1Rule final : public SegmentRule {
  public:
   bool is_unacceptable(const Mesh2d& mesh, const Sub& s) const override;
+  bool unacceptable_through(const Mesh2d& mesh, const Sub& s, VertexIndex m) const override;
   void requeue(const Mesh2d& mesh, VertexIndex m, const Sub& split,
-               const std::function<void(const Sub&)>& offer) const override;
+               const std::function<void(const Sub&)>& offer,
+               const std::function<void(const Sub&)>& push) const override;
 };
 
 /// Algorithm 3 (Section 4).
 class Algorithm3Rule final : public SegmentRule {
  public:
   bool is_unacceptable(const Mesh2d& mesh, const Sub& s) const override;
+  bool unacceptable_through(const Mesh2d& mesh, const Sub& s, VertexIndex m) const override;
   void requeue(const Mesh2d& mesh, VertexIndex m, const Sub& split,
-               const std::function<void(const Sub&)>& offer) const override;
+               const std::function<void(const Sub&)>& offer,
+               const std::function<void(const Sub&)>& push) const override;
 };
 
 /// Is vertex p a 1-feature-size witness for subsegment s (ALGORITHMS.md §3)? Decided from
@@ -48,8 +58,10 @@ bool is_1fs_witness(const Mesh2d& mesh, VertexIndex p, const Sub& s);
 /// |s| > 2 |s'| for some s' in Spind(s) (Algorithm 3's second clause), exactly.
 bool longer_than_twice_spindle_min(const Mesh2d& mesh, const Sub& s);
 
-/// Offers every subsegment at a Delaunay neighbour of m, and the two halves of `split`.
-void offer_near(const Mesh2d& mesh, VertexIndex m, const Sub& split,
-                const std::function<void(const Sub&)>& offer);
+/// Offers the two halves of `split` (new: tested in full), and pushes every other
+/// subsegment with an end adjacent to m that `rule` says m has made unacceptable.
+void offer_near(const SegmentRule& rule, const Mesh2d& mesh, VertexIndex m, const Sub& split,
+                const std::function<void(const Sub&)>& offer,
+                const std::function<void(const Sub&)>& push);
 
 }  // namespace delfs::refine2d

@@ -4,6 +4,7 @@
 #include "delfs/estimate_3d.h"
 
 #include <chrono>
+#include <cstdio>
 #include <exception>
 #include <string>
 
@@ -17,6 +18,13 @@ namespace refine3d {
 namespace {
 double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+/// "60 s", "0.5 s": the limit as the user wrote it, without std::to_string's six decimals.
+std::string fmt_seconds(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g s", s);
+  return buffer;
 }
 }  // namespace
 
@@ -36,15 +44,21 @@ bool StepContext::may_insert(std::size_t queued) {
                           " simplices still queued";
     return false;
   }
-  if (options.time_limit_seconds > 0 && (count_ & 63) == 0 &&
-      since(run_start_) > options.time_limit_seconds) {
-    result.status = RunStatus::kTimeBudget;
-    result.stopped_in_step = step_;
-    result.stop_message = "time limit of " + std::to_string(options.time_limit_seconds) +
-                          " s reached in Step " + step_ + " with " +
-                          std::to_string(mesh.vertex_count()) + " vertices";
-    return false;
-  }
+  return (count_ & 63) != 0 || !time_up();
+}
+
+bool StepContext::poll() {
+  if (stopped()) return false;
+  return (++polls_ & 255) != 0 || !time_up();
+}
+
+bool StepContext::time_up() {
+  if (options.time_limit_seconds <= 0 || since(run_start_) <= options.time_limit_seconds) return false;
+  result.status = RunStatus::kTimeBudget;
+  result.stopped_in_step = step_;
+  result.stop_message = "time limit of " + fmt_seconds(options.time_limit_seconds) +
+                        " reached in Step " + step_ + " with " + std::to_string(mesh.vertex_count()) +
+                        " vertices";
   return true;
 }
 

@@ -11,9 +11,45 @@ namespace delfs::refine3d {
 
 void Mesh3d::neighbours(VertexIndex v, std::vector<VertexIndex>& out) const {
   out.clear();
+  for (const CachedList& c : cached_lists_) {
+    if (c.v == v) {
+      out.assign(cached_vertices_.begin() + c.first, cached_vertices_.begin() + c.first + c.count);
+      return;
+    }
+  }
   scratch_.clear();
   dt_.finite_adjacent_vertices(records_[v].handle, std::back_inserter(scratch_));
   for (const auto& h : scratch_) out.push_back(h->info());
+  if (cached_lists_.size() == kCachedLists) {
+    cached_lists_.clear();
+    cached_vertices_.clear();
+  }
+  cached_lists_.push_back({v, static_cast<std::uint32_t>(cached_vertices_.size()),
+                           static_cast<std::uint32_t>(out.size())});
+  cached_vertices_.insert(cached_vertices_.end(), out.begin(), out.end());
+}
+
+void Mesh3d::invalidate_caches() {
+  cached_lists_.clear();
+  cached_vertices_.clear();
+  conflict_kept_ = false;
+}
+
+Delaunay3::Vertex_handle Mesh3d::insert_3d(const CPoint3& p, const Location3& where) {
+  const bool kept = conflict_kept_ && conflict_point_ == p && dt_.dimension() == 3;
+  invalidate_caches();
+  if (kept) {
+    // The conflict zone CGAL's insert would search for (the same test, the same walk, so
+    // the same cells and boundary facets in the same order), filled as CGAL fills it: a
+    // small hole facet by facet, a large one from its last boundary facet. The
+    // tetrahedralization comes out exactly as dt_.insert would build it, cell for cell.
+    if (dt_.tds().is_small_hole(conflict_facets_.size())) {
+      return dt_._insert_in_small_hole(p, conflict_cells_, conflict_facets_);
+    }
+    return dt_.insert_in_hole(p, conflict_cells_.begin(), conflict_cells_.end(),
+                              conflict_facets_.back().first, conflict_facets_.back().second);
+  }
+  return dt_.insert(p, where.type, where.cell, where.li, where.lj);
 }
 
 bool Mesh3d::face_has_point(FaceId f, VertexIndex q) const {
@@ -51,15 +87,28 @@ void Mesh3d::future_neighbours(const CPoint3& p, const Location3& where,
     }
     return;
   }
-  std::vector<Delaunay3::Cell_handle> cells;
-  dt_.find_conflicts(p, where.cell, CGAL::Emptyset_iterator(), std::back_inserter(cells));
-  for (const auto& c : cells) {
+  conflict_cells_.clear();
+  conflict_facets_.clear();
+  dt_.find_conflicts(p, where.cell, std::back_inserter(conflict_facets_),
+                     std::back_inserter(conflict_cells_));
+  conflict_kept_ = !conflict_facets_.empty();
+  if (conflict_kept_) conflict_point_ = p;
+  if (stamp_.size() < records_.size()) stamp_.resize(records_.size() + records_.size() / 2 + 16, 0);
+  if (++stamp_now_ == 0) {  // wrapped: every old stamp could collide
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    stamp_now_ = 1;
+  }
+  for (const auto& c : conflict_cells_) {
     for (int i = 0; i < 4; ++i) {
-      if (!dt_.is_infinite(c->vertex(i))) out.push_back(c->vertex(i)->info());
+      const auto v = c->vertex(i);
+      if (dt_.is_infinite(v)) continue;
+      const VertexIndex q = v->info();
+      if (stamp_[q] != stamp_now_) {
+        stamp_[q] = stamp_now_;
+        out.push_back(q);
+      }
     }
   }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 VertexIndex Mesh3d::insert_on_segment(const Sub& s, const CPoint3& p) {
@@ -71,7 +120,7 @@ VertexIndex Mesh3d::insert_on_segment(const Sub& s, const CPoint3& p) {
   r.p = p;
   r.kind = VertexKind3::kSegmentInterior;
   r.feature = s.segment.value;
-  r.handle = dt_.insert(p, where.type, where.cell, where.li, where.lj);
+  r.handle = insert_3d(p, where);
   r.handle->info() = m;
   // The subsegment is a constraint of every face containing its segment: split it there.
   for (FaceId f : segment_faces_[s.segment.value]) {
@@ -94,7 +143,7 @@ VertexIndex Mesh3d::insert_in_face(FaceId f, const CPoint3& p, const Location3& 
   r.p = p;
   r.kind = VertexKind3::kFaceInterior;
   r.feature = f.value;
-  r.handle = dt_.insert(p, where.type, where.cell, where.li, where.lj);
+  r.handle = insert_3d(p, where);
   r.handle->info() = m;
   r.faces.emplace_back(f, faces_[f.value]->insert_at(m, c, spot));
   records_.push_back(std::move(r));

@@ -51,7 +51,10 @@ class Mesh3d {
   std::uint32_t feature(VertexIndex v) const { return records_[v].feature; }
   bool is_input_point(VertexIndex v) const { return records_[v].kind == VertexKind3::kInputPoint; }
 
-  /// The finite Delaunay neighbours of v (3D), into `out` (cleared first).
+  /// The finite Delaunay neighbours of v (3D), into `out` (cleared first). The lists of
+  /// the last few vertices asked for are kept until the next insertion: the steps ask for
+  /// the same corners' neighbours many times between two insertions (the profile in
+  /// BENCHMARKS.md), and CGAL's walk around a vertex is the costly part.
   void neighbours(VertexIndex v, std::vector<VertexIndex>& out) const;
 
   /// Is vertex p on face f (from its label)?
@@ -75,7 +78,9 @@ class Mesh3d {
   /// Locates p in the 3D mesh starting near vertex `near`.
   Location3 locate(const CPoint3& p, VertexIndex near) const;
   /// The vertices that would be p's Delaunay neighbours if it were inserted (the
-  /// vertices of its conflict zone), without inserting it (ALGORITHMS.md §5.3).
+  /// vertices of its conflict zone, in no particular order), without inserting it
+  /// (ALGORITHMS.md §5.3). The conflict zone is kept, so that inserting p next
+  /// (insert_in_face) does not search it again.
   void future_neighbours(const CPoint3& p, const Location3& where, std::vector<VertexIndex>& out) const;
   /// Inserts a new vertex at p inside face f: in the 3D mesh at `where`, and in f's mesh
   /// at plane point c, at `spot`.
@@ -102,7 +107,29 @@ class Mesh3d {
   SegmentChains chains_;
   std::vector<std::unique_ptr<FaceMesh>> faces_;  // stable addresses: handles point in
   std::vector<std::vector<FaceId>> segment_faces_;
+  /// Inserts p into the 3D mesh: into the kept conflict zone if it is p's, else at `where`.
+  Delaunay3::Vertex_handle insert_3d(const CPoint3& p, const Location3& where);
+  /// Forgets what depends on the current tetrahedralization (before it changes).
+  void invalidate_caches();
+
   mutable std::vector<Delaunay3::Vertex_handle> scratch_;
+  // The neighbour lists of up to kCachedLists vertices: (vertex, first, count) into
+  // cached_vertices_, valid until the next insertion.
+  static constexpr std::size_t kCachedLists = 16;
+  struct CachedList {
+    VertexIndex v;
+    std::uint32_t first, count;
+  };
+  mutable std::vector<CachedList> cached_lists_;
+  mutable std::vector<VertexIndex> cached_vertices_;
+  // The conflict zone of the last future_neighbours call (dimension 3 only).
+  mutable bool conflict_kept_ = false;
+  mutable CPoint3 conflict_point_;
+  mutable std::vector<Delaunay3::Cell_handle> conflict_cells_;
+  mutable std::vector<Delaunay3::Facet> conflict_facets_;  // its boundary
+  // future_neighbours' duplicate filter: stamp_[v] == stamp_now_ once v is listed.
+  mutable std::vector<std::uint32_t> stamp_;
+  mutable std::uint32_t stamp_now_ = 0;
 };
 
 }  // namespace delfs::refine3d

@@ -39,6 +39,7 @@ void step1b(StepContext& ctx) {
     chains.for_each_sub_of(SegmentId{s}, offer_full);
   }
   while (!queue.empty()) {
+    if (!ctx.poll()) return;
     const SubEntry e = queue.top();
     queue.pop();
     if (!chains.alive(e.sub) || !step1b_unacceptable(mesh, e.sub, scratch)) continue;

@@ -116,11 +116,13 @@ void step2b(StepContext& ctx) {
   };
 
   for (std::uint32_t s = 0; s < mesh.plc().segments.size(); ++s) {
+    if (!ctx.poll()) return;
     mesh.chains().for_each_sub_of(SegmentId{s}, offer_segment);
   }
   for (std::uint32_t f = 0; f < mesh.face_count(); ++f) {
     const FaceCdt2& cdt = mesh.face_mesh(FaceId{f}).cdt();
     for (auto t = cdt.finite_faces_begin(); t != cdt.finite_faces_end(); ++t) {
+      if (!ctx.poll()) return;
       if (FaceMesh::inside(t)) offer_triangle(FaceId{f}, t);
     }
   }
@@ -169,6 +171,7 @@ void step2b(StepContext& ctx) {
   };
 
   while (!triangles.empty() || !segments.empty()) {
+    if (!ctx.poll()) return;
     if (!triangles.empty()) {
       const TriangleKey k = triangles.front();
       triangles.pop_front();

@@ -31,6 +31,11 @@ class StepContext {
   void precision_stop(const std::string& what);
   /// After a successful insertion.
   void inserted(std::size_t queued);
+  /// On every simplex taken from a queue or tested in a step's first pass: false (and the
+  /// reason recorded) once the time limit has passed. Long stretches without insertions
+  /// (Step 2b dropping unsafe triangles, its first pass over every face triangle) would
+  /// otherwise never reach may_insert's check. Looks at the clock every 256 calls.
+  bool poll();
   bool stopped() const { return result.status != RunStatus::kComplete; }
   const char* step() const { return step_; }
   double seconds() const;
@@ -40,6 +45,8 @@ class StepContext {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point run_start_ = std::chrono::steady_clock::now();
   std::size_t count_ = 0;
+  std::size_t polls_ = 0;
+  bool time_up();
 };
 
 // Witness tests (ALGORITHMS.md §3), from labels only.
