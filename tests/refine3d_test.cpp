@@ -179,6 +179,20 @@ TEST(Algorithm4, WheelWithLowerGapKeepsTheFs1UpperBound) {
   worst.print("wheel, gap 0.065");
 }
 
+// Five triangles of casting.off around a 3.447-degree corner of one triangle: Step 2b's
+// lfs witnesses (on faces) split one end segment at the corner and not the other, and
+// the non-end subsegment next to the shorter one then saw no witness although the other
+// edge passed 1e-5 from it (|s| / fs_1 = 8.3). Kept: end segments at an input point keep
+// one length (longer_than_spindle, README "Notes on the algorithm").
+TEST(Algorithm4, CastingCornerKeepsTheFs1UpperBound) {
+  Result<Plc3> plc = read_plc3(std::string(DELFS_SOURCE_DIR) + "/tests/data/regress/casting-apex.off");
+  ASSERT_TRUE(plc.ok());
+  ASSERT_FALSE(validate(*plc));
+  Worst3 worst;
+  expect_theorems(*plc, run(*plc), worst);
+  worst.print("casting-apex.off");
+}
+
 // Every real 3D file that is a valid PLC (the two that are not are rejected in
 // validate_test: degtri_four.off has a zero-area face, mpi.off non-planar faces).
 TEST(Algorithm4, TheoremsOnRealFiles) {

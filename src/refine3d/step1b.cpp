@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Step 1b (Section 5): estimate fs_1 on all segments. Longest first; s is unacceptable
 // when an end q of a segment in Spind(s) has a Delaunay neighbour p with |q - p| < |s|
-// that is a 1-fs witness for s (the paper writes "witness for q"; it means s). Split at
+// that is a 1-fs witness for s (the paper writes "witness for q"; it means s), or (ours)
+// when s is an end segment at least 1.5 times as long as another end segment at its input
+// point (longer_than_spindle: they start equal and the proofs need them equal). Split at
 // the midpoint. Lemma 6: |s| >= fs_1(s)/4 throughout; Lemma 7: |s| <= sqrt(2) fs_1(s) after.
 #include <queue>
 
@@ -10,7 +12,8 @@
 namespace delfs::refine3d {
 
 bool step1b_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch) {
-  return spindle_sees_witness(mesh, s, scratch, [&](VertexIndex p) { return is_1fs_witness(mesh, p, s); });
+  return longer_than_spindle(mesh, s) ||
+         spindle_sees_witness(mesh, s, scratch, [&](VertexIndex p) { return is_1fs_witness(mesh, p, s); });
 }
 
 void step1b(StepContext& ctx) {

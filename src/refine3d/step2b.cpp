@@ -3,7 +3,10 @@
 // take them first in, first out), then segments, longest first.
 // - A segment s is unacceptable when an end q of a segment in Spind(s) has a Delaunay
 //   neighbour p with |q - p| < |s| that is an lfs witness or a 1-fs witness for s (the
-//   paper says an end of s; see steps.h for why the spindle); split at its midpoint.
+//   paper says an end of s; see steps.h for why the spindle), or when s is an end segment
+//   at least 1.5 times as long as another end segment at its input point (ours: the end
+//   segments at an input point keep one length; see longer_than_spindle); split at its
+//   midpoint.
 // - A triangle t of face f is unacceptable when a vertex q of t has a Delaunay neighbour p
 //   not on f with |p - q| < 2 R_t; split at its circumcentre c unless that is unsafe: c
 //   would have a Delaunay neighbour q that is an end of a subsegment s of f with
@@ -20,7 +23,7 @@
 namespace delfs::refine3d {
 
 bool step2b_segment_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch) {
-  return spindle_sees_witness(mesh, s, scratch, [&](VertexIndex p) {
+  return longer_than_spindle(mesh, s) || spindle_sees_witness(mesh, s, scratch, [&](VertexIndex p) {
     return is_lfs_witness(mesh, p, s) || is_1fs_witness(mesh, p, s);
   });
 }

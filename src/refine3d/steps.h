@@ -109,6 +109,15 @@ bool spindle_sees_witness(const Mesh3d& mesh, const Sub& s, std::vector<VertexIn
   return found;
 }
 
+/// Is end segment s at least 1.5 times as long as another member of its spindle? The end
+/// segments at an input point start with one length (Step 1a splits them all at N(q0)/3)
+/// and the proofs of Lemmas 7 and 12 need them to keep it ("adjacent segments have the
+/// same length"); a witness seen by one end segment and not by another (Step 2b's lfs
+/// witnesses on faces) would split them apart. Since their lengths are that common length
+/// over powers of two (up to rounding), 1.5 separates "equal" from "twice as long". See
+/// README, "Notes on the algorithm" (casting.off).
+bool longer_than_spindle(const Mesh3d& mesh, const Sub& s);
+
 /// Step 1a's split point on the segment from input point q0 towards its other end `far`:
 /// at distance N(q0)/3 from q0.
 CPoint3 step1a_point(const CPoint3& q0, const CPoint3& far, double n_q0);

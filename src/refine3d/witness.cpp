@@ -36,4 +36,16 @@ bool is_lfs_witness(const Mesh3d& mesh, VertexIndex p, const Sub& s) {
   return false;
 }
 
+bool longer_than_spindle(const Mesh3d& mesh, const Sub& s) {
+  bool longer = false;
+  for_each_in_spindle(mesh, s, [&](const Sub& member) {
+    if (!longer && !(member == s) &&
+        compare_length_to_scaled(mesh.point(s.a), mesh.point(s.b), 1.5, mesh.point(member.a),
+                                 mesh.point(member.b)) == CGAL::POSITIVE) {
+      longer = true;
+    }
+  });
+  return longer;
+}
+
 }  // namespace delfs::refine3d
