@@ -50,6 +50,7 @@
 #include "delfs/oracle.h"
 #include "delfs/plc.h"
 #include "delfs/validate.h"
+#include "delfs/write.h"
 
 namespace {
 
@@ -328,6 +329,7 @@ int run_estimate(const std::vector<std::string>& args) {
     j["seconds"] = seconds;
     j["steps"] = steps;
     j["unsafe_triangles"] = r->unsafe_triangles;
+    j["closed"] = plc_encloses_volume(*plc);
     d = 3;
     for (const MeshVertex3& v : r->vertices) xyz.insert(xyz.end(), {v.p.x, v.p.y, v.p.z});
   } else {

@@ -31,8 +31,13 @@ def log(message):
     print(message, file=sys.stderr, flush=True)
 
 
-def measure(cmd, cwd=None):
-    """Runs cmd once; returns (stdout, wall seconds, peak RSS KiB) from wait4."""
+class Timeout(RuntimeError):
+    pass
+
+
+def measure(cmd, cwd=None, timeout=None):
+    """Runs cmd once; returns (stdout, wall seconds, peak RSS KiB) from wait4. Raises
+    Timeout (after killing it) past `timeout` seconds, RuntimeError on a failure."""
     start = time.perf_counter()
     out_path = os.path.join(WORK, "stdout.tmp")
     err_path = os.path.join(WORK, "stderr.tmp")
@@ -47,14 +52,24 @@ def measure(cmd, cwd=None):
                 os.execvp(cmd[0], cmd)
             finally:
                 os._exit(127)
-        _, status, usage = os.wait4(pid, 0)
+        while True:
+            done, status, usage = os.wait4(pid, os.WNOHANG if timeout else 0)
+            if done:
+                break
+            if time.perf_counter() - start > timeout:
+                os.kill(pid, 9)
+                os.wait4(pid, 0)
+                raise Timeout(f"did not finish in {timeout:.0f} s")
+            time.sleep(0.0005 if time.perf_counter() - start < 0.5 else 0.01)
     wall = time.perf_counter() - start
     with open(out_path) as f:
         out = f.read()
-    if os.waitstatus_to_exitcode(status) != 0:
+    code = os.waitstatus_to_exitcode(status)
+    if code != 0:
         with open(err_path) as f:
             err = f.read()
-        raise RuntimeError(f"{' '.join(cmd)} failed: {err.strip()[:400]}")
+        how = f"killed by signal {-code}" if code < 0 else f"exit code {code}"
+        raise RuntimeError(f"{os.path.basename(cmd[0])} failed ({how}): {err.strip()[-300:]}")
     return out, wall, usage.ru_maxrss
 
 
@@ -62,12 +77,11 @@ def median(values):
     return statistics.median(values)
 
 
-def repeat(cmd, reps, cwd=None, parse_json=True):
-    """Runs cmd reps times; returns (last JSON or stdout, median wall, median peak KiB,
-    list of JSONs)."""
+def repeat(cmd, reps, cwd=None, parse_json=True, timeout=None):
+    """Runs cmd reps times; returns (the JSONs or stdouts, median wall, median peak KiB)."""
     results, walls, peaks = [], [], []
     for _ in range(reps):
-        out, wall, peak = measure(cmd, cwd)
+        out, wall, peak = measure(cmd, cwd, timeout)
         walls.append(wall)
         peaks.append(peak)
         results.append(json.loads(out.strip().splitlines()[-1]) if parse_json else out)
@@ -158,14 +172,17 @@ def run_case(case, reps, oracle_budget):
         os.makedirs(tg_dir)
         local = os.path.join(tg_dir, os.path.basename(path))
         shutil.copy(path, local)
-        for switches in ["-pNEF", "-pqNEF"]:
-            key = "tetgen_p" if switches == "-pNEF" else "tetgen_pq"
+        # An input that encloses no volume keeps its convex hull (-c): without it TetGen
+        # removes every tetrahedron as exterior.
+        hull = "" if last["closed"] else "c"
+        for key, switches in (("tetgen_p", f"-p{hull}NEF"), ("tetgen_pq", f"-pq{hull}NEF")):
+            row[key] = {"switches": switches[:-3]}
             try:
                 outs, wall, tpeak = repeat([TETGEN, switches, os.path.basename(local)], reps, cwd=tg_dir,
-                                           parse_json=False)
-                row[key] = {"seconds": wall, "points": tetgen_points(outs[-1]), "peak_kib": tpeak}
+                                           parse_json=False, timeout=TETGEN_TIMEOUT)
+                row[key].update(seconds=wall, points=tetgen_points(outs[-1]), peak_kib=tpeak)
             except RuntimeError as e:
-                row[key] = {"error": str(e)[:200]}
+                row[key]["error"] = str(e).split(": ")[0] if not isinstance(e, Timeout) else str(e)
     return row
 
 
@@ -181,6 +198,25 @@ def fit_exponent(rows):
     sxx = sum((x - mx) ** 2 for x, _ in pts)
     sxy = sum((x - mx) * (y - my) for x, y in pts)
     return sxy / sxx if sxx > 0 else None
+
+
+def oracle_ratio_at(rows, family, features):
+    """Brute-force oracle / delfs at `features` input features in `family`: the case with
+    that many, or the log-log interpolation between the two cases around it."""
+    fam = sorted((r for r in rows if r["family"] == family), key=lambda r: r["features"])
+    ratio = {id(r): r["oracle"]["seconds"] / r["seconds"] for r in fam}
+    below = [r for r in fam if r["features"] <= features]
+    above = [r for r in fam if r["features"] >= features]
+    star = lambda r: "*" if r["oracle"]["extrapolated"] else ""
+    if below and above and below[-1] is not above[0]:
+        lo, hi = below[-1], above[0]
+        t = math.log(features / lo["features"]) / math.log(hi["features"] / lo["features"])
+        value = math.exp((1 - t) * math.log(ratio[id(lo)]) + t * math.log(ratio[id(hi)]))
+        return value, (f"interpolated between {lo['label']}, {fmt_n(lo['features'])} features: "
+                       f"{ratio[id(lo)]:,.0f}{star(lo)}, and {hi['label']}, {fmt_n(hi['features'])}: "
+                       f"{ratio[id(hi)]:,.0f}{star(hi)}")
+    r = (above or below)[0] if above else below[-1]
+    return ratio[id(r)], f"{r['label']}, {fmt_n(r['features'])} features{star(r)}"
 
 
 def fmt_s(x):
@@ -300,8 +336,6 @@ def report(rows, args, profile_text, started):
     largest3 = max(three, key=lambda r: r["vertices"])
     exps = {fam: fit_exponent([r for r in rows if r["family"] == fam and r["vertices"] >= 10000])
             for fam in ("segments2d", "wheels3d", "triangles3d")}
-    near100k = {d: min((r for r in rows if r["dimension"] == d), key=lambda r: abs(math.log(r["features"] / 1e5)))
-                for d in (2, 3)}
 
     add("# delfs benchmarks")
     add("")
@@ -345,12 +379,10 @@ def report(rows, args, profile_text, started):
         if e is not None:
             add(f"| exponent of time against final vertices, {fam} (inputs with >= 10,000 vertices) "
                 f"| <= 1.1 | {e:.2f} | {'yes' if e <= 1.1 else 'no'} |")
-    for d in (2, 3):
-        r = near100k[d]
-        ratio = r["oracle"]["seconds"] / r["seconds"]
-        add(f"| brute-force oracle / delfs at about 100,000 features, {d}D ({r['label']}, "
-            f"{fmt_n(r['features'])} features) | >= 1000 | {ratio:,.0f}"
-            f"{'*' if r['oracle']['extrapolated'] else ''} | {'yes' if ratio >= 1000 else 'no'} |")
+    for d, fam in ((2, "segments2d"), (3, "triangles3d")):
+        ratio, how = oracle_ratio_at(rows, fam, 1e5)
+        add(f"| brute-force oracle / delfs at 100,000 features, {d}D ({how}) | >= 1000 | {ratio:,.0f} "
+            f"| {'yes' if ratio >= 1000 else 'no'} |")
     m2 = largest2["peak_kib"] / largest2["floor_peak_kib"]
     m3 = largest3["peak_kib"] / largest3["floor_peak_kib"]
     add(f"| peak memory / floor's, largest 2D input | <= 1.5 | {m2:.2f} | {'yes' if m2 <= 1.5 else 'no'} |")
@@ -358,18 +390,20 @@ def report(rows, args, profile_text, started):
     add("")
     add("Where a goal is missed, the section \"Where time goes\" says why.")
     add("")
+    add(READING)
+    add("")
 
     add("## Cost against the floor, memory")
     add("")
     add("| input | features | final vertices | delfs s | floor s | delfs / floor | µs per vertex "
-        "| peak MiB | floor peak MiB | memory / floor | bytes per vertex |")
-    add("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+        "| peak MiB | floor peak MiB | memory / floor | bytes per vertex | floor bytes per vertex |")
+    add("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for r in rows:
         add(f"| {r['label']} | {fmt_n(r['features'])} | {fmt_n(r['vertices'])} | {fmt_s(r['seconds'])} "
             f"| {fmt_s(r['floor_seconds'])} | {r['seconds'] / r['floor_seconds']:.2f} "
             f"| {1e6 * r['seconds'] / r['vertices']:.2f} | {r['peak_kib'] / 1024:.1f} "
             f"| {r['floor_peak_kib'] / 1024:.1f} | {r['peak_kib'] / r['floor_peak_kib']:.2f} "
-            f"| {1024 * r['peak_kib'] / r['vertices']:.0f} |")
+            f"| {1024 * r['peak_kib'] / r['vertices']:.0f} | {1024 * r['floor_peak_kib'] / r['vertices']:.0f} |")
     add("")
     add("Peak memory includes the process's fixed start-up share (a few MiB), which dominates "
         "the small inputs' ratios.")
@@ -405,16 +439,17 @@ def report(rows, args, profile_text, started):
         add(f"| {r['label']} | {fmt_n(r['vertices'])} | {fmt_s(r['seconds'])} | {a1} "
             f"| {fmt_n(r['cgal_vertices'])} | {fmt_s(r['cgal_seconds'])} |")
     add("")
-    add("3D: same input file; delfs in-process seconds, TetGen whole-process wall seconds.")
+    add("3D: same input file; delfs in-process seconds, TetGen whole-process wall seconds "
+        f"(stopped after {TETGEN_TIMEOUT} s; `c` keeps the convex hull of an input that encloses no volume).")
     add("")
-    add("| input | Algorithm 4 vertices | s | tetgen -p points | s | tetgen -pq points | s |")
-    add("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+    add("| input | Algorithm 4 vertices | s | tetgen | points | s | tetgen | points | s |")
+    add("| --- | ---: | ---: | --- | ---: | ---: | --- | ---: | ---: |")
     for r in three:
         cells = []
         for key in ("tetgen_p", "tetgen_pq"):
             t = r.get(key, {})
-            cells.append(f"{fmt_n(t.get('points'))} | {fmt_s(t.get('seconds'))}" if "seconds" in t
-                         else f"failed | -")
+            cells.append(f"`{t.get('switches', '')}` | {fmt_n(t.get('points'))} | {fmt_s(t.get('seconds'))}"
+                         if "seconds" in t else f"`{t.get('switches', '')}` | {t.get('error', 'failed')} | -")
         add(f"| {r['label']} | {fmt_n(r['vertices'])} | {fmt_s(r['seconds'])} | {cells[0]} | {cells[1]} |")
     add("")
     add("TetGen solves a different problem (a tetrahedral mesh, conforming and, with -q, of "
@@ -447,6 +482,63 @@ def report(rows, args, profile_text, started):
     return "\n".join(lines) + "\n"
 
 
+# What the figures mean and why the goals that are missed are missed. Kept by hand with
+# the code (it describes the algorithms, not one run); the figures it quotes are the
+# tables' own.
+READING = """**Reading the goals.**
+
+- *delfs / floor.* The floor builds one Delaunay triangulation of points it gets all at
+  once, sorted along a space-filling curve. delfs builds the same final triangulation one
+  point at a time, each point chosen by a test on the current mesh, and for each
+  insertion does the paper's local work: in 2D it re-tests the subsegments at the new
+  vertex's Delaunay neighbours against it (one exact predicate each) and tests each
+  subsegment in full when it leaves the queue; in 3D Step 2b, which inserts nine in ten
+  of the vertices, it tests every new face triangle against the Delaunay neighbours of
+  its three corners, finds the circumcentre's future Delaunay neighbours (its conflict
+  zone in the tetrahedralization) for the safety rule before inserting it, keeps a
+  constrained triangulation per face in step, and throws away the triangles the safety
+  rule rejects (on the wheels about two for every vertex inserted). None of this is a
+  rescan; it is a constant amount of work per vertex, several times what inserting the
+  vertex costs, which is why the ratio is flat in the input size rather than near 1. The
+  profile below shows the split (on the largest input, a soup of triangles: neighbour
+  walks around the corners of new face triangles and their tests lead). The goals of 2.0
+  in 3D and 1.5 in 2D are missed by these factors. What the profiles showed out of
+  proportion was fixed while writing this benchmark: the 2D re-queue re-tested every
+  subsegment near a new vertex in full (now against the new vertex alone, 2.2 times
+  faster), the diametral tests had no floating-point filter of their own, and 3D Step 2b
+  searched each circumcentre's conflict zone twice (once for the safety rule, once to
+  insert) and walked around the same vertices again and again between two insertions
+  (the zone is now reused and the walks cached: about 20% off Step 2b; outputs unchanged,
+  byte for byte).
+- *Exponent.* In 3D time per final vertex stays nearly constant from ten thousand to a
+  million vertices (the work is local). In 2D it grows slowly (about 2 µs per vertex at
+  100,000 vertices, 5 at 3.8 million): the refinement inserts its vertices longest
+  subsegment first over the whole input, so consecutive insertions land far apart in
+  memory once the mesh outgrows the caches, where the floor inserts in spatial order.
+  (That is our reading; this machine's perf gives no hardware cache counters to confirm
+  it.) Processing in spatial order within a length class would keep the work local in
+  memory too, but the proofs use strict longest-first order, so we have not changed it.
+- *Brute-force oracle.* In 2D the oracle measures every feature at every input point:
+  quadratic, so the ratio grows with the input: short of 1,000 at 100,000 features (by
+  interpolation), past it at 600,000. In 3D the oracle is asked for lfs on the input segments only (one query per
+  input segment), while delfs refines the whole PLC (segments and faces, to the theorems'
+  bounds, with 10 to 100 vertices per input feature on these inputs): at 100,000 features
+  the quadratic oracle is still cheaper than the whole 3D refinement.
+- *Memory.* delfs keeps, besides the triangulation the floor builds, a label per vertex,
+  the subsegment chains, one constrained triangulation per face (3D; its share is small
+  on the triangle soups, large on the wheels and CAD parts, which have many vertices on
+  faces) and its queues.
+- *Peers.* CGAL's `make_conforming_Delaunay_2` inserts fewer vertices than Algorithms 1
+  and 3 because it only needs every segment to become a union of Delaunay edges, while
+  both of delfs's rules empty diametral disks (Gabriel edges) and Algorithm 3 resolves the
+  local feature size. TetGen's `-p` inserts no vertex at all (a constrained Delaunay
+  tetrahedralization of the input) and `-pq` only what its quality bound needs; neither
+  resolves lfs, which is why they are two orders of magnitude faster. `-pqc` on the open
+  `wedge-1.smesh` (not run here: the closed file takes `-pq`) ran past 60 s, and on
+  `spike-1-10.smesh` aborted, in a check made while writing this benchmark: small input
+  angles, the inputs delfs is for."""
+
+
 # --- the profile ---------------------------------------------------------------------
 
 PROFILE_GROUPS = [
@@ -473,17 +565,20 @@ def profile(case_path, opts):
     cmd = ["perf", "record", "-F", "49", "--call-graph", "dwarf,16384", "-o", data, "--",
            BENCH, "estimate", case_path, *opts]
     try:
-        subprocess.run(cmd, check=True, capture_output=True, text=True)
+        if not REPORT_ONLY:
+            subprocess.run(cmd, check=True, capture_output=True, text=True)
         rep = subprocess.run(["perf", "report", "-i", data, "--children", "--stdio", "-g", "none",
                               "--percent-limit", "0.2"], check=True, capture_output=True, text=True).stdout
     except (subprocess.CalledProcessError, OSError) as e:
         return f"perf failed here ({e}); no profile in this run."
     # Lines: children% self% command object [.] symbol; keep the largest share per symbol.
+    # Template arguments are dropped before matching: CGAL's kernel types name Mpzf, say,
+    # in every filtered predicate's signature.
     entries = []
     for line in rep.splitlines():
         m = re.match(r"\s*([\d.]+)%\s+([\d.]+)%\s+\S+\s+\S+\s+\[\.\]\s+(.*)", line)
         if m:
-            entries.append((float(m.group(1)), float(m.group(2)), m.group(3)))
+            entries.append((float(m.group(1)), float(m.group(2)), strip_templates(m.group(3))))
     out = [f"`{' '.join(['perf', 'record', '-F', '49', '--call-graph', 'dwarf,16384', '--', 'delfs-bench', 'estimate', os.path.relpath(case_path, ROOT), *opts])}`, "
            "then `perf report --children`: the share of all samples spent in each part, callees "
            "included (the indented parts are inside the steps, and may overlap each other).",
@@ -497,26 +592,33 @@ def profile(case_path, opts):
     out.append("| self | function |")
     out.append("| ---: | --- |")
     for c, s, sym in sorted(entries, key=lambda e: -e[1])[:10]:
-        short = re.sub(r"<[^<>]*>", "", sym)
-        while re.search(r"<[^<>]*>", short):
-            short = re.sub(r"<[^<>]*>", "", short)
-        out.append(f"| {s:.1f}% | `{short[:110]}` |")
+        out.append(f"| {s:.1f}% | `{sym[:110]}` |")
     return "\n".join(out)
 
 
+def strip_templates(symbol):
+    while re.search(r"<[^<>]*>", symbol):
+        symbol = re.sub(r"<[^<>]*>", "", symbol)
+    return symbol
+
+
 def main():
-    global WORK, BENCH, TETGEN, CGAL_VERSION, TETGEN_VERSION
+    global WORK, BENCH, TETGEN, CGAL_VERSION, TETGEN_VERSION, TETGEN_TIMEOUT, REPORT_ONLY
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--build", default=os.path.join(ROOT, "build", "release"))
     p.add_argument("--reps", type=int, default=3)
     p.add_argument("--oracle-budget", type=float, default=30.0)
     p.add_argument("--quick", action="store_true", help="small inputs only (a smoke run)")
+    p.add_argument("--tetgen-timeout", type=int, default=120)
+    p.add_argument("--report-only", action="store_true",
+                   help="rewrite the report from the last run's results.json and perf.data")
     p.add_argument("--no-profile", action="store_true")
     p.add_argument("--out", default=os.path.join(ROOT, "BENCHMARKS.md"))
     p.add_argument("--svg", default=os.path.join(ROOT, "bench", "scaling.svg"))
     args = p.parse_args()
     args.command = "make bench" if not args.quick else "bench/run.py --quick"
     BENCH = os.path.join(args.build, "delfs-bench")
+    TETGEN_TIMEOUT = args.tetgen_timeout
     TETGEN = shutil.which("tetgen") or "tetgen"
     WORK = os.path.join(args.build, "bench-work")
     os.makedirs(WORK, exist_ok=True)
@@ -528,17 +630,24 @@ def main():
     except OSError:
         pass
     TETGEN_VERSION = "TetGen (Debian package " + version_of(["dpkg-query", "-W", "-f=${Version}", "tetgen"]) + ")"
+    REPORT_ONLY = args.report_only
     started = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    results_path = os.path.join(WORK, "results.json")
     rows = []
-    for case in cases(args.quick):
+    if REPORT_ONLY:
+        with open(results_path) as f:
+            saved = json.load(f)
+        rows, started = saved["rows"], saved["started"]
+    for case in [] if REPORT_ONLY else cases(args.quick):
         row = run_case(case, args.reps, args.oracle_budget)
         bvh, _, _ = repeat([BENCH, "oracle", input_path(case[2]), *case[3], "--index", "bvh",
                             "--budget", str(args.oracle_budget)], 1)
         row["oracle_bvh"] = bvh[0]
         rows.append(row)
         log(f"[bench]   {row['vertices']} vertices, {row['seconds']:.3f} s, floor {row['floor_seconds']:.3f} s")
-    with open(os.path.join(WORK, "results.json"), "w") as f:
-        json.dump(rows, f, indent=1)
+    if not REPORT_ONLY:
+        with open(results_path, "w") as f:
+            json.dump({"started": started, "rows": rows}, f, indent=1)
     largest3 = max((c for c in cases(args.quick) if c[4] == 3),
                    key=lambda c: next(r["vertices"] for r in rows if r["label"] == c[1]))
     profile_text = ("No profile in this run (--no-profile)." if args.no_profile
