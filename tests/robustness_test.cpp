@@ -344,6 +344,22 @@ TEST(Budget, TimeLimitStopsA3dRunWithThePartialResult) {
   EXPECT_TRUE(fs::exists(out / "wedge-1.1.node"));
 }
 
+// The two valid real files whose refinement no run can afford (README, "The real test
+// files"): anchor.off (0.017-degree triangles) and step.off (1.7e-5-degree needles) stop at
+// the vertex budget, say where, and write the partial result.
+TEST(Budget, TheTwoUnaffordableRealFilesStopAtTheVertexBudget) {
+  for (const char* name : {"anchor.off", "step.off"}) {
+    const fs::path out = scratch(std::string("budget-") + name);
+    const CliRun r = run_delfs("estimate " + quoted(fs::path(kData) / "3d" / name) +
+                               " -q --no-svg --no-vtu --max-vertices 20000 -o " + quoted(out));
+    ASSERT_EQ(r.code, 3) << name << ": " << r.err;
+    EXPECT_NE(r.err.find("vertex budget of 20000 reached in Step"), std::string::npos) << r.err;
+    const std::string stem = fs::path(name).stem().string();
+    EXPECT_EQ(nlohmann::json::parse(slurp(out / (stem + ".lfs.json")))["partial"], true);
+    EXPECT_TRUE(fs::exists(out / (stem + ".1.node")));
+  }
+}
+
 // --- determinism: same input and options, byte-identical outputs ---
 
 /// Runs estimate twice into the same folder (the command line is part of the JSON) and
