@@ -30,7 +30,7 @@ fuzz:
 	@scripts/install-deps.sh --fuzz
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz.sh
 
-# The benchmarks (bench/run.py): writes BENCHMARKS.md and bench/scaling.svg. About an hour
+# The benchmarks (bench/run.py): writes BENCHMARKS.md and bench/scaling.svg. About 25 minutes
 # on 2 cores; BENCH_ARGS=--quick is a smoke run of a few minutes.
 BENCH_ARGS ?=
 bench: build
