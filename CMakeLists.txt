@@ -92,20 +92,30 @@ if(DELFS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  set(DELFS_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data")
+  # The real input files are not in the repository: by default they are the project's
+  # ../shared/data beside the checkout; DELFS_DATA_DIR in the environment points the tests
+  # elsewhere at run time (tests/test_data.h). Tests that read them have "RealFile" in their
+  # name and get the label `needs-data`; scripts/run-tests.sh leaves them out, and says so,
+  # when the folder is absent (and fails under CI=true).
+  set(DELFS_DEFAULT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data")
   function(delfs_test name)
     add_executable(${name} ${ARGN})
     target_include_directories(${name} PRIVATE src tests)
     target_link_libraries(${name} PRIVATE delfs_io delfs_core fmt::fmt nlohmann_json::nlohmann_json
                           GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
-      DELFS_DATA_DIR="${DELFS_DATA_DIR}"
+      DELFS_DEFAULT_DATA_DIR="${DELFS_DEFAULT_DATA_DIR}"
       DELFS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       DELFS_BINARY="$<TARGET_FILE:delfs>")
     gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_MODE PRE_TEST
+                         TEST_FILTER "-*RealFile*"
                          PROPERTIES TIMEOUT 300)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_MODE PRE_TEST
+                         TEST_FILTER "*RealFile*"
+                         PROPERTIES TIMEOUT 300 LABELS needs-data)
   endfunction()
   delfs_test(io_test tests/io_test.cpp)
+  delfs_test(formats_test tests/formats_test.cpp)
   delfs_test(validate_test tests/validate_test.cpp)
   delfs_test(oracle_test tests/oracle_test.cpp)
   delfs_test(refine2d_test tests/refine2d_test.cpp tests/random_plc.cpp)

@@ -16,13 +16,13 @@ demo: build
 	@scripts/demo.sh build/release/delfs
 
 test: build
-	@ctest --preset release
+	@scripts/run-tests.sh release
 
 # The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer (gcc).
 test-sanitize: deps
 	@cmake --preset sanitize >/dev/null
 	@cmake --build --preset sanitize
-	@ctest --preset sanitize
+	@scripts/run-tests.sh sanitize
 
 # libFuzzer targets (clang), each run FUZZ_SECONDS on a seed corpus (scripts/fuzz.sh).
 FUZZ_SECONDS ?= 60

@@ -2,6 +2,8 @@
 // The command-line tool end to end: outputs, exit codes, messages, nothing written on error.
 #include <gtest/gtest.h>
 
+#include "test_data.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -53,9 +55,10 @@ void write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
-const std::string kData = DELFS_DATA_DIR;
+const std::string kData = delfs_test::data_dir();
 
-TEST(Cli, EstimateWritesAllOutputsAndCheckPasses) {
+TEST(Cli, EstimateWritesAllOutputsAndCheckPassesOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path d = fresh_dir("estimate");
   CliRun r = run_delfs("estimate " + kData + "/2d/A.poly -o " + d.string());
   ASSERT_EQ(r.code, 0) << r.err;
@@ -110,7 +113,8 @@ TEST(Cli, MissingFileAndBadUsageExitTwo) {
   EXPECT_EQ(run_delfs("estimate " + kData + "/2d/A.poly --algorithm fast").code, 2);
 }
 
-TEST(Cli, RuppertRefusesAcuteInputWithClearMessage) {
+TEST(Cli, RuppertRefusesAcuteInputWithClearMessageOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path d = fresh_dir("ruppert");
   CliRun r = run_delfs("estimate --algorithm ruppert " + kData + "/2d/la.poly -o " + d.string());
   EXPECT_EQ(r.code, 2);
@@ -121,7 +125,8 @@ TEST(Cli, RuppertRefusesAcuteInputWithClearMessage) {
   EXPECT_EQ(forced.code, 0) << forced.err;
 }
 
-TEST(Cli, VertexBudgetExitsThreeWithPartialResult) {
+TEST(Cli, VertexBudgetExitsThreeWithPartialResultOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path d = fresh_dir("budget");
   CliRun r = run_delfs("estimate --max-vertices 40 " + kData + "/2d/la.poly -o " + d.string());
   EXPECT_EQ(r.code, 3) << r.err;
@@ -133,7 +138,8 @@ TEST(Cli, VertexBudgetExitsThreeWithPartialResult) {
   EXPECT_EQ(j["status"], "vertex-budget");
 }
 
-TEST(Cli, DefaultOutputGoesBesideTheInput) {
+TEST(Cli, DefaultOutputGoesBesideTheInputOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path d = fresh_dir("beside");
   fs::copy_file(kData + "/2d/box.poly", d / "box.poly");
   CliRun r = run_delfs("estimate -q " + (d / "box.poly").string());
@@ -142,7 +148,8 @@ TEST(Cli, DefaultOutputGoesBesideTheInput) {
   EXPECT_TRUE(r.out.empty()) << r.out;  // --quiet
 }
 
-TEST(Cli, OutputIsDeterministic) {
+TEST(Cli, OutputIsDeterministicOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path a = fresh_dir("det_a"), b = fresh_dir("det_b");
   ASSERT_EQ(run_delfs("estimate -q " + kData + "/2d/face.poly -o " + a.string()).code, 0);
   ASSERT_EQ(run_delfs("estimate -q " + kData + "/2d/face.poly -o " + b.string()).code, 0);
@@ -197,7 +204,8 @@ TEST(Cli, Estimate3dStepTwoAHalvesIsSmaller) {
   EXPECT_EQ(run_delfs("check -q " + (d / "pyramid.poly").string() + " " + (d / "pyramid.1.node").string()).code, 0);
 }
 
-TEST(Cli, RealOffFileAndRejectedOnes) {
+TEST(Cli, RealOffFileAndRejectedOnesOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path d = fresh_dir("off");
   CliRun r = run_delfs("estimate -q " + kData + "/3d/cube.off -o " + d.string());
   EXPECT_EQ(r.code, 0) << r.err;

@@ -3,6 +3,8 @@
 #include "delfs/io.h"
 
 #include <gtest/gtest.h>
+
+#include "test_data.h"
 #include <unistd.h>
 
 #include <array>
@@ -22,8 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string data_2d(const std::string& name) { return std::string(DELFS_DATA_DIR) + "/2d/" + name; }
-std::string data_3d(const std::string& name) { return std::string(DELFS_DATA_DIR) + "/3d/" + name; }
+std::string data_2d(const std::string& name) { return delfs_test::data_dir() + "/2d/" + name; }
+std::string data_3d(const std::string& name) { return delfs_test::data_dir() + "/3d/" + name; }
 std::string own_data(const std::string& name) {
   return std::string(DELFS_SOURCE_DIR) + "/tests/data/io/" + name;
 }
@@ -130,7 +132,8 @@ struct Expected2 {
   std::size_t points, segments, holes, regions;
 };
 
-TEST(TriangleReader, LoadsEveryFileWithItsCounts) {
+TEST(TriangleReader, LoadsEveryFileWithItsCountsOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const Expected2 files[] = {
       {"A.poly", 29, 29, 1, 0},
       {"box.poly", 8, 5, 1, 0},
@@ -158,13 +161,14 @@ TEST(TriangleReader, LoadsEveryFileWithItsCounts) {
   }
   // Every 2D data file is in the table above.
   std::size_t on_disk = 0;
-  for (const auto& entry : fs::directory_iterator(std::string(DELFS_DATA_DIR) + "/2d")) {
+  for (const auto& entry : fs::directory_iterator(delfs_test::data_dir() + "/2d")) {
     on_disk += entry.is_regular_file();
   }
   EXPECT_EQ(seen, on_disk);
 }
 
-TEST(TriangleReader, ReadsAttributesAndLines) {
+TEST(TriangleReader, ReadsAttributesAndLinesOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto plc = read_triangle_poly(data_2d("A.poly"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
   ASSERT_EQ(plc->point_attributes.size(), 29u);
@@ -180,7 +184,8 @@ TEST(TriangleReader, ReadsAttributesAndLines) {
   EXPECT_EQ(plc->segments[0].b.value, 0u);
 }
 
-TEST(TriangleReader, ReadsBoundaryMarkers) {
+TEST(TriangleReader, ReadsBoundaryMarkersOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto plc = read_triangle_poly(data_2d("box.poly"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
   ASSERT_EQ(plc->point_markers.size(), 8u);
@@ -192,7 +197,8 @@ TEST(TriangleReader, ReadsBoundaryMarkers) {
   EXPECT_DOUBLE_EQ(plc->holes[0].x, 1.5);
 }
 
-TEST(TriangleReader, ReadsRegions) {
+TEST(TriangleReader, ReadsRegionsOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto plc = read_triangle_poly(data_2d("la.poly"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
   ASSERT_EQ(plc->regions.size(), 6u);
@@ -205,7 +211,8 @@ TEST(TriangleReader, ReadsRegions) {
   EXPECT_DOUBLE_EQ(plc->points[138].y, -1.95199);
 }
 
-TEST(TriangleReader, ReadsNodeFileAsPointsOnly) {
+TEST(TriangleReader, ReadsNodeFileAsPointsOnlyOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto plc = read_triangle_node(data_2d("spiral.node"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
   EXPECT_EQ(plc->points.size(), 15u);
@@ -266,7 +273,8 @@ struct Expected3 {
   int first_id;
 };
 
-TEST(TetGenReader, LoadsEveryFileWithItsCounts) {
+TEST(TetGenReader, LoadsEveryFileWithItsCountsOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const Expected3 files[] = {
       {"example.poly", 28, 23, 24, 44, 1},     {"bar2.poly", 12, 7, 11, 20, 1},
       {"schoenhardt.poly", 6, 8, 8, 12, 1},    {"L.smesh", 12, 8, 8, 18, 1},
@@ -286,7 +294,8 @@ TEST(TetGenReader, LoadsEveryFileWithItsCounts) {
   }
 }
 
-TEST(TetGenReader, ReadsFacetHolesVolumeHolesAndRegionsWithCrlf) {
+TEST(TetGenReader, ReadsFacetHolesVolumeHolesAndRegionsWithCrlfOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto plc = read_tetgen_poly(data_3d("example.poly"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
   const Face3& facet3 = plc->faces[2];
@@ -306,7 +315,8 @@ TEST(TetGenReader, ReadsFacetHolesVolumeHolesAndRegionsWithCrlf) {
   EXPECT_EQ(plc->faces[0].polygons[0].line, 32u);
 }
 
-TEST(TetGenReader, KeepsTwoCornerPolygonsAsSegments) {
+TEST(TetGenReader, KeepsTwoCornerPolygonsAsSegmentsOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto plc = read_tetgen_poly(data_3d("bar2.poly"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
   EXPECT_EQ(plc->faces[0].marker, -1);
@@ -321,7 +331,8 @@ TEST(TetGenReader, KeepsTwoCornerPolygonsAsSegments) {
   EXPECT_DOUBLE_EQ(plc->regions[1].y, 5.0);
 }
 
-TEST(TetGenReader, NumbersNodesByPosition) {
+TEST(TetGenReader, NumbersNodesByPositionOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto plc = read_tetgen_smesh(data_3d("L.smesh"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
   EXPECT_DOUBLE_EQ(plc->points[6].z, 2);  // the second "1  0 0 2" is point 7
@@ -329,7 +340,8 @@ TEST(TetGenReader, NumbersNodesByPosition) {
   EXPECT_EQ(plc->faces[0].marker, 0);
 }
 
-TEST(TetGenReader, ReadsZeroBasedSmeshWithMarkers) {
+TEST(TetGenReader, ReadsZeroBasedSmeshWithMarkersOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto plc = read_tetgen_smesh(data_3d("spike-1-10.smesh"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
   EXPECT_EQ(plc->faces[0].polygons[0].corners.size(), 10u);
@@ -360,7 +372,8 @@ TEST(TetGenReader, AcceptsMissingHoleAndRegionParts) {
 // ---------------------------------------------------------------------------
 // OFF.
 
-TEST(OffReader, LoadsEveryFileWithItsCounts) {
+TEST(OffReader, LoadsEveryFileWithItsCountsOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   struct Expected {
     const char* file;
     std::size_t points, faces, segments;
@@ -389,7 +402,8 @@ TEST(OffReader, LoadsEveryFileWithItsCounts) {
   }
 }
 
-TEST(OffReader, KeepsQuadsAndCountsOnTheHeaderLine) {
+TEST(OffReader, KeepsQuadsAndCountsOnTheHeaderLineOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto cube = read_off(data_3d("cube.off"));
   ASSERT_TRUE(cube.ok()) << format_error(cube.error());
   EXPECT_EQ(cube->faces[0].polygons[0].corners.size(), 4u);
@@ -402,7 +416,8 @@ TEST(OffReader, KeepsQuadsAndCountsOnTheHeaderLine) {
   EXPECT_EQ(plc->point_lines[2], 4u);
 }
 
-TEST(OffReader, SkipsBlankLineAfterCounts) {
+TEST(OffReader, SkipsBlankLineAfterCountsOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto plc = read_off(data_3d("casting.off"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
   EXPECT_GT(plc->point_lines[0], 2u);
@@ -555,7 +570,8 @@ TEST(StlReader, RejectsMalformedAscii) {
 // ---------------------------------------------------------------------------
 // Dispatch.
 
-TEST(ReadDispatch, DetectsDimension) {
+TEST(ReadDispatch, DetectsDimensionOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto two = detect_dimension(data_2d("A.poly"));
   ASSERT_TRUE(two.ok()) << format_error(two.error());
   EXPECT_EQ(*two, InputDimension::k2);
@@ -572,7 +588,8 @@ TEST(ReadDispatch, DetectsDimension) {
   expect_error(four.error(), PlcError::kBadDimension, 1, {"dimension 4"});
 }
 
-TEST(ReadDispatch, ChoosesReaderByExtensionIgnoringCase) {
+TEST(ReadDispatch, ChoosesReaderByExtensionIgnoringCaseOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const std::string path = write_scratch("BOX.POLY", slurp(data_2d("box.poly")));
   auto plc = read_plc2(path);
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
@@ -621,7 +638,8 @@ TEST(ReaderErrors, Syntax) {
   expect_error(corners.error(), PlcError::kSyntax, 6, {"facet 1", "declares 4 corners", "3"});
 }
 
-TEST(ReaderErrors, Truncated) {
+TEST(ReaderErrors, TruncatedOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const std::string a = slurp(data_2d("A.poly"));
   std::size_t cut = 0;
   for (int line = 0; line < 6; ++line) cut = a.find('\n', cut) + 1;
@@ -675,7 +693,8 @@ TEST(ReaderErrors, EmptyFile) {
   EXPECT_EQ(smesh.error().file, path);
 }
 
-TEST(ReaderErrors, BadDimension) {
+TEST(ReaderErrors, BadDimensionOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   auto plc = read_triangle_poly(data_3d("example.poly"));
   ASSERT_FALSE(plc.ok());
   expect_error(plc.error(), PlcError::kBadDimension, 1, {"dimension 3", "2D"});
@@ -688,7 +707,8 @@ TEST(ReaderErrors, BadDimension) {
   expect_error(unknown.error(), PlcError::kBadDimension, 1, {"no dimension"});
 }
 
-TEST(ReaderErrors, IndexOutOfRange) {
+TEST(ReaderErrors, IndexOutOfRangeOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   std::string a = slurp(data_2d("A.poly"));
   const std::size_t at = a.find("\n4 3 4\n");
   ASSERT_NE(at, std::string::npos);

@@ -4,6 +4,8 @@
 // our sizing files and the meshes they make are graded.
 #include <gtest/gtest.h>
 
+#include "test_data.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -27,7 +29,7 @@ using namespace delfs;
 
 namespace {
 
-const std::string kData = DELFS_DATA_DIR;
+const std::string kData = delfs_test::data_dir();
 
 // The sizing function's constants (README, "Sizing function"), for the default gradation
 // g = 0.5. Upper bounds are Theorems 1-5 (h <= s); lower bounds are measured, with margin.
@@ -98,7 +100,8 @@ Plc3 read_3d(const std::string& name) {
 
 }  // namespace
 
-TEST(Sizing, StaysWithinConstantFactorsOfLfsAtTheInputPoints2d) {
+TEST(Sizing, StaysWithinConstantFactorsOfLfsAtTheInputPoints2dOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   for (const char* name : {"A.poly", "box.poly", "double_hex.poly", "double_hex3.poly",
                            "face.poly", "fish-and-rectangle.poly", "la.poly", "spiral.node",
                            "square_circle_hole.poly"}) {
@@ -109,7 +112,8 @@ TEST(Sizing, StaysWithinConstantFactorsOfLfsAtTheInputPoints2d) {
   }
 }
 
-TEST(Sizing, StaysWithinConstantFactorsOfLfsOnTheSubsegments3d) {
+TEST(Sizing, StaysWithinConstantFactorsOfLfsOnTheSubsegments3dOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   std::vector<std::pair<std::string, Plc3>> inputs;
   for (const std::string& name : paper_example_names()) inputs.push_back({name, *paper_example(name)});
   // The oracle's fs_1 on every subsegment is slow on the larger results (slit-1.smesh,
@@ -334,7 +338,8 @@ std::vector<Case3d> tetgen_cases(const fs::path& dir) {
 
 }  // namespace
 
-TEST(Vtu, MeshioReadsThe2dAnd3dFilesWithTheirCountsAndArrays) {
+TEST(Vtu, MeshioReadsThe2dAnd3dFilesWithTheirCountsAndArraysOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path dir = temp_dir("vtu");
   ASSERT_EQ(run(delfs_binary() + " estimate " + kData + "/2d/la.poly -o " + dir.string() + " -q --no-svg"), 0);
   ASSERT_EQ(run(delfs_binary() + " example three-squares -o " + dir.string()), 0);
@@ -393,7 +398,8 @@ TEST(Vtu, MeshioReadsThe2dAnd3dFilesWithTheirCountsAndArrays) {
   }
 }
 
-TEST(TetGen, MeshesOurSizingFilesGradedToTheSmallFeatures) {
+TEST(TetGen, MeshesOurSizingFilesGradedToTheSmallFeaturesOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path dir = temp_dir("tetgen");
   for (const Case3d& c : tetgen_cases(dir)) {
     const fs::path sub_dir = dir / c.name;
@@ -409,7 +415,8 @@ TEST(TetGen, MeshesOurSizingFilesGradedToTheSmallFeatures) {
   }
 }
 
-TEST(Gmsh, MeshesOurBackgroundMeshGradedIn2dAnd3d) {
+TEST(Gmsh, MeshesOurBackgroundMeshGradedIn2dAnd3dOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path dir = temp_dir("gmsh");
   // 2D: la.poly's 4.1-degree angle at point (its smallest feature) against a far corner.
   ASSERT_EQ(run(delfs_binary() + " estimate " + kData + "/2d/la.poly -o " + dir.string() +
@@ -509,7 +516,8 @@ InProcess2d estimate_in_process(const std::string& input) {
 
 }  // namespace
 
-TEST(TriangleFiles, TetgenSizingOn2dInputIsNoLongerRefused) {
+TEST(TriangleFiles, TetgenSizingOn2dInputIsNoLongerRefusedOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path dir = temp_dir("sizing2d_accept");
   for (const auto& [name, input] : sizing_2d_inputs()) {
     const fs::path sub_dir = dir / name;
@@ -523,7 +531,8 @@ TEST(TriangleFiles, TetgenSizingOn2dInputIsNoLongerRefused) {
   }
 }
 
-TEST(TriangleFiles, PolyIsTheRefinedPlcNumberedAsTheNodeAndEdgeFiles) {
+TEST(TriangleFiles, PolyIsTheRefinedPlcNumberedAsTheNodeAndEdgeFilesOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path dir = temp_dir("sizing2d_poly");
   for (const auto& [name, input] : sizing_2d_inputs()) {
     const fs::path sub_dir = dir / name;
@@ -624,7 +633,8 @@ TEST(TriangleFiles, PolyIsTheRefinedPlcNumberedAsTheNodeAndEdgeFiles) {
   }
 }
 
-TEST(TriangleFiles, MtrHoldsTheSizingFunctionAtEveryNode) {
+TEST(TriangleFiles, MtrHoldsTheSizingFunctionAtEveryNodeOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path dir = temp_dir("sizing2d_mtr");
   for (const auto& [name, input] : sizing_2d_inputs()) {
     const fs::path sub_dir = dir / name;
@@ -646,7 +656,8 @@ TEST(TriangleFiles, MtrHoldsTheSizingFunctionAtEveryNode) {
   }
 }
 
-TEST(TriangleFiles, AreaBoundsEveryTriangleOfTheEleFileByItsSmallestCornerSize) {
+TEST(TriangleFiles, AreaBoundsEveryTriangleOfTheEleFileByItsSmallestCornerSizeOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path dir = temp_dir("sizing2d_area");
   for (const auto& [name, input] : sizing_2d_inputs()) {
     const fs::path sub_dir = dir / name;
@@ -673,7 +684,8 @@ TEST(TriangleFiles, AreaBoundsEveryTriangleOfTheEleFileByItsSmallestCornerSize) 
   }
 }
 
-TEST(TriangleFiles, AreByteIdenticalRunToRun) {
+TEST(TriangleFiles, AreByteIdenticalRunToRunOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path dir = temp_dir("sizing2d_repeat");
   for (const auto& [name, input] : sizing_2d_inputs()) {
     ASSERT_EQ(estimate_with_tetgen_sizing(input, dir / "first" / name), 0) << name;

@@ -4,6 +4,8 @@
 // rules one by one; budgets; determinism.
 #include <gtest/gtest.h>
 
+#include "test_data.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -143,7 +145,7 @@ TEST(Predicates, DiametralFilterAgreesWithTheExactPredicate) {
 }
 
 Plc2 read_2d(const std::string& name) {
-  Result<Plc2> plc = read_plc2(std::string(DELFS_DATA_DIR) + "/2d/" + name);
+  Result<Plc2> plc = read_plc2(delfs_test::data_dir() + "/2d/" + name);
   EXPECT_TRUE(plc.ok()) << (plc.ok() ? "" : format_error(plc.error()));
   if (!plc.ok()) return {};
   EXPECT_FALSE(validate(*plc).has_value()) << name;
@@ -157,6 +159,7 @@ const std::vector<std::string> kRealFiles = {
     "square_circle_hole.poly"};
 
 TEST(Algorithm3, TheoremBoundsOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   Worst worst;
   for (const std::string& name : kRealFiles) {
     const Plc2 plc = read_2d(name);
@@ -170,6 +173,7 @@ TEST(Algorithm3, TheoremBoundsOnRealFiles) {
 }
 
 TEST(Algorithm1, TheoremBoundsAndConformityOnNonAcuteRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   Worst worst;
   int non_acute = 0;
   for (const std::string& name : kRealFiles) {

@@ -3,6 +3,8 @@
 // the real files, seeded random PLCs and transformed copies; each step's rule alone.
 #include <gtest/gtest.h>
 
+#include "test_data.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -196,10 +198,11 @@ TEST(Algorithm4, CastingCornerKeepsTheFs1UpperBound) {
 // Every real 3D file that is a valid PLC (the two that are not are rejected in
 // validate_test: degtri_four.off has a zero-area face, mpi.off non-planar faces).
 TEST(Algorithm4, TheoremsOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   Worst3 worst;
   for (const char* name : {"L.smesh", "bar2.poly", "cube.off", "cubes.off", "example.poly",
                            "schoenhardt.poly", "slit-1.smesh", "spike-1-10.smesh"}) {
-    Result<Plc3> plc = read_plc3(std::string(DELFS_DATA_DIR) + "/3d/" + name);
+    Result<Plc3> plc = read_plc3(delfs_test::data_dir() + "/3d/" + name);
     ASSERT_TRUE(plc.ok()) << name;
     ASSERT_FALSE(validate(*plc)) << name;
     plc->source = name;
@@ -215,7 +218,8 @@ TEST(Algorithm4, TheoremsOnRealFiles) {
 // A 1-degree dihedral wedge: Step 2b refines the faces towards the shared edges (a large
 // mesh: about a quarter of a million vertices) and terminates with the bounds.
 TEST(Algorithm4, OneDegreeWedgeRealFile) {
-  Result<Plc3> plc = read_plc3(std::string(DELFS_DATA_DIR) + "/3d/wedge-1.smesh");
+  DELFS_NEEDS_REAL_FILES();
+  Result<Plc3> plc = read_plc3(delfs_test::data_dir() + "/3d/wedge-1.smesh");
   ASSERT_TRUE(plc.ok());
   plc->source = "wedge-1.smesh";
   const Estimate3dResult r = run(*plc);

@@ -3,6 +3,8 @@
 // of `delfs check --plot`, and the progress lines of long runs.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include "test_data.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,7 +30,7 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kData = DELFS_DATA_DIR;
+const std::string kData = delfs_test::data_dir();
 
 struct CliRun {
   int code = -1;
@@ -323,7 +325,8 @@ TEST(Plot, FailingPointsAreRed) {
   EXPECT_EQ(count(svg, "fill=\"red\""), failing);
 }
 
-TEST(Progress, PlainLinesInALogAndNothingWhenQuiet) {
+TEST(Progress, PlainLinesInALogAndNothingWhenQuietOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path d = fresh_dir("progress");
   // wedge-1 takes about a minute; the time limit stops it after a few seconds (exit 3),
   // long enough for the first progress line (after about a second).
@@ -342,7 +345,8 @@ TEST(Progress, PlainLinesInALogAndNothingWhenQuiet) {
   EXPECT_EQ(q.err.find("queued"), std::string::npos) << q.err;
 }
 
-TEST(Progress, OneUpdatingLineOnATerminal) {
+TEST(Progress, OneUpdatingLineOnATerminalOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   ASSERT_TRUE(fs::exists("/usr/bin/script")) << "util-linux's script is needed for a pseudo-terminal";
   const fs::path d = fresh_dir("tty");
   const std::string inner = std::string(DELFS_BINARY) + " estimate " + kData +

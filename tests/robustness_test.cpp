@@ -3,6 +3,8 @@
 // the real command line: every catalogue entry (tests/data/bad/CATALOGUE.tsv) must give exit
 // code 2, exactly one line on stderr naming file, line and what is wrong, and write nothing.
 #include <gtest/gtest.h>
+
+#include "test_data.h"
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -29,7 +31,7 @@ using namespace delfs;
 
 namespace {
 
-const std::string kData = DELFS_DATA_DIR;
+const std::string kData = delfs_test::data_dir();
 const fs::path kBad = fs::path(DELFS_SOURCE_DIR) / "tests" / "data" / "bad";
 
 std::string slurp(const fs::path& p) {
@@ -317,7 +319,8 @@ TEST(NearDegenerate3d, APointATenMillionthFromAFaceFinishesWithTheBounds) {
 
 // --- budgets ---
 
-TEST(Budget, TimeLimitStopsA2dRunWithThePartialResult) {
+TEST(Budget, TimeLimitStopsA2dRunWithThePartialResultOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   // la.poly needs more than 256 splits (the clock is read every 256): a microsecond's limit
   // stops it at the first reading.
   const fs::path p = fs::path(kData) / "2d" / "la.poly";
@@ -332,7 +335,8 @@ TEST(Budget, TimeLimitStopsA2dRunWithThePartialResult) {
   EXPECT_TRUE(fs::exists(out / "la.1.node"));
 }
 
-TEST(Budget, TimeLimitStopsA3dRunWithThePartialResult) {
+TEST(Budget, TimeLimitStopsA3dRunWithThePartialResultOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path out = scratch("time3d");
   const CliRun r = run_delfs("estimate " + quoted(fs::path(kData) / "3d" / "wedge-1.smesh") +
                              " -q --no-svg --time-limit 0.05 -o " + quoted(out));
@@ -348,6 +352,7 @@ TEST(Budget, TimeLimitStopsA3dRunWithThePartialResult) {
 // files"): anchor.off (0.017-degree triangles) and step.off (1.7e-5-degree needles) stop at
 // the vertex budget, say where, and write the partial result.
 TEST(Budget, TheTwoUnaffordableRealFilesStopAtTheVertexBudget) {
+  DELFS_NEEDS_REAL_FILES();
   for (const char* name : {"anchor.off", "step.off"}) {
     const fs::path out = scratch(std::string("budget-") + name);
     const CliRun r = run_delfs("estimate " + quoted(fs::path(kData) / "3d" / name) +
@@ -396,12 +401,14 @@ TEST(Determinism, EveryExampleTwiceGivesByteIdenticalOutputs) {
 }
 
 TEST(Determinism, Every2dRealFileTwiceGivesByteIdenticalOutputs) {
+  DELFS_NEEDS_REAL_FILES();
   for (const auto& f : fs::directory_iterator(fs::path(kData) / "2d")) {
     expect_deterministic(f.path(), "");
   }
 }
 
 TEST(Determinism, Every3dRealFileTwiceGivesByteIdenticalOutputs) {
+  DELFS_NEEDS_REAL_FILES();
   // The small valid 3D files: those that refine in seconds, and under a budget (whose stop
   // must be deterministic too) those that refine for minutes. The large CAD meshes (anchor,
   // casting, fandisk) are left out to keep the suite fast.
@@ -414,7 +421,8 @@ TEST(Determinism, Every3dRealFileTwiceGivesByteIdenticalOutputs) {
   }
 }
 
-TEST(Determinism, TimingsAreWrittenOnlyWhenAsked) {
+TEST(Determinism, TimingsAreWrittenOnlyWhenAskedOnRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   const fs::path out = scratch("timings");
   const fs::path input = fs::path(kData) / "2d" / "A.poly";
   ASSERT_EQ(run_delfs("estimate " + quoted(input) + " -q -o " + quoted(out)).code, 0);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include "test_data.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -707,9 +709,10 @@ TEST(MergeCoplanar, FacesAtOneDegreeAreNotMerged) {
 // ---------------------------------------------------------------------------------------
 // Real files.
 
-std::string data_path(const std::string& name) { return std::string(DELFS_DATA_DIR) + "/" + name; }
+std::string data_path(const std::string& name) { return delfs_test::data_dir() + "/" + name; }
 
 TEST(ValidateRealFiles, Every2dFileIsValid) {
+  DELFS_NEEDS_REAL_FILES();
   for (const char* name : {"A.poly", "box.poly", "double_hex.poly", "double_hex3.poly",
                            "face.poly", "fish-and-rectangle.poly", "la.poly", "spiral.node",
                            "square_circle_hole.poly"}) {
@@ -721,6 +724,7 @@ TEST(ValidateRealFiles, Every2dFileIsValid) {
 }
 
 TEST(ValidateRealFiles, Valid3dFilesPass) {
+  DELFS_NEEDS_REAL_FILES();
   for (const char* name : {"L.smesh", "anchor.off", "bar2.poly", "casting.off", "cube.off",
                            "cubes.off", "example.poly", "fandisk.off", "joint.off",
                            "schoenhardt.poly", "slit-1.smesh", "spike-1-10.smesh", "step.off",
@@ -733,6 +737,7 @@ TEST(ValidateRealFiles, Valid3dFilesPass) {
 }
 
 TEST(ValidateRealFiles, MergedSurfacesStayValid) {
+  DELFS_NEEDS_REAL_FILES();
   for (const char* name : {"anchor.off", "casting.off", "cube.off", "cubes.off", "fandisk.off",
                            "joint.off", "step.off"}) {
     auto plc = read_plc3(data_path(std::string("3d/") + name));
@@ -747,6 +752,7 @@ TEST(ValidateRealFiles, MergedSurfacesStayValid) {
 }
 
 TEST(ValidateRealFiles, MergingInvalidSurfacesKeepsThemInvalid) {
+  DELFS_NEEDS_REAL_FILES();
   for (const auto& [name, kind] : {std::make_pair("degtri_four.off", PlcError::kFaceZeroArea),
                                    std::make_pair("mpi.off", PlcError::kFaceNotPlanar)}) {
     auto plc = read_plc3(data_path(std::string("3d/") + name));
@@ -759,6 +765,7 @@ TEST(ValidateRealFiles, MergingInvalidSurfacesKeepsThemInvalid) {
 }
 
 TEST(ValidateRealFiles, DegenerateTriangleIsRejected) {
+  DELFS_NEEDS_REAL_FILES();
   const auto plc = read_plc3(data_path("3d/degtri_four.off"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
   const auto error = validate(*plc);
@@ -771,6 +778,7 @@ TEST(ValidateRealFiles, DegenerateTriangleIsRejected) {
 }
 
 TEST(ValidateRealFiles, SlightlyNonPlanarPolygonsAreRejected) {
+  DELFS_NEEDS_REAL_FILES();
   const auto plc = read_plc3(data_path("3d/mpi.off"));
   ASSERT_TRUE(plc.ok()) << format_error(plc.error());
   const auto error = validate(*plc);
