@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file algorithm4.h
+/// Algorithm 4 one step at a time (Section 5): Step 0 (the meshes of the input points),
+/// then Steps 1a, 1b, 2a and 2b, with the state after any step available as a result.
+/// `estimate_3d` (estimate_3d.h) is `start(...)` followed by `finish()`; driving the steps
+/// yourself gives the same result, and lets a program (or a test) look at the mesh between
+/// steps, where the paper's intermediate lemmas hold (docs/ALGORITHMS.md §4):
+///   after Step 1a, N(q0) = lfs_0(q0)/3 at every input point on a segment (Lemma 5's
+///   setting); after Step 1b, fs_1(s)/4 <= |s| <= sqrt(2) fs_1(s) (Lemmas 6 and 7); after
+///   Step 2a, fs_1(s)/16 <= |s| (Lemma 9) and, in fourths, |s| <= lfs_1(s)/(2 sqrt 2)
+///   (Lemma 8); throughout Step 2b, min(fs_1(s)/16, lfs(s)/4) <= |s| (Lemma 10).
+///
+///     auto run = delfs::Algorithm4::start(plc, options);   // plc must outlive `run`
+///     while (run->run_next_step()) inspect(run->snapshot());
+///     delfs::Estimate3dResult result = run->finish();
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "delfs/error.h"
+#include "delfs/estimate_3d.h"
+#include "delfs/plc.h"
+
+namespace delfs {
+
+class Algorithm4 {
+ public:
+  /// The steps, in the order they run.
+  static constexpr std::array<const char*, 5> kSteps = {"0", "1a", "1b", "2a", "2b"};
+
+  /// Prepares a run on a valid 3D PLC (validate() returned nothing, topology built); no
+  /// step has run yet. The PLC is referenced, not copied: it must outlive the object.
+  /// Errors: kNoPoints (fewer than two input points).
+  static Result<Algorithm4> start(const Plc3& plc, const Estimate3dOptions& options = {});
+
+  Algorithm4(Algorithm4&&) noexcept;
+  Algorithm4& operator=(Algorithm4&&) noexcept;
+  ~Algorithm4();
+
+  /// The step the next run_next_step() runs ("0" first), or "" when the run is over.
+  const char* next_step() const;
+  /// The last step run, "" before Step 0.
+  const char* current_step() const;
+  /// Every step has run, or a budget (vertices, time, precision) stopped the run.
+  bool finished() const;
+  /// kComplete unless a budget stopped the run (then the result is partial).
+  RunStatus status() const;
+
+  /// Runs the next step to its end (or to a budget stop). Returns false, doing nothing,
+  /// when the run is already finished.
+  bool run_next_step();
+
+  /// The state now, shaped as the final result: the vertices, subsegments and face
+  /// triangles so far, N(q0) in the current mesh, the steps run so far, the status.
+  /// Before Step 0 it holds no vertices. `tetrahedra`: also the Delaunay tetrahedra.
+  Estimate3dResult snapshot(bool tetrahedra = false) const;
+
+  /// Runs the remaining steps and returns the result (as estimate_3d does). The object is
+  /// finished afterwards; snapshot() still works.
+  Estimate3dResult finish();
+
+ private:
+  struct Impl;
+  explicit Algorithm4(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace delfs
