@@ -13,10 +13,13 @@
 #include <vector>
 
 #include "delfs/algorithm4.h"
+#include "delfs/estimate_2d.h"
+#include "delfs/refinement_2d.h"
 #include "delfs/estimate_3d.h"
 #include "delfs/examples.h"
 #include "delfs/oracle.h"
 #include "delfs/validate.h"
+#include "random_plc.h"
 #include "random_plc_3d.h"
 
 namespace delfs {
@@ -322,6 +325,67 @@ TEST(Lemmas, TenThroughoutStepTwoB) {
     ASSERT_EQ(r.status, RunStatus::kComplete);
     expect_lower(in.name + " Lemma 10 after Step 2b", pieces(r), 1.0, bound);
   }
+}
+
+}  // namespace
+}  // namespace delfs
+
+namespace delfs {
+namespace {
+
+// 2D: the same step-by-step object, and Theorem 2's "at any point during Algorithm 3":
+// lfs(q0)/2 <= N(q0) part way through the refinement (stopped by a vertex budget), not
+// only at its end.
+TEST(Refinement2dSteps, StepByStepGivesEstimate2dsResultAndTheoremTwoHoldsPartWay) {
+  using testing::Family2d;
+  for (Family2d f : {Family2d::kFan, Family2d::kNearlyTouching, Family2d::kFreePoints,
+                     Family2d::kGrid, Family2d::kRandomSegments}) {
+    for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+      const Plc2 plc = testing::random_plc_2d(f, seed);
+      SCOPED_TRACE(std::string(testing::family_name(f)) + "#" + std::to_string(seed));
+      ASSERT_FALSE(validate(plc).has_value());
+      auto run = Refinement2d::start(plc);
+      ASSERT_TRUE(run.ok());
+      EXPECT_STREQ(run->next_step(), "0");
+      EXPECT_TRUE(run->snapshot().vertices.empty());
+      ASSERT_TRUE(run->run_next_step());
+      EXPECT_STREQ(run->current_step(), "0");
+      const Estimate2dResult step0 = run->snapshot();
+      EXPECT_EQ(step0.vertices.size(), plc.points.size());
+      const Estimate2dResult stepped = run->finish();
+      EXPECT_TRUE(run->finished());
+      EXPECT_STREQ(run->current_step(), "refine");
+      EXPECT_FALSE(run->run_next_step());
+      auto whole = estimate_2d(plc);
+      ASSERT_TRUE(whole.ok());
+      EXPECT_EQ(stepped.estimates, whole->estimates);
+      ASSERT_EQ(stepped.vertices.size(), whole->vertices.size());
+      EXPECT_EQ(stepped.splits, whole->splits);
+
+      const Oracle oracle(plc);
+      const std::size_t inserted = whole->vertices.size() - plc.points.size();
+      for (std::size_t part : {inserted / 4, inserted / 2}) {
+        Estimate2dOptions options;
+        options.max_vertices = plc.points.size() + part;
+        auto partial = Refinement2d::start(plc, options);
+        ASSERT_TRUE(partial.ok());
+        const Estimate2dResult r = partial->finish();
+        for (std::uint32_t q = 0; q < plc.points.size(); ++q) {
+          const double lfs = oracle.lfs_at_point(PointId{q}).value;
+          EXPECT_GE(r.estimates[q], lfs / 2 * (1 - kSlack)) << "point " << q << " after " << part;
+        }
+      }
+    }
+  }
+}
+
+TEST(Refinement2dSteps, AlgorithmOneRefusesAcuteInputAtStart) {
+  const Plc2 plc = testing::random_plc_2d(testing::Family2d::kFan, 1);
+  Estimate2dOptions options;
+  options.algorithm = Algorithm2d::kRuppert;
+  auto run = Refinement2d::start(plc, options);
+  ASSERT_FALSE(run.ok());
+  EXPECT_EQ(run.error().kind, PlcError::kAcuteInputAngle);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The 2D driver: Step 0 (Delaunay triangulation of the input points), then the paper's
-// Algorithm 2 loop with Algorithm 1's or Algorithm 3's rule.
+// The 2D driver: Step 0 (Delaunay triangulation of the input points), then one refinement
+// level (Algorithm 1's or Algorithm 3's rule) driven by the engine (core/refinement.h).
 #include "delfs/estimate_2d.h"
+
+#include "delfs/refinement_2d.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +14,7 @@
 #include <queue>
 #include <string>
 
+#include "core/refinement.h"
 #include "refine2d/mesh_2d.h"
 #include "refine2d/rules.h"
 
@@ -54,6 +57,59 @@ double angle_degrees(const CPoint2& q, const CPoint2& a, const CPoint2& b) {
   return std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by) * 180.0 / std::numbers::pi;
 }
 
+/// Algorithm 1's or Algorithm 3's subsegments as a refinement level (core/refinement.h):
+/// longest first; the rule says what is unacceptable and what an insertion re-queues; the
+/// action is the midpoint; every split is safe.
+class SubsegmentLevel2d {
+ public:
+  using Element = SubEntry;
+
+  SubsegmentLevel2d(Mesh2d& mesh, const refine2d::SegmentRule& rule)
+      : mesh_(mesh), rule_(rule), offer_([this](const Sub& s) { offer(s); }),
+        push_([this](const Sub& s) { push(s); }) {}
+
+  /// Every input segment (one subsegment each before refinement), tested in full.
+  void scan() {
+    const Plc2& plc = mesh_.plc();
+    for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
+      offer(Sub{plc.segments[s].a.value, plc.segments[s].b.value, SegmentId{s}});
+    }
+  }
+
+  bool empty() const { return queue_.empty(); }
+  std::size_t queued() const { return queue_.size(); }
+  std::size_t vertex_count() const { return mesh_.vertex_count(); }
+  Element pop() {
+    const SubEntry e = queue_.top();
+    queue_.pop();
+    return e;
+  }
+  bool is_unacceptable(const Element& e) const {
+    return mesh_.alive(e.sub) && rule_.is_unacceptable(mesh_, e.sub);
+  }
+  refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }
+  void dropped(const Element&) {}
+  VertexIndex insert(const Element& e) { return mesh_.split(e.sub); }
+  std::string describe(const Element& e) const {
+    return "the midpoint of a subsegment of segment " +
+           std::to_string(e.sub.segment.value + mesh_.plc().first_id);
+  }
+  void after_insertion(const Element& e, VertexIndex m) { rule_.requeue(mesh_, m, e.sub, offer_, push_); }
+
+ private:
+  void push(const Sub& s) {
+    queue_.push(SubEntry{CGAL::squared_distance(mesh_.point(s.a), mesh_.point(s.b)), s});
+  }
+  void offer(const Sub& s) {
+    if (mesh_.alive(s) && rule_.is_unacceptable(mesh_, s)) push(s);
+  }
+
+  Mesh2d& mesh_;
+  const refine2d::SegmentRule& rule_;
+  const std::function<void(const Sub&)> offer_, push_;
+  std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> queue_;
+};
+
 }  // namespace
 
 SmallestAngle smallest_input_angle(const Plc2& plc) {
@@ -89,7 +145,24 @@ SmallestAngle smallest_input_angle(const Plc2& plc) {
   return best;
 }
 
-Result<Estimate2dResult> estimate_2d(const Plc2& plc, const Estimate2dOptions& options) {
+struct Refinement2d::Impl {
+  Impl(const Plc2& plc, const Estimate2dOptions& options) : plc(plc), options(options) {
+    result.algorithm = options.algorithm;
+  }
+  const Plc2& plc;
+  Estimate2dOptions options;
+  Estimate2dResult result;      // status, stop message, counts and seconds so far
+  std::string stopped_in_step;  // 2D has one refinement step
+  std::unique_ptr<Mesh2d> mesh;
+  std::size_t next = 0;
+};
+
+Refinement2d::Refinement2d(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Refinement2d::Refinement2d(Refinement2d&&) noexcept = default;
+Refinement2d& Refinement2d::operator=(Refinement2d&&) noexcept = default;
+Refinement2d::~Refinement2d() = default;
+
+Result<Refinement2d> Refinement2d::start(const Plc2& plc, const Estimate2dOptions& options) {
   if (plc.points.size() < 2) {
     return Error{PlcError::kNoPoints, plc.source, 0, {},
                  "the input has " + std::to_string(plc.points.size()) +
@@ -113,78 +186,61 @@ Result<Estimate2dResult> estimate_2d(const Plc2& plc, const Estimate2dOptions& o
     }
   }
 
-  Estimate2dResult result;
-  result.algorithm = options.algorithm;
-  const auto t0 = Clock::now();
-  Mesh2d mesh(plc);
-  result.seconds_triangulate = seconds_since(t0);
+  return Refinement2d(std::make_unique<Impl>(plc, options));
+}
 
+bool Refinement2d::finished() const {
+  return impl_->result.status != RunStatus::kComplete || impl_->next >= kSteps.size();
+}
+const char* Refinement2d::next_step() const { return finished() ? "" : kSteps[impl_->next]; }
+const char* Refinement2d::current_step() const {
+  return impl_->next == 0 ? "" : kSteps[impl_->next - 1];
+}
+RunStatus Refinement2d::status() const { return impl_->result.status; }
+
+bool Refinement2d::run_next_step() {
+  if (finished()) return false;
+  Impl& r = *impl_;
+  if (r.next++ == 0) {  // Step 0: the Delaunay triangulation of the input points
+    const auto t0 = Clock::now();
+    r.mesh = std::make_unique<Mesh2d>(r.plc);
+    r.result.seconds_triangulate = seconds_since(t0);
+    return true;
+  }
   std::unique_ptr<refine2d::SegmentRule> rule;
-  if (options.algorithm == Algorithm2d::kRuppert) {
+  if (r.options.algorithm == Algorithm2d::kRuppert) {
     rule = std::make_unique<refine2d::Algorithm1Rule>();
   } else {
     rule = std::make_unique<refine2d::Algorithm3Rule>();
   }
-
   const auto t1 = Clock::now();
-  std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> queue;
-  auto push = [&](const Sub& s) {
-    queue.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
-  };
-  auto offer = [&](const Sub& s) {
-    if (mesh.alive(s) && rule->is_unacceptable(mesh, s)) push(s);
-  };
-  // Queue all unacceptable simplices (each input segment is one subsegment now).
-  for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
-    offer(Sub{plc.segments[s].a.value, plc.segments[s].b.value, SegmentId{s}});
+  refine::RunControl run(r.options.max_vertices, r.options.time_limit_seconds, r.options.progress,
+                         r.result.status, r.result.stop_message, r.stopped_in_step);
+  run.begin("refine", "the refinement step");
+  SubsegmentLevel2d level(*r.mesh, *rule);
+  level.scan();
+  refine::refine(run, level);
+  r.result.splits = run.insertions();
+  r.result.seconds_refine = seconds_since(t1);
+  return true;
+}
+
+Estimate2dResult Refinement2d::snapshot() const {
+  Estimate2dResult out = impl_->result;
+  if (impl_->mesh != nullptr) impl_->mesh->export_result(out);
+  return out;
+}
+
+Estimate2dResult Refinement2d::finish() {
+  while (run_next_step()) {
   }
-  const std::function<void(const Sub&)> offer_fn = offer;
-  const std::function<void(const Sub&)> push_fn = push;
-  std::size_t iterations = 0;
-  while (!queue.empty()) {
-    const SubEntry e = queue.top();
-    queue.pop();
-    // The popped subsegment may be gone (split) or fixed since it was queued.
-    if (!mesh.alive(e.sub) || !rule->is_unacceptable(mesh, e.sub)) continue;
-    if (mesh.vertex_count() >= options.max_vertices) {
-      result.status = RunStatus::kVertexBudget;
-      result.stop_message = "vertex budget of " + std::to_string(options.max_vertices) +
-                            " reached in the refinement step after " +
-                            std::to_string(result.splits) + " splits, with " +
-                            std::to_string(queue.size() + 1) + " subsegments still queued";
-      break;
-    }
-    if (options.time_limit_seconds > 0 && (++iterations & 255) == 0 &&
-        seconds_since(t1) > options.time_limit_seconds) {
-      result.status = RunStatus::kTimeBudget;
-      char limit[32];
-      std::snprintf(limit, sizeof limit, "%g s", options.time_limit_seconds);
-      result.stop_message = "time limit of " + std::string(limit) +
-                            " reached in the refinement step with " +
-                            std::to_string(mesh.vertex_count()) + " vertices, after " +
-                            std::to_string(result.splits) + " splits";
-      break;
-    }
-    const VertexIndex m = mesh.split(e.sub);
-    if (m == refine2d::kNoVertex) {
-      result.status = RunStatus::kPrecisionLimit;
-      result.stop_message = "the midpoint of a subsegment of segment " +
-                            std::to_string(e.sub.segment.value + plc.first_id) +
-                            " of length " +
-                            std::to_string(std::sqrt(e.squared_length)) +
-                            " rounds onto an existing vertex: the input's features are too "
-                            "close for double precision";
-      break;
-    }
-    ++result.splits;
-    rule->requeue(mesh, m, e.sub, offer_fn, push_fn);
-    if (options.progress && (result.splits & 4095) == 0) {
-      options.progress(Progress{"refine", mesh.vertex_count(), queue.size(), seconds_since(t1)});
-    }
-  }
-  result.seconds_refine = seconds_since(t1);
-  mesh.export_result(result);
-  return result;
+  return snapshot();
+}
+
+Result<Estimate2dResult> estimate_2d(const Plc2& plc, const Estimate2dOptions& options) {
+  Result<Refinement2d> run = Refinement2d::start(plc, options);
+  if (!run) return run.error();
+  return run->finish();
 }
 
 }  // namespace delfs

@@ -23,62 +23,7 @@ namespace {
 double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
-
-/// "60 s", "0.5 s": the limit as the user wrote it, without std::to_string's six decimals.
-std::string fmt_seconds(double s) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g s", s);
-  return buffer;
-}
 }  // namespace
-
-void StepContext::begin(const char* step) {
-  step_ = step;
-  start_ = std::chrono::steady_clock::now();
-}
-
-double StepContext::seconds() const { return since(start_); }
-
-bool StepContext::may_insert(std::size_t queued) {
-  if (mesh.vertex_count() >= options.max_vertices) {
-    result.status = RunStatus::kVertexBudget;
-    result.stopped_in_step = step_;
-    result.stop_message = "vertex budget of " + std::to_string(options.max_vertices) +
-                          " reached in Step " + step_ + " with " + std::to_string(queued) +
-                          " simplices still queued";
-    return false;
-  }
-  return (count_ & 63) != 0 || !time_up();
-}
-
-bool StepContext::poll() {
-  if (stopped()) return false;
-  return (++polls_ & 255) != 0 || !time_up();
-}
-
-bool StepContext::time_up() {
-  if (options.time_limit_seconds <= 0 || since(run_start_) <= options.time_limit_seconds) return false;
-  result.status = RunStatus::kTimeBudget;
-  result.stopped_in_step = step_;
-  result.stop_message = "time limit of " + fmt_seconds(options.time_limit_seconds) +
-                        " reached in Step " + step_ + " with " + std::to_string(mesh.vertex_count()) +
-                        " vertices";
-  return true;
-}
-
-void StepContext::precision_stop(const std::string& what) {
-  result.status = RunStatus::kPrecisionLimit;
-  result.stopped_in_step = step_;
-  result.stop_message = what + " rounds onto an existing vertex in Step " + std::string(step_) +
-                        ": the input's features are too close for double precision";
-}
-
-void StepContext::inserted(std::size_t queued) {
-  ++count_;
-  if (options.progress && (count_ & 1023) == 0) {
-    options.progress(Progress{step_, mesh.vertex_count(), queued, since(start_)});
-  }
-}
 
 }  // namespace refine3d
 

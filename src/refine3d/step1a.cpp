@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "refine3d/steps.h"
 
@@ -17,31 +19,66 @@ CPoint3 step1a_point(const CPoint3& q0, const CPoint3& far, double n_q0) {
   return CPoint3(q0.x() + t * dx, q0.y() + t * dy, q0.z() + t * dz);
 }
 
-void step1a(StepContext& ctx) {
-  Mesh3d& mesh = ctx.mesh;
-  const Plc3& plc = mesh.plc();
-  std::vector<double> n(plc.points.size());
-  std::vector<VertexIndex> nb;
-  for (VertexIndex q = 0; q < plc.points.size(); ++q) {
-    mesh.neighbours(q, nb);
-    double best = std::numeric_limits<double>::infinity();
-    for (VertexIndex p : nb) best = std::min(best, CGAL::squared_distance(mesh.point(q), mesh.point(p)));
-    n[q] = std::sqrt(best);
-  }
-  for (VertexIndex q = 0; q < plc.points.size(); ++q) {
-    for (SegmentId s : mesh.chains().segments_at(q)) {
-      const Segment& seg = plc.segments[s.value];
-      const VertexIndex far = seg.a.value == q ? seg.b.value : seg.a.value;
-      if (!ctx.may_insert(0)) return;
-      const Sub e = mesh.chains().end_sub_at(q, s);
-      const CPoint3 p = step1a_point(mesh.point(q), mesh.point(far), n[q]);
-      if (mesh.insert_on_segment(e, p) == kNoVertex) {
-        ctx.precision_stop("a Step 1a split point of segment " + std::to_string(s.value + plc.first_id));
-        return;
-      }
-      ctx.inserted(0);
+namespace {
+
+/// Step 1a as a level: its splits are all known before the first insertion (one per end of
+/// every segment, at N(q0)/3), so its queue is that list, in input-point order.
+class Step1aLevel {
+ public:
+  struct Element {
+    VertexIndex q0;
+    SegmentId segment;
+  };
+
+  explicit Step1aLevel(Mesh3d& mesh) : mesh_(mesh), n_(mesh.plc().points.size()) {}
+
+  /// N(q0) for every input point from the Step 0 mesh, all before anything is inserted;
+  /// then one split for each segment at each of its input points.
+  bool scan(refine::RunControl& run) {
+    std::vector<VertexIndex> nb;
+    for (VertexIndex q = 0; q < n_.size(); ++q) {
+      if (!run.poll(mesh_.vertex_count())) return false;
+      mesh_.neighbours(q, nb);
+      double best = std::numeric_limits<double>::infinity();
+      for (VertexIndex p : nb) best = std::min(best, CGAL::squared_distance(mesh_.point(q), mesh_.point(p)));
+      n_[q] = std::sqrt(best);
+      for (SegmentId s : mesh_.chains().segments_at(q)) splits_.push_back(Element{q, s});
     }
+    return true;
   }
+
+  bool empty() const { return next_ == splits_.size(); }
+  std::size_t queued() const { return splits_.size() - next_; }
+  std::size_t vertex_count() const { return mesh_.vertex_count(); }
+  Element pop() { return splits_[next_++]; }
+  /// Every end segment is split once: there is nothing to re-test.
+  bool is_unacceptable(const Element&) const { return true; }
+  refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }
+  VertexIndex insert(const Element& e) {
+    const Segment& seg = mesh_.plc().segments[e.segment.value];
+    const VertexIndex far = seg.a.value == e.q0 ? seg.b.value : seg.a.value;
+    const Sub end = mesh_.chains().end_sub_at(e.q0, e.segment);
+    return mesh_.insert_on_segment(end, step1a_point(mesh_.point(e.q0), mesh_.point(far), n_[e.q0]));
+  }
+  std::string describe(const Element& e) const {
+    return "a Step 1a split point of segment " + std::to_string(e.segment.value + mesh_.plc().first_id);
+  }
+  /// The split points are fixed in advance: an insertion queues nothing.
+  void after_insertion(const Element&, VertexIndex) {}
+  void dropped(const Element&) {}
+
+ private:
+  Mesh3d& mesh_;
+  std::vector<double> n_;
+  std::vector<Element> splits_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace
+
+void step1a(StepContext& ctx) {
+  Step1aLevel level(ctx.mesh);
+  if (level.scan(ctx.run)) refine::refine(ctx.run, level);
 }
 
 }  // namespace delfs::refine3d

@@ -6,6 +6,8 @@
 // point (longer_than_spindle: they start equal and the proofs need them equal). Split at
 // the midpoint. Lemma 6: |s| >= fs_1(s)/4 throughout; Lemma 7: |s| <= sqrt(2) fs_1(s) after.
 #include <queue>
+#include <string>
+#include <vector>
 
 #include "refine3d/steps.h"
 
@@ -16,52 +18,82 @@ bool step1b_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexInd
          spindle_sees_witness(mesh, s, scratch, [&](VertexIndex p) { return is_1fs_witness(mesh, p, s); });
 }
 
-void step1b(StepContext& ctx) {
-  Mesh3d& mesh = ctx.mesh;
-  const SegmentChains& chains = mesh.chains();
-  std::vector<VertexIndex> scratch, near;
-  std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> queue;
-  auto push = [&](const Sub& s) {
-    queue.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
-  };
-  auto offer_full = [&](const Sub& s) {
-    if (chains.alive(s) && step1b_unacceptable(mesh, s, scratch)) push(s);
-  };
-  // After an insertion only three things change: the two new halves (tested in full),
-  // the spindles of the end segments at an input point whose end segment was split
-  // (tested in full), and the neighbours of the new vertex m, which gained m and nothing
-  // else. For those, m is the only new candidate p, so the test is against m alone.
-  auto offer_new_neighbour = [&](VertexIndex v, VertexIndex m) {
-    const CPoint3& pv = mesh.point(v);
-    const CPoint3& pm = mesh.point(m);
-    for_each_spindle_reaching(mesh, v, [&](const Sub& s) {
-      if (closer_than(pv, pm, mesh.point(s.a), mesh.point(s.b)) && is_1fs_witness(mesh, m, s)) push(s);
-    });
-  };
-  for (std::uint32_t s = 0; s < mesh.plc().segments.size(); ++s) {
-    chains.for_each_sub_of(SegmentId{s}, offer_full);
-  }
-  while (!queue.empty()) {
-    if (!ctx.poll()) return;
-    const SubEntry e = queue.top();
-    queue.pop();
-    if (!chains.alive(e.sub) || !step1b_unacceptable(mesh, e.sub, scratch)) continue;
-    if (!ctx.may_insert(queue.size())) return;
-    const VertexIndex m = mesh.insert_on_segment(e.sub, midpoint3(mesh.point(e.sub.a), mesh.point(e.sub.b)));
-    if (m == kNoVertex) {
-      ctx.precision_stop("the midpoint of a subsegment of segment " +
-                         std::to_string(e.sub.segment.value + mesh.plc().first_id));
-      return;
+namespace {
+
+/// Step 1b as a level: subsegments, longest first.
+class Step1bLevel {
+ public:
+  using Element = SubEntry;
+
+  explicit Step1bLevel(Mesh3d& mesh) : mesh_(mesh), chains_(mesh.chains()) {}
+
+  /// Every subsegment after Step 1a, tested in full.
+  bool scan(refine::RunControl&) {
+    for (std::uint32_t s = 0; s < mesh_.plc().segments.size(); ++s) {
+      chains_.for_each_sub_of(SegmentId{s}, [&](const Sub& sub) { offer_full(sub); });
     }
-    ctx.inserted(queue.size());
+    return true;
+  }
+
+  bool empty() const { return queue_.empty(); }
+  std::size_t queued() const { return queue_.size(); }
+  std::size_t vertex_count() const { return mesh_.vertex_count(); }
+  Element pop() {
+    const Element e = queue_.top();
+    queue_.pop();
+    return e;
+  }
+  bool is_unacceptable(const Element& e) {
+    return chains_.alive(e.sub) && step1b_unacceptable(mesh_, e.sub, scratch_);
+  }
+  refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }  // always safe
+  VertexIndex insert(const Element& e) {
+    return mesh_.insert_on_segment(e.sub, midpoint3(mesh_.point(e.sub.a), mesh_.point(e.sub.b)));
+  }
+  std::string describe(const Element& e) const {
+    return "the midpoint of a subsegment of segment " +
+           std::to_string(e.sub.segment.value + mesh_.plc().first_id);
+  }
+  /// After an insertion only three things change: the two new halves (tested in full),
+  /// the spindles of the end segments at an input point whose end segment was split
+  /// (tested in full), and the neighbours of the new vertex m, which gained m and nothing
+  /// else. For those, m is the only new candidate p, so the test is against m alone.
+  void after_insertion(const Element& e, VertexIndex m) {
     offer_full(Sub{e.sub.a, m, e.sub.segment});
     offer_full(Sub{m, e.sub.b, e.sub.segment});
     for (VertexIndex q0 : {e.sub.a, e.sub.b}) {
-      if (mesh.is_input_point(q0)) chains.for_each_incident_sub(q0, offer_full);
+      if (mesh_.is_input_point(q0)) chains_.for_each_incident_sub(q0, [&](const Sub& s) { offer_full(s); });
     }
-    mesh.neighbours(m, near);
-    for (VertexIndex v : near) offer_new_neighbour(v, m);
+    mesh_.neighbours(m, near_);
+    const CPoint3& pm = mesh_.point(m);
+    for (VertexIndex v : near_) {
+      const CPoint3& pv = mesh_.point(v);
+      for_each_spindle_reaching(mesh_, v, [&](const Sub& s) {
+        if (closer_than(pv, pm, mesh_.point(s.a), mesh_.point(s.b)) && is_1fs_witness(mesh_, m, s)) push(s);
+      });
+    }
   }
+  void dropped(const Element&) {}
+
+ private:
+  void push(const Sub& s) {
+    queue_.push(SubEntry{CGAL::squared_distance(mesh_.point(s.a), mesh_.point(s.b)), s});
+  }
+  void offer_full(const Sub& s) {
+    if (chains_.alive(s) && step1b_unacceptable(mesh_, s, scratch_)) push(s);
+  }
+
+  Mesh3d& mesh_;
+  const SegmentChains& chains_;
+  std::vector<VertexIndex> scratch_, near_;
+  std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> queue_;
+};
+
+}  // namespace
+
+void step1b(StepContext& ctx) {
+  Step1bLevel level(ctx.mesh);
+  if (level.scan(ctx.run)) refine::refine(ctx.run, level);
 }
 
 }  // namespace delfs::refine3d

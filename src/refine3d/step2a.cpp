@@ -2,33 +2,67 @@
 // Step 2a (Section 5): split every subsegment into fourths (Lemma 8: then
 // |s| <= lfs_1(s) / (2 sqrt 2)), or into halves, the variant the paper reports to
 // terminate in practice with about half the output.
+#include <deque>
+#include <string>
+
 #include "refine3d/steps.h"
 
 namespace delfs::refine3d {
 
-void step2a(StepContext& ctx) {
-  Mesh3d& mesh = ctx.mesh;
-  const std::vector<Subsegment3> subs = mesh.subsegments();
-  auto split = [&](const Sub& s) -> VertexIndex {
-    if (!ctx.may_insert(0)) return kNoVertex;
-    const VertexIndex m = mesh.insert_on_segment(s, midpoint3(mesh.point(s.a), mesh.point(s.b)));
-    if (m == kNoVertex) {
-      ctx.precision_stop("the midpoint of a subsegment of segment " +
-                         std::to_string(s.segment.value + mesh.plc().first_id));
-    } else {
-      ctx.inserted(0);
-    }
-    return m;
+namespace {
+
+/// Step 2a as a level: every subsegment after Step 1b, each split into halves and, for
+/// fourths, its two halves split again right after it (in that order: first half first).
+class Step2aLevel {
+ public:
+  struct Element {
+    Sub sub;
+    int splits;  ///< 2: split and split both halves again; 1: split once
   };
-  for (const Subsegment3& s3 : subs) {
-    const Sub s{s3.a, s3.b, s3.segment};
-    const VertexIndex m = split(s);
-    if (m == kNoVertex) return;
-    if (ctx.options.step2a == Step2aSplit::kFourths) {
-      if (split(Sub{s.a, m, s.segment}) == kNoVertex) return;
-      if (split(Sub{m, s.b, s.segment}) == kNoVertex) return;
-    }
+
+  Step2aLevel(Mesh3d& mesh, Step2aSplit split) : mesh_(mesh), depth_(split == Step2aSplit::kFourths ? 2 : 1) {}
+
+  bool scan(refine::RunControl&) {
+    for (const Subsegment3& s : mesh_.subsegments()) queue_.push_back(Element{Sub{s.a, s.b, s.segment}, depth_});
+    return true;
   }
+
+  bool empty() const { return queue_.empty(); }
+  std::size_t queued() const { return queue_.size(); }
+  std::size_t vertex_count() const { return mesh_.vertex_count(); }
+  Element pop() {
+    const Element e = queue_.front();
+    queue_.pop_front();
+    return e;
+  }
+  /// Every subsegment is split: there is nothing to re-test.
+  bool is_unacceptable(const Element&) const { return true; }
+  refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }
+  VertexIndex insert(const Element& e) {
+    return mesh_.insert_on_segment(e.sub, midpoint3(mesh_.point(e.sub.a), mesh_.point(e.sub.b)));
+  }
+  std::string describe(const Element& e) const {
+    return "the midpoint of a subsegment of segment " +
+           std::to_string(e.sub.segment.value + mesh_.plc().first_id);
+  }
+  void after_insertion(const Element& e, VertexIndex m) {
+    if (e.splits < 2) return;
+    queue_.push_front(Element{Sub{m, e.sub.b, e.sub.segment}, e.splits - 1});
+    queue_.push_front(Element{Sub{e.sub.a, m, e.sub.segment}, e.splits - 1});
+  }
+  void dropped(const Element&) {}
+
+ private:
+  Mesh3d& mesh_;
+  int depth_;
+  std::deque<Element> queue_;
+};
+
+}  // namespace
+
+void step2a(StepContext& ctx) {
+  Step2aLevel level(ctx.mesh, ctx.options.step2a);
+  if (level.scan(ctx.run)) refine::refine(ctx.run, level);
 }
 
 }  // namespace delfs::refine3d

@@ -95,51 +95,56 @@ FaceMesh::VertexHandle handle_in(const Mesh3d& mesh, VertexIndex v, FaceId f) {
   return FaceMesh::VertexHandle();
 }
 
-}  // namespace
+/// Step 2b's two queues and what an insertion changes in both: shared by its two levels.
+class Step2bQueues {
+ public:
+  explicit Step2bQueues(Mesh3d& mesh) : mesh(mesh) {}
 
-void step2b(StepContext& ctx) {
-  Mesh3d& mesh = ctx.mesh;
+  Mesh3d& mesh;
   std::vector<VertexIndex> scratch, near;
   std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> segments;
   std::deque<TriangleKey> triangles;
   std::unordered_set<TriangleKey, TriangleKeyHash> queued;
 
-  auto push_segment = [&](const Sub& s) {
+  void push_segment(const Sub& s) {
     segments.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
-  };
-  auto push_triangle = [&](const TriangleKey& k) {
+  }
+  void push_triangle(const TriangleKey& k) {
     if (queued.insert(k).second) triangles.push_back(k);
-  };
-  auto offer_segment = [&](const Sub& s) {
+  }
+  void offer_segment(const Sub& s) {
     if (mesh.chains().alive(s) && step2b_segment_unacceptable(mesh, s, scratch)) push_segment(s);
-  };
-  auto offer_triangle = [&](FaceId f, FaceMesh::FaceHandle t) {
+  }
+  void offer_triangle(FaceId f, FaceMesh::FaceHandle t) {
     const TriangleKey k = key_of(f, t);
     if (queued.count(k) == 0 && step2b_triangle_unacceptable(mesh, f, k.v, scratch)) push_triangle(k);
-  };
-
-  for (std::uint32_t s = 0; s < mesh.plc().segments.size(); ++s) {
-    if (!ctx.poll()) return;
-    mesh.chains().for_each_sub_of(SegmentId{s}, offer_segment);
   }
-  for (std::uint32_t f = 0; f < mesh.face_count(); ++f) {
-    const FaceCdt2& cdt = mesh.face_mesh(FaceId{f}).cdt();
-    for (auto t = cdt.finite_faces_begin(); t != cdt.finite_faces_end(); ++t) {
-      if (!ctx.poll()) return;
-      if (FaceMesh::inside(t)) offer_triangle(FaceId{f}, t);
+
+  /// Every subsegment and every face triangle inside its face, tested in full.
+  bool scan(refine::RunControl& run) {
+    for (std::uint32_t s = 0; s < mesh.plc().segments.size(); ++s) {
+      if (!run.poll(mesh.vertex_count())) return false;
+      mesh.chains().for_each_sub_of(SegmentId{s}, [&](const Sub& sub) { offer_segment(sub); });
     }
+    for (std::uint32_t f = 0; f < mesh.face_count(); ++f) {
+      const FaceCdt2& cdt = mesh.face_mesh(FaceId{f}).cdt();
+      for (auto t = cdt.finite_faces_begin(); t != cdt.finite_faces_end(); ++t) {
+        if (!run.poll(mesh.vertex_count())) return false;
+        if (FaceMesh::inside(t)) offer_triangle(FaceId{f}, t);
+      }
+    }
+    return true;
   }
 
-  // After inserting m: the new subsegments and the new face triangles (all have m as a
-  // corner) are tested in full; every other simplex can only have become unacceptable
-  // through its vertices' one new Delaunay neighbour, m, so it is tested against m alone.
-  auto after_insert = [&](VertexIndex m) {
-    ctx.inserted(segments.size() + triangles.size());
-    mesh.chains().for_each_incident_sub(m, offer_segment);
+  /// After inserting m: the new subsegments and the new face triangles (all have m as a
+  /// corner) are tested in full; every other simplex can only have become unacceptable
+  /// through its vertices' one new Delaunay neighbour, m, so it is tested against m alone.
+  void after_insertion(VertexIndex m) {
+    mesh.chains().for_each_incident_sub(m, [&](const Sub& s) { offer_segment(s); });
     // A split end segment at q0 changes the spindle of every end segment at q0.
     mesh.chains().for_each_incident_sub(m, [&](const Sub& half) {
       for (VertexIndex q0 : {half.a, half.b}) {
-        if (mesh.is_input_point(q0)) mesh.chains().for_each_incident_sub(q0, offer_segment);
+        if (mesh.is_input_point(q0)) mesh.chains().for_each_incident_sub(q0, [&](const Sub& s) { offer_segment(s); });
       }
     });
     // Plain pairs, not structured bindings: clang 14 (the fuzz build) cannot capture those.
@@ -171,44 +176,101 @@ void step2b(StepContext& ctx) {
         });
       }
     }
-  };
-
-  while (!triangles.empty() || !segments.empty()) {
-    if (!ctx.poll()) return;
-    if (!triangles.empty()) {
-      const TriangleKey k = triangles.front();
-      triangles.pop_front();
-      queued.erase(k);
-      const FaceId f{k.face};
-      FaceMesh::FaceHandle t;
-      const auto ha = handle_in(mesh, k.v[0], f), hb = handle_in(mesh, k.v[1], f),
-                 hc = handle_in(mesh, k.v[2], f);
-      if (!mesh.face_mesh(f).find_triangle(ha, hb, hc, t)) continue;  // gone since queued
-      if (!step2b_triangle_unacceptable(mesh, f, k.v, scratch)) continue;
-      const CPoint3 c = CGAL::circumcenter(mesh.point(k.v[0]), mesh.point(k.v[1]), mesh.point(k.v[2]));
-      Location3 where;
-      CPoint2 plane;
-      FaceMesh::Spot spot;
-      if (!step2b_triangle_safe(mesh, f, t, c, where, plane, spot, scratch)) {
-        ++ctx.result.unsafe_triangles;  // dropped, not split
-        continue;
-      }
-      if (!ctx.may_insert(segments.size() + triangles.size())) return;
-      after_insert(mesh.insert_in_face(f, c, where, plane, spot));
-      continue;
-    }
-    const SubEntry e = segments.top();
-    segments.pop();
-    if (!mesh.chains().alive(e.sub) || !step2b_segment_unacceptable(mesh, e.sub, scratch)) continue;
-    if (!ctx.may_insert(segments.size())) return;
-    const VertexIndex m = mesh.insert_on_segment(e.sub, midpoint3(mesh.point(e.sub.a), mesh.point(e.sub.b)));
-    if (m == kNoVertex) {
-      ctx.precision_stop("the midpoint of a subsegment of segment " +
-                         std::to_string(e.sub.segment.value + mesh.plc().first_id));
-      return;
-    }
-    after_insert(m);
   }
+};
+
+/// Step 2b's first level: face triangles, first in first out, split at their circumcentre
+/// unless that is unsafe (then dropped).
+class Step2bTriangles {
+ public:
+  using Element = TriangleKey;
+
+  Step2bTriangles(Step2bQueues& q, std::size_t& unsafe_count) : q_(q), mesh_(q.mesh), unsafe_(unsafe_count) {}
+
+  bool empty() const { return q_.triangles.empty(); }
+  std::size_t queued() const { return q_.triangles.size(); }
+  std::size_t vertex_count() const { return mesh_.vertex_count(); }
+  Element pop() {
+    const TriangleKey k = q_.triangles.front();
+    q_.triangles.pop_front();
+    q_.queued.erase(k);
+    return k;
+  }
+  /// Still a triangle of its face (not split since it was queued), and unacceptable.
+  bool is_unacceptable(const Element& k) {
+    const FaceId f{k.face};
+    const auto ha = handle_in(mesh_, k.v[0], f), hb = handle_in(mesh_, k.v[1], f),
+               hc = handle_in(mesh_, k.v[2], f);
+    if (!mesh_.face_mesh(f).find_triangle(ha, hb, hc, triangle_)) return false;
+    return step2b_triangle_unacceptable(mesh_, f, k.v, q_.scratch);
+  }
+  /// The safety rule, at the circumcentre; a safe one's location is kept for insert().
+  refine::Veto veto(const Element& k) {
+    c_ = CGAL::circumcenter(mesh_.point(k.v[0]), mesh_.point(k.v[1]), mesh_.point(k.v[2]));
+    return step2b_triangle_safe(mesh_, FaceId{k.face}, triangle_, c_, where_, plane_, spot_, q_.scratch)
+               ? refine::Veto::kInsert
+               : refine::Veto::kDrop;
+  }
+  void dropped(const Element&) { ++unsafe_; }
+  VertexIndex insert(const Element& k) { return mesh_.insert_in_face(FaceId{k.face}, c_, where_, plane_, spot_); }
+  std::string describe(const Element& k) const {
+    return "the circumcentre of a triangle of face " + std::to_string(k.face + mesh_.plc().first_id);
+  }
+  void after_insertion(const Element&, VertexIndex m) { q_.after_insertion(m); }
+
+ private:
+  Step2bQueues& q_;
+  Mesh3d& mesh_;
+  std::size_t& unsafe_;
+  FaceMesh::FaceHandle triangle_;
+  CPoint3 c_;
+  Location3 where_;
+  CPoint2 plane_;
+  FaceMesh::Spot spot_;
+};
+
+/// Step 2b's second level: subsegments, longest first, split at their midpoint.
+class Step2bSegments {
+ public:
+  using Element = SubEntry;
+
+  explicit Step2bSegments(Step2bQueues& q) : q_(q), mesh_(q.mesh) {}
+
+  bool empty() const { return q_.segments.empty(); }
+  std::size_t queued() const { return q_.segments.size(); }
+  std::size_t vertex_count() const { return mesh_.vertex_count(); }
+  Element pop() {
+    const SubEntry e = q_.segments.top();
+    q_.segments.pop();
+    return e;
+  }
+  bool is_unacceptable(const Element& e) {
+    return mesh_.chains().alive(e.sub) && step2b_segment_unacceptable(mesh_, e.sub, q_.scratch);
+  }
+  refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }  // always safe
+  void dropped(const Element&) {}
+  VertexIndex insert(const Element& e) {
+    return mesh_.insert_on_segment(e.sub, midpoint3(mesh_.point(e.sub.a), mesh_.point(e.sub.b)));
+  }
+  std::string describe(const Element& e) const {
+    return "the midpoint of a subsegment of segment " +
+           std::to_string(e.sub.segment.value + mesh_.plc().first_id);
+  }
+  void after_insertion(const Element&, VertexIndex m) { q_.after_insertion(m); }
+
+ private:
+  Step2bQueues& q_;
+  Mesh3d& mesh_;
+};
+
+}  // namespace
+
+void step2b(StepContext& ctx) {
+  Step2bQueues queues(ctx.mesh);
+  if (!queues.scan(ctx.run)) return;
+  Step2bTriangles triangles(queues, ctx.result.unsafe_triangles);
+  Step2bSegments segments(queues);
+  refine::refine(ctx.run, triangles, segments);  // triangles first
 }
 
 }  // namespace delfs::refine3d

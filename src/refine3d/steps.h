@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// \file steps.h
 /// Algorithm 4's steps (Section 5), one file each, composed by estimate_3d.cpp, and the
-/// rules they decide with, exposed for unit tests. Every rule is decided from labels and
+/// rules they decide with, exposed for unit tests. Each step is one or two refinement
+/// levels (core/refinement.h) driven by the one engine, `refine::refine`. Every rule is decided from labels and
 /// exact predicates on the current mesh; every re-queue is local to the inserted vertex.
 #pragma once
 
@@ -10,43 +11,31 @@
 #include <vector>
 
 #include "delfs/estimate_3d.h"
+#include "core/refinement.h"
 #include "refine3d/mesh_3d.h"
 
 namespace delfs::refine3d {
 
-/// What a step needs from the driver: the mesh, the options, the budget and progress.
+/// What a step needs from the driver: the mesh, the options, the result being built and
+/// the run control (budgets, time limit, progress, precision stop: core/refinement.h),
+/// which counts from the end of Step 0 and is shared by all steps.
 class StepContext {
  public:
   StepContext(Mesh3d& mesh, const Estimate3dOptions& options, Estimate3dResult& result)
-      : mesh(mesh), options(options), result(result) {}
+      : mesh(mesh),
+        options(options),
+        result(result),
+        run(options.max_vertices, options.time_limit_seconds, options.progress, result.status,
+            result.stop_message, result.stopped_in_step) {}
 
   Mesh3d& mesh;
   const Estimate3dOptions& options;
   Estimate3dResult& result;
+  refine::RunControl run;
 
-  void begin(const char* step);
-  /// Before an insertion: false (and the reason recorded) when a budget says stop.
-  bool may_insert(std::size_t queued);
-  /// After an insertion that returned kNoVertex (the point rounds onto a vertex).
-  void precision_stop(const std::string& what);
-  /// After a successful insertion.
-  void inserted(std::size_t queued);
-  /// On every simplex taken from a queue or tested in a step's first pass: false (and the
-  /// reason recorded) once the time limit has passed. Long stretches without insertions
-  /// (Step 2b dropping unsafe triangles, its first pass over every face triangle) would
-  /// otherwise never reach may_insert's check. Looks at the clock every 256 calls.
-  bool poll();
-  bool stopped() const { return result.status != RunStatus::kComplete; }
-  const char* step() const { return step_; }
-  double seconds() const;
-
- private:
-  const char* step_ = "";
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point run_start_ = std::chrono::steady_clock::now();
-  std::size_t count_ = 0;
-  std::size_t polls_ = 0;
-  bool time_up();
+  void begin(const char* step) { run.begin(step, std::string("Step ") + step); }
+  bool stopped() const { return run.stopped(); }
+  double seconds() const { return run.seconds(); }
 };
 
 // Witness tests (ALGORITHMS.md §3), from labels only.

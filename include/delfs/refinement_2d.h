@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file refinement_2d.h
+/// The 2D algorithms (Algorithm 1 or 3, by `Estimate2dOptions::algorithm`) one step at a
+/// time, as Algorithm4 (algorithm4.h) runs Algorithm 4: Step "0" (the Delaunay
+/// triangulation of the input points), then "refine". `estimate_2d` (estimate_2d.h) is
+/// `start(...)` followed by `finish()`.
+///
+///     auto run = delfs::Refinement2d::start(plc, options);  // plc must outlive `run`
+///     run->run_next_step();                                 // Step 0
+///     delfs::Estimate2dResult before = run->snapshot();     // N(q0) = lfs_0(q0) now
+///     delfs::Estimate2dResult result = run->finish();
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "delfs/error.h"
+#include "delfs/estimate_2d.h"
+#include "delfs/plc.h"
+
+namespace delfs {
+
+class Refinement2d {
+ public:
+  /// The steps, in the order they run.
+  static constexpr std::array<const char*, 2> kSteps = {"0", "refine"};
+
+  /// Prepares a run on a valid 2D PLC (validate() returned nothing); no step has run yet.
+  /// The PLC is referenced, not copied: it must outlive the object. Errors: kNoPoints,
+  /// kAcuteInputAngle (Algorithm 1 without `force` on input with an angle under 90 degrees).
+  static Result<Refinement2d> start(const Plc2& plc, const Estimate2dOptions& options = {});
+
+  Refinement2d(Refinement2d&&) noexcept;
+  Refinement2d& operator=(Refinement2d&&) noexcept;
+  ~Refinement2d();
+
+  /// The step the next run_next_step() runs ("0" first), or "" when the run is over.
+  const char* next_step() const;
+  /// The last step run, "" before Step 0.
+  const char* current_step() const;
+  /// Every step has run, or a budget stopped the run.
+  bool finished() const;
+  RunStatus status() const;
+  /// Runs the next step; false, doing nothing, when the run is already finished.
+  bool run_next_step();
+  /// The state now, shaped as the final result (no vertices before Step 0).
+  Estimate2dResult snapshot() const;
+  /// Runs the remaining steps and returns the result (as estimate_2d does).
+  Estimate2dResult finish();
+
+ private:
+  struct Impl;
+  explicit Refinement2d(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace delfs

@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file refinement.h
+/// The one refinement engine behind every step of every algorithm (docs/ALGORITHMS.md §4:
+/// the paper's Algorithm 2), in the spirit of CGAL Mesh_2's mesher levels.
+///
+/// A *level* is one kind of simplex with one rule: Algorithm 1's or 3's subsegments in 2D;
+/// Step 1a's split points, Step 1b's and Step 2a's subsegments, Step 2b's face triangles
+/// and Step 2b's subsegments in 3D. A level owns its queue and states, in the paper's
+/// words, what is unacceptable, where the refinement point is, whether it is safe to
+/// insert (the veto), and what an insertion can have changed (the local re-queue).
+/// `refine()` drives any number of levels, highest priority first, in one loop; `RunControl`
+/// is the budgets, the time limit, progress and the precision stop shared by 2D and 3D.
+///
+/// A level L provides:
+///   using Element = ...;             // what its queue holds
+///   bool empty() const;              // nothing queued
+///   std::size_t queued() const;      // how many queued
+///   Element pop();                   // the next element (priority order), taken off
+///   bool is_unacceptable(const Element&);  // re-test: gone or fixed since queued -> false
+///   Veto veto(const Element&);       // may its refinement point be inserted now?
+///   VertexIndex insert(const Element&);    // insert it; kNoVertex if it rounds onto a vertex
+///   std::string describe(const Element&) const;  // "the midpoint of ... of segment 7"
+///   void after_insertion(const Element&, VertexIndex m);  // local re-queue around m
+///   void dropped(const Element&);    // told when the veto said kDrop
+///   std::size_t vertex_count() const;
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+#include "core/segment_chains.h"  // VertexIndex, kNoVertex
+#include "delfs/estimate_2d.h"     // RunStatus, Progress
+
+namespace delfs::refine {
+
+/// What a level says about inserting an unacceptable element's refinement point now
+/// (CGAL Mesh_2's three outcomes).
+enum class Veto {
+  kInsert,           ///< safe: insert it
+  kReconsiderLater,  ///< not now: the level has queued it again (no level uses it today)
+  kDrop,             ///< unsafe: leave it unrefined (Step 2b's unsafe triangles)
+};
+
+/// Budgets (vertices, seconds), progress reports and the precision stop of one run, shared
+/// by every step. The seconds count from the object's construction (the end of Step 0).
+/// When a budget stops the run, `status`, `stop_message` and `stopped_in_step` say why.
+class RunControl {
+ public:
+  RunControl(std::size_t max_vertices, double time_limit_seconds,
+             std::function<void(const Progress&)> progress, RunStatus& status,
+             std::string& stop_message, std::string& stopped_in_step)
+      : max_vertices_(max_vertices),
+        time_limit_(time_limit_seconds),
+        progress_(std::move(progress)),
+        status_(status),
+        stop_message_(stop_message),
+        stopped_in_step_(stopped_in_step) {}
+
+  /// A step starts: `name` is reported in progress ("1b", "refine"), `phrase` names it in
+  /// messages ("Step 1b", "the refinement step").
+  void begin(const char* name, std::string phrase) {
+    name_ = name;
+    phrase_ = std::move(phrase);
+    start_ = Clock::now();
+  }
+
+  /// Before an insertion: false (and the reason recorded) when a budget says stop.
+  bool may_insert(std::size_t vertices, std::size_t queued) {
+    if (vertices >= max_vertices_) {
+      stop(RunStatus::kVertexBudget, "vertex budget of " + std::to_string(max_vertices_) +
+                                         " reached in " + phrase_ + " with " +
+                                         std::to_string(queued) + " simplices still queued");
+      return false;
+    }
+    return (insertions_ & 63) != 0 || !time_up(vertices);
+  }
+
+  /// On every simplex taken from a queue or tested in a first pass: false (and the reason
+  /// recorded) once the time limit has passed. Long stretches without insertions (Step 2b
+  /// dropping unsafe triangles) would otherwise never reach may_insert's check. Looks at
+  /// the clock every 256 calls.
+  bool poll(std::size_t vertices) {
+    if (stopped()) return false;
+    return (++polls_ & 255) != 0 || !time_up(vertices);
+  }
+
+  /// After an insertion that rounded onto an existing vertex.
+  void precision_stop(const std::string& what) {
+    stop(RunStatus::kPrecisionLimit, what + " rounds onto an existing vertex in " + phrase_ +
+                                         ": the input's features are too close for double "
+                                         "precision");
+  }
+
+  /// After a successful insertion.
+  void inserted(std::size_t vertices, std::size_t queued) {
+    ++insertions_;
+    if (progress_ && (insertions_ & 1023) == 0) {
+      progress_(Progress{name_, vertices, queued, seconds()});
+    }
+  }
+
+  bool stopped() const { return status_ != RunStatus::kComplete; }
+  /// Seconds since the current step began.
+  double seconds() const { return since(start_); }
+  /// Insertions since the run began.
+  std::size_t insertions() const { return insertions_; }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static double since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  }
+  bool time_up(std::size_t vertices) {
+    if (time_limit_ <= 0 || since(run_start_) <= time_limit_) return false;
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g s", time_limit_);  // as the user wrote it
+    stop(RunStatus::kTimeBudget, "time limit of " + std::string(limit) + " reached in " + phrase_ +
+                                     " with " + std::to_string(vertices) + " vertices");
+    return true;
+  }
+  void stop(RunStatus status, std::string message) {
+    status_ = status;
+    stop_message_ = std::move(message);
+    stopped_in_step_ = name_;
+  }
+
+  std::size_t max_vertices_;
+  double time_limit_;
+  std::function<void(const Progress&)> progress_;
+  RunStatus& status_;
+  std::string& stop_message_;
+  std::string& stopped_in_step_;
+  const char* name_ = "";
+  std::string phrase_;
+  Clock::time_point start_ = Clock::now();
+  const Clock::time_point run_start_ = Clock::now();
+  std::size_t insertions_ = 0;
+  std::size_t polls_ = 0;
+};
+
+namespace detail {
+
+template <class Level, class... More>
+std::size_t vertex_count(const Level& level, const More&...) {
+  return level.vertex_count();
+}
+
+template <class Level>
+std::size_t total_queued(const Level& level) {
+  return level.queued();
+}
+template <class Level, class... More>
+std::size_t total_queued(const Level& level, const More&... more) {
+  return level.queued() + total_queued(more...);
+}
+
+/// One element of `level`: pop, re-test, veto, budget, insert, re-queue. False when the
+/// run must stop.
+template <class Level>
+bool refine_one(RunControl& run, Level& level, std::size_t queued_elsewhere) {
+  const typename Level::Element e = level.pop();
+  if (!level.is_unacceptable(e)) return true;  // gone, or fixed since it was queued
+  switch (level.veto(e)) {
+    case Veto::kInsert: break;
+    case Veto::kReconsiderLater: return true;
+    case Veto::kDrop: level.dropped(e); return true;
+  }
+  if (!run.may_insert(level.vertex_count(), level.queued() + queued_elsewhere)) return false;
+  const VertexIndex m = level.insert(e);
+  if (m == kNoVertex) {
+    run.precision_stop(level.describe(e));
+    return false;
+  }
+  run.inserted(level.vertex_count(), level.queued() + queued_elsewhere);
+  level.after_insertion(e, m);
+  return true;
+}
+
+/// The first level (in priority order) with something queued takes one element.
+template <class Level, class... Lower>
+bool refine_first(RunControl& run, std::size_t queued_after, Level& level, Lower&... lower) {
+  if (!level.empty()) return refine_one(run, level, queued_after - level.queued());
+  if constexpr (sizeof...(Lower) > 0) {
+    return refine_first(run, queued_after, lower...);
+  } else {
+    return true;
+  }
+}
+
+}  // namespace detail
+
+/// The refinement loop of every step: while any level has something queued, the highest
+/// priority level with a non-empty queue (the first argument first) takes its next
+/// element. Stops when every queue is empty, or when `run` says a budget is exhausted.
+template <class... Levels>
+void refine(RunControl& run, Levels&... levels) {
+  while ((!levels.empty() || ...)) {
+    if (!run.poll(detail::vertex_count(levels...))) return;
+    if (!detail::refine_first(run, detail::total_queued(levels...), levels...)) return;
+  }
+}
+
+}  // namespace delfs::refine
