@@ -23,6 +23,9 @@ find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
+# The one place the version is written: include/delfs/version.h is generated from it.
+configure_file(cmake/version.h.in "${PROJECT_BINARY_DIR}/include/delfs/version.h" @ONLY)
+
 # --- delfs::core: PLC model, validation, predicates, refinement, oracle (no I/O) ---
 add_library(delfs_core STATIC
   src/core/error.cpp
@@ -72,7 +75,9 @@ add_library(delfs_io STATIC
   src/io/report_io.cpp
   src/io/plot.cpp
 )
-target_include_directories(delfs_io PUBLIC include PRIVATE src)
+# The generated delfs/version.h. The core does not use it, which keeps the core's compile
+# lines, and so the compiler cache, as they were.
+target_include_directories(delfs_io PUBLIC include "${PROJECT_BINARY_DIR}/include" PRIVATE src)
 target_link_libraries(delfs_io PUBLIC delfs_core PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 add_library(delfs::io ALIAS delfs_io)
 

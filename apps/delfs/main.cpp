@@ -23,6 +23,7 @@
 #include "delfs/sizing.h"
 #include "delfs/report.h"
 #include "delfs/validate.h"
+#include "delfs/version.h"
 #include "delfs/write.h"
 
 namespace fs = std::filesystem;
@@ -515,7 +516,7 @@ int main(int argc, char** argv) {
   CLI::App app{"delfs: local feature size of piecewise linear complexes by Delaunay refinement "
                "(Rand and Walkington)."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "delfs 0.1.0");
+  app.set_version_flag("--version", "delfs " DELFS_VERSION_STRING);
 
   EstimateArgs est;
   auto* estimate = app.add_subcommand(

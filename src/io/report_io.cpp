@@ -12,6 +12,7 @@
 #include "delfs/io.h"
 #include "delfs/report.h"
 #include "delfs/validate.h"
+#include "delfs/version.h"
 
 namespace delfs {
 namespace {
@@ -199,7 +200,7 @@ std::string thin_spots_table(const std::vector<ThinSpot>& spots, int dimension, 
 std::string thin_report_json(const ThinReport& report) {
   using nlohmann::ordered_json;
   ordered_json j;
-  j["delfs"] = "0.1.0";
+  j["delfs"] = DELFS_VERSION_STRING;
   j["result"] = report.json_path;
   j["input"] = report.input;
   j["dimension"] = report.dimension;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "delfs/version.h"
 #include "delfs/write.h"
 
 namespace delfs {
@@ -56,7 +57,7 @@ std::string edge_file_2d(const Plc2& plc, const Estimate2dResult& r) {
 std::string lfs_json_2d(const Plc2& plc, const Estimate2dResult& r, const RunInfo& info) {
   using nlohmann::ordered_json;
   ordered_json j;
-  j["delfs"] = "0.1.0";
+  j["delfs"] = DELFS_VERSION_STRING;
   j["input"] = info.input;
   j["dimension"] = 2;
   j["algorithm"] = r.algorithm == Algorithm2d::kLfs ? "lfs" : "ruppert";

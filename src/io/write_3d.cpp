@@ -8,6 +8,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "delfs/version.h"
 #include "delfs/write.h"
 
 namespace delfs {
@@ -67,7 +68,7 @@ std::string face_file_3d(const Plc3& plc, const std::vector<FaceTriangle>& trian
 std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInfo& info) {
   using nlohmann::ordered_json;
   ordered_json j;
-  j["delfs"] = "0.1.0";
+  j["delfs"] = DELFS_VERSION_STRING;
   j["input"] = info.input;
   j["dimension"] = 3;
   j["algorithm"] = "4";
