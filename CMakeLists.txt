@@ -74,6 +74,8 @@ add_library(delfs_io STATIC
   src/io/sizing_files.cpp
   src/io/report_io.cpp
   src/io/plot.cpp
+  src/io/load.cpp
+  src/io/outputs.cpp
 )
 # The generated delfs/version.h. The core does not use it, which keeps the core's compile
 # lines, and so the compiler cache, as they were.
@@ -125,4 +127,6 @@ if(DELFS_BUILD_TESTS)
   add_dependencies(report_test delfs)
   delfs_test(robustness_test tests/robustness_test.cpp)
   add_dependencies(robustness_test delfs)
+  delfs_test(package_test tests/package_test.cpp)
+  add_dependencies(package_test delfs)
 endif()

@@ -47,6 +47,7 @@
 #include "delfs/estimate_3d.h"
 #include "delfs/examples.h"
 #include "delfs/io.h"
+#include "delfs/load.h"
 #include "delfs/oracle.h"
 #include "delfs/plc.h"
 #include "delfs/validate.h"
@@ -279,21 +280,20 @@ bool write_dump(const std::string& path, std::uint32_t dim, const std::vector<do
   return static_cast<bool>(out);
 }
 
+/// The input through the front door (load.h), as the command line reads it; *seconds_read
+/// is the whole load: reading, merging and validation.
 Result<Plc3> read_valid_3d(const Options& o, double* seconds_read) {
   const auto t = Clock::now();
-  Result<Plc3> plc = read_plc3(o.input);
-  if (!plc) return plc;
-  if (o.merge_coplanar) merge_coplanar_faces(*plc);
-  if (auto e = validate(*plc)) return *e;
+  ReadOptions read;
+  read.merge_coplanar = o.merge_coplanar;
+  Result<Plc3> plc = load_plc3(o.input, read);
   *seconds_read = seconds_since(t);
   return plc;
 }
 
 Result<Plc2> read_valid_2d(const Options& o, double* seconds_read) {
   const auto t = Clock::now();
-  Result<Plc2> plc = read_plc2(o.input);
-  if (!plc) return plc;
-  if (auto e = validate(*plc)) return *e;
+  Result<Plc2> plc = load_plc2(o.input);
   *seconds_read = seconds_since(t);
   return plc;
 }

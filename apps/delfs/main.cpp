@@ -20,9 +20,10 @@
 #include "delfs/estimate_3d.h"
 #include "delfs/examples.h"
 #include "delfs/io.h"
+#include "delfs/load.h"
+#include "delfs/outputs.h"
 #include "delfs/sizing.h"
 #include "delfs/report.h"
-#include "delfs/validate.h"
 #include "delfs/version.h"
 #include "delfs/write.h"
 
@@ -106,42 +107,38 @@ struct EstimateArgs {
   bool merge_coplanar = false;
   double weld_tolerance = 0;
   std::size_t picture_faces = 64;
+
+  ReadOptions read_options() const {
+    ReadOptions read;
+    read.merge_coplanar = merge_coplanar;
+    read.stl_weld_tolerance = weld_tolerance;
+    return read;
+  }
+  OutputOptions output_options() const {
+    OutputOptions out;
+    out.svg = !no_svg;
+    out.vtu = !no_vtu;
+    out.tets = tets;
+    out.snapshots = snapshots;
+    out.sizing = sizing;
+    out.gradation = gradation;
+    out.picture_faces = picture_faces;
+    return out;
+  }
 };
 
 bool same_point(const Point2& p, const Point2& q) { return p.x == q.x && p.y == q.y; }
 bool same_point(const Point3& p, const Point3& q) { return p.x == q.x && p.y == q.y && p.z == q.z; }
 
-std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
-
-struct OutputFile {
-  std::string suffix, content;
-};
-
-/// DIR/NAME, creating DIR; DIR defaults to the input's folder, as Triangle does.
-fs::path output_base(const EstimateArgs& args) {
-  const std::string dir =
-      args.out_dir.empty() ? fs::path(args.input).parent_path().string() : args.out_dir;
-  return fs::path(dir.empty() ? "." : dir) / stem_of(args.input);
-}
-
-/// Writes every file (creating the folder); returns an exit code (0 when all went well).
-int write_outputs(const fs::path& base, const std::vector<OutputFile>& outs,
+/// Writes every file (creating the folder, outputs.h); returns an exit code (0 when all
+/// went well).
+int write_outputs(const std::string& base, const std::vector<OutputFile>& outs,
                   std::vector<std::string>& written) {
-  std::error_code ec;
-  fs::create_directories(base.parent_path(), ec);
-  if (ec) {
-    std::fprintf(stderr, "delfs: error: cannot create output folder %s: %s.\n",
-                 base.parent_path().string().c_str(), ec.message().c_str());
+  WrittenFiles result = write_output_files(base, outs);
+  written = std::move(result.paths);
+  if (!result.error.empty()) {
+    std::fprintf(stderr, "delfs: error: %s\n", result.error.c_str());
     return kExitWrite;
-  }
-  for (const OutputFile& o : outs) {
-    const std::string path = base.string() + o.suffix;
-    const std::string err = write_text_file(path, o.content);
-    if (!err.empty()) {
-      std::fprintf(stderr, "delfs: error: %s\n", err.c_str());
-      return kExitWrite;
-    }
-    written.push_back(path);
   }
   return kExitOk;
 }
@@ -167,13 +164,12 @@ int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
   info.input = args.input;
   info.command_line = command_line;
   info.timings = args.timings;
-  auto t = Clock::now();
-  Result<Plc2> plc = read_plc2(args.input);
+  info.read = args.read_options();
+  LoadTimes times;
+  Result<Plc2> plc = load_plc2(args.input, info.read, &times);
   if (!plc) return fail(plc.error());
-  info.seconds_read = seconds_since(t);
-  t = Clock::now();
-  if (auto e = validate(*plc)) return fail(*e);
-  info.seconds_validate = seconds_since(t);
+  info.seconds_read = times.seconds_read;
+  info.seconds_validate = times.seconds_validate;
 
   Estimate2dOptions options;
   options.algorithm = args.algorithm == "ruppert" ? Algorithm2d::kRuppert : Algorithm2d::kLfs;
@@ -195,28 +191,8 @@ int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
   progress.finish();
   if (!r) return fail(r.error());
 
-  const fs::path base = output_base(args);
-  t = Clock::now();
-  std::vector<OutputFile> outs = {{".1.node", node_file_2d(*plc, *r)},
-                                  {".1.ele", ele_file_2d(*plc, *r)},
-                                  {".1.edge", edge_file_2d(*plc, *r)}};
-  if (!args.no_svg) outs.push_back({".svg", svg_2d(*plc, *r)});
-  if (!args.no_vtu || !args.sizing.empty()) {
-    const std::vector<double> h = sizing_2d(*r, args.gradation);
-    if (!args.no_vtu) outs.push_back({".vtu", vtu_2d(*plc, *r, h)});
-    if (args.sizing == "gmsh") {
-      outs.push_back({".pos", gmsh_pos_2d(*r, h)});
-      outs.push_back({".geo", gmsh_geo_2d(*plc, *r, h, args.gradation)});
-    } else if (args.sizing == "tetgen") {
-      // TetGen meshes volumes only; the 2D refined PLC and its sizes are for Triangle
-      // (`triangle -rpqa NAME.1` reads .poly, .ele and .area) and for .mtr readers.
-      outs.push_back({".1.poly", triangle_poly_2d(*plc, *r)});
-      outs.push_back({".1.mtr", tetgen_mtr_2d(*r, h)});
-      outs.push_back({".1.area", triangle_area_2d(*plc, *r, h)});
-    }
-  }
-  info.seconds_write = seconds_since(t);
-  outs.push_back({".lfs.json", lfs_json_2d(*plc, *r, info)});
+  const std::string base = output_base(args.input, args.out_dir);
+  const std::vector<OutputFile> outs = run_outputs_2d(*plc, *r, args.output_options(), info);
   std::vector<std::string> written;
   if (const int code = write_outputs(base, outs, written)) return code;
   if (!args.quiet) {
@@ -233,82 +209,40 @@ int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
     std::printf("  lfs estimate N(q0): smallest %.6g, largest %.6g\n", lo, hi);
     for (const std::string& w : written) std::printf("  wrote %s\n", w.c_str());
     print_thin_summary(find_thin_spots_2d(*plc, r->estimates, kSummarySpots), 2, plc->first_id,
-                       base.string() + ".lfs.json");
+                       base + ".lfs.json");
   }
   if (r->status != RunStatus::kComplete) return report_partial(r->stop_message);
   return kExitOk;
 }
 
 
-Result<Plc3> read_valid_plc3(const std::string& input, const EstimateArgs& args, RunInfo* info) {
-  auto t = Clock::now();
-  Read3Options read;
-  read.stl_weld_tolerance = args.weld_tolerance;
-  Result<Plc3> plc = read_plc3(input, read);
-  if (!plc) return plc.error();
-  if (args.merge_coplanar) merge_coplanar_faces(*plc);
-  if (info) info->seconds_read = seconds_since(t);
-  t = Clock::now();
-  if (auto e = validate(*plc)) return *e;
-  if (info) info->seconds_validate = seconds_since(t);
-  return plc;
-}
-
 int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
   RunInfo info;
   info.input = args.input;
   info.command_line = command_line;
   info.timings = args.timings;
-  Result<Plc3> plc = read_valid_plc3(args.input, args, &info);
+  info.read = args.read_options();
+  LoadTimes times;
+  Result<Plc3> plc = load_plc3(args.input, info.read, &times);
   if (!plc) return fail(plc.error());
+  info.seconds_read = times.seconds_read;
+  info.seconds_validate = times.seconds_validate;
 
   Estimate3dOptions options;
   options.step2a = args.step2a == "halves" ? Step2aSplit::kHalves : Step2aSplit::kFourths;
   options.max_vertices = args.max_vertices;
   options.time_limit_seconds = args.time_limit;
-  const bool pictures = !args.no_svg && plc->faces.size() <= args.picture_faces;
-  options.keep_snapshots = args.snapshots || pictures;
-  // The sizing function's graph includes the tetrahedra's edges (sizing.h).
-  options.keep_tetrahedra = args.tets || !args.no_vtu || !args.sizing.empty();
+  const OutputOptions outputs = args.output_options();
+  const bool pictures = writes_face_pictures(*plc, outputs);
+  request_output_data(*plc, outputs, options);
   ProgressPrinter progress(args.quiet);
   options.progress = [&](const Progress& p) { progress(p); };
   Result<Estimate3dResult> r = estimate_3d(*plc, options);
   progress.finish();
   if (!r) return fail(r.error());
 
-  const fs::path base = output_base(args);
-  const auto t = Clock::now();
-  std::vector<OutputFile> outs = {{".1.node", node_file_3d(*plc, *r)},
-                                  {".1.edge", edge_file_3d(*plc, r->subsegments)},
-                                  {".1.face", face_file_3d(*plc, r->face_triangles)}};
-  if (!args.no_svg) outs.push_back({".overview.svg", svg_overview_3d(*plc, *r)});
-  if (!args.no_vtu || !args.sizing.empty()) {
-    const std::vector<double> h = sizing_3d(*r, args.gradation);
-    if (!args.no_vtu) outs.push_back({".vtu", vtu_3d(*plc, *r, h, args.tets)});
-    if (args.sizing == "tetgen") {
-      outs.push_back({".1.smesh", tetgen_smesh_3d(*plc, *r)});
-      outs.push_back({".1.mtr", tetgen_mtr_3d(*plc, *r, h, args.gradation)});
-    } else if (args.sizing == "gmsh") {
-      outs.push_back({".pos", gmsh_pos_3d(*r, h)});
-      outs.push_back({".geo", gmsh_geo_3d(*plc, *r, h, args.gradation)});
-    }
-  }
-  for (const StepSnapshot& step : r->steps) {
-    if (args.snapshots) {
-      outs.push_back({".step-" + step.step + ".node", node_file_3d(*plc, *r, step.vertices)});
-      outs.push_back({".step-" + step.step + ".edge", edge_file_3d(*plc, step.subsegments)});
-      outs.push_back({".step-" + step.step + ".face", face_file_3d(*plc, step.face_triangles)});
-    }
-    if (pictures) {
-      outs.push_back({".step-" + step.step + ".svg", svg_faces_page_3d(*plc, *r, step)});
-      for (std::uint32_t f = 0; f < plc->faces.size(); ++f) {
-        outs.push_back({".face-" + std::to_string(f + plc->first_id) + ".step-" + step.step + ".svg",
-                        svg_face_3d(*plc, *r, step, FaceId{f})});
-      }
-    }
-  }
-  info.seconds_write = seconds_since(t);
-  outs.push_back({".lfs.json", lfs_json_3d(*plc, *r, info)});
+  const std::string base = output_base(args.input, args.out_dir);
+  const std::vector<OutputFile> outs = run_outputs_3d(*plc, *r, outputs, info);
   std::vector<std::string> written;
   if (const int code = write_outputs(base, outs, written)) return code;
 
@@ -332,13 +266,13 @@ int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
     }
     if (pictures_written > 0) {
       std::printf("  wrote %zu per-face pictures %s.face-F.step-S.svg\n", pictures_written,
-                  base.string().c_str());
+                  base.c_str());
     } else if (!args.no_svg && !pictures) {
       std::printf("  (per-face pictures are written for inputs of at most %zu faces: "
                   "--picture-faces)\n", args.picture_faces);
     }
     print_thin_summary(find_thin_spots_3d(*plc, thin_items_3d(*r), kSummarySpots), 3,
-                       plc->first_id, base.string() + ".lfs.json");
+                       plc->first_id, base + ".lfs.json");
   }
   if (r->status != RunStatus::kComplete) return report_partial(r->stop_message);
   return kExitOk;
@@ -397,9 +331,8 @@ int write_ratio_plot(const std::string& path, const std::string& svg, bool quiet
 
 int run_check_2d(const std::string& input, const std::string& node_path, bool quiet,
                  const std::string& plot) {
-  Result<Plc2> plc = read_plc2(input);
+  Result<Plc2> plc = load_plc2(input);
   if (!plc) return fail(plc.error());
-  if (auto e = validate(*plc)) return fail(*e);
   Result<Plc2> out = read_triangle_node(node_path);
   if (!out) return fail(out.error());
   if (auto e = check_input_points_first(*plc, *out, node_path)) return fail(*e);
@@ -416,7 +349,7 @@ int run_check_2d(const std::string& input, const std::string& node_path, bool qu
 
 int run_check_3d(const std::string& input, const std::string& node_path, const EstimateArgs& args,
                  bool quiet, const std::string& plot) {
-  Result<Plc3> plc = read_valid_plc3(input, args, nullptr);
+  Result<Plc3> plc = load_plc3(input, args.read_options());
   if (!plc) return fail(plc.error());
   Result<Plc3> out = read_plc3(node_path);
   if (!out) return fail(out.error());
@@ -502,7 +435,8 @@ int run_example(const std::string& name, const std::string& out_dir, bool quiet)
     }
     const fs::path dir = out_dir.empty() ? fs::path(".") : fs::path(out_dir);
     std::vector<std::string> written;
-    if (const int code = write_outputs(dir / n, {{".poly", tetgen_poly_text(*plc, n)}}, written)) {
+    if (const int code =
+            write_outputs((dir / n).string(), {{".poly", tetgen_poly_text(*plc, n)}}, written)) {
       return code;
     }
     if (!quiet) std::printf("wrote %s\n", written.front().c_str());

@@ -87,8 +87,10 @@ struct ThinReport {
   std::vector<ThinSpot> spots;
 };
 
-/// Reads NAME.lfs.json (as `estimate` writes it), re-reads and validates its input with the
-/// recorded options (--merge-coplanar, --weld-tolerance), and finds the `top` thinnest
+/// Reads NAME.lfs.json (as `estimate` writes it), re-reads and validates its input
+/// (load_plc2/3, load.h) with the options of its "read" record (or, in files written before
+/// that record, the --merge-coplanar and --weld-tolerance of its saved command line), and
+/// finds the `top` thinnest
 /// spots. 3D subsegment ends are placed on their input segment from the lengths in the
 /// file (subsegments are listed along each segment from its first end), so only the JSON
 /// and the input are needed. Errors: the JSON is missing or malformed (kCannotOpen,

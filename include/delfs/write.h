@@ -12,6 +12,7 @@
 #include "delfs/check.h"
 #include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
+#include "delfs/load.h"
 #include "delfs/plc.h"
 
 namespace delfs {
@@ -20,6 +21,9 @@ namespace delfs {
 struct RunInfo {
   std::string input;               ///< input path as given
   std::string command_line;        ///< the options, for the record
+  /// How the input was read: written as the JSON's "read" record, which `delfs report`
+  /// uses to read the input again the same way.
+  ReadOptions read;
   double seconds_read = 0;
   double seconds_validate = 0;
   double seconds_write = 0;

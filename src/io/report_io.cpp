@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "delfs/io.h"
+#include "delfs/load.h"
 #include "delfs/report.h"
-#include "delfs/validate.h"
 #include "delfs/version.h"
 
 namespace delfs {
@@ -39,22 +39,57 @@ Error json_error(const std::string& path, const std::string& message) {
   return Error{PlcError::kSyntax, path, 0, {}, message};
 }
 
-/// The options `estimate` recorded that change how the input is read: the words after
+/// Old result files (before the "read" record): the options `estimate` recorded that change
+/// how the input is read, taken from the saved command line: the words after
 /// --merge-coplanar and --weld-tolerance (also in the --weld-tolerance=T spelling).
-Read3Options recorded_read_options(const std::string& command_line, bool& merge_coplanar) {
-  Read3Options options;
-  merge_coplanar = false;
+ReadOptions read_options_from_command_line(const std::string& command_line) {
+  ReadOptions options;
   std::istringstream words(command_line);
   std::string word;
   while (words >> word) {
     if (word == "--merge-coplanar") {
-      merge_coplanar = true;
+      options.merge_coplanar = true;
     } else if (word == "--weld-tolerance") {
       std::string value;
       if (words >> value) options.stl_weld_tolerance = std::strtod(value.c_str(), nullptr);
     } else if (word.rfind("--weld-tolerance=", 0) == 0) {
       options.stl_weld_tolerance = std::strtod(word.c_str() + 17, nullptr);
     }
+  }
+  return options;
+}
+
+/// How `estimate` read the input: the "read" record's fields (read_record.h), or, in a file
+/// written before that record existed, the saved command line. A field missing from the
+/// record keeps its default; one of the wrong type is an error.
+Result<ReadOptions> recorded_read_options(const json& j, const std::string& json_path) {
+  const auto record = j.find("read");
+  if (record == j.end()) return read_options_from_command_line(j.value("options", std::string()));
+  const Error bad = json_error(json_path,
+                               "has a \"read\" record that is not {\"merge_coplanar\": true|false, "
+                               "\"weld_tolerance\": number, \"strict\": true|false, "
+                               "\"planarity_tolerance\": number}; give the NAME.lfs.json that "
+                               "delfs estimate wrote.");
+  if (!record->is_object()) return bad;
+  ReadOptions options;
+  auto flag = [&](const char* key, bool& out) {
+    const auto it = record->find(key);
+    if (it == record->end()) return true;
+    if (!it->is_boolean()) return false;
+    out = it->get<bool>();
+    return true;
+  };
+  auto number = [&](const char* key, double& out) {
+    const auto it = record->find(key);
+    if (it == record->end()) return true;
+    if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() < 0) return false;
+    out = it->get<double>();
+    return true;
+  };
+  if (!flag("merge_coplanar", options.merge_coplanar) || !flag("strict", options.strict) ||
+      !number("weld_tolerance", options.stl_weld_tolerance) ||
+      !number("planarity_tolerance", options.planarity_tolerance)) {
+    return bad;
   }
   return options;
 }
@@ -78,10 +113,10 @@ bool read_id(const json& record, const char* key, std::int64_t& out) {
   return true;
 }
 
-Result<ThinReport> report_2d(ThinReport report, const json& j, std::size_t top) {
-  Result<Plc2> plc = read_plc2(report.input);
+Result<ThinReport> report_2d(ThinReport report, const json& j, std::size_t top,
+                             const ReadOptions& read) {
+  Result<Plc2> plc = load_plc2(report.input, read);
   if (!plc) return plc.error();
-  if (auto e = validate(*plc)) return *e;
   const json& points = j.at("points");
   std::vector<double> estimates(plc->points.size(), INFINITY);
   for (const json& p : points) {
@@ -100,13 +135,10 @@ Result<ThinReport> report_2d(ThinReport report, const json& j, std::size_t top) 
   return report;
 }
 
-Result<ThinReport> report_3d(ThinReport report, const json& j, std::size_t top) {
-  bool merge = false;
-  const Read3Options read = recorded_read_options(j.value("options", std::string()), merge);
-  Result<Plc3> plc = read_plc3(report.input, read);
+Result<ThinReport> report_3d(ThinReport report, const json& j, std::size_t top,
+                             const ReadOptions& read) {
+  Result<Plc3> plc = load_plc3(report.input, read);
   if (!plc) return plc.error();
-  if (merge) merge_coplanar_faces(*plc);
-  if (auto e = validate(*plc)) return *e;
   const std::int64_t base = plc->first_id;
   const std::int64_t input_points = static_cast<std::int64_t>(plc->points.size());
   std::vector<ThinItem3> items;
@@ -269,9 +301,11 @@ Result<ThinReport> thin_report_from_json(const std::string& json_path, std::size
   report.json_path = json_path;
   report.input = locate_input(input->get<std::string>(), json_path);
   report.dimension = dimension->get<int>();
+  const Result<ReadOptions> read = recorded_read_options(j, json_path);
+  if (!read) return read.error();
   try {
-    if (report.dimension == 2) return report_2d(std::move(report), j, top);
-    return report_3d(std::move(report), j, top);
+    if (report.dimension == 2) return report_2d(std::move(report), j, top, *read);
+    return report_3d(std::move(report), j, top, *read);
   } catch (const json::exception&) {
     return json_error(json_path, "has a points or subsegments section that is not a list of "
                                  "records; give the NAME.lfs.json that delfs estimate wrote.");

@@ -8,6 +8,7 @@
 
 #include "delfs/version.h"
 #include "delfs/write.h"
+#include "read_record.h"
 
 namespace delfs {
 
@@ -65,6 +66,7 @@ std::string lfs_json_2d(const Plc2& plc, const Estimate2dResult& r, const RunInf
   j["partial"] = r.status != RunStatus::kComplete;
   if (!r.stop_message.empty()) j["stop_message"] = r.stop_message;
   j["options"] = info.command_line;
+  j["read"] = read_options_record(info.read);
   j["estimate"] =
       "N(q0): distance from input point q0 to its nearest neighbour in the final Delaunay mesh";
   j["bounds"] = {{"theorem", r.algorithm == Algorithm2d::kLfs ? "Theorems 2 and 3" : "Theorem 1"},

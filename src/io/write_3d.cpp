@@ -10,6 +10,7 @@
 
 #include "delfs/version.h"
 #include "delfs/write.h"
+#include "read_record.h"
 
 namespace delfs {
 
@@ -77,6 +78,7 @@ std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInf
   if (!r.stop_message.empty()) j["stop_message"] = r.stop_message;
   if (!r.stopped_in_step.empty()) j["stopped_in_step"] = r.stopped_in_step;
   j["options"] = info.command_line;
+  j["read"] = read_options_record(info.read);
   j["estimate"] =
       "|s| for every subsegment s of the final mesh; N(q0): distance from input point q0 to "
       "its nearest neighbour in the final mesh";

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file load.h
+/// The front door (delfs::io): one call reads a PLC file, merges coplanar faces when asked,
+/// builds the 3D topology and validates, so that a PLC it returns can go straight into
+/// `estimate_2d` / `estimate_3d` (their precondition). The command line's estimate, check
+/// and report and the benchmark program all read their input through here.
+///
+///     delfs::Result<delfs::Plc3> plc = delfs::load_plc3("part.stl", {.merge_coplanar = true});
+///     if (!plc) { std::fprintf(stderr, "%s\n", delfs::format_error(plc.error()).c_str()); ... }
+///     delfs::Result<delfs::Estimate3dResult> r = delfs::estimate_3d(*plc);
+#pragma once
+
+#include <string>
+#include <variant>
+
+#include "delfs/error.h"
+#include "delfs/io.h"
+#include "delfs/plc.h"
+
+namespace delfs {
+
+/// How a PLC file is read. The same fields are recorded in NAME.lfs.json ("read") so that
+/// `delfs report` reads the input again exactly as `estimate` did.
+struct ReadOptions {
+  ReadLimits limits;
+  /// STL: vertices closer than this (absolute, model units) are welded into one point;
+  /// 0 welds only exactly equal coordinates (`--weld-tolerance`).
+  double stl_weld_tolerance = 0;
+  /// 3D: merge adjacent exactly coplanar faces into one face before validation
+  /// (`--merge-coplanar`; meant for OFF and STL, which triangulate their faces).
+  bool merge_coplanar = false;
+  /// Treat what the readers would only warn about as an error (`--strict`).
+  /// Recorded in NAME.lfs.json; not yet acted on by the readers of this version.
+  bool strict = false;
+  /// 3D: relative tolerance under which a face counts as planar (docs/ALGORITHMS.md §7).
+  /// Recorded in NAME.lfs.json; not yet acted on by the validation of this version.
+  double planarity_tolerance = 1e-8;
+};
+
+/// Seconds a load took, split as the JSON's "seconds" field reports them.
+struct LoadTimes {
+  double seconds_read = 0;      ///< reading the file (and, 3D, merging coplanar faces)
+  double seconds_validate = 0;  ///< validation
+};
+
+/// Reads a 2D PLC (Triangle .poly or .node, by extension) and validates it.
+/// Errors: every reader error (file, line, ids) and every validation error (validate.h).
+Result<Plc2> load_plc2(const std::string& path, const ReadOptions& options = {},
+                       LoadTimes* times = nullptr);
+
+/// Reads a 3D PLC (TetGen .poly/.smesh, OFF, STL, by extension), merges coplanar faces when
+/// `options.merge_coplanar`, builds its topology and validates it.
+Result<Plc3> load_plc3(const std::string& path, const ReadOptions& options = {},
+                       LoadTimes* times = nullptr);
+
+/// A PLC of either dimension.
+using AnyPlc = std::variant<Plc2, Plc3>;
+
+/// detect_dimension (io.h), then load_plc2 or load_plc3.
+Result<AnyPlc> load_plc(const std::string& path, const ReadOptions& options = {},
+                        LoadTimes* times = nullptr);
+
+}  // namespace delfs

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The front door (load.h): read, merge coplanar faces, validate. The readers build the 3D
+// topology themselves, and merge_coplanar_faces rebuilds it, so a PLC returned here meets
+// validate()'s and estimate_3d()'s precondition.
+#include "delfs/load.h"
+
+#include <chrono>
+
+#include "delfs/validate.h"
+
+namespace delfs {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+Read3Options reader_options_3d(const ReadOptions& options) {
+  Read3Options read;
+  read.limits = options.limits;
+  read.stl_weld_tolerance = options.stl_weld_tolerance;
+  return read;
+}
+
+}  // namespace
+
+Result<Plc2> load_plc2(const std::string& path, const ReadOptions& options, LoadTimes* times) {
+  auto t = Clock::now();
+  Result<Plc2> plc = read_plc2(path, options.limits);
+  if (!plc) return plc;
+  if (times) times->seconds_read = seconds_since(t);
+  t = Clock::now();
+  if (auto e = validate(*plc)) return *e;
+  if (times) times->seconds_validate = seconds_since(t);
+  return plc;
+}
+
+Result<Plc3> load_plc3(const std::string& path, const ReadOptions& options, LoadTimes* times) {
+  auto t = Clock::now();
+  Result<Plc3> plc = read_plc3(path, reader_options_3d(options));
+  if (!plc) return plc;
+  if (options.merge_coplanar) merge_coplanar_faces(*plc);
+  if (times) times->seconds_read = seconds_since(t);
+  t = Clock::now();
+  if (auto e = validate(*plc)) return *e;
+  if (times) times->seconds_validate = seconds_since(t);
+  return plc;
+}
+
+Result<AnyPlc> load_plc(const std::string& path, const ReadOptions& options, LoadTimes* times) {
+  Result<InputDimension> dim = detect_dimension(path);
+  if (!dim) return dim.error();
+  if (*dim == InputDimension::k3) {
+    Result<Plc3> plc = load_plc3(path, options, times);
+    if (!plc) return plc.error();
+    return AnyPlc(std::move(*plc));
+  }
+  Result<Plc2> plc = load_plc2(path, options, times);
+  if (!plc) return plc.error();
+  return AnyPlc(std::move(*plc));
+}
+
+}  // namespace delfs
