@@ -16,10 +16,12 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 # CGAL is header-only here; it wants Boost, GMP and MPFR, all from Debian.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
-find_package(CGAL 5.5 REQUIRED)
+set(DELFS_CGAL_VERSION_REQUIRED 5.5)
+find_package(CGAL ${DELFS_CGAL_VERSION_REQUIRED} REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+include(GNUInstallDirs)
 
 add_compile_options(-Wall -Wextra)
 
@@ -54,8 +56,16 @@ add_library(delfs_core STATIC
   src/refine3d/estimate_3d.cpp
   src/core/sizing.cpp
 )
-target_include_directories(delfs_core PUBLIC include PRIVATE src)
-target_link_libraries(delfs_core PUBLIC CGAL::CGAL)
+# The public headers include no CGAL: it is a private dependency (installed consumers still
+# link its libraries, see cmake/delfsConfig.cmake.in).
+target_include_directories(delfs_core PUBLIC
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>"
+  PRIVATE src)
+target_link_libraries(delfs_core PRIVATE CGAL::CGAL)
+# The public headers are C++20 (ids.h: operator<=>): so are the programs that use them.
+target_compile_features(delfs_core PUBLIC cxx_std_20)
+set_target_properties(delfs_core PROPERTIES EXPORT_NAME core)
 add_library(delfs::core ALIAS delfs_core)
 
 # --- delfs::io: readers and writers ---
@@ -77,10 +87,15 @@ add_library(delfs_io STATIC
   src/io/load.cpp
   src/io/outputs.cpp
 )
-# The generated delfs/version.h. The core does not use it, which keeps the core's compile
-# lines, and so the compiler cache, as they were.
-target_include_directories(delfs_io PUBLIC include "${PROJECT_BINARY_DIR}/include" PRIVATE src)
-target_link_libraries(delfs_io PUBLIC delfs_core PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+# The generated delfs/version.h (build tree; installed beside the other headers). The core
+# does not use it, which keeps the core's compile lines, and so the compiler cache, as they were.
+target_include_directories(delfs_io PUBLIC
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include;${PROJECT_BINARY_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>"
+  PRIVATE src)
+target_link_libraries(delfs_io PUBLIC delfs_core
+                      PRIVATE CGAL::CGAL fmt::fmt nlohmann_json::nlohmann_json)
+set_target_properties(delfs_io PROPERTIES EXPORT_NAME io)
 add_library(delfs::io ALIAS delfs_io)
 
 # --- the command-line tool ---
@@ -92,7 +107,31 @@ target_link_libraries(delfs PRIVATE delfs_io delfs_core fmt::fmt nlohmann_json::
 
 if(DELFS_BUILD_BENCH)
   add_executable(delfs-bench bench/delfs_bench.cpp)
-  target_link_libraries(delfs-bench PRIVATE delfs_io delfs_core fmt::fmt nlohmann_json::nlohmann_json)
+  target_link_libraries(delfs-bench PRIVATE delfs_io delfs_core CGAL::CGAL fmt::fmt
+                        nlohmann_json::nlohmann_json)
+endif()
+
+# --- the installable package: cmake --install build/release --prefix PREFIX ---
+# PREFIX/include/delfs/*.h, PREFIX/lib/libdelfs_{core,io}.a, PREFIX/bin/delfs and
+# PREFIX/lib/cmake/delfs/ (delfsConfig.cmake, its version file, targets delfs::core, delfs::io).
+option(DELFS_INSTALL "Generate the install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
+if(DELFS_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(DELFS_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/delfs")
+  install(DIRECTORY include/delfs "${PROJECT_BINARY_DIR}/include/delfs"
+          DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}" FILES_MATCHING PATTERN "*.h")
+  install(TARGETS delfs_core delfs_io EXPORT delfsTargets
+          ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  install(TARGETS delfs RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+  install(EXPORT delfsTargets NAMESPACE delfs:: DESTINATION "${DELFS_CMAKE_DIR}")
+  configure_package_config_file(cmake/delfsConfig.cmake.in
+    "${PROJECT_BINARY_DIR}/delfsConfig.cmake" INSTALL_DESTINATION "${DELFS_CMAKE_DIR}")
+  # 0.x: a new minor version may change the API, so only the same minor version matches.
+  write_basic_package_version_file("${PROJECT_BINARY_DIR}/delfsConfigVersion.cmake"
+    COMPATIBILITY SameMinorVersion)
+  install(FILES "${PROJECT_BINARY_DIR}/delfsConfig.cmake"
+                "${PROJECT_BINARY_DIR}/delfsConfigVersion.cmake"
+          DESTINATION "${DELFS_CMAKE_DIR}")
 endif()
 
 if(DELFS_BUILD_TESTS)
@@ -103,8 +142,8 @@ if(DELFS_BUILD_TESTS)
   function(delfs_test name)
     add_executable(${name} ${ARGN})
     target_include_directories(${name} PRIVATE src tests)
-    target_link_libraries(${name} PRIVATE delfs_io delfs_core fmt::fmt nlohmann_json::nlohmann_json
-                          GTest::gtest GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE delfs_io delfs_core CGAL::CGAL fmt::fmt
+                          nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
       DELFS_DATA_DIR="${DELFS_DATA_DIR}"
       DELFS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -129,4 +168,22 @@ if(DELFS_BUILD_TESTS)
   add_dependencies(robustness_test delfs)
   delfs_test(package_test tests/package_test.cpp)
   add_dependencies(package_test delfs)
+  # The package proven: install this build into a temporary prefix, then configure, build
+  # and run tests/consumer (find_package(delfs), a 2D and a 3D PLC estimated and checked).
+  if(DELFS_INSTALL)
+    add_test(NAME package_consumer
+             COMMAND "${CMAKE_COMMAND}"
+                     "-DDELFS_BUILD_DIR=${PROJECT_BINARY_DIR}"
+                     "-DDELFS_CONSUMER_SOURCE=${PROJECT_SOURCE_DIR}/tests/consumer"
+                     "-DDELFS_WORK_DIR=${PROJECT_BINARY_DIR}/package-test"
+                     "-DDELFS_GENERATOR=${CMAKE_GENERATOR}"
+                     "-DDELFS_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+                     "-DDELFS_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                     "-DDELFS_VERSION=${PROJECT_VERSION}"
+                     "-DCMAKE_INSTALL_INCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}"
+                     "-DCMAKE_INSTALL_LIBDIR=${CMAKE_INSTALL_LIBDIR}"
+                     "-DCMAKE_INSTALL_BINDIR=${CMAKE_INSTALL_BINDIR}"
+                     -P "${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer_test.cmake")
+    set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
+  endif()
 endif()
