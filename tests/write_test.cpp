@@ -222,7 +222,7 @@ TEST(Write3d, JsonHasTheDocumentedKeysInOrder) {
   std::vector<std::string> keys;
   for (const auto& item : in_order.items()) keys.push_back(item.key());
   const std::vector<std::string> expected = {
-      "delfs",  "input",  "dimension", "algorithm", "status", "partial", "options",
+      "delfs",  "input",  "dimension", "algorithm", "status", "partial", "options", "read",
       "estimate", "bounds", "first_id", "counts", "seconds", "step2a", "steps", "points",
       "subsegments"};
   EXPECT_EQ(keys, expected);
@@ -231,6 +231,8 @@ TEST(Write3d, JsonHasTheDocumentedKeysInOrder) {
   EXPECT_EQ(j["algorithm"], "4");
   EXPECT_EQ(j["partial"], false);
   EXPECT_EQ(j["options"], "--step2a halves");
+  EXPECT_EQ(j["read"]["merge_coplanar"], false);
+  EXPECT_EQ(j["read"]["weld_tolerance"], 0.0);
   EXPECT_EQ(j["first_id"], 1);
   EXPECT_EQ(j["step2a"], "halves");
   EXPECT_EQ(j["bounds"]["lower"], "min(fs_1(s)/16, lfs(s)/4) <= |s|");
