@@ -8,7 +8,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "delfs/version.h"
 #include "delfs/write.h"
+#include "read_record.h"
 
 namespace delfs {
 
@@ -67,7 +69,7 @@ std::string face_file_3d(const Plc3& plc, const std::vector<FaceTriangle>& trian
 std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInfo& info) {
   using nlohmann::ordered_json;
   ordered_json j;
-  j["delfs"] = "0.1.0";
+  j["delfs"] = DELFS_VERSION_STRING;
   j["input"] = info.input;
   j["dimension"] = 3;
   j["algorithm"] = "4";
@@ -76,6 +78,7 @@ std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInf
   if (!r.stop_message.empty()) j["stop_message"] = r.stop_message;
   if (!r.stopped_in_step.empty()) j["stopped_in_step"] = r.stopped_in_step;
   j["options"] = info.command_line;
+  j["read"] = read_options_record(info.read);
   j["estimate"] =
       "|s| for every subsegment s of the final mesh; N(q0): distance from input point q0 to "
       "its nearest neighbour in the final mesh";
