@@ -4,6 +4,7 @@
 // "read" record of NAME.lfs.json that `delfs report` reads (with old files, which lack it,
 // still read from their saved command line).
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,7 +25,6 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kData = DELFS_DATA_DIR;
 const std::string kSource = DELFS_SOURCE_DIR;
 
 std::string slurp(const fs::path& p) {

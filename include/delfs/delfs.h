@@ -6,6 +6,7 @@
 /// front door load_plc2/load_plc3, the output files and writers (delfs::io).
 #pragma once
 
+#include "delfs/algorithm4.h"
 #include "delfs/check.h"
 #include "delfs/error.h"
 #include "delfs/estimate_2d.h"
@@ -17,6 +18,7 @@
 #include "delfs/oracle.h"
 #include "delfs/outputs.h"
 #include "delfs/plc.h"
+#include "delfs/refinement_2d.h"
 #include "delfs/report.h"
 #include "delfs/sizing.h"
 #include "delfs/validate.h"

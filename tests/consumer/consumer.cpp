@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A program of its own using an installed delfs through find_package (README, "Using delfs
-// from C++"). It builds a 2D and a 3D PLC in code, estimates lfs on them (Algorithms 3
-// and 4), checks the theorem bounds against the brute-force oracle with delfs's own check,
+// from C++"). It builds a 2D and a 3D PLC in code, estimates lfs on them (Algorithm 3, and
+// Algorithm 4 driven one step at a time), checks the theorem bounds against the brute-force oracle with delfs's own check,
 // and reads a PLC back through the front door (load.h). Exit 0 when everything holds,
 // 1 with a message otherwise.
 #include <delfs/delfs.h>
@@ -77,9 +77,29 @@ void run_3d(const std::filesystem::path& dir) {
   const std::optional<delfs::Error> invalid = delfs::validate(plc);
   expect(!invalid, "the 3D PLC is valid");
   if (invalid) return;
-  const delfs::Result<delfs::Estimate3dResult> r = delfs::estimate_3d(plc);  // Algorithm 4
+  // Algorithm 4 one step at a time: Step 0, 1a, 1b, 2a, 2b, looking at the mesh after each.
+  delfs::Result<delfs::Algorithm4> run = delfs::Algorithm4::start(plc);
+  expect(run.ok(), "Algorithm 4 starts");
+  if (!run) return;
+  std::string steps;
+  std::size_t last = 0;
+  bool growing = true;
+  while (run->run_next_step()) {
+    const delfs::Estimate3dResult now = run->snapshot();
+    std::printf("  after Step %s: %zu vertices, %zu subsegments\n", run->current_step(),
+                now.vertices.size(), now.subsegments.size());
+    steps += std::string(steps.empty() ? "" : " ") + run->current_step();
+    growing = growing && now.vertices.size() >= last;
+    last = now.vertices.size();
+  }
+  expect(steps == "0 1a 1b 2a 2b" && growing, "the steps run in order, each only inserting (" + steps + ")");
+  const delfs::Estimate3dResult stepped = run->finish();
+  const delfs::Result<delfs::Estimate3dResult> r = delfs::estimate_3d(plc);  // all at once
   expect(r.ok() && r->status == delfs::RunStatus::kComplete, "Algorithm 4 completes");
   if (!r) return;
+  expect(stepped.vertices.size() == r->vertices.size() &&
+             stepped.nearest_distance == r->nearest_distance,
+         "step by step gives estimate_3d's result (" + std::to_string(r->vertices.size()) + " vertices)");
   std::vector<delfs::Point3> vertices;
   for (const delfs::MeshVertex3& v : r->vertices) vertices.push_back(v.p);
   std::vector<delfs::CheckedSubsegment3> subsegments;
