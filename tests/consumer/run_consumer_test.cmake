@@ -68,6 +68,14 @@ set(configure "${CMAKE_COMMAND}" -S "${DELFS_CONSUMER_SOURCE}" -B "${build}"
 if(DELFS_CXX_COMPILER)
   list(APPEND configure "-DCMAKE_CXX_COMPILER=${DELFS_CXX_COMPILER}")
 endif()
+# The consumer is compiled and linked as this build was (the sanitize preset's
+# -fsanitize flags: instrumented static libraries need the sanitizer runtime).
+if(DELFS_CXX_FLAGS)
+  list(APPEND configure "-DCMAKE_CXX_FLAGS=${DELFS_CXX_FLAGS}")
+endif()
+if(DELFS_EXE_LINKER_FLAGS)
+  list(APPEND configure "-DCMAKE_EXE_LINKER_FLAGS=${DELFS_EXE_LINKER_FLAGS}")
+endif()
 if(DELFS_CXX_COMPILER_LAUNCHER)
   list(APPEND configure "-DCMAKE_CXX_COMPILER_LAUNCHER=${DELFS_CXX_COMPILER_LAUNCHER}")
 endif()
