@@ -121,3 +121,66 @@ if(DELFS_BUILD_TESTS)
   delfs_test(robustness_test tests/robustness_test.cpp)
   add_dependencies(robustness_test delfs)
 endif()
+
+# --- Python bindings (python/, tests/python/; README "Using delfs from Python") ---
+# For Debian's /usr/bin/python3 with Debian's pybind11. ON by default when both are found;
+# the sanitize preset turns it OFF (an ASan-instrumented extension cannot load into an
+# uninstrumented interpreter).
+set(DELFS_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH "Python the bindings are built for")
+set(Python_EXECUTABLE "${DELFS_PYTHON_EXECUTABLE}")
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(Python_FOUND AND pybind11_FOUND)
+  set(delfs_python_default ON)
+else()
+  set(delfs_python_default OFF)
+endif()
+option(DELFS_BUILD_PYTHON "Build the Python module delfs (pybind11)" ${delfs_python_default})
+
+if(DELFS_BUILD_PYTHON)
+  if(NOT (Python_FOUND AND pybind11_FOUND))
+    message(FATAL_ERROR "DELFS_BUILD_PYTHON needs ${DELFS_PYTHON_EXECUTABLE} and pybind11 "
+                        "(scripts/install-deps.sh installs pybind11-dev and python3-pybind11).")
+  endif()
+  # The extension is a shared object, so the static libraries it links must be PIC.
+  set_target_properties(delfs_core delfs_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # NO_EXTRAS: no link-time optimisation (the libraries are not built for it) and no strip.
+  pybind11_add_module(delfs_python MODULE NO_EXTRAS python/delfs_module.cpp)
+  set_target_properties(delfs_python PROPERTIES
+    OUTPUT_NAME delfs
+    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/python")
+  target_include_directories(delfs_python PRIVATE src)
+  target_link_libraries(delfs_python PRIVATE delfs_io delfs_core fmt::fmt)
+  # Debian's interpreter looks in PREFIX/lib/python3.X/dist-packages (/usr/local by default).
+  set(DELFS_PYTHON_INSTALL_DIR
+      "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+      CACHE STRING "Where cmake --install puts the module, relative to the prefix")
+  install(TARGETS delfs_python LIBRARY DESTINATION "${DELFS_PYTHON_INSTALL_DIR}")
+
+  if(DELFS_BUILD_TESTS)
+    # pytest files under tests/python, one CTest test each (ctest -j2 runs them side by
+    # side); pytest's exit code is the test's result.
+    set(delfs_pytest_env
+        "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+        "DELFS_BINARY=$<TARGET_FILE:delfs>"
+        "DELFS_DATA_DIR=${DELFS_DATA_DIR}"
+        "DELFS_NODE_DIR=${CMAKE_BINARY_DIR}/node"
+        "MPLBACKEND=Agg"
+        "PYTHONDONTWRITEBYTECODE=1")
+    foreach(file plc estimate examples triangle)
+      add_test(NAME python.${file}
+               COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                       "${CMAKE_SOURCE_DIR}/tests/python/test_${file}.py"
+               WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+      set_tests_properties(python.${file} PROPERTIES ENVIRONMENT "${delfs_pytest_env}" TIMEOUT 600)
+    endforeach()
+    # Triangle (npm triangle-wasm, pinned) into the build tree before its test.
+    add_test(NAME python.install_triangle_wasm
+             COMMAND "${CMAKE_SOURCE_DIR}/scripts/install-triangle-wasm.sh" "${CMAKE_BINARY_DIR}/node")
+    set_tests_properties(python.install_triangle_wasm PROPERTIES FIXTURES_SETUP triangle_wasm TIMEOUT 300)
+    set_tests_properties(python.triangle PROPERTIES FIXTURES_REQUIRED triangle_wasm)
+  endif()
+endif()

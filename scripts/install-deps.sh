@@ -6,7 +6,13 @@
 set -euo pipefail
 pkgs=(build-essential cmake ninja-build libcgal-dev libgmp-dev libmpfr-dev libboost-dev
       libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev python3
-      tetgen gmsh python3-meshio)
+      tetgen gmsh python3-meshio
+      pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib nodejs)
+# The Python module (pybind11, numpy) and its tests (pytest, matplotlib for the example);
+# nodejs and npm run Triangle compiled to WebAssembly (scripts/install-triangle-wasm.sh).
+# npm only when no npm is there: some nodejs builds (NodeSource's) bundle their own, and
+# Debian's npm package conflicts with them.
+if ! command -v npm >/dev/null; then pkgs+=(npm); fi
 # --fuzz adds clang and its runtime (libFuzzer, sanitizers) for `make fuzz`.
 if [ "${1:-}" = "--fuzz" ]; then pkgs+=(clang libclang-rt-14-dev); fi
 # --bench adds perf, for the profile section of BENCHMARKS.md (`make bench`).
