@@ -315,18 +315,19 @@ def test_an_exception_in_progress_is_raised_after_the_run():
 
 
 def test_the_gil_is_released_during_estimate():
-    # A second Python thread writes dots into a buffer while the estimate reports progress
+    # A second Python thread writes bars ("|") into a buffer while the estimate reports progress
     # into the same buffer through print, which is C code: a progress call runs no Python
     # bytecode, so it gives no other thread a chance to run. Had the estimate kept the GIL
-    # between its progress calls, no dot could come between the first progress line and
-    # the last; with the GIL released, the other thread writes dots all along.
+    # between its progress calls, no bar could come between the first progress line and
+    # the last; with the GIL released, the other thread writes bars all along. (Checked
+    # by building the module without its gil_scoped_release: this test then fails.)
     plc = fine_plc()
     buf = io.StringIO()
     done = threading.Event()
 
     def dots():
         while not done.is_set():
-            buf.write(".")
+            buf.write("|")
 
     helper = threading.Thread(target=dots)
     helper.start()
@@ -339,7 +340,7 @@ def test_the_gil_is_released_during_estimate():
     lines = list(re.finditer(r"[a-z0-9]+ \d+ \d+ \S+\n", buf.getvalue()))
     assert len(lines) >= 3, "the run was too short to see progress"
     between = buf.getvalue()[lines[0].end():lines[-1].start()]
-    assert between.count(".") > 0, "no other thread ran during the estimate: the GIL was held"
+    assert between.count("|") > 0, "no other thread ran during the estimate: the GIL was held"
 
 
 @pytest.mark.needs_data
