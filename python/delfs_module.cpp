@@ -203,7 +203,7 @@ bool is_index(const py::handle& h) { return PyIndex_Check(h.ptr()) != 0; }
 PyPlc3 make_plc3(const Float2d& points, const py::object& faces, const std::optional<Int2d>& segments) {
   expect_columns(points, 3, "points");
   auto plc = std::make_shared<Plc3>();
-  auto p = points.unchecked<3 - 1>();
+  auto p = points.unchecked<2>();
   for (py::ssize_t i = 0; i < p.shape(0); ++i) plc->points.push_back({p(i, 0), p(i, 1), p(i, 2)});
   if (segments) {
     expect_columns(*segments, 2, "segments");
@@ -744,13 +744,14 @@ py::dict bound_dict(const BoundCheck& b) {
   return d;
 }
 
+bool same_point(const Point2& p, const Point2& q) { return p.x == q.x && p.y == q.y; }
+bool same_point(const Point3& p, const Point3& q) { return p.x == q.x && p.y == q.y && p.z == q.z; }
+
 /// The PLC a result was computed from must be the one passed (same points, same order).
 template <class Plc>
 void expect_same_plc(const Plc& given, const Plc& used) {
   bool same = given.points.size() == used.points.size() && given.segments.size() == used.segments.size();
-  for (std::size_t i = 0; same && i < given.points.size(); ++i) {
-    same = given.points[i].x == used.points[i].x && given.points[i].y == used.points[i].y;
-  }
+  for (std::size_t i = 0; same && i < given.points.size(); ++i) same = same_point(given.points[i], used.points[i]);
   if (!same) throw py::value_error("the result was not computed from this PLC");
 }
 

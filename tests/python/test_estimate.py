@@ -285,6 +285,9 @@ def test_bad_options_are_usage_errors(comb):
         delfs.estimate(plc, progress=3)
     with pytest.raises(TypeError):
         delfs.estimate(42)
+    other = delfs.Plc2([[0, 0], [1, 0]])
+    with pytest.raises(ValueError, match="not computed from this PLC"):
+        delfs.check(other, delfs.estimate(plc))
 
 
 def fine_plc():
