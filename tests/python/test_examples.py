@@ -38,3 +38,20 @@ def test_the_3d_tetgen_example_meshes_the_sizing_files(tmp_path):
     assert "tetgen -pqm:" in out
     ratio = float(out.rsplit("(ratio ", 1)[1].split(")")[0])
     assert ratio >= 5  # a graded mesh: the largest tetrahedra are much larger than the smallest
+
+
+def test_the_readme_session_gives_the_output_it_shows(tmp_path, monkeypatch):
+    # README, "Using delfs from Python": the session runs at the repository root; here in a
+    # scratch folder holding a link to examples/, so that its out/py stays out of the tree.
+    import doctest
+
+    text = (SOURCE_DIR / "README.md").read_text()
+    start = text.index("```pycon\n$ PYTHONPATH=build/release/python /usr/bin/python3\n")
+    block = text[start:text.index("```", start + 3)].split("\n", 2)[2]
+    (tmp_path / "examples").symlink_to(SOURCE_DIR / "examples")
+    monkeypatch.chdir(tmp_path)
+    test = doctest.DocTestParser().get_doctest(block, {}, "README session", "README.md", 0)
+    runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
+    runner.run(test)
+    assert runner.summarize(verbose=False).attempted >= 10
+    assert runner.failures == 0
