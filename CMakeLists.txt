@@ -245,21 +245,31 @@ if(DELFS_BUILD_PYTHON)
     set(delfs_pytest_env
         "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
         "DELFS_BINARY=$<TARGET_FILE:delfs>"
-        "DELFS_DATA_DIR=${DELFS_DATA_DIR}"
         "DELFS_NODE_DIR=${CMAKE_BINARY_DIR}/node"
         "MPLBACKEND=Agg"
         "PYTHONDONTWRITEBYTECODE=1")
+    # The tests marked needs_data (they read the real input files, DELFS_DATA_DIR as for
+    # the C++ tests) are a CTest test of their own per file, with the label needs-data.
     foreach(file plc estimate examples triangle)
       add_test(NAME python.${file}
                COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
-                       "${CMAKE_SOURCE_DIR}/tests/python/test_${file}.py"
+                       -m "not needs_data" "${CMAKE_SOURCE_DIR}/tests/python/test_${file}.py"
                WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
       set_tests_properties(python.${file} PROPERTIES ENVIRONMENT "${delfs_pytest_env}" TIMEOUT 600)
+    endforeach()
+    foreach(file plc estimate triangle)
+      add_test(NAME python.${file}.real_files
+               COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                       -m needs_data "${CMAKE_SOURCE_DIR}/tests/python/test_${file}.py"
+               WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+      set_tests_properties(python.${file}.real_files PROPERTIES
+                           ENVIRONMENT "${delfs_pytest_env}" TIMEOUT 600 LABELS needs-data)
     endforeach()
     # Triangle (npm triangle-wasm, pinned) into the build tree before its test.
     add_test(NAME python.install_triangle_wasm
              COMMAND "${CMAKE_SOURCE_DIR}/scripts/install-triangle-wasm.sh" "${CMAKE_BINARY_DIR}/node")
     set_tests_properties(python.install_triangle_wasm PROPERTIES FIXTURES_SETUP triangle_wasm TIMEOUT 300)
-    set_tests_properties(python.triangle PROPERTIES FIXTURES_REQUIRED triangle_wasm)
+    set_tests_properties(python.triangle python.triangle.real_files PROPERTIES
+                         FIXTURES_REQUIRED triangle_wasm)
   endif()
 endif()

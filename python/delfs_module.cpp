@@ -28,6 +28,8 @@
 #include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
 #include "delfs/io.h"
+#include "delfs/load.h"
+#include "delfs/outputs.h"
 #include "delfs/report.h"
 #include "delfs/sizing.h"
 #include "delfs/validate.h"
@@ -252,28 +254,23 @@ py::list faces_list(const Plc3& plc) {
   return faces;
 }
 
-struct ReadOptions {
+struct PyReadOptions {
   bool merge_coplanar = false;
   double weld_tolerance = 0;
   std::size_t max_records = ReadLimits{}.max_records;
 };
 
-/// Read and validate, as `delfs estimate` does before refining.
-py::object read_plc(const std::string& path, const ReadOptions& o) {
-  const InputDimension dim = take(detect_dimension(path));
-  if (dim == InputDimension::k2) {
-    ReadLimits limits;
-    limits.max_records = o.max_records;
-    auto plc = std::make_shared<Plc2>(take(read_plc2(path, limits)));
-    if (auto e = validate(*plc)) raise_input_error(*e);
-    return py::cast(PyPlc2{plc, {}});
-  }
-  Read3Options read;
+/// Read and validate through the library's front door (load.h), as `delfs estimate` does.
+py::object read_plc(const std::string& path, const PyReadOptions& o) {
+  ReadOptions read;
   read.limits.max_records = o.max_records;
   read.stl_weld_tolerance = o.weld_tolerance;
-  auto plc = std::make_shared<Plc3>(take(read_plc3(path, read)));
-  if (o.merge_coplanar) merge_coplanar_faces(*plc);
-  if (auto e = validate(*plc)) raise_input_error(*e);
+  read.merge_coplanar = o.merge_coplanar;
+  AnyPlc any = take(load_plc(path, read));
+  if (Plc2* plc2 = std::get_if<Plc2>(&any)) {
+    return py::cast(PyPlc2{std::make_shared<Plc2>(std::move(*plc2)), {}});
+  }
+  auto plc = std::make_shared<Plc3>(std::move(std::get<Plc3>(any)));
   return py::cast(PyPlc3{plc, {}, o.merge_coplanar, o.weld_tolerance});
 }
 
@@ -456,67 +453,21 @@ std::string command_line_of(const PyResult& r, const std::string& input, const s
   return c;
 }
 
-struct OutputFile {
-  std::string suffix, content;
-};
-
-/// The files `delfs estimate` writes for the same options, in the same order
-/// (apps/delfs/main.cpp, run_estimate_2d / run_estimate_3d): this is the one place the
-/// module decides which files a run writes.
+/// The files `delfs estimate` writes for the same options, in the same order: the
+/// library's own list (outputs.h), so the module and the command line cannot drift apart.
 std::vector<OutputFile> output_files(const PyResult& r, const RunInfo& info, bool svg, bool vtu,
                                      bool tets, const std::string& sizing, bool snapshots,
                                      std::size_t picture_faces) {
-  std::vector<OutputFile> outs;
-  const std::vector<double>& h = r.sizing;
-  const double g = r.options.gradation;
-  if (r.dimension == 2) {
-    const Plc2& plc = *r.plc2;
-    const Estimate2dResult& e = *r.r2;
-    outs = {{".1.node", node_file_2d(plc, e)}, {".1.ele", ele_file_2d(plc, e)},
-            {".1.edge", edge_file_2d(plc, e)}};
-    if (svg) outs.push_back({".svg", svg_2d(plc, e)});
-    if (vtu) outs.push_back({".vtu", vtu_2d(plc, e, h)});
-    if (sizing == "gmsh") {
-      outs.push_back({".pos", gmsh_pos_2d(e, h)});
-      outs.push_back({".geo", gmsh_geo_2d(plc, e, h, g)});
-    } else if (sizing == "tetgen") {
-      outs.push_back({".1.poly", triangle_poly_2d(plc, e)});
-      outs.push_back({".1.mtr", tetgen_mtr_2d(e, h)});
-      outs.push_back({".1.area", triangle_area_2d(plc, e, h)});
-    }
-    outs.push_back({".lfs.json", lfs_json_2d(plc, e, info)});
-    return outs;
-  }
-  const Plc3& plc = *r.plc3;
-  const Estimate3dResult& e = *r.r3;
-  const bool pictures = svg && plc.faces.size() <= picture_faces;
-  outs = {{".1.node", node_file_3d(plc, e)}, {".1.edge", edge_file_3d(plc, e.subsegments)},
-          {".1.face", face_file_3d(plc, e.face_triangles)}};
-  if (svg) outs.push_back({".overview.svg", svg_overview_3d(plc, e)});
-  if (vtu) outs.push_back({".vtu", vtu_3d(plc, e, h, tets)});
-  if (sizing == "tetgen") {
-    outs.push_back({".1.smesh", tetgen_smesh_3d(plc, e)});
-    outs.push_back({".1.mtr", tetgen_mtr_3d(plc, e, h, g)});
-  } else if (sizing == "gmsh") {
-    outs.push_back({".pos", gmsh_pos_3d(e, h)});
-    outs.push_back({".geo", gmsh_geo_3d(plc, e, h, g)});
-  }
-  for (const StepSnapshot& step : e.steps) {
-    if (snapshots) {
-      outs.push_back({".step-" + step.step + ".node", node_file_3d(plc, e, step.vertices)});
-      outs.push_back({".step-" + step.step + ".edge", edge_file_3d(plc, step.subsegments)});
-      outs.push_back({".step-" + step.step + ".face", face_file_3d(plc, step.face_triangles)});
-    }
-    if (pictures) {
-      outs.push_back({".step-" + step.step + ".svg", svg_faces_page_3d(plc, e, step)});
-      for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
-        outs.push_back({".face-" + std::to_string(f + plc.first_id) + ".step-" + step.step + ".svg",
-                        svg_face_3d(plc, e, step, FaceId{f})});
-      }
-    }
-  }
-  outs.push_back({".lfs.json", lfs_json_3d(plc, e, info)});
-  return outs;
+  OutputOptions outputs;
+  outputs.svg = svg;
+  outputs.vtu = vtu;
+  outputs.tets = tets;
+  outputs.snapshots = snapshots;
+  outputs.sizing = sizing;
+  outputs.gradation = r.options.gradation;
+  outputs.picture_faces = picture_faces;
+  if (r.dimension == 2) return run_outputs_2d(*r.plc2, *r.r2, outputs, info);
+  return run_outputs_3d(*r.plc3, *r.r3, outputs, info);
 }
 
 py::list write_result(const PyResult& r, const fs::path& folder_path, const std::optional<std::string>& name,
@@ -544,19 +495,10 @@ py::list write_result(const PyResult& r, const fs::path& folder_path, const std:
   std::string problem;
   {
     py::gil_scoped_release nogil;
-    const std::vector<OutputFile> outs = output_files(r, info, svg, vtu, tets, sizing, snapshots, picture_faces);
-    std::error_code ec;
-    fs::create_directories(base.parent_path(), ec);
-    if (ec) {
-      problem = "cannot create output folder " + base.parent_path().string() + ": " + ec.message() + ".";
-    } else {
-      for (const OutputFile& o : outs) {
-        const std::string path = base.string() + o.suffix;
-        problem = write_text_file(path, o.content);
-        if (!problem.empty()) break;
-        written.push_back(path);
-      }
-    }
+    const WrittenFiles w = write_output_files(
+        base.string(), output_files(r, info, svg, vtu, tets, sizing, snapshots, picture_faces));
+    written = w.paths;
+    problem = w.error;
   }
   if (!problem.empty()) {
     PyErr_SetString(PyExc_OSError, problem.c_str());

@@ -14,7 +14,7 @@ import subprocess
 import pytest
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[2]
-DATA_DIR = pathlib.Path(os.environ.get("DELFS_DATA_DIR", SOURCE_DIR.parent / "shared" / "data"))
+DATA_DIR = pathlib.Path(os.environ.get("DELFS_DATA_DIR") or SOURCE_DIR.parent / "shared" / "data")
 BINARY = pathlib.Path(os.environ.get("DELFS_BINARY", SOURCE_DIR / "build" / "release" / "delfs"))
 NODE_DIR = pathlib.Path(os.environ.get("DELFS_NODE_DIR", SOURCE_DIR / "build" / "release" / "node"))
 
@@ -26,6 +26,9 @@ def pytest_configure(config):
 def pytest_collection_modifyitems(config, items):
     if DATA_DIR.is_dir():
         return
+    if os.environ.get("CI") == "true" and any("needs_data" in item.keywords for item in items):
+        raise pytest.UsageError(f"the real input files are not in {DATA_DIR} "
+                                "(CI=true: they must be; set DELFS_DATA_DIR)")
     skip = pytest.mark.skip(reason=f"{DATA_DIR} (DELFS_DATA_DIR) is absent")
     for item in items:
         if "needs_data" in item.keywords:
