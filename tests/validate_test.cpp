@@ -361,9 +361,12 @@ TEST(Validate3d, FaceNotPlanarByOneUlp) {
   // The fourth corner is off the plane by the smallest step a double can take.
   const double z = std::nextafter(0.0, 1.0);
   const Plc3 plc = make_plc3({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, z}}, {{{0, 1, 2, 3}}});
-  const auto error = validate(plc);
+  // Exact validation (tolerance 0) sees it; the default tolerance (1e-8) accepts it
+  // (tests/planar_test.cpp).
+  const auto error = validate(plc, ValidateOptions{0});
   ASSERT_TRUE(error.has_value());
   EXPECT_EQ(error->kind, PlcError::kFaceNotPlanar);
+  EXPECT_FALSE(validate(plc).has_value());
 }
 
 TEST(Validate3d, FaceZeroArea) {
@@ -573,13 +576,18 @@ TEST(Validate3dValid, FacesSharingOnlyACorner) {
 
 TEST(Validate3dValid, NearDegenerateInputIsDecidedExactly) {
   // Points 1e-9 apart; a free point 1e-12 above the face; a free segment whose end is
-  // 1e-12 beside an edge of the face; a point 1e-12 off a segment.
+  // 1e-12 beside an edge of the face; a point 1e-12 off a segment. Exact validation
+  // (planarity tolerance 0): with the default tolerance the free points 1e-12 above the
+  // face are in its band, so in the face (tests/planar_test.cpp).
   const Plc3 plc = make_plc3(with(unit_square(), {{0.5, 0.5, 1e-12}, {0.5, 0.5 + 1e-9, 1e-12},
                                                   {1 + 1e-12, 0.5, 0}, {3, 0.5, 0},
                                                   {2, 0.5 + 1e-12, 0}}),
                              {{{0, 1, 2, 3}}}, {{6, 7}});
-  const auto error = validate(plc);
+  const auto error = validate(plc, ValidateOptions{0});
   EXPECT_FALSE(error.has_value()) << error->message;
+  const auto banded = validate(plc);
+  ASSERT_TRUE(banded.has_value());
+  EXPECT_EQ(banded->kind, PlcError::kPointInFace) << banded->message;
 }
 
 TEST(Validate3dValid, SegmentsMissingByTheSmallestDoubleDoNotCross) {
@@ -779,7 +787,12 @@ TEST(ValidateRealFiles, SlightlyNonPlanarPolygonsAreRejected) {
   EXPECT_EQ(error->line, 94u);
   EXPECT_EQ(error->message,
             "face 0 (line 94) is not planar: point 35 is 1.5e-06 (relative to the face's size) "
-            "off the plane of points 0, 1, 19.");
+            "off the plane of points 0, 1, 19, and point 35 is 1.3e-06 off the face's best "
+            "plane (Newell normal through its centroid), more than the planarity tolerance "
+            "1e-08 (--planarity-tolerance T with a larger T accepts it).");
+  // Its worst face is 3.4e-6 off its plane: accepted with a tolerance above that.
+  EXPECT_TRUE(validate(*plc, ValidateOptions{2e-6}).has_value());
+  EXPECT_FALSE(validate(*plc, ValidateOptions{1e-5}).has_value());
 }
 
 }  // namespace

@@ -106,5 +106,7 @@ class FaceCdt {
 /// (far apart, large triangle) so that distances to their plane mean something. Returns
 /// false when all the face's points are collinear (or there are fewer than three).
 bool face_plane_corners(const Plc3& plc, FaceId f, std::array<PointId, 3>& corners);
+/// The same for a face given by its polygons (not necessarily in `plc.faces`).
+bool face_plane_corners(const Plc3& plc, const Face3& face, std::array<PointId, 3>& corners);
 
 }  // namespace delfs

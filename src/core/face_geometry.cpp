@@ -65,44 +65,43 @@ FaceFrame face_frame(const Plc3& plc, FaceId f) {
   frame.drop_axis = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
 
   // The Newell normal is rounded; for a needle-thin polygon its largest component could
-  // in principle belong to an axis along which the exact projection is degenerate. Guard
-  // with an exact test on three non-collinear corners: the projection along an axis is
-  // degenerate exactly when their projected orientation is zero.
+  // in principle belong to an axis along which the exact projection is degenerate (every
+  // projected corner on one line). Guard with exact 2D tests on the projected corners. (A
+  // test on one triple of corners non-collinear in 3D is not enough for a face planar only
+  // up to rounding: three corners on one edge, collinear up to rounding, are exactly
+  // non-collinear in 3D yet may project onto one line.)
   const auto& corners = polygon->corners;
-  const CPoint3 a = to_cgal(plc.points[corners[0].value]);
-  std::size_t ib = corners.size();
-  for (std::size_t i = 1; i < corners.size(); ++i) {
-    if (to_cgal(plc.points[corners[i].value]) != a) {
-      ib = i;
-      break;
-    }
-  }
-  if (ib < corners.size()) {
-    const CPoint3 b = to_cgal(plc.points[corners[ib].value]);
-    for (std::size_t i = ib + 1; i < corners.size(); ++i) {
-      const CPoint3 c = to_cgal(plc.points[corners[i].value]);
-      if (CGAL::collinear(a, b, c)) continue;
-      auto degenerate = [&](int axis) {
-        FaceFrame probe;
-        probe.drop_axis = axis;
-        return CGAL::orientation(project_cgal(probe, plc.points[corners[0].value]),
-                                 project_cgal(probe, plc.points[corners[ib].value]),
-                                 project_cgal(probe, plc.points[corners[i].value])) ==
-               CGAL::COLLINEAR;
-      };
-      if (degenerate(frame.drop_axis)) {
-        int best = -1;
-        for (int axis = 0; axis < 3; ++axis) {
-          if (axis == frame.drop_axis || degenerate(axis)) continue;
-          if (best < 0 ||
-              std::abs(coordinate(frame.normal, axis)) > std::abs(coordinate(frame.normal, best)))
-            best = axis;
-        }
-        DELFS_ASSERT(best >= 0);
-        frame.drop_axis = best;
+  auto degenerate = [&](int axis) {
+    FaceFrame probe;
+    probe.drop_axis = axis;
+    const CPoint2 a = project_cgal(probe, plc.points[corners[0].value]);
+    std::size_t ib = corners.size();
+    for (std::size_t i = 1; i < corners.size(); ++i) {
+      if (project_cgal(probe, plc.points[corners[i].value]) != a) {
+        ib = i;
+        break;
       }
-      break;
     }
+    if (ib == corners.size()) return true;
+    const CPoint2 b = project_cgal(probe, plc.points[corners[ib].value]);
+    for (std::size_t i = ib + 1; i < corners.size(); ++i) {
+      if (CGAL::orientation(a, b, project_cgal(probe, plc.points[corners[i].value])) !=
+          CGAL::COLLINEAR)
+        return false;
+    }
+    return true;
+  };
+  if (degenerate(frame.drop_axis)) {
+    int best = -1;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (axis == frame.drop_axis || degenerate(axis)) continue;
+      if (best < 0 ||
+          std::abs(coordinate(frame.normal, axis)) > std::abs(coordinate(frame.normal, best)))
+        best = axis;
+    }
+    // All three projections degenerate: the corners are collinear (zero area, which
+    // validation reports); keep the Newell choice.
+    if (best >= 0) frame.drop_axis = best;
   }
 
   // Orientation of the projected polygon, exactly: at its lexicographically smallest
@@ -231,8 +230,12 @@ void FaceCdt::sort_triangles(std::vector<std::array<PointId, 3>>& triangles) {
 }
 
 bool face_plane_corners(const Plc3& plc, FaceId f, std::array<PointId, 3>& corners) {
+  return face_plane_corners(plc, plc.faces[f.value], corners);
+}
+
+bool face_plane_corners(const Plc3& plc, const Face3& face, std::array<PointId, 3>& corners) {
   std::vector<PointId> ids;
-  for (const Polygon3& polygon : plc.faces[f.value].polygons) {
+  for (const Polygon3& polygon : face.polygons) {
     ids.insert(ids.end(), polygon.corners.begin(), polygon.corners.end());
   }
   if (ids.size() < 3) return false;
@@ -283,6 +286,91 @@ bool face_plane_corners(const Plc3& plc, FaceId f, std::array<PointId, 3>& corne
     }
   }
   return false;
+}
+
+FacePlane face_plane(const Plc3& plc, FaceId f) { return face_plane(plc, plc.faces[f.value]); }
+
+FacePlane face_plane(const Plc3& plc, const Face3& face) {
+  FacePlane out;
+  std::array<PointId, 3> corners;
+  if (face.points.empty() || !face_plane_corners(plc, face, corners)) return out;
+  out.has_plane = true;
+
+  // Centroid and size, relative to the first point (models far from the origin).
+  const Point3& first = plc.points[face.points.front().value];
+  double sx = 0, sy = 0, sz = 0;
+  double lo[3] = {first.x, first.y, first.z}, hi[3] = {first.x, first.y, first.z};
+  for (PointId id : face.points) {
+    const Point3& p = plc.points[id.value];
+    sx += p.x - first.x;
+    sy += p.y - first.y;
+    sz += p.z - first.z;
+    const double c[3] = {p.x, p.y, p.z};
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], c[i]);
+      hi[i] = std::max(hi[i], c[i]);
+    }
+  }
+  const double n = static_cast<double>(face.points.size());
+  out.origin = {first.x + sx / n, first.y + sy / n, first.z + sz / n};
+  out.size = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                       (hi[2] - lo[2]) * (hi[2] - lo[2]));
+
+  // Newell's normal of the polygon that spans the most area (the outer boundary, for a
+  // face with holes): for a planar polygon it is the plane's normal, and for a polygon
+  // off its plane by rounding it averages the corners' tilt, unlike any three corners.
+  Point3 normal;
+  double best = -1;
+  for (const Polygon3& polygon : face.polygons) {
+    if (polygon.corners.size() < 3) continue;
+    const Point3 v = newell_normal(plc, polygon);
+    const double squared = v.x * v.x + v.y * v.y + v.z * v.z;
+    if (squared > best) {
+      best = squared;
+      normal = v;
+    }
+  }
+  if (!(best > 0)) {
+    // A polygon whose Newell vector cancels (only in invalid faces): three corners.
+    const Point3& a = plc.points[corners[0].value];
+    const Point3& b = plc.points[corners[1].value];
+    const Point3& c = plc.points[corners[2].value];
+    const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+    const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+    normal = {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+    best = normal.x * normal.x + normal.y * normal.y + normal.z * normal.z;
+  }
+  const double norm = std::sqrt(best);
+  out.normal = {normal.x / norm, normal.y / norm, normal.z / norm};
+
+  // Exactly coplanar? (Exact predicate; the three corners themselves are skipped, so a
+  // triangle costs nothing: an exact zero is the slow case of a filtered predicate.)
+  const CPoint3 ca = to_cgal(plc.points[corners[0].value]);
+  const CPoint3 cb = to_cgal(plc.points[corners[1].value]);
+  const CPoint3 cc = to_cgal(plc.points[corners[2].value]);
+  for (PointId id : face.points) {
+    if (id == corners[0] || id == corners[1] || id == corners[2]) continue;
+    if (CGAL::orientation(ca, cb, cc, to_cgal(plc.points[id.value])) != CGAL::COPLANAR) {
+      out.exact = false;
+      break;
+    }
+  }
+  if (out.exact) return out;
+  double worst = -1;
+  for (PointId id : face.points) {
+    const double d = plane_distance(out, plc.points[id.value]);
+    if (d > worst) {
+      worst = d;
+      out.worst = id;
+    }
+  }
+  out.deviation = out.size > 0 ? worst / out.size : 0;
+  return out;
+}
+
+double plane_distance(const FacePlane& plane, const Point3& q) {
+  return std::abs(plane.normal.x * (q.x - plane.origin.x) + plane.normal.y * (q.y - plane.origin.y) +
+                  plane.normal.z * (q.z - plane.origin.z));
 }
 
 std::vector<std::array<PointId, 3>> triangulate_face(const Plc3& plc, FaceId f) {

@@ -3,9 +3,13 @@
 // arrives cut into triangles whose edges would otherwise be input segments and shrink
 // the local feature size for no reason of the model's own).
 //
-// Two faces are merged across a shared segment when they lie exactly in one plane and on
+// Two faces are merged across a shared segment when they lie in one plane and on
 // opposite sides of that segment (on the same side they overlap, which validation must
-// still see). The merged face is described the way TetGen describes a facet: its
+// still see). "In one plane" is the planar model of validation (docs/ALGORITHMS.md §7):
+// exactly, with planarity tolerance 0; otherwise each face's points within tolerance x
+// size of the other's plane (`face_plane`), and a group is merged only when the merged
+// face is itself within the tolerance of its plane, so that a chain of faces each nearly
+// coplanar with the next cannot bend into a merged face that validation would refuse. The merged face is described the way TetGen describes a facet: its
 // boundary loops, the segments inside it that other features still need (as 2-corner
 // polygons), the points inside it that no longer lie on any of its segments (as 1-corner
 // polygons: point ids never change), and a hole point in each bounded region of the
@@ -91,10 +95,11 @@ int side_of_edge(const Plc3& plc, const FaceFrame& frame, const std::vector<Poin
 struct Candidate {
   bool ok = false;
   std::array<PointId, 3> plane{};
+  FacePlane model;  ///< with a positive tolerance only
   FaceFrame frame;
 };
 
-Candidate make_candidate(const Plc3& plc, FaceId f) {
+Candidate make_candidate(const Plc3& plc, FaceId f, double tolerance) {
   Candidate out;
   const Face3& face = plc.faces[f.value];
   if (face.polygons.size() != 1 || !face.holes.empty()) return out;
@@ -112,12 +117,25 @@ Candidate make_candidate(const Plc3& plc, FaceId f) {
   const CPoint3 a = to_cgal(plc.points[out.plane[0].value]);
   const CPoint3 b = to_cgal(plc.points[out.plane[1].value]);
   const CPoint3 c = to_cgal(plc.points[out.plane[2].value]);
-  for (PointId p : corners) {
-    if (CGAL::orientation(a, b, c, to_cgal(plc.points[p.value])) != CGAL::COPLANAR) return out;
+  if (tolerance > 0) {
+    out.model = face_plane(plc, f);
+    if (!out.model.exact && !(out.model.deviation <= tolerance)) return out;
+  } else {
+    for (PointId p : corners) {
+      if (CGAL::orientation(a, b, c, to_cgal(plc.points[p.value])) != CGAL::COPLANAR) return out;
+    }
   }
   out.frame = face_frame(plc, f);
   out.ok = polygon_turn(plc, out.frame, corners) != CGAL::COLLINEAR;
   return out;
+}
+
+// With a positive tolerance: every corner within `band` of f's plane.
+bool near_plane_of(const Plc3& plc, const Candidate& f, const std::vector<PointId>& corners,
+                   double band) {
+  return std::all_of(corners.begin(), corners.end(), [&](PointId p) {
+    return plane_distance(f.model, plc.points[p.value]) <= band;
+  });
 }
 
 bool coplanar_with(const Plc3& plc, const Candidate& f, const std::vector<PointId>& corners) {
@@ -350,13 +368,29 @@ GroupResult merge_group(const Plc3& plc, const std::vector<std::uint32_t>& membe
   return out;
 }
 
+// Would validation, with this tolerance, find the merged face planar?
+bool within_tolerance(const Plc3& plc, const Face3& merged, double tolerance) {
+  Face3 face;
+  face.polygons = merged.polygons;
+  for (const Polygon3& polygon : face.polygons) {
+    face.points.insert(face.points.end(), polygon.corners.begin(), polygon.corners.end());
+  }
+  std::sort(face.points.begin(), face.points.end());
+  face.points.erase(std::unique(face.points.begin(), face.points.end()), face.points.end());
+  const FacePlane plane = face_plane(plc, face);
+  return plane.exact || plane.deviation <= tolerance;
+}
+
 }  // namespace
 
-void merge_coplanar_faces(Plc3& plc) {
+void merge_coplanar_faces(Plc3& plc, const ValidateOptions& options) {
+  const double tolerance = options.planarity_tolerance > 0 ? options.planarity_tolerance : 0;
   build_topology(plc);
   const auto face_count = static_cast<std::uint32_t>(plc.faces.size());
   std::vector<Candidate> candidates(face_count);
-  for (std::uint32_t f = 0; f < face_count; ++f) candidates[f] = make_candidate(plc, FaceId{f});
+  for (std::uint32_t f = 0; f < face_count; ++f) {
+    candidates[f] = make_candidate(plc, FaceId{f}, tolerance);
+  }
 
   std::vector<std::vector<std::uint32_t>> faces_of_segment(plc.segments.size());
   for (std::uint32_t f = 0; f < face_count; ++f) {
@@ -375,7 +409,12 @@ void merge_coplanar_faces(Plc3& plc) {
         if (!f.ok || !g.ok) continue;
         const auto& fc = plc.faces[users[i]].polygons[0].corners;
         const auto& gc = plc.faces[users[j]].polygons[0].corners;
-        if (!coplanar_with(plc, f, gc)) continue;
+        if (tolerance > 0) {
+          const double band = tolerance * std::max(f.model.size, g.model.size);
+          if (!near_plane_of(plc, f, gc, band) || !near_plane_of(plc, g, fc, band)) continue;
+        } else if (!coplanar_with(plc, f, gc)) {
+          continue;
+        }
         // Both sides measured in f's frame, which is exact on the common plane.
         const int fs = side_of_edge(plc, f.frame, fc, seg.a, seg.b);
         const int gs = side_of_edge(plc, f.frame, gc, seg.a, seg.b);
@@ -402,6 +441,7 @@ void merge_coplanar_faces(Plc3& plc) {
     GroupResult result = merge_group(plc, members[f], faces_of_segment, union_edge, group_of,
                                      candidates[f].frame);
     if (!result.ok) continue;
+    if (tolerance > 0 && !within_tolerance(plc, result.face, tolerance)) continue;
     for (std::uint32_t s : result.dropped_segments) drop[s] = 1;
     merged.emplace(f, std::move(result.face));
   }

@@ -6,6 +6,17 @@
 // predicates. A face is represented by the triangles of `triangulate_face`, which cover
 // exactly its region and have exactly its points as corners; that is what lets pairwise
 // tests reason about shared corners combinatorially.
+//
+// Faces planar only up to rounding (docs/ALGORITHMS.md §7; README, "Faces that are planar
+// up to rounding"): with a positive planarity tolerance, each face has a plane
+// (`face_plane`) and a band of half-width tolerance x size around it. The questions
+// "is this point in that face", "does this segment meet it", "do these two faces overlap"
+// are then asked of the planar model: a point in a face's band counts as lying in its
+// plane, and the question is decided by exact 2D predicates on the points projected in
+// the face's frame. Features not in the band are tested in 3D with exact predicates on
+// the stored coordinates, as for exactly planar input.
+#include <CGAL/Intersections_2/Segment_2_Triangle_2.h>
+#include <CGAL/Intersections_2/Triangle_2_Triangle_2.h>
 #include <CGAL/Intersections_3/Segment_3_Triangle_3.h>
 #include <CGAL/Intersections_3/Triangle_3_Triangle_3.h>
 
@@ -55,6 +66,8 @@ CPoint3 at3(const Plc3& plc, PointId id) { return to_cgal(plc.points[id.value]);
 // What a face's checks learn, reused by the later ones.
 struct FaceData {
   std::array<PointId, 3> plane{};  ///< three non-collinear corners
+  FacePlane model;                 ///< the face's plane (only with a positive tolerance)
+  double band = 0;                 ///< tolerance x size: half-width of the plane's band
   FaceFrame frame;
   double size = 0;                 ///< diagonal of the bounding box of its points
   std::vector<SegmentId> segments; ///< sorted
@@ -70,6 +83,11 @@ double plane_distance(const Point3& a, const Point3& b, const Point3& c, const P
   return std::abs(nx * (q.x - a.x) + ny * (q.y - a.y) + nz * (q.z - a.z)) / norm;
 }
 
+CGAL::Bbox_3 inflated(const CGAL::Bbox_3& box, double by) {
+  return CGAL::Bbox_3(box.xmin() - by, box.ymin() - by, box.zmin() - by, box.xmax() + by,
+                      box.ymax() + by, box.zmax() + by);
+}
+
 double face_size(const Plc3& plc, const Face3& face) {
   CGAL::Bbox_3 box;
   for (PointId p : face.points) box += bbox_of(plc.points[p.value]);
@@ -80,7 +98,8 @@ double face_size(const Plc3& plc, const Face3& face) {
 
 class Validator3 {
  public:
-  explicit Validator3(const Plc3& plc) : plc_(plc) {}
+  Validator3(const Plc3& plc, const ValidateOptions& options)
+      : plc_(plc), tolerance_(options.planarity_tolerance > 0 ? options.planarity_tolerance : 0) {}
 
   std::optional<Error> run() {
     if (plc_.points.empty()) {
@@ -125,6 +144,26 @@ class Validator3 {
   }
   Kernel::Triangle_3 triangle3(const Triangle& t) const {
     return {at3(plc_, t.corners[0]), at3(plc_, t.corners[1]), at3(plc_, t.corners[2])};
+  }
+  Kernel::Triangle_2 triangle2(std::uint32_t f, const Triangle& t) const {
+    return {at2(f, t.corners[0]), at2(f, t.corners[1]), at2(f, t.corners[2])};
+  }
+
+  // Is point q in face f's plane, for the planar model? Exactly (on the plane of three of
+  // its corners), or, with a positive tolerance, within the face's band.
+  bool in_plane(std::uint32_t f, PointId q) const {
+    const FaceData& data = faces_[f];
+    if (tolerance_ > 0 && plane_distance(data.model, plc_.points[q.value]) <= data.band) return true;
+    return CGAL::orientation(at3(plc_, data.plane[0]), at3(plc_, data.plane[1]),
+                             at3(plc_, data.plane[2]), at3(plc_, q)) == CGAL::COPLANAR;
+  }
+  // q against triangle t, for `enters_at_corner` and the point test: exactly coplanar
+  // with t, or (positive tolerance) in the band of t's face.
+  bool in_plane_of(const Triangle& t, PointId q) const {
+    if (tolerance_ > 0) return in_plane(t.face, q);
+    const auto& c = t.corners;
+    return CGAL::orientation(at3(plc_, c[0]), at3(plc_, c[1]), at3(plc_, c[2]), at3(plc_, q)) ==
+           CGAL::COPLANAR;
   }
 
   std::optional<Error> check_finite() {
@@ -207,8 +246,10 @@ class Validator3 {
     return std::nullopt;
   }
 
-  // Exactly coplanar, tested against three non-collinear corners; the message measures
-  // the worst offender in floating point.
+  // Exactly coplanar, tested against three non-collinear corners, or (positive tolerance)
+  // every point within tolerance x size of the face's plane. The message measures the
+  // worst offender against the three corners (as with tolerance 0) and, with a positive
+  // tolerance, the deviation from the face's plane that the tolerance was compared with.
   std::optional<Error> check_planar() {
     faces_.assign(plc_.faces.size(), FaceData{});
     has_plane_.assign(plc_.faces.size(), 0);
@@ -218,6 +259,11 @@ class Validator3 {
       data.size = face_size(plc_, face);
       if (!face_plane_corners(plc_, FaceId{f}, data.plane)) continue;  // collinear: next check
       has_plane_[f] = 1;
+      if (tolerance_ > 0) {
+        data.model = face_plane(plc_, FaceId{f});
+        data.band = tolerance_ * data.model.size;
+        if (data.model.exact || data.model.deviation <= tolerance_) continue;
+      }
       const auto [a, b, c] = data.plane;
       const CPoint3 ca = at3(plc_, a), cb = at3(plc_, b), cc = at3(plc_, c);
       std::optional<PointId> worst;
@@ -240,9 +286,22 @@ class Validator3 {
                             rough_text(worst_distance / data.size) +
                             " (relative to the face's size) off the plane of points " +
                             id_text(plc_, a.value) + ", " + id_text(plc_, b.value) + ", " +
-                            id_text(plc_, c.value) + ".");
+                            id_text(plc_, c.value) + tolerance_text(data) + ".");
     }
     return std::nullopt;
+  }
+
+  // What the planarity tolerance made of a face it refused, and the option to use.
+  std::string tolerance_text(const FaceData& data) const {
+    if (tolerance_ == 0) {
+      return " (the planarity tolerance is 0, exact; --planarity-tolerance T accepts faces "
+             "whose points are within T of their plane, relative to the face's size)";
+    }
+    return ", and point " + id_text(plc_, data.model.worst.value) + " is " +
+           rough_text(data.model.deviation) +
+           " off the face's best plane (Newell normal through its centroid), more than the "
+           "planarity tolerance " + rough_text(tolerance_) +
+           " (--planarity-tolerance T with a larger T accepts it)";
   }
 
   std::optional<Error> check_zero_area() {
@@ -354,11 +413,16 @@ class Validator3 {
                               point_text(face.holes[h]) + " " + what + ".");
       };
       const auto [a, b, c] = data.plane;
+      // A face planar only up to rounding measures its hole points against its own plane,
+      // with the larger of the two tolerances.
+      const bool model = tolerance_ > 0 && !data.model.exact;
+      const double allowed = model ? std::max(kHolePlaneTolerance, tolerance_) : kHolePlaneTolerance;
       for (std::uint32_t h = 0; h < face.holes.size(); ++h) {
-        const double off = plane_distance(plc_.points[a.value], plc_.points[b.value],
-                                          plc_.points[c.value], face.holes[h]) /
-                           data.size;
-        if (off > kHolePlaneTolerance) {
+        const double off = model ? plane_distance(data.model, face.holes[h]) / data.size
+                                 : plane_distance(plc_.points[a.value], plc_.points[b.value],
+                                                  plc_.points[c.value], face.holes[h]) /
+                                       data.size;
+        if (off > allowed) {
           return hole_error(h, "is " + rough_text(off) +
                                    " (relative to the face's size) off the face's plane");
         }
@@ -426,10 +490,11 @@ class Validator3 {
     triangle_boxes_.reserve(triangles_.size());
     for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
       const auto& c = triangles_[t].corners;
-      triangle_boxes_.emplace_back(bbox_of(plc_.points[c[0].value]) +
-                                       bbox_of(plc_.points[c[1].value]) +
-                                       bbox_of(plc_.points[c[2].value]),
-                                   t);
+      CGAL::Bbox_3 box = bbox_of(plc_.points[c[0].value]) + bbox_of(plc_.points[c[1].value]) +
+                         bbox_of(plc_.points[c[2].value]);
+      // With a tolerance, features in the face's band must become candidates too.
+      if (tolerance_ > 0) box = inflated(box, faces_[triangles_[t].face].band);
+      triangle_boxes_.emplace_back(box, t);
     }
   }
 
@@ -438,9 +503,7 @@ class Validator3 {
   // angle of t at p.
   bool enters_at_corner(const Triangle& t, PointId p, PointId q) const {
     const auto& c = t.corners;
-    if (CGAL::orientation(at3(plc_, c[0]), at3(plc_, c[1]), at3(plc_, c[2]), at3(plc_, q)) !=
-        CGAL::COPLANAR)
-      return false;
+    if (!in_plane_of(t, q)) return false;
     const int i = c[0] == p ? 0 : c[1] == p ? 1 : 2;
     const CPoint2 cp = at2(t.face, p), cu = at2(t.face, c[(i + 1) % 3]),
                   cv = at2(t.face, c[(i + 2) % 3]), cq = at2(t.face, q);
@@ -461,9 +524,7 @@ class Validator3 {
       const Triangle& t = triangles_[i];
       if (face_has_point(t.face, PointId{p})) return;
       const auto& c = t.corners;
-      if (CGAL::orientation(at3(plc_, c[0]), at3(plc_, c[1]), at3(plc_, c[2]),
-                            at3(plc_, PointId{p})) != CGAL::COPLANAR)
-        return;
+      if (!in_plane_of(t, PointId{p})) return;
       const CPoint2 q = at2(t.face, PointId{p});
       for (int k = 0; k < 3; ++k) {
         if (CGAL::orientation(at2(t.face, c[k]), at2(t.face, c[(k + 1) % 3]), q) ==
@@ -506,6 +567,10 @@ class Validator3 {
         bad = true;  // an edge of the face's triangulation, inside the face
       } else if (has_a || has_b) {
         bad = has_a ? enters_at_corner(t, seg.a, seg.b) : enters_at_corner(t, seg.b, seg.a);
+      } else if (tolerance_ > 0 && in_plane(t.face, seg.a) && in_plane(t.face, seg.b)) {
+        // In the face's plane (planar model): decided in its frame.
+        bad = CGAL::do_intersect(Kernel::Segment_2(at2(t.face, seg.a), at2(t.face, seg.b)),
+                                 triangle2(t.face, t));
       } else {
         bad = CGAL::do_intersect(Kernel::Segment_3(at3(plc_, seg.a), at3(plc_, seg.b)),
                                  triangle3(t));
@@ -524,6 +589,65 @@ class Validator3 {
                           " but is not one of its segments.");
   }
 
+  // With a positive tolerance: are t and u, of different faces, both in the plane of the
+  // other's face (each corner in the other face's band)? Then they are one plane in the
+  // planar model, and their clash is decided in t's face's frame.
+  bool near_coplanar(const Triangle& t, const Triangle& u) const {
+    if (tolerance_ == 0) return false;
+    for (PointId p : u.corners) {
+      if (!in_plane(t.face, p)) return false;
+    }
+    for (PointId p : t.corners) {
+      if (!in_plane(u.face, p)) return false;
+    }
+    return true;
+  }
+
+  // In the frame of face f: is q in the closed angle at p of triangle (p, a, b)?
+  bool in_angle_2d(std::uint32_t f, PointId p, PointId a, PointId b, PointId q) const {
+    const CPoint2 cp = at2(f, p), cq = at2(f, q);
+    CPoint2 ca = at2(f, a), cb = at2(f, b);
+    if (CGAL::orientation(cp, ca, cb) == CGAL::RIGHT_TURN) std::swap(ca, cb);
+    return CGAL::orientation(cp, ca, cq) != CGAL::RIGHT_TURN &&
+           CGAL::orientation(cp, cb, cq) != CGAL::LEFT_TURN;
+  }
+
+  // The clash test of `triangles_clash` for two triangles in one plane (planar model), in
+  // the frame of t's face, with the same case analysis on shared corners. `others(x)` are
+  // x's corners that are not shared.
+  template <class Others>
+  bool triangles_clash_2d(const Triangle& t, const Triangle& u, const std::array<PointId, 3>& shared,
+                          int count, Others others) const {
+    const std::uint32_t f = t.face;
+    auto segment = [&](PointId a, PointId b) { return Kernel::Segment_2(at2(f, a), at2(f, b)); };
+    switch (count) {
+      case 0: return CGAL::do_intersect(triangle2(f, t), triangle2(f, u));
+      case 1: {
+        const PointId p = shared[0];
+        const auto to = others(t), uo = others(u);
+        return in_angle_2d(f, p, uo[0], uo[1], to[0]) || in_angle_2d(f, p, uo[0], uo[1], to[1]) ||
+               in_angle_2d(f, p, to[0], to[1], uo[0]) || in_angle_2d(f, p, to[0], to[1], uo[1]) ||
+               CGAL::do_intersect(segment(to[0], to[1]), triangle2(f, u)) ||
+               CGAL::do_intersect(segment(uo[0], uo[1]), triangle2(f, t));
+      }
+      case 2: {
+        // Sharing a segment of both faces (checked by the caller): opposite sides of it.
+        const PointId p = shared[0], q = shared[1];
+        const CGAL::Orientation side_r = CGAL::orientation(at2(f, p), at2(f, q), at2(f, others(t)[0]));
+        const CGAL::Orientation side_w = CGAL::orientation(at2(f, p), at2(f, q), at2(f, others(u)[0]));
+        return side_r == CGAL::COLLINEAR || side_r == side_w;
+      }
+      default: return true;
+    }
+  }
+
+  // A triangle degenerate in face f's frame (a projection to a segment): the 2D test does
+  // not apply to it.
+  bool flat_in_frame(std::uint32_t f, const Triangle& x) const {
+    return CGAL::orientation(at2(f, x.corners[0]), at2(f, x.corners[1]), at2(f, x.corners[2])) ==
+           CGAL::COLLINEAR;
+  }
+
   // Two triangles of different faces may share corners (shared points of the faces) and
   // an edge (a shared segment), nothing else.
   bool triangles_clash(const Triangle& t, const Triangle& u) const {
@@ -540,6 +664,15 @@ class Validator3 {
       }
       return out;
     };
+    if (count == 2) {
+      const auto it = edges_.find(edge_key(shared[0], shared[1]));
+      if (it == edges_.end() || !face_has_segment(t.face, SegmentId{it->second}) ||
+          !face_has_segment(u.face, SegmentId{it->second}))
+        return true;  // they meet along pq, which is not a segment of both
+    }
+    if (count < 3 && near_coplanar(t, u) && !flat_in_frame(t.face, t) && !flat_in_frame(t.face, u)) {
+      return triangles_clash_2d(t, u, shared, count, other_corners);
+    }
     switch (count) {
       case 0: return CGAL::do_intersect(triangle3(t), triangle3(u));
       case 1: {
@@ -598,6 +731,7 @@ class Validator3 {
   }
 
   const Plc3& plc_;
+  const double tolerance_;  ///< planarity tolerance, relative; 0 for exact
   std::vector<FaceData> faces_;
   std::vector<char> has_plane_;
   std::vector<Triangle> triangles_;
@@ -607,6 +741,23 @@ class Validator3 {
 
 }  // namespace
 
-std::optional<Error> validate(const Plc3& plc) { return Validator3(plc).run(); }
+std::optional<Error> validate(const Plc3& plc, const ValidateOptions& options) {
+  return Validator3(plc, options).run();
+}
+
+Planarity planarity(const Plc3& plc) {
+  Planarity out;
+  for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
+    const FacePlane plane = face_plane(plc, FaceId{f});
+    if (!plane.has_plane || plane.exact) continue;
+    ++out.faces_off_plane;
+    if (out.face < 0 || plane.deviation > out.worst_deviation) {
+      out.worst_deviation = plane.deviation;
+      out.face = user_id(plc, f);
+      out.point = user_id(plc, plane.worst.value);
+    }
+  }
+  return out;
+}
 
 }  // namespace delfs
