@@ -7,6 +7,7 @@
 
 #include "core/assert.h"
 #include "core/face_cdt.h"
+#include "core/face_geometry.h"
 
 namespace delfs::refine3d {
 
@@ -36,10 +37,22 @@ FaceMesh::FaceMesh(const Plc3& plc, FaceId f, std::vector<VertexHandle>& handles
   const CPoint3 a = to_cgal(plc.points[corners[0].value]);
   const CPoint3 b = to_cgal(plc.points[corners[1].value]);
   const CPoint3 c = to_cgal(plc.points[corners[2].value]);
-  origin_ = a;
-  u_ = normalized(sub3(b, a));
-  const std::array<double, 3> n = normalized(cross(sub3(b, a), sub3(c, a)));
-  v_ = normalized(cross(n, u_));
+  const FacePlane plane = face_plane(plc, f);
+  exactly_planar_ = plane.exact;
+  if (exactly_planar_) {
+    origin_ = a;
+    u_ = normalized(sub3(b, a));
+    const std::array<double, 3> n = normalized(cross(sub3(b, a), sub3(c, a)));
+    v_ = normalized(cross(n, u_));
+  } else {
+    // The face's plane (docs/ALGORITHMS.md §7): u along ab projected into it.
+    origin_ = to_cgal(plane.origin);
+    const std::array<double, 3> n = {plane.normal.x, plane.normal.y, plane.normal.z};
+    const std::array<double, 3> ab = sub3(b, a);
+    const double along = dot(ab, n);
+    u_ = normalized({ab[0] - along * n[0], ab[1] - along * n[1], ab[2] - along * n[2]});
+    v_ = normalized(cross(n, u_));
+  }
 
   handles.clear();
   handles.reserve(face.points.size());
@@ -63,6 +76,17 @@ FaceMesh::FaceMesh(const Plc3& plc, FaceId f, std::vector<VertexHandle>& handles
 CPoint2 FaceMesh::to_plane(const CPoint3& p) const {
   const std::array<double, 3> d = sub3(p, origin_);
   return CPoint2(dot(d, u_), dot(d, v_));
+}
+
+CPoint3 FaceMesh::to_space(const CPoint2& c) const {
+  return CPoint3(origin_.x() + c.x() * u_[0] + c.y() * v_[0],
+                 origin_.y() + c.x() * u_[1] + c.y() * v_[1],
+                 origin_.z() + c.x() * u_[2] + c.y() * v_[2]);
+}
+
+CPoint3 FaceMesh::circumcentre(FaceHandle t, const CPoint3& a, const CPoint3& b, const CPoint3& c) const {
+  if (exactly_planar_) return CGAL::circumcenter(a, b, c);
+  return to_space(CGAL::circumcenter(t->vertex(0)->point(), t->vertex(1)->point(), t->vertex(2)->point()));
 }
 
 void FaceMesh::mark_by_flood_fill() {

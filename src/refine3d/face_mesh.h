@@ -50,8 +50,23 @@ class FaceMesh {
   const FaceCdt2& cdt() const { return cdt_; }
 
   /// Plane coordinates of a 3D point: its orthogonal projection onto the face's plane,
-  /// in the frame (origin, u, v). Rounded, like any construction.
+  /// in the frame (origin, u, v). Rounded, like any construction. The plane is the face's
+  /// `face_plane` (docs/ALGORITHMS.md §7): for an exactly planar face the plane of three of
+  /// its corners (origin at one of them), for a face planar only up to rounding the plane
+  /// through its centroid with its Newell normal. Input points keep their 3D place; their
+  /// projections are this mesh's vertices.
   CPoint2 to_plane(const CPoint3& p) const;
+  /// The 3D point of plane point c: origin + c.x u + c.y v (rounded).
+  CPoint3 to_space(const CPoint2& c) const;
+  /// Is the face exactly planar (so that its plane holds its 3D corners exactly)?
+  bool exactly_planar() const { return exactly_planar_; }
+
+  /// Where Step 2b inserts the circumcentre of inside triangle t, whose corners are at the
+  /// 3D points a, b, c: for an exactly planar face, their 3D circumcentre (in the plane);
+  /// for a face planar only up to rounding, the circumcentre of t in the face's plane,
+  /// lifted into that plane, so that every vertex inserted inside the face lies in the
+  /// face's plane (a 3D circumcentre of corners off the plane could lie farther off).
+  CPoint3 circumcentre(FaceHandle t, const CPoint3& a, const CPoint3& b, const CPoint3& c) const;
 
   /// Inserts vertex m (at 3D point p) splitting the constrained edge between va and vb,
   /// as an edge split (p is within rounding of the segment; its label says it is on it).
@@ -108,6 +123,7 @@ class FaceMesh {
   FaceCdt2 cdt_;
   CPoint3 origin_;
   std::array<double, 3> u_{}, v_{};
+  bool exactly_planar_ = true;
   std::vector<CPoint2> holes_;  // the face's hole points in plane coordinates
 };
 

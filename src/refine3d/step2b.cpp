@@ -185,7 +185,8 @@ void step2b(StepContext& ctx) {
                  hc = handle_in(mesh, k.v[2], f);
       if (!mesh.face_mesh(f).find_triangle(ha, hb, hc, t)) continue;  // gone since queued
       if (!step2b_triangle_unacceptable(mesh, f, k.v, scratch)) continue;
-      const CPoint3 c = CGAL::circumcenter(mesh.point(k.v[0]), mesh.point(k.v[1]), mesh.point(k.v[2]));
+      const CPoint3 c = mesh.face_mesh(f).circumcentre(t, mesh.point(k.v[0]), mesh.point(k.v[1]),
+                                                       mesh.point(k.v[2]));
       Location3 where;
       CPoint2 plane;
       FaceMesh::Spot spot;
