@@ -223,9 +223,15 @@ TEST(Write3d, JsonHasTheDocumentedKeysInOrder) {
   for (const auto& item : in_order.items()) keys.push_back(item.key());
   const std::vector<std::string> expected = {
       "delfs",  "input",  "dimension", "algorithm", "status", "partial", "options",
-      "estimate", "bounds", "first_id", "counts", "seconds", "step2a", "steps", "points",
-      "subsegments"};
+      "estimate", "bounds", "planarity", "first_id", "counts", "seconds", "step2a", "steps",
+      "points", "subsegments"};
   EXPECT_EQ(keys, expected);
+  // Exactly planar faces: nothing off its plane (README, "Faces that are planar up to
+  // rounding").
+  EXPECT_EQ(j["planarity"]["tolerance"], 1e-8);
+  EXPECT_EQ(j["planarity"]["faces_off_plane"], 0);
+  EXPECT_EQ(j["planarity"]["worst_relative_deviation"], 0.0);
+  EXPECT_TRUE(j["planarity"]["face"].is_null());
   EXPECT_EQ(j["input"], "two.poly");
   EXPECT_EQ(j["dimension"], 3);
   EXPECT_EQ(j["algorithm"], "4");

@@ -104,6 +104,7 @@ struct EstimateArgs {
   bool snapshots = false;
   bool merge_coplanar = false;
   double weld_tolerance = 0;
+  double planarity_tolerance = kDefaultPlanarityTolerance;
   std::size_t picture_faces = 64;
 };
 
@@ -245,10 +246,11 @@ Result<Plc3> read_valid_plc3(const std::string& input, const EstimateArgs& args,
   read.stl_weld_tolerance = args.weld_tolerance;
   Result<Plc3> plc = read_plc3(input, read);
   if (!plc) return plc.error();
-  if (args.merge_coplanar) merge_coplanar_faces(*plc);
+  const ValidateOptions validate_options{args.planarity_tolerance};
+  if (args.merge_coplanar) merge_coplanar_faces(*plc, validate_options);
   if (info) info->seconds_read = seconds_since(t);
   t = Clock::now();
-  if (auto e = validate(*plc)) return *e;
+  if (auto e = validate(*plc, validate_options)) return *e;
   if (info) info->seconds_validate = seconds_since(t);
   return plc;
 }
@@ -258,8 +260,10 @@ int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
   info.input = args.input;
   info.command_line = command_line;
   info.timings = args.timings;
+  info.planarity_tolerance = args.planarity_tolerance;
   Result<Plc3> plc = read_valid_plc3(args.input, args, &info);
   if (!plc) return fail(plc.error());
+  const Planarity planar = planarity(*plc);
 
   Estimate3dOptions options;
   options.step2a = args.step2a == "halves" ? Step2aSplit::kHalves : Step2aSplit::kFourths;
@@ -318,6 +322,13 @@ int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
                 "%zu vertices, %zu subsegments, %.3f s\n",
                 args.input.c_str(), plc->points.size(), plc->segments.size(), plc->faces.size(),
                 args.step2a.c_str(), r->vertices.size(), r->subsegments.size(), refine);
+    if (planar.faces_off_plane > 0) {
+      std::printf("  %zu face(s) planar only up to rounding (tolerance %g): worst relative "
+                  "deviation %.2g, face %lld (point %lld); the bounds hold up to it (README, "
+                  "\"Faces that are planar up to rounding\")\n",
+                  planar.faces_off_plane, args.planarity_tolerance, planar.worst_deviation,
+                  static_cast<long long>(planar.face), static_cast<long long>(planar.point));
+    }
     std::printf("  vertices after each step:");
     for (const StepSnapshot& s : r->steps) std::printf(" %s: %zu", s.step.c_str(), s.vertices);
     std::printf("\n");
@@ -559,7 +570,14 @@ int main(int argc, char** argv) {
   estimate->add_flag("--snapshots", est.snapshots,
                      "3D: also write NAME.step-S.node/.edge/.face after every step");
   estimate->add_flag("--merge-coplanar", est.merge_coplanar,
-                     "3D: merge adjacent exactly coplanar faces (OFF, STL) into one face");
+                     "3D: merge adjacent coplanar faces (OFF, STL) into one face (coplanar "
+                     "within --planarity-tolerance)");
+  estimate->add_option("--planarity-tolerance", est.planarity_tolerance,
+                       "3D: accept faces whose points are within this distance of their plane, "
+                       "relative to the face's size (0: exactly planar only; default: TetGen's "
+                       "-T default)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   estimate->add_option("--weld-tolerance", est.weld_tolerance,
                        "STL: weld vertices closer than this (model units; default 0: exact)")
       ->check(CLI::NonNegativeNumber);
@@ -580,6 +598,10 @@ int main(int argc, char** argv) {
   check->add_flag("--merge-coplanar", check_args.merge_coplanar,
                   "3D: merge coplanar faces as estimate did");
   check->add_option("--weld-tolerance", check_args.weld_tolerance, "STL: as for estimate")
+      ->check(CLI::NonNegativeNumber);
+  check->add_option("--planarity-tolerance", check_args.planarity_tolerance,
+                    "3D: as for estimate")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   std::string check_plot;
   check->add_option("--plot", check_plot,

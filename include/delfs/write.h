@@ -13,6 +13,7 @@
 #include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
 #include "delfs/plc.h"
+#include "delfs/validate.h"
 
 namespace delfs {
 
@@ -27,6 +28,9 @@ struct RunInfo {
   /// command line leaves them out unless asked (`--timings`): its outputs are then
   /// byte-identical for the same input and options.
   bool timings = true;
+  /// The planarity tolerance the 3D input was validated with (recorded in NAME.lfs.json,
+  /// beside the faces' worst deviation from their planes).
+  double planarity_tolerance = kDefaultPlanarityTolerance;
 };
 
 /// NAME.1.node: "<n> 2 0 1", then "id x y marker" for every final vertex. The marker is

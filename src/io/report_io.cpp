@@ -104,8 +104,15 @@ Result<ThinReport> report_3d(ThinReport report, const json& j, std::size_t top) 
   const Read3Options read = recorded_read_options(j.value("options", std::string()), merge);
   Result<Plc3> plc = read_plc3(report.input, read);
   if (!plc) return plc.error();
-  if (merge) merge_coplanar_faces(*plc);
-  if (auto e = validate(*plc)) return *e;
+  // The tolerance estimate validated with, as recorded (older results: the default).
+  ValidateOptions validate_options;
+  const auto planar = j.find("planarity");
+  if (planar != j.end() && planar->is_object()) {
+    validate_options.planarity_tolerance =
+        planar->value("tolerance", validate_options.planarity_tolerance);
+  }
+  if (merge) merge_coplanar_faces(*plc, validate_options);
+  if (auto e = validate(*plc, validate_options)) return *e;
   const std::int64_t base = plc->first_id;
   const std::int64_t input_points = static_cast<std::int64_t>(plc->points.size());
   std::vector<ThinItem3> items;

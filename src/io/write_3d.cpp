@@ -82,6 +82,15 @@ std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInf
   j["bounds"] = {{"theorem", "Theorems 4 and 5"},
                  {"lower", "min(fs_1(s)/16, lfs(s)/4) <= |s|"},
                  {"upper", "|s| <= min(sqrt(2) fs_1(s), 5/3 lfs(s))"}};
+  // Faces planar only up to rounding (README, "Faces that are planar up to rounding"):
+  // the bounds hold for the faces' planes, so up to this deviation (times the face's size).
+  const Planarity planar = planarity(plc);
+  ordered_json planarity_json = {{"tolerance", info.planarity_tolerance},
+                                 {"faces_off_plane", planar.faces_off_plane},
+                                 {"worst_relative_deviation", planar.worst_deviation}};
+  planarity_json["face"] = planar.face >= 0 ? ordered_json(planar.face) : ordered_json(nullptr);
+  planarity_json["point"] = planar.point >= 0 ? ordered_json(planar.point) : ordered_json(nullptr);
+  j["planarity"] = std::move(planarity_json);
   j["first_id"] = plc.first_id;
   j["counts"] = {{"input_points", plc.points.size()},
                  {"input_segments", plc.segments.size()},
