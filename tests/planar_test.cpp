@@ -294,6 +294,32 @@ TEST(PlanarModel, HolePointOfATiltedFaceIsInIt) {
   EXPECT_EQ(error->kind, PlcError::kFaceHoleOutside) << error->message;
 }
 
+TEST(PlanarModel, EveryValidRealFileRotatedIsValid) {
+  // Validation only (cheap), so the costly files too; refinement of the cheap ones is
+  // PlanarTheorems.RotatedRealFiles.
+  for (const char* name : {"L.smesh", "anchor.off", "bar2.poly", "casting.off", "cube.off",
+                           "cubes.off", "example.poly", "fandisk.off", "joint.off",
+                           "schoenhardt.poly", "slit-1.smesh", "spike-1-10.smesh", "step.off",
+                           "wedge-1.smesh"}) {
+    Result<Plc3> plc = read_plc3(std::string(DELFS_DATA_DIR) + "/3d/" + name);
+    ASSERT_TRUE(plc.ok()) << name;
+    for (int digits : {17, 12}) {
+      Plc3 turned = testing::decimal(testing::randomly_rotated(*plc, 104729), digits);
+      const auto error = validate(turned);
+      EXPECT_FALSE(error) << name << " (" << digits << " digits): " << format_error(*error);
+      const bool surface = std::string(name).ends_with(".off");
+      if (!surface || error) continue;
+      // --merge-coplanar: the flat parts of the turned surface merge as before.
+      Plc3 merged = turned, original = *plc;
+      merge_coplanar_faces(merged);
+      merge_coplanar_faces(original);
+      EXPECT_EQ(merged.faces.size(), original.faces.size()) << name << " (" << digits << " digits)";
+      const auto merged_error = validate(merged);
+      EXPECT_FALSE(merged_error) << name << " merged: " << format_error(*merged_error);
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------
 // --merge-coplanar with the tolerance.
 
