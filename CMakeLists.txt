@@ -179,6 +179,8 @@ if(DELFS_BUILD_TESTS)
   add_dependencies(robustness_test delfs)
   delfs_test(package_test tests/package_test.cpp)
   add_dependencies(package_test delfs)
+  delfs_test(planar_test tests/planar_test.cpp tests/random_plc_3d.cpp)
+  add_dependencies(planar_test delfs)
   # The package proven: install this build into a temporary prefix, then configure, build
   # and run tests/consumer (find_package(delfs), a 2D and a 3D PLC estimated and checked).
   if(DELFS_INSTALL)

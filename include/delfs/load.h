@@ -16,6 +16,7 @@
 #include "delfs/error.h"
 #include "delfs/io.h"
 #include "delfs/plc.h"
+#include "delfs/validate.h"
 
 namespace delfs {
 
@@ -32,9 +33,10 @@ struct ReadOptions {
   /// Treat what the readers would only warn about as an error (`--strict`).
   /// Recorded in NAME.lfs.json; not yet acted on by the readers of this version.
   bool strict = false;
-  /// 3D: relative tolerance under which a face counts as planar (docs/ALGORITHMS.md §7).
-  /// Recorded in NAME.lfs.json; not yet acted on by the validation of this version.
-  double planarity_tolerance = 1e-8;
+  /// 3D: a face is accepted as planar when each of its points lies within this distance of
+  /// its plane, relative to the face's size (`--planarity-tolerance`; 0: exactly planar
+  /// only; docs/ALGORITHMS.md §7, validate.h). Merging coplanar faces uses it too.
+  double planarity_tolerance = kDefaultPlanarityTolerance;
 };
 
 /// Seconds a load took, split as the JSON's "seconds" field reports them.

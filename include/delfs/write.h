@@ -14,6 +14,7 @@
 #include "delfs/estimate_3d.h"
 #include "delfs/load.h"
 #include "delfs/plc.h"
+#include "delfs/validate.h"
 
 namespace delfs {
 

@@ -41,10 +41,12 @@ Result<Plc3> load_plc3(const std::string& path, const ReadOptions& options, Load
   auto t = Clock::now();
   Result<Plc3> plc = read_plc3(path, reader_options_3d(options));
   if (!plc) return plc;
-  if (options.merge_coplanar) merge_coplanar_faces(*plc);
+  // Merging and validation use the same planarity tolerance (docs/ALGORITHMS.md §7).
+  const ValidateOptions validate_options{options.planarity_tolerance};
+  if (options.merge_coplanar) merge_coplanar_faces(*plc, validate_options);
   if (times) times->seconds_read = seconds_since(t);
   t = Clock::now();
-  if (auto e = validate(*plc)) return *e;
+  if (auto e = validate(*plc, validate_options)) return *e;
   if (times) times->seconds_validate = seconds_since(t);
   return plc;
 }

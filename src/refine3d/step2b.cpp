@@ -206,7 +206,10 @@ class Step2bTriangles {
   }
   /// The safety rule, at the circumcentre; a safe one's location is kept for insert().
   refine::Veto veto(const Element& k) {
-    c_ = CGAL::circumcenter(mesh_.point(k.v[0]), mesh_.point(k.v[1]), mesh_.point(k.v[2]));
+    // In the face's own plane (exactly planar faces: the 3D circumcentre; near-planar ones:
+    // the 2D circumcentre lifted into the face's plane, docs/ALGORITHMS.md §7).
+    c_ = mesh_.face_mesh(FaceId{k.face}).circumcentre(triangle_, mesh_.point(k.v[0]), mesh_.point(k.v[1]),
+                                                      mesh_.point(k.v[2]));
     return step2b_triangle_safe(mesh_, FaceId{k.face}, triangle_, c_, where_, plane_, spot_, q_.scratch)
                ? refine::Veto::kInsert
                : refine::Veto::kDrop;
