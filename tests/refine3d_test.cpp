@@ -451,6 +451,59 @@ TEST(Step2b, SafetyRule) {
   EXPECT_GT(checked_inner + unsafe_outside, 0u);
 }
 
+// Step 2b drops an unsafe triangle and queues it again whenever one of its corners gets a
+// close new neighbour off its face; on slivers (anchor-sliver.off, two triangles of
+// anchor.off) that is most insertions, and every re-test walked across the face mesh
+// again, asking the mesh's size at every step (a walk around its convex hull). Now a walk
+// costs its own steps, its answer is reused while the face mesh is unchanged, and it is
+// not made for a circumcentre outside the face mesh's slabs (step2b.cpp): the same mesh
+// as walking every time, with fewer and short walks, and the bounds holding.
+TEST(Step2b, ReusedAndSkippedSafetyWalksGiveTheSameMesh) {
+  Result<Plc3> plc = read_plc3(std::string(DELFS_SOURCE_DIR) + "/tests/data/regress/anchor-sliver.off");
+  ASSERT_TRUE(plc.ok());
+  ASSERT_FALSE(validate(*plc));
+  Stepped fast(*plc), slow(*plc);
+  slow.ctx.reuse_walks = false;
+  fast.through("2b");
+  slow.through("2b");
+  ASSERT_FALSE(fast.ctx.stopped());
+  ASSERT_FALSE(slow.ctx.stopped());
+  Estimate3dResult a, b;
+  fast.mesh.export_result(a, false);
+  slow.mesh.export_result(b, false);
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) {
+    EXPECT_EQ(a.vertices[i].p.x, b.vertices[i].p.x) << i;
+    EXPECT_EQ(a.vertices[i].p.y, b.vertices[i].p.y) << i;
+    EXPECT_EQ(a.vertices[i].p.z, b.vertices[i].p.z) << i;
+    EXPECT_EQ(a.vertices[i].kind, b.vertices[i].kind) << i;
+    EXPECT_EQ(a.vertices[i].feature, b.vertices[i].feature) << i;
+  }
+  ASSERT_EQ(a.face_triangles.size(), b.face_triangles.size());
+  for (std::size_t i = 0; i < a.face_triangles.size(); ++i) {
+    EXPECT_EQ(a.face_triangles[i].v, b.face_triangles[i].v) << i;
+  }
+  EXPECT_EQ(fast.result.unsafe_triangles, slow.result.unsafe_triangles);
+  // Every safety test either walks or does not; without reuse every one walks.
+  const refine3d::StepContext& f = fast.ctx;
+  EXPECT_EQ(f.safety_walks + f.safety_walks_reused + f.safety_walks_excluded, slow.ctx.safety_walks);
+  EXPECT_EQ(slow.ctx.safety_walks_reused + slow.ctx.safety_walks_excluded, 0u);
+  EXPECT_GT(f.safety_walks_reused, 0u);
+  EXPECT_GT(f.safety_walks_excluded, 0u);
+  EXPECT_LT(f.safety_walks, slow.ctx.safety_walks);
+  // Short walks: about 1.2 triangles crossed per walk here (a walk crossing the face would
+  // be hundreds).
+  std::uint64_t steps = 0;
+  for (std::uint32_t g = 0; g < fast.mesh.face_count(); ++g) steps += fast.mesh.face_mesh(FaceId{g}).walk_steps();
+  EXPECT_LE(steps, 4 * f.safety_walks);
+  std::printf("[ walks    ] anchor-sliver.off: %zu safety tests, %zu walked, %zu reused, %zu outside the slabs\n",
+              slow.ctx.safety_walks, f.safety_walks, f.safety_walks_reused, f.safety_walks_excluded);
+  plc->source = "anchor-sliver.off";
+  Worst3 worst;
+  expect_theorems(*plc, run(*plc), worst);
+  worst.print("anchor-sliver.off");
+}
+
 TEST(Algorithm4, DeterministicAndBudgeted) {
   const Plc3 plc = testing::random_plc_3d(Family3d::kHoles, 2);
   const Estimate3dResult a = run(plc), b = run(plc);

@@ -113,6 +113,7 @@ FaceMesh::VertexHandle FaceMesh::insert_on_constraint(VertexIndex m, const CPoin
   // triangulation takes the location as given (its exactness precondition is the one
   // inexact constructions are allowed to miss), and both halves stay constrained.
   const VertexHandle vm = cdt_.insert(to_plane(p), FaceCdt2::EDGE, t, i);
+  ++revision_;
   vm->info() = m;
   update_status_around(vm, sides);
   return vm;
@@ -190,8 +191,16 @@ FaceMesh::Spot FaceMesh::locate_visible(const CPoint2& c, FaceHandle from) const
       return {};  // a sliver whose rounded centroid is not inside it
     }
   }
+  // A straight walk crosses each triangle at most once (it moves on along the line from
+  // g to c at every step), so it ends within the number of triangles; the bound only
+  // guards against a corrupt mesh. It is the data structure's count, kept as it changes:
+  // the triangulation's number_of_faces() (finite ones) walks around the convex hull,
+  // which on a face meshed finely along its boundary is thousands of triangles, and asking
+  // it at every step made each walk cost the size of the face's boundary (BENCHMARKS.md,
+  // "Step 2b safety test: before and after").
+  const std::size_t max_steps = cdt_.tds().number_of_faces();
   FaceHandle cur = from;
-  for (std::size_t steps = 0; steps <= cdt_.number_of_faces(); ++steps) {
+  for (std::size_t steps = 0; steps <= max_steps; ++steps) {
     int exit = -1, on_edge = -1, on_count = 0;
     for (int i = 0; i < 3; ++i) {
       const CPoint2& p = cur->vertex(FaceCdt2::ccw(i))->point();
@@ -216,6 +225,7 @@ FaceMesh::Spot FaceMesh::locate_visible(const CPoint2& c, FaceHandle from) const
       return {cur, -1};
     }
     if (cur->is_constrained(exit)) return {};  // across a constraint: unsafe
+    ++walk_steps_;
     cur = cur->neighbor(exit);
     if (cdt_.is_infinite(cur)) return {};
   }
@@ -229,6 +239,7 @@ FaceMesh::VertexHandle FaceMesh::insert_at(VertexIndex m, const CPoint2& c, cons
   const bool inside = spot.face->info().inside;
   const VertexHandle vm = spot.edge < 0 ? cdt_.insert(c, FaceCdt2::FACE, spot.face, 0)
                                         : cdt_.insert(c, FaceCdt2::EDGE, spot.face, spot.edge);
+  ++revision_;
   vm->info() = m;
   auto t = cdt_.incident_faces(vm), done = t;
   do t->info().inside = inside && !cdt_.is_infinite(t); while (++t != done);

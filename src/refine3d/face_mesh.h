@@ -15,6 +15,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/predicates.h"
@@ -71,10 +72,17 @@ class FaceMesh {
   /// vertex (ALGORITHMS.md §5.2). A constrained Delaunay triangle sees no vertex inside its
   /// circumcircle, so a walk to its circumcentre meets a vertex only behind a constraint.
   Spot locate_visible(const CPoint2& c, FaceHandle from) const;
+  /// The triangles all locate_visible calls on this mesh have stepped through so far.
+  std::uint64_t walk_steps() const { return walk_steps_; }
 
   /// Inserts vertex m at plane point c at `spot` (from locate_visible, inside the face);
   /// the new triangles inherit the status of the triangle(s) it falls in.
   VertexHandle insert_at(VertexIndex m, const CPoint2& c, const Spot& spot);
+
+  /// Counts the changes to this mesh (every insertion, on a constraint or inside). Two
+  /// calls that see the same revision see the same triangulation, so a walk
+  /// (locate_visible) repeated at the same revision gives the same answer.
+  std::uint64_t revision() const { return revision_; }
 
   /// Is this finite triangle inside the face?
   static bool inside(FaceHandle t) { return t->info().inside; }
@@ -109,6 +117,8 @@ class FaceMesh {
   CPoint3 origin_;
   std::array<double, 3> u_{}, v_{};
   std::vector<CPoint2> holes_;  // the face's hole points in plane coordinates
+  std::uint64_t revision_ = 0;
+  mutable std::uint64_t walk_steps_ = 0;
 };
 
 }  // namespace delfs::refine3d

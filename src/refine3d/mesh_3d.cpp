@@ -11,27 +11,30 @@ namespace delfs::refine3d {
 
 void Mesh3d::neighbours(VertexIndex v, std::vector<VertexIndex>& out) const {
   out.clear();
-  for (const CachedList& c : cached_lists_) {
-    if (c.v == v) {
-      out.assign(cached_vertices_.begin() + c.first, cached_vertices_.begin() + c.first + c.count);
-      return;
-    }
+  CachedList& slot = cached_lists_[v % kCacheSlots];
+  if (slot.v == v && slot.generation == cache_generation_) {
+    out.assign(cached_vertices_.begin() + slot.first, cached_vertices_.begin() + slot.first + slot.count);
+    return;
   }
   scratch_.clear();
   dt_.finite_adjacent_vertices(records_[v].handle, std::back_inserter(scratch_));
   for (const auto& h : scratch_) out.push_back(h->info());
-  if (cached_lists_.size() == kCachedLists) {
-    cached_lists_.clear();
-    cached_vertices_.clear();
-  }
-  cached_lists_.push_back({v, static_cast<std::uint32_t>(cached_vertices_.size()),
-                           static_cast<std::uint32_t>(out.size())});
+  if (cached_vertices_.size() + out.size() > kCachedVerticesMax) clear_neighbour_cache();
+  slot = CachedList{v, cache_generation_, static_cast<std::uint32_t>(cached_vertices_.size()),
+                    static_cast<std::uint32_t>(out.size())};
   cached_vertices_.insert(cached_vertices_.end(), out.begin(), out.end());
 }
 
-void Mesh3d::invalidate_caches() {
-  cached_lists_.clear();
+void Mesh3d::clear_neighbour_cache() const {
   cached_vertices_.clear();
+  if (++cache_generation_ == 0) {  // wrapped: an old slot could look current
+    std::fill(cached_lists_.begin(), cached_lists_.end(), CachedList{});
+    cache_generation_ = 1;
+  }
+}
+
+void Mesh3d::invalidate_caches() {
+  clear_neighbour_cache();
   conflict_kept_ = false;
 }
 

@@ -52,7 +52,7 @@ class Mesh3d {
   bool is_input_point(VertexIndex v) const { return records_[v].kind == VertexKind3::kInputPoint; }
 
   /// The finite Delaunay neighbours of v (3D), into `out` (cleared first). The lists of
-  /// the last few vertices asked for are kept until the next insertion: the steps ask for
+  /// the vertices asked for are kept (up to a few thousand) until the next insertion: the steps ask for
   /// the same corners' neighbours many times between two insertions (the profile in
   /// BENCHMARKS.md), and CGAL's walk around a vertex is the costly part.
   void neighbours(VertexIndex v, std::vector<VertexIndex>& out) const;
@@ -113,15 +113,22 @@ class Mesh3d {
   void invalidate_caches();
 
   mutable std::vector<Delaunay3::Vertex_handle> scratch_;
-  // The neighbour lists of up to kCachedLists vertices: (vertex, first, count) into
-  // cached_vertices_, valid until the next insertion.
-  static constexpr std::size_t kCachedLists = 16;
+  // The neighbour lists of recently asked vertices, valid until the next insertion: a
+  // direct-mapped table (slot v % kCacheSlots) of (vertex, first, count) into
+  // cached_vertices_, whose entries are current when their generation is. Step 2b asks
+  // for the corners of many triangles between two insertions when it drops unsafe ones
+  // (thousands on anchor.off), more than a short list can hold.
+  static constexpr std::size_t kCacheSlots = 4096;
+  static constexpr std::size_t kCachedVerticesMax = 1 << 18;
   struct CachedList {
-    VertexIndex v;
-    std::uint32_t first, count;
+    VertexIndex v = kNoVertex;
+    std::uint32_t generation = 0;
+    std::uint32_t first = 0, count = 0;
   };
-  mutable std::vector<CachedList> cached_lists_;
+  mutable std::vector<CachedList> cached_lists_ = std::vector<CachedList>(kCacheSlots);
+  mutable std::uint32_t cache_generation_ = 1;
   mutable std::vector<VertexIndex> cached_vertices_;
+  void clear_neighbour_cache() const;
   // The conflict zone of the last future_neighbours call (dimension 3 only).
   mutable bool conflict_kept_ = false;
   mutable CPoint3 conflict_point_;
