@@ -456,14 +456,14 @@ TEST(Step2b, SafetyRule) {
 // anchor.off) that is most insertions, and every re-test walked across the face mesh
 // again, asking the mesh's size at every step (a walk around its convex hull). Now a walk
 // costs its own steps, its answer is reused while the face mesh is unchanged, and it is
-// not made for a circumcentre outside the face mesh's slabs (step2b.cpp): the same mesh
-// as walking every time, with fewer and short walks, and the bounds holding.
+// not made for a point outside the face mesh's slabs (FaceMesh::locate_visible): the same
+// mesh as walking every time, with fewer and short walks, and the bounds holding.
 TEST(Step2b, ReusedAndSkippedSafetyWalksGiveTheSameMesh) {
   Result<Plc3> plc = read_plc3(std::string(DELFS_SOURCE_DIR) + "/tests/data/regress/anchor-sliver.off");
   ASSERT_TRUE(plc.ok());
   ASSERT_FALSE(validate(*plc));
   Stepped fast(*plc), slow(*plc);
-  slow.ctx.reuse_walks = false;
+  slow.mesh.set_walk_reuse(false);
   fast.through("2b");
   slow.through("2b");
   ASSERT_FALSE(fast.ctx.stopped());
@@ -484,20 +484,27 @@ TEST(Step2b, ReusedAndSkippedSafetyWalksGiveTheSameMesh) {
     EXPECT_EQ(a.face_triangles[i].v, b.face_triangles[i].v) << i;
   }
   EXPECT_EQ(fast.result.unsafe_triangles, slow.result.unsafe_triangles);
-  // Every safety test either walks or does not; without reuse every one walks.
-  const refine3d::StepContext& f = fast.ctx;
-  EXPECT_EQ(f.safety_walks + f.safety_walks_reused + f.safety_walks_excluded, slow.ctx.safety_walks);
-  EXPECT_EQ(slow.ctx.safety_walks_reused + slow.ctx.safety_walks_excluded, 0u);
-  EXPECT_GT(f.safety_walks_reused, 0u);
-  EXPECT_GT(f.safety_walks_excluded, 0u);
-  EXPECT_LT(f.safety_walks, slow.ctx.safety_walks);
+  refine3d::FaceMesh::WalkStats f, s;
+  for (std::uint32_t g = 0; g < fast.mesh.face_count(); ++g) {
+    const auto& x = fast.mesh.face_mesh(FaceId{g}).walk_stats();
+    const auto& y = slow.mesh.face_mesh(FaceId{g}).walk_stats();
+    f.walks += x.walks, f.reused += x.reused, f.excluded += x.excluded, f.steps += x.steps;
+    s.walks += y.walks, s.reused += y.reused, s.excluded += y.excluded, s.steps += y.steps;
+  }
+  // Every question is walked, reused or excluded; without reuse every one is walked.
+  EXPECT_EQ(f.walks + f.reused + f.excluded, s.walks);
+  EXPECT_EQ(s.reused + s.excluded, 0u);
+  EXPECT_GT(f.reused, 0u);
+  EXPECT_GT(f.excluded, 0u);
+  EXPECT_LT(f.walks, s.walks);
   // Short walks: about 1.2 triangles crossed per walk here (a walk crossing the face would
   // be hundreds).
-  std::uint64_t steps = 0;
-  for (std::uint32_t g = 0; g < fast.mesh.face_count(); ++g) steps += fast.mesh.face_mesh(FaceId{g}).walk_steps();
-  EXPECT_LE(steps, 4 * f.safety_walks);
-  std::printf("[ walks    ] anchor-sliver.off: %zu safety tests, %zu walked, %zu reused, %zu outside the slabs\n",
-              slow.ctx.safety_walks, f.safety_walks, f.safety_walks_reused, f.safety_walks_excluded);
+  EXPECT_LE(f.steps, 4 * f.walks);
+  std::printf("[ walks    ] anchor-sliver.off: %llu safety walks asked, %llu walked (%llu steps), "
+              "%llu reused, %llu outside the slabs\n",
+              static_cast<unsigned long long>(s.walks), static_cast<unsigned long long>(f.walks),
+              static_cast<unsigned long long>(f.steps), static_cast<unsigned long long>(f.reused),
+              static_cast<unsigned long long>(f.excluded));
   plc->source = "anchor-sliver.off";
   Worst3 worst;
   expect_theorems(*plc, run(*plc), worst);

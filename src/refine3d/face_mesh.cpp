@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "refine3d/face_mesh.h"
 
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Interval_nt.h>
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -24,6 +27,20 @@ double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
 std::array<double, 3> normalized(const std::array<double, 3>& a) {
   const double n = std::sqrt(dot(a, a));
   return {a[0] / n, a[1] / n, a[2] / n};
+}
+
+/// The sign of det(b - a, c - p), exactly: which side of the line through p parallel to
+/// ab the point c is on (interval filter, then exact rationals).
+CGAL::Sign side_of_parallel(const CPoint2& a, const CPoint2& b, const CPoint2& p, const CPoint2& c) {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    using I = CGAL::Interval_nt<false>;
+    const I v = (I(b.x()) - I(a.x())) * (I(c.y()) - I(p.y())) - (I(b.y()) - I(a.y())) * (I(c.x()) - I(p.x()));
+    if (v.inf() > 0) return CGAL::POSITIVE;
+    if (v.sup() < 0) return CGAL::NEGATIVE;
+  }
+  using Q = CGAL::Exact_rational;
+  return CGAL::sign((Q(b.x()) - Q(a.x())) * (Q(c.y()) - Q(p.y())) - (Q(b.y()) - Q(a.y())) * (Q(c.x()) - Q(p.x())));
 }
 
 }  // namespace
@@ -55,6 +72,12 @@ FaceMesh::FaceMesh(const Plc3& plc, FaceId f, std::vector<VertexHandle>& handles
   for (SegmentId s : face.segments) {
     const Segment& seg = plc.segments[s.value];
     cdt_.insert_constraint(handle_of(seg.a), handle_of(seg.b));
+  }
+  if (face.segments.size() <= kMaxSegmentSlabs) {
+    for (SegmentId s : face.segments) {
+      const Segment& seg = plc.segments[s.value];
+      slab_directions_.push_back({handle_of(seg.a)->point(), handle_of(seg.b)->point()});
+    }
   }
   for (const Point3& hole : face.holes) holes_.push_back(to_plane(to_cgal(hole)));
   mark_by_flood_fill();
@@ -113,9 +136,9 @@ FaceMesh::VertexHandle FaceMesh::insert_on_constraint(VertexIndex m, const CPoin
   // triangulation takes the location as given (its exactness precondition is the one
   // inexact constructions are allowed to miss), and both halves stay constrained.
   const VertexHandle vm = cdt_.insert(to_plane(p), FaceCdt2::EDGE, t, i);
-  ++revision_;
   vm->info() = m;
   update_status_around(vm, sides);
+  changed(vm);
   return vm;
 }
 
@@ -179,7 +202,67 @@ void FaceMesh::update_status_around(VertexHandle m, const Sides& sides) {
   if (!all_known) mark_by_flood_fill();
 }
 
+void FaceMesh::changed(VertexHandle m) {
+  walk_memo_.clear();
+  if (slabs_made_) add_to_slabs(m->point());
+}
+
+void FaceMesh::add_to_slabs(const CPoint2& p) const {
+  for (Slab& s : slabs_) {
+    if (side_of_parallel(s.a, s.b, s.hi, p) == CGAL::POSITIVE) s.hi = p;
+    if (side_of_parallel(s.a, s.b, s.lo, p) == CGAL::NEGATIVE) s.lo = p;
+  }
+}
+
+bool FaceMesh::outside_slabs(const CPoint2& c) const {
+  if (!slabs_made_) {
+    // The frame's two axes, and the face's segments when it has few (a triangle of an OFF
+    // or STL surface): then the slabs hug a convex face up to rounding.
+    slabs_made_ = true;
+    const auto first = cdt_.finite_vertices_begin();
+    if (first == cdt_.finite_vertices_end()) return false;
+    const CPoint2 p0 = first->point();
+    slabs_.push_back(Slab{CPoint2(0, 0), CPoint2(1, 0), p0, p0});
+    slabs_.push_back(Slab{CPoint2(0, 0), CPoint2(0, 1), p0, p0});
+    for (const auto& d : slab_directions_) slabs_.push_back(Slab{d[0], d[1], p0, p0});
+    for (auto v = cdt_.finite_vertices_begin(); v != cdt_.finite_vertices_end(); ++v) add_to_slabs(v->point());
+  }
+  for (const Slab& s : slabs_) {
+    if (side_of_parallel(s.a, s.b, s.hi, c) == CGAL::POSITIVE ||
+        side_of_parallel(s.a, s.b, s.lo, c) == CGAL::NEGATIVE) {
+      return true;
+    }
+  }
+  return false;
+}
+
 FaceMesh::Spot FaceMesh::locate_visible(const CPoint2& c, FaceHandle from) const {
+  // Step 2b queues an unsafe triangle again whenever one of its corners gets a close new
+  // neighbour off its face, which near a sliver is most insertions, most of them not in
+  // this face. The walk's answer depends on this mesh, `from` and c alone: while the mesh
+  // is unchanged (the memo is cleared at every insertion) the same question has the same
+  // answer. The walk succeeds only in a finite triangle holding c, which lies in the
+  // convex hull of the vertices and so in every slab: c strictly outside one has the
+  // answer null. (BENCHMARKS.md, "Step 2b safety test: before and after".)
+  if (reuse_walks_) {
+    const auto known = walk_memo_.find(&*from);
+    if (known != walk_memo_.end() && known->second.c == c) {
+      ++walk_stats_.reused;
+      return known->second.spot;
+    }
+    if (outside_slabs(c)) {
+      ++walk_stats_.excluded;
+      walk_memo_.insert_or_assign(&*from, WalkAnswer{c, Spot{}});
+      return {};
+    }
+  }
+  ++walk_stats_.walks;
+  const Spot spot = walk_visible(c, from);
+  if (reuse_walks_) walk_memo_.insert_or_assign(&*from, WalkAnswer{c, spot});
+  return spot;
+}
+
+FaceMesh::Spot FaceMesh::walk_visible(const CPoint2& c, FaceHandle from) const {
   if (cdt_.is_infinite(from)) return {};
   const CPoint2& p0 = from->vertex(0)->point();
   const CPoint2& p1 = from->vertex(1)->point();
@@ -225,7 +308,7 @@ FaceMesh::Spot FaceMesh::locate_visible(const CPoint2& c, FaceHandle from) const
       return {cur, -1};
     }
     if (cur->is_constrained(exit)) return {};  // across a constraint: unsafe
-    ++walk_steps_;
+    ++walk_stats_.steps;
     cur = cur->neighbor(exit);
     if (cdt_.is_infinite(cur)) return {};
   }
@@ -239,10 +322,10 @@ FaceMesh::VertexHandle FaceMesh::insert_at(VertexIndex m, const CPoint2& c, cons
   const bool inside = spot.face->info().inside;
   const VertexHandle vm = spot.edge < 0 ? cdt_.insert(c, FaceCdt2::FACE, spot.face, 0)
                                         : cdt_.insert(c, FaceCdt2::EDGE, spot.face, spot.edge);
-  ++revision_;
   vm->info() = m;
   auto t = cdt_.incident_faces(vm), done = t;
   do t->info().inside = inside && !cdt_.is_infinite(t); while (++t != done);
+  changed(vm);
   return vm;
 }
 

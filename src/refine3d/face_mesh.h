@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "core/predicates.h"
@@ -71,18 +72,26 @@ class FaceMesh {
   /// null spot when the walk leaves the face, crosses or meets a constraint, or meets a
   /// vertex (ALGORITHMS.md §5.2). A constrained Delaunay triangle sees no vertex inside its
   /// circumcircle, so a walk to its circumcentre meets a vertex only behind a constraint.
+  /// Its answers are remembered until this mesh next changes and given again for the same
+  /// `from` and c; and a point strictly outside slabs that hold every vertex of the mesh is
+  /// answered null without walking. Both give the walk's own answer (face_mesh.cpp).
   Spot locate_visible(const CPoint2& c, FaceHandle from) const;
-  /// The triangles all locate_visible calls on this mesh have stepped through so far.
-  std::uint64_t walk_steps() const { return walk_steps_; }
+
+  /// What locate_visible did: walks made, answers remembered, answers from the slabs,
+  /// triangles stepped through by the walks. For tests and profiles.
+  struct WalkStats {
+    std::uint64_t walks = 0, reused = 0, excluded = 0, steps = 0;
+  };
+  const WalkStats& walk_stats() const { return walk_stats_; }
+  /// false: locate_visible walks every time (for tests: the answers must be the same).
+  void set_walk_reuse(bool on) {
+    reuse_walks_ = on;
+    walk_memo_.clear();
+  }
 
   /// Inserts vertex m at plane point c at `spot` (from locate_visible, inside the face);
   /// the new triangles inherit the status of the triangle(s) it falls in.
   VertexHandle insert_at(VertexIndex m, const CPoint2& c, const Spot& spot);
-
-  /// Counts the changes to this mesh (every insertion, on a constraint or inside). Two
-  /// calls that see the same revision see the same triangulation, so a walk
-  /// (locate_visible) repeated at the same revision gives the same answer.
-  std::uint64_t revision() const { return revision_; }
 
   /// Is this finite triangle inside the face?
   static bool inside(FaceHandle t) { return t->info().inside; }
@@ -111,14 +120,38 @@ class FaceMesh {
   };
   void mark_by_flood_fill();
   void update_status_around(VertexHandle m, const Sides& sides);
+  /// The straight walk itself (locate_visible without its shortcuts).
+  Spot walk_visible(const CPoint2& c, FaceHandle from) const;
+  /// After every insertion: forget the walks' answers, widen the slabs.
+  void changed(VertexHandle m);
+  bool outside_slabs(const CPoint2& c) const;
+  void add_to_slabs(const CPoint2& p) const;
 
   FaceId id_;
   FaceCdt2 cdt_;
   CPoint3 origin_;
   std::array<double, 3> u_{}, v_{};
   std::vector<CPoint2> holes_;  // the face's hole points in plane coordinates
-  std::uint64_t revision_ = 0;
-  mutable std::uint64_t walk_steps_ = 0;
+
+  // locate_visible's answers since the last change, by `from` triangle (handles are
+  // stable while the mesh does not change).
+  struct WalkAnswer {
+    CPoint2 c;
+    Spot spot;
+  };
+  mutable std::unordered_map<const void*, WalkAnswer> walk_memo_;
+  // Slabs holding every vertex: for each direction ab, the vertices lo and hi extreme
+  // across it (every vertex p has det(b - a, p - lo) >= 0 >= det(b - a, p - hi)). Made at
+  // the first walk, then widened at every insertion.
+  struct Slab {
+    CPoint2 a, b, lo, hi;
+  };
+  static constexpr std::size_t kMaxSegmentSlabs = 8;
+  std::vector<std::array<CPoint2, 2>> slab_directions_;  // the face's segments, if few
+  mutable std::vector<Slab> slabs_;
+  mutable bool slabs_made_ = false;
+  bool reuse_walks_ = true;
+  mutable WalkStats walk_stats_;
 };
 
 }  // namespace delfs::refine3d

@@ -69,6 +69,10 @@ class Mesh3d {
   }
   const FaceMesh& face_mesh(FaceId f) const { return *faces_[f.value]; }
   std::size_t face_count() const { return faces_.size(); }
+  /// FaceMesh::set_walk_reuse on every face mesh (for tests).
+  void set_walk_reuse(bool on) {
+    for (auto& f : faces_) f->set_walk_reuse(on);
+  }
 
   /// Inserts a new vertex at p on alive subsegment s (into the 3D mesh and the mesh of
   /// every face containing s's segment). Returns kNoVertex when p coincides with an

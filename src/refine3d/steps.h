@@ -37,15 +37,6 @@ class StepContext {
   /// otherwise never reach may_insert's check. Looks at the clock every 256 calls.
   bool poll();
   bool stopped() const { return result.status != RunStatus::kComplete; }
-
-  /// Step 2b's safety tests: walks in a face mesh made; walks whose answer was reused
-  /// because the face mesh had not changed since; walks not made because the
-  /// circumcentre lies outside a slab holding every vertex of the face mesh (see
-  /// step2b.cpp). For tests and profiles.
-  std::size_t safety_walks = 0, safety_walks_reused = 0, safety_walks_excluded = 0;
-  /// Step 2b reuses walk answers (the default); false walks every time (for tests: the
-  /// outputs must be the same).
-  bool reuse_walks = true;
   const char* step() const { return step_; }
   double seconds() const;
 
@@ -154,17 +145,6 @@ bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array
 bool step2b_triangle_safe(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, const CPoint3& c,
                           Location3& where, CPoint2& plane, FaceMesh::Spot& spot,
                           std::vector<VertexIndex>& scratch);
-
-/// The rule step2b_triangle_safe decides, with the part that decided it: kWalk when c is
-/// outside the face or across or on a constraint or a face vertex (decided by f's mesh
-/// alone), kVertex when c falls on a vertex of the 3D mesh, kNearEnd when a future
-/// neighbour of c is an end q of a subsegment s of f with |c - q| < |s|. `walked`, when
-/// not null, is the answer of f's walk from t to c (FaceMesh::locate_visible) at f's
-/// current revision, and is used instead of walking again.
-enum class TriangleSafety { kSafe, kWalk, kVertex, kNearEnd };
-TriangleSafety step2b_triangle_safety(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, const CPoint3& c,
-                                      const FaceMesh::Spot* walked, Location3& where, CPoint2& plane,
-                                      FaceMesh::Spot& spot, std::vector<VertexIndex>& scratch);
 
 void step1a(StepContext& ctx);
 void step1b(StepContext& ctx);
