@@ -15,7 +15,7 @@ mkdir -p "$out"
 # file, then the options both commands take.
 runs=("$@")
 if [ ${#runs[@]} -eq 0 ]; then
-  runs=("fandisk.off --merge-coplanar" "joint.off" "casting.off")
+  runs=("fandisk.off --merge-coplanar" "joint.off" "casting.off" "anchor.off")
 fi
 status=0
 for run in "${runs[@]}"; do
