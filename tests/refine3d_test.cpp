@@ -455,6 +455,66 @@ TEST(Step2b, SafetyRule) {
   EXPECT_GT(checked_inner + unsafe_outside, 0u);
 }
 
+// Step 2b drops an unsafe triangle and queues it again whenever one of its corners gets a
+// close new neighbour off its face; on slivers (anchor-sliver.off, two triangles of
+// anchor.off) that is most insertions, and every re-test walked across the face mesh
+// again, asking the mesh's size at every step (a walk around its convex hull). Now a walk
+// costs its own steps, its answer is reused while the face mesh is unchanged, and it is
+// not made for a point outside the face mesh's slabs (FaceMesh::locate_visible): the same
+// mesh as walking every time, with fewer and short walks, and the bounds holding.
+TEST(Step2b, ReusedAndSkippedSafetyWalksGiveTheSameMesh) {
+  Result<Plc3> plc = read_plc3(std::string(DELFS_SOURCE_DIR) + "/tests/data/regress/anchor-sliver.off");
+  ASSERT_TRUE(plc.ok());
+  ASSERT_FALSE(validate(*plc));
+  Stepped fast(*plc), slow(*plc);
+  slow.mesh.set_walk_reuse(false);
+  fast.through("2b");
+  slow.through("2b");
+  ASSERT_FALSE(fast.ctx.stopped());
+  ASSERT_FALSE(slow.ctx.stopped());
+  Estimate3dResult a, b;
+  fast.mesh.export_result(a, false);
+  slow.mesh.export_result(b, false);
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) {
+    EXPECT_EQ(a.vertices[i].p.x, b.vertices[i].p.x) << i;
+    EXPECT_EQ(a.vertices[i].p.y, b.vertices[i].p.y) << i;
+    EXPECT_EQ(a.vertices[i].p.z, b.vertices[i].p.z) << i;
+    EXPECT_EQ(a.vertices[i].kind, b.vertices[i].kind) << i;
+    EXPECT_EQ(a.vertices[i].feature, b.vertices[i].feature) << i;
+  }
+  ASSERT_EQ(a.face_triangles.size(), b.face_triangles.size());
+  for (std::size_t i = 0; i < a.face_triangles.size(); ++i) {
+    EXPECT_EQ(a.face_triangles[i].v, b.face_triangles[i].v) << i;
+  }
+  EXPECT_EQ(fast.result.unsafe_triangles, slow.result.unsafe_triangles);
+  refine3d::FaceMesh::WalkStats f, s;
+  for (std::uint32_t g = 0; g < fast.mesh.face_count(); ++g) {
+    const auto& x = fast.mesh.face_mesh(FaceId{g}).walk_stats();
+    const auto& y = slow.mesh.face_mesh(FaceId{g}).walk_stats();
+    f.walks += x.walks, f.reused += x.reused, f.excluded += x.excluded, f.steps += x.steps;
+    s.walks += y.walks, s.reused += y.reused, s.excluded += y.excluded, s.steps += y.steps;
+  }
+  // Every question is walked, reused or excluded; without reuse every one is walked.
+  EXPECT_EQ(f.walks + f.reused + f.excluded, s.walks);
+  EXPECT_EQ(s.reused + s.excluded, 0u);
+  EXPECT_GT(f.reused, 0u);
+  EXPECT_GT(f.excluded, 0u);
+  EXPECT_LT(f.walks, s.walks);
+  // Short walks: about 1.2 triangles crossed per walk here (a walk crossing the face would
+  // be hundreds).
+  EXPECT_LE(f.steps, 4 * f.walks);
+  std::printf("[ walks    ] anchor-sliver.off: %llu safety walks asked, %llu walked (%llu steps), "
+              "%llu reused, %llu outside the slabs\n",
+              static_cast<unsigned long long>(s.walks), static_cast<unsigned long long>(f.walks),
+              static_cast<unsigned long long>(f.steps), static_cast<unsigned long long>(f.reused),
+              static_cast<unsigned long long>(f.excluded));
+  plc->source = "anchor-sliver.off";
+  Worst3 worst;
+  expect_theorems(*plc, run(*plc), worst);
+  worst.print("anchor-sliver.off");
+}
+
 TEST(Algorithm4, DeterministicAndBudgeted) {
   const Plc3 plc = testing::random_plc_3d(Family3d::kHoles, 2);
   const Estimate3dResult a = run(plc), b = run(plc);
