@@ -8,6 +8,8 @@
 // back as a user's file would be.
 #include <gtest/gtest.h>
 
+#include "test_data.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -295,13 +297,14 @@ TEST(PlanarModel, HolePointOfATiltedFaceIsInIt) {
 }
 
 TEST(PlanarModel, EveryValidRealFileRotatedIsValid) {
+  DELFS_NEEDS_REAL_FILES();
   // Validation only (cheap), so the costly files too; refinement of the cheap ones is
   // PlanarTheorems.RotatedRealFiles.
   for (const char* name : {"L.smesh", "anchor.off", "bar2.poly", "casting.off", "cube.off",
                            "cubes.off", "example.poly", "fandisk.off", "joint.off",
                            "schoenhardt.poly", "slit-1.smesh", "spike-1-10.smesh", "step.off",
                            "wedge-1.smesh"}) {
-    Result<Plc3> plc = read_plc3(std::string(DELFS_DATA_DIR) + "/3d/" + name);
+    Result<Plc3> plc = read_plc3(delfs_test::data_dir() + "/3d/" + name);
     ASSERT_TRUE(plc.ok()) << name;
     for (int digits : {17, 12}) {
       Plc3 turned = testing::decimal(testing::randomly_rotated(*plc, 104729), digits);
@@ -482,12 +485,13 @@ TEST(PlanarTheorems, TiltedFamiliesWrittenToPolyFilesAndReadBack) {
 }
 
 TEST(PlanarTheorems, RotatedRealFiles) {
+  DELFS_NEEDS_REAL_FILES();
   // The valid real files the suite refines (refine3d_test.cpp, Algorithm4.RealFiles), each
   // turned by two random rotations and written with 17 digits.
   Tally tally;
   for (const char* name : {"L.smesh", "bar2.poly", "cube.off", "cubes.off", "example.poly",
                            "schoenhardt.poly", "slit-1.smesh", "spike-1-10.smesh"}) {
-    Result<Plc3> plc = read_plc3(std::string(DELFS_DATA_DIR) + "/3d/" + name);
+    Result<Plc3> plc = read_plc3(delfs_test::data_dir() + "/3d/" + name);
     ASSERT_TRUE(plc.ok()) << name;
     for (std::uint32_t seed = 1; seed <= 2; ++seed) {
       Plc3 turned = testing::decimal(testing::randomly_rotated(*plc, 7919 * seed), 17);
