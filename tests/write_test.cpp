@@ -223,7 +223,7 @@ TEST(Write3d, JsonHasTheDocumentedKeysInOrder) {
   for (const auto& item : in_order.items()) keys.push_back(item.key());
   const std::vector<std::string> expected = {
       "delfs",  "input",  "dimension", "algorithm", "status", "partial", "options",
-      "estimate", "bounds", "first_id", "counts", "seconds", "step2a", "steps", "points",
+      "warnings", "estimate", "bounds", "first_id", "counts", "seconds", "step2a", "steps", "points",
       "subsegments"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["input"], "two.poly");

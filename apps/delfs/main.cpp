@@ -46,6 +46,15 @@ int fail(const Error& e) {
   return kExitBadInput;
 }
 
+/// What the reader accepted and did (Triangle's and TetGen's habits), one line each. They
+/// are printed even with estimate's --quiet, which silences progress and the summary only:
+/// a warning says the input was read other than as written. `check -q` prints nothing.
+void print_warnings(const std::vector<InputWarning>& warnings, const std::string& source) {
+  for (const InputWarning& w : warnings) {
+    std::fprintf(stderr, "delfs: warning: %s\n", format_warning(w, source).c_str());
+  }
+}
+
 /// Progress on stderr for runs over about a second: one updating line on a terminal,
 /// a plain line every few seconds otherwise; nothing with --quiet.
 class ProgressPrinter {
@@ -92,6 +101,8 @@ struct EstimateArgs {
   std::size_t max_vertices = 20'000'000;
   double time_limit = 0;
   bool quiet = false;
+  bool silent = false;  // check -q: not even warnings
+  bool strict = false;  // refuse what Triangle and TetGen accept with a warning
   bool no_svg = false;
   // NAME.vtu and mesher sizing files
   bool no_vtu = false;
@@ -167,8 +178,11 @@ int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
   info.command_line = command_line;
   info.timings = args.timings;
   auto t = Clock::now();
-  Result<Plc2> plc = read_plc2(args.input);
+  Read2Options read;
+  read.strict = args.strict;
+  Result<Plc2> plc = read_plc2(args.input, read);
   if (!plc) return fail(plc.error());
+  print_warnings(plc->warnings, plc->source);
   info.seconds_read = seconds_since(t);
   t = Clock::now();
   if (auto e = validate(*plc)) return fail(*e);
@@ -243,8 +257,10 @@ Result<Plc3> read_valid_plc3(const std::string& input, const EstimateArgs& args,
   auto t = Clock::now();
   Read3Options read;
   read.stl_weld_tolerance = args.weld_tolerance;
+  read.strict = args.strict;
   Result<Plc3> plc = read_plc3(input, read);
   if (!plc) return plc.error();
+  if (!args.silent) print_warnings(plc->warnings, plc->source);
   if (args.merge_coplanar) merge_coplanar_faces(*plc);
   if (info) info->seconds_read = seconds_since(t);
   t = Clock::now();
@@ -395,11 +411,17 @@ int write_ratio_plot(const std::string& path, const std::string& svg, bool quiet
 }
 
 int run_check_2d(const std::string& input, const std::string& node_path, bool quiet,
-                 const std::string& plot) {
-  Result<Plc2> plc = read_plc2(input);
+                 bool strict, const std::string& plot) {
+  Read2Options read;
+  read.strict = strict;
+  Result<Plc2> plc = read_plc2(input, read);
   if (!plc) return fail(plc.error());
+  if (!quiet) print_warnings(plc->warnings, plc->source);
   if (auto e = validate(*plc)) return fail(*e);
-  Result<Plc2> out = read_triangle_node(node_path);
+  // The result is delfs's own file: read it exactly as written (no merging).
+  Read2Options exact;
+  exact.strict = true;
+  Result<Plc2> out = read_triangle_node(node_path, exact);
   if (!out) return fail(out.error());
   if (auto e = check_input_points_first(*plc, *out, node_path)) return fail(*e);
   const CheckReport2d report = check_2d(*plc, out->points);
@@ -417,7 +439,9 @@ int run_check_3d(const std::string& input, const std::string& node_path, const E
                  bool quiet, const std::string& plot) {
   Result<Plc3> plc = read_valid_plc3(input, args, nullptr);
   if (!plc) return fail(plc.error());
-  Result<Plc3> out = read_plc3(node_path);
+  Read3Options exact;  // the result is delfs's own file: read it exactly as written
+  exact.strict = true;
+  Result<Plc3> out = read_plc3(node_path, exact);
   if (!out) return fail(out.error());
   if (auto e = check_input_points_first(*plc, *out, node_path)) return fail(*e);
   std::string problem;
@@ -447,7 +471,7 @@ int run_check(const std::string& input, const std::string& node_path, const Esti
   Result<InputDimension> dim = detect_dimension(input);
   if (!dim) return fail(dim.error());
   if (*dim == InputDimension::k3) return run_check_3d(input, node_path, args, quiet, plot);
-  return run_check_2d(input, node_path, quiet, plot);
+  return run_check_2d(input, node_path, quiet, args.strict, plot);
 }
 
 /// NAME.report.json beside NAME.lfs.json (or RESULT.report.json for another name).
@@ -566,7 +590,11 @@ int main(int argc, char** argv) {
   estimate->add_option("--picture-faces", est.picture_faces,
                        "3D: per-face pictures only for inputs with at most this many faces")
       ->capture_default_str();
-  estimate->add_flag("-q,--quiet", est.quiet, "no progress and no summary");
+  estimate->add_flag("--strict", est.strict,
+                     "refuse what Triangle and TetGen accept with a warning (duplicate points, "
+                     "marker flags other than 0/1, facets of free segments, ...)");
+  estimate->add_flag("-q,--quiet", est.quiet, "no progress and no summary (warnings are still "
+                     "printed)");
 
   std::string check_input, check_node;
   bool check_quiet = false;
@@ -581,6 +609,7 @@ int main(int argc, char** argv) {
                   "3D: merge coplanar faces as estimate did");
   check->add_option("--weld-tolerance", check_args.weld_tolerance, "STL: as for estimate")
       ->check(CLI::NonNegativeNumber);
+  check->add_flag("--strict", check_args.strict, "read the input as estimate --strict did");
   std::string check_plot;
   check->add_option("--plot", check_plot,
                     "write an SVG plot of estimate/reference for every item against the bounds");
@@ -621,6 +650,7 @@ int main(int argc, char** argv) {
   std::string command_line;
   for (int i = 1; i < argc; ++i) command_line += (i > 1 ? " " : "") + std::string(argv[i]);
   if (*estimate) return run_estimate(est, command_line);
+  check_args.silent = check_quiet;
   if (*check) return run_check(check_input, check_node, check_args, check_quiet, check_plot);
   if (*report) return run_report(report_json, report_top, report_out, report_quiet);
   if (*example) return run_example(example_name, example_dir, example_quiet);

@@ -15,6 +15,17 @@
 
 namespace delfs {
 
+/// Something a reader accepted that the format's letter or delfs's defaults would refuse,
+/// and what it did about it (Triangle's and TetGen's reading habits: README, "What delfs
+/// accepts that Triangle and TetGen accept"). `message` is one sentence naming the ids and
+/// what was done, without the "file:line:" prefix; `file` is empty when it is the PLC's
+/// `source` (a companion NAME.node names itself).
+struct InputWarning {
+  std::string message;
+  std::size_t line = 0;  ///< 1-based line the warning is about; 0 if none
+  std::string file;      ///< empty: the PLC's `source`
+};
+
 struct Point2 {
   double x = 0, y = 0;
 };
@@ -48,6 +59,7 @@ struct Plc2 {
   std::vector<Point2> holes;          ///< read, kept, not used by the estimator
   std::vector<Region2> regions;       ///< read, kept, not used by the estimator
   std::size_t segment_section_line = 0;  ///< line of the segment header (0 for a .node)
+  std::vector<InputWarning> warnings;  ///< what the reader accepted and did, in file order
 };
 
 /// One closed polygon of a face, as a cyclic list of corners. TetGen facets may also
@@ -82,6 +94,7 @@ struct Plc3 {
   std::vector<Face3> faces;
   std::vector<Point3> volume_holes;   ///< read, kept, not used
   std::vector<Point3> regions;        ///< read, kept, not used
+  std::vector<InputWarning> warnings; ///< what the reader accepted and did, in file order
 };
 
 /// Derive `Plc3::segments` from the faces' polygon edges (and 2-corner polygons), each

@@ -78,7 +78,30 @@ Result<InputDimension> detect_dimension(const std::string& path) {
     io_detail::TextScanner in(*text, path, ReadLimits{});
     if (!in.next()) io_detail::fail_empty(in);
     // Triangle and TetGen share .poly and .node; only the header's dimension tells them
-    // apart, so a header without one cannot be assigned to either.
+    // apart, so a header without one cannot be assigned to either, except a .poly whose
+    // bare "0" says its points are in NAME.node: that file's header tells (both programs
+    // read the points, and TetGen its dimension, from there).
+    if (in.size() == 1 && extension == ".poly" && io_detail::parse_integer(in.field(0)) == 0) {
+      const std::string node_path = io_detail::companion_path(path, ".node");
+      auto node = io_detail::read_companion(node_path, path);
+      if (!node) return node.error();
+      io_detail::TextScanner nodes(*node, node_path, ReadLimits{});
+      if (!nodes.next()) io_detail::fail_empty(nodes);
+      if (nodes.size() < 2) {
+        nodes.fail_here(PlcError::kBadDimension,
+                        fmt::format("the first record gives no dimension, so it is unknown "
+                                    "whether {} and its points are 2D (Triangle) or 3D (TetGen)",
+                                    path));
+      }
+      const std::int64_t dimension =
+          nodes.integer(1, [] { return std::string("the dimension"); });
+      if (dimension == 2) return InputDimension::k2;
+      if (dimension == 3) return InputDimension::k3;
+      nodes.fail_here(PlcError::kBadDimension,
+                      fmt::format("the first record gives dimension {}, expected 2 (Triangle) "
+                                  "or 3 (TetGen)",
+                                  dimension));
+    }
     if (in.size() < 2) {
       in.fail_here(PlcError::kBadDimension,
                    "the first record gives no dimension, so it is unknown whether the file "
@@ -94,11 +117,15 @@ Result<InputDimension> detect_dimension(const std::string& path) {
   });
 }
 
-Result<Plc2> read_plc2(const std::string& path, const ReadLimits& limits) {
+Result<Plc2> read_plc2(const std::string& path, const Read2Options& options) {
   const std::string extension = lower_extension(path);
-  if (extension == ".poly") return read_triangle_poly(path, limits);
-  if (extension == ".node") return read_triangle_node(path, limits);
+  if (extension == ".poly") return read_triangle_poly(path, options);
+  if (extension == ".node") return read_triangle_node(path, options);
   return unsupported(path, ".poly or .node for a 2D PLC");
+}
+
+Result<Plc2> read_plc2(const std::string& path, const ReadLimits& limits) {
+  return read_plc2(path, Read2Options{limits});
 }
 
 Result<Plc3> read_plc3(const std::string& path, const Read3Options& options) {

@@ -3,6 +3,8 @@
 // "n i1 ... in", vertices numbered from 0. The COFF/NOFF/CNOFF variants add colours or
 // normals after each vertex's coordinates, and faces may carry a colour after their
 // corners; those fields are read past. Each face becomes one input face with one polygon.
+// Unless Read3Options::strict, exact duplicate vertices are merged into their first copy
+// with a warning, as TetGen does for the OFF files it reads.
 #include <fmt/format.h>
 
 #include <array>
@@ -82,6 +84,8 @@ Result<Plc3> parse_off(std::string_view text, const std::string& source,
       plc.faces.push_back(std::move(face));
     }
     in.expect_end("faces");
+    // As in the TetGen reader: an exact duplicate vertex is merged into its first copy.
+    if (!options.strict) io_detail::merge_duplicate_points(plc, source);
     build_topology(plc);
     return plc;
   });

@@ -3,9 +3,11 @@
 // The readers follow Triangle's own reader where the format leaves room: missing header
 // fields default (dimension 2, no attributes, no markers), a missing boundary marker on
 // a record is 0, extra fields after a record's last used field are ignored, and the
-// regions section may be absent. They are stricter where Triangle would silently
-// misread: point numbers must run consecutively from the first (0 or 1), every declared
-// attribute must be present, and nothing may follow the last section.
+// regions section may be absent. Where Triangle accepts what the format's letter does not
+// (a marker flag of 2, exact duplicate points) they accept it too, with a warning, unless
+// Read2Options::strict. They are stricter where Triangle would silently misread: point
+// numbers must run consecutively from the first (0 or 1), every declared attribute must be
+// present, and nothing may follow the last section.
 #include <fmt/format.h>
 
 #include <cstdint>
@@ -178,27 +180,57 @@ void read_holes_and_regions(TextScanner& in, Plc2& plc) {
 }
 
 // Read the points of a .poly, from the .node beside it when the .poly declares none.
-void read_poly_points(TextScanner& in, Plc2& plc, std::string_view node_text,
-                      const std::string& node_source) {
+// Returns the file the points came from.
+std::string read_poly_points(TextScanner& in, Plc2& plc, std::string_view node_text,
+                             const std::string& node_source, bool strict) {
   read_points(in, plc);
-  if (!plc.points.empty() || (node_text.empty() && node_source.empty())) return;
+  if (!plc.points.empty() || (node_text.empty() && node_source.empty())) return in.source();
   TextScanner nodes(node_text, node_source, in.limits());
+  nodes.set_warnings(&plc.warnings, strict);
   if (!nodes.next()) io_detail::fail_empty(nodes);
   read_points(nodes, plc);
   nodes.expect_end("points");
+  return node_source;
 }
 
 }  // namespace
 
 Result<Plc2> parse_triangle_node(std::string_view text, const std::string& source,
-                                 const ReadLimits& limits) {
+                                 const Read2Options& options) {
   return io_detail::catch_read_failure([&]() -> Result<Plc2> {
-    TextScanner in(text, source, limits);
+    TextScanner in(text, source, options.limits);
     Plc2 plc;
     plc.source = source;
+    in.set_warnings(&plc.warnings, options.strict);
     if (!in.next()) io_detail::fail_empty(in);
     read_points(in, plc);
     in.expect_end("points");
+    if (!options.strict) io_detail::merge_duplicate_points(plc, source);
+    return plc;
+  });
+}
+
+Result<Plc2> parse_triangle_node(std::string_view text, const std::string& source,
+                                 const ReadLimits& limits) {
+  return parse_triangle_node(text, source, Read2Options{limits});
+}
+
+Result<Plc2> parse_triangle_poly(std::string_view text, const std::string& source,
+                                 std::string_view node_text, const std::string& node_source,
+                                 const Read2Options& options) {
+  return io_detail::catch_read_failure([&]() -> Result<Plc2> {
+    TextScanner in(text, source, options.limits);
+    Plc2 plc;
+    plc.source = source;
+    in.set_warnings(&plc.warnings, options.strict);
+    if (!in.next()) io_detail::fail_empty(in);
+    const std::string points_file =
+        read_poly_points(in, plc, node_text, node_source, options.strict);
+    read_segments(in, plc);
+    read_holes_and_regions(in, plc);
+    // Triangle drops an exact duplicate vertex and inserts segments at the vertex already
+    // there; the same here, before validation (which would refuse the pair).
+    if (!options.strict) io_detail::merge_duplicate_points(plc, points_file);
     return plc;
   });
 }
@@ -206,25 +238,24 @@ Result<Plc2> parse_triangle_node(std::string_view text, const std::string& sourc
 Result<Plc2> parse_triangle_poly(std::string_view text, const std::string& source,
                                  std::string_view node_text, const std::string& node_source,
                                  const ReadLimits& limits) {
-  return io_detail::catch_read_failure([&]() -> Result<Plc2> {
-    TextScanner in(text, source, limits);
-    Plc2 plc;
-    plc.source = source;
-    if (!in.next()) io_detail::fail_empty(in);
-    read_poly_points(in, plc, node_text, node_source);
-    read_segments(in, plc);
-    read_holes_and_regions(in, plc);
-    return plc;
-  });
+  return parse_triangle_poly(text, source, node_text, node_source, Read2Options{limits});
+}
+
+Result<Plc2> read_triangle_node(const std::string& path, const Read2Options& options) {
+  auto text = read_file(path);
+  if (!text) return text.error();
+  return parse_triangle_node(*text, path, options);
 }
 
 Result<Plc2> read_triangle_node(const std::string& path, const ReadLimits& limits) {
-  auto text = read_file(path);
-  if (!text) return text.error();
-  return parse_triangle_node(*text, path, limits);
+  return read_triangle_node(path, Read2Options{limits});
 }
 
 Result<Plc2> read_triangle_poly(const std::string& path, const ReadLimits& limits) {
+  return read_triangle_poly(path, Read2Options{limits});
+}
+
+Result<Plc2> read_triangle_poly(const std::string& path, const Read2Options& options) {
   auto text = read_file(path);
   if (!text) return text.error();
   std::string node_text;
@@ -235,7 +266,7 @@ Result<Plc2> read_triangle_poly(const std::string& path, const ReadLimits& limit
     if (!node) return node.error();
     node_text = std::move(*node);
   }
-  return parse_triangle_poly(*text, path, node_text, node_path, limits);
+  return parse_triangle_poly(*text, path, node_text, node_path, options);
 }
 
 }  // namespace delfs

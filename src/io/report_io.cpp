@@ -39,7 +39,8 @@ Error json_error(const std::string& path, const std::string& message) {
 }
 
 /// The options `estimate` recorded that change how the input is read: the words after
-/// --merge-coplanar and --weld-tolerance (also in the --weld-tolerance=T spelling).
+/// --merge-coplanar and --weld-tolerance (also in the --weld-tolerance=T spelling), and
+/// --strict (no merging of duplicate points, so the ids differ without it).
 Read3Options recorded_read_options(const std::string& command_line, bool& merge_coplanar) {
   Read3Options options;
   merge_coplanar = false;
@@ -48,6 +49,8 @@ Read3Options recorded_read_options(const std::string& command_line, bool& merge_
   while (words >> word) {
     if (word == "--merge-coplanar") {
       merge_coplanar = true;
+    } else if (word == "--strict") {
+      options.strict = true;
     } else if (word == "--weld-tolerance") {
       std::string value;
       if (words >> value) options.stl_weld_tolerance = std::strtod(value.c_str(), nullptr);
@@ -78,7 +81,10 @@ bool read_id(const json& record, const char* key, std::int64_t& out) {
 }
 
 Result<ThinReport> report_2d(ThinReport report, const json& j, std::size_t top) {
-  Result<Plc2> plc = read_plc2(report.input);
+  bool merge = false;
+  Read2Options read;
+  read.strict = recorded_read_options(j.value("options", std::string()), merge).strict;
+  Result<Plc2> plc = read_plc2(report.input, read);
   if (!plc) return plc.error();
   if (auto e = validate(*plc)) return *e;
   const json& points = j.at("points");

@@ -3,9 +3,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <system_error>
+#include <type_traits>
+#include <utility>
 
 namespace delfs::io_detail {
 namespace {
@@ -197,13 +201,21 @@ std::size_t TextScanner::item_count(std::size_t i, std::string_view things) cons
   return static_cast<std::size_t>(count_value(i, things));
 }
 
+void TextScanner::accept(PlcError kind, std::size_t line, const std::string& what,
+                         const std::string& done, std::vector<std::int64_t> ids) const {
+  if (strict()) fail(kind, line, what, std::move(ids));
+  warnings_->push_back({what + "; " + done + ".", line, source_});
+}
+
 bool TextScanner::flag_or_zero(std::size_t i, std::string_view what) const {
   if (i >= fields_.size()) return false;
   const std::int64_t value = integer(i, [&] { return std::string(what); });
   if (value != 0 && value != 1) {
-    fail_here(PlcError::kSyntax, fmt::format("{} is {}, expected 0 or 1", what, value));
+    // Triangle and TetGen test the flag for non-zero, so 2 (or -1) means "present".
+    accept(PlcError::kSyntax, record_line_, fmt::format("{} is {}, expected 0 or 1", what, value),
+           "it was read as 1 (markers present), as Triangle and TetGen read any non-zero flag");
   }
-  return value == 1;
+  return value != 0;
 }
 
 void TextScanner::next_of(std::size_t done, std::size_t declared, std::string_view things,
@@ -246,6 +258,185 @@ Result<std::string> read_companion(const std::string& companion, const std::stri
   return error;
 }
 
+namespace {
+
+bool same_place(const Point2& p, const Point2& q) { return p.x == q.x && p.y == q.y; }
+bool same_place(const Point3& p, const Point3& q) {
+  return p.x == q.x && p.y == q.y && p.z == q.z;
+}
+bool is_finite(const Point2& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool is_finite(const Point3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+bool before(const Point2& p, const Point2& q) { return p.x < q.x || (p.x == q.x && p.y < q.y); }
+bool before(const Point3& p, const Point3& q) {
+  if (p.x != q.x) return p.x < q.x;
+  if (p.y != q.y) return p.y < q.y;
+  return p.z < q.z;
+}
+
+/// The merges of a point list: `remap[i]` is the new index of old point i (the first
+/// copy's for a later copy); `merged` the (later copy, first copy) pairs in file order.
+struct Merges {
+  std::vector<std::uint32_t> remap;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> merged;
+};
+
+// Exact equality only: points are sorted by coordinates (finite ones; NaN has no place in
+// an order), so equal points are neighbours and the smallest index of a run is its first
+// copy. O(n log n).
+template <class Point>
+Merges find_merges(const std::vector<Point>& points) {
+  std::vector<std::uint32_t> order;
+  order.reserve(points.size());
+  for (std::uint32_t i = 0; i < points.size(); ++i) {
+    if (is_finite(points[i])) order.push_back(i);
+  }
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    if (before(points[a], points[b])) return true;
+    if (before(points[b], points[a])) return false;
+    return a < b;
+  });
+  std::vector<std::uint32_t> first(points.size());
+  for (std::uint32_t i = 0; i < points.size(); ++i) first[i] = i;
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    if (same_place(points[order[k]], points[order[k - 1]])) first[order[k]] = first[order[k - 1]];
+  }
+  Merges m;
+  m.remap.resize(points.size());
+  std::uint32_t kept = 0;
+  for (std::uint32_t i = 0; i < points.size(); ++i) {
+    if (first[i] == i) {
+      m.remap[i] = kept++;
+    } else {
+      m.remap[i] = m.remap[first[i]];
+      m.merged.emplace_back(i, first[i]);
+    }
+  }
+  return m;
+}
+
+template <class T>
+void drop_merged(std::vector<T>& values, const Merges& m) {
+  if (values.size() != m.remap.size()) return;
+  std::size_t out = 0, next_merged = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (next_merged < m.merged.size() && m.merged[next_merged].first == i) {
+      ++next_merged;
+      continue;
+    }
+    values[out++] = std::move(values[i]);
+  }
+  values.resize(out);
+}
+
+PointId remapped(PointId p, const Merges& m) {
+  return p.value < m.remap.size() ? PointId{m.remap[p.value]} : p;
+}
+
+template <class Plc>
+std::string merge_warning_text(const Plc& plc, const Merges& m, std::size_t dropped_corners) {
+  constexpr std::size_t kShown = 5;
+  const auto user = [&](std::uint32_t i) { return static_cast<std::int64_t>(i) + plc.first_id; };
+  const auto line_of = [&](std::uint32_t i) {
+    return i < plc.point_lines.size() && plc.point_lines[i] > 0
+               ? fmt::format(" (line {})", plc.point_lines[i])
+               : std::string();
+  };
+  std::string text;
+  if (m.merged.size() == 1) {
+    const auto [later, first] = m.merged.front();
+    text = fmt::format("point {}{} is at the same place as point {}{}, so it was merged into "
+                       "point {}",
+                       user(later), line_of(later), user(first), line_of(first), user(first));
+  } else {
+    std::string list;
+    for (std::size_t k = 0; k < m.merged.size() && k < kShown; ++k) {
+      const auto [later, first] = m.merged[k];
+      list += fmt::format("{}{} into {}", k == 0 ? "" : ", ", user(later), user(first));
+    }
+    if (m.merged.size() > kShown) list += fmt::format(" and {} more", m.merged.size() - kShown);
+    text = fmt::format("{} points are at the same place as earlier points, so each was merged "
+                       "into its first copy: {}",
+                       m.merged.size(), list);
+  }
+  const char* uses = std::is_same_v<Plc, Plc3> ? "segments and polygons" : "segments";
+  if (m.merged.size() == 1) {
+    const auto [later, first] = m.merged.front();
+    text += fmt::format(", as Triangle and TetGen ignore an exact duplicate vertex; {} now use "
+                        "point {}, and the points after point {} are numbered one lower in "
+                        "messages and outputs",
+                        uses, user(first), user(later));
+  } else {
+    text += fmt::format(", as Triangle and TetGen ignore exact duplicate vertices; {} now use "
+                        "the first copies, and later points are renumbered to close the gaps "
+                        "in messages and outputs",
+                        uses);
+  }
+  if (dropped_corners > 0) {
+    text += fmt::format(" ({} polygon {} that repeated the corner before {} dropped)",
+                        dropped_corners, dropped_corners == 1 ? "corner" : "corners",
+                        dropped_corners == 1 ? "it was" : "them were");
+  }
+  return text + ".";
+}
+
+template <class Plc>
+InputWarning merge_warning(const Plc& plc, const Merges& m, std::size_t dropped_corners,
+                           const std::string& points_file) {
+  const std::uint32_t later = m.merged.front().first;
+  return {merge_warning_text(plc, m, dropped_corners),
+          later < plc.point_lines.size() ? plc.point_lines[later] : 0, points_file};
+}
+
+}  // namespace
+
+void merge_duplicate_points(Plc2& plc, const std::string& points_file) {
+  const Merges m = find_merges(plc.points);
+  if (m.merged.empty()) return;
+  InputWarning warning = merge_warning(plc, m, 0, points_file);
+  for (Segment& s : plc.segments) {
+    s.a = remapped(s.a, m);
+    s.b = remapped(s.b, m);
+  }
+  drop_merged(plc.points, m);
+  drop_merged(plc.point_lines, m);
+  drop_merged(plc.point_attributes, m);
+  drop_merged(plc.point_markers, m);
+  plc.warnings.push_back(std::move(warning));
+}
+
+void merge_duplicate_points(Plc3& plc, const std::string& points_file) {
+  const Merges m = find_merges(plc.points);
+  if (m.merged.empty()) return;
+  for (Segment& s : plc.segments) {
+    s.a = remapped(s.a, m);
+    s.b = remapped(s.b, m);
+  }
+  std::size_t dropped = 0;
+  for (Face3& face : plc.faces) {
+    for (Polygon3& polygon : face.polygons) {
+      std::vector<PointId>& c = polygon.corners;
+      for (PointId& p : c) p = remapped(p, m);
+      // A loop closed by a copy of its first corner now repeats it: drop the repeat (a
+      // 1- or 2-corner polygon is a free point or segment and keeps its corners).
+      if (c.size() < 3) continue;
+      std::vector<PointId> kept;
+      kept.reserve(c.size());
+      for (PointId p : c) {
+        if (kept.empty() || kept.back().value != p.value) kept.push_back(p);
+      }
+      while (kept.size() > 1 && kept.back().value == kept.front().value) kept.pop_back();
+      dropped += c.size() - kept.size();
+      c = std::move(kept);
+    }
+  }
+  InputWarning warning = merge_warning(plc, m, dropped, points_file);
+  drop_merged(plc.points, m);
+  drop_merged(plc.point_lines, m);
+  plc.warnings.push_back(std::move(warning));
+}
+
 std::optional<std::int64_t> first_record_integer(std::string_view text) {
   TextScanner scanner(text, std::string(), ReadLimits{});
   if (!scanner.next()) return std::nullopt;
@@ -253,3 +444,15 @@ std::optional<std::int64_t> first_record_integer(std::string_view text) {
 }
 
 }  // namespace delfs::io_detail
+
+namespace delfs {
+
+std::string format_warning(const InputWarning& warning, const std::string& source) {
+  const std::string& file = warning.file.empty() ? source : warning.file;
+  std::string out = file;
+  if (warning.line > 0) out += (out.empty() ? "line " : ":") + std::to_string(warning.line);
+  if (!out.empty()) out += ": ";
+  return out + warning.message;
+}
+
+}  // namespace delfs

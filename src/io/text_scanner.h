@@ -69,6 +69,21 @@ class TextScanner {
   const std::string& source() const { return source_; }
   const ReadLimits& limits() const { return limits_; }
 
+  /// Where `accept` puts its warnings, and whether it refuses instead (the readers'
+  /// `strict` option). Without a call, `accept` refuses (nowhere to say what it did).
+  void set_warnings(std::vector<InputWarning>* warnings, bool strict) {
+    warnings_ = warnings;
+    strict_ = strict;
+  }
+  bool strict() const { return strict_ || warnings_ == nullptr; }
+
+  /// A reading habit of Triangle or TetGen that the format's letter does not allow
+  /// (README, "What delfs accepts that Triangle and TetGen accept"). Strict: stop with
+  /// `kind` and the sentence `what` (delfs's refusal before it read like the anchors).
+  /// Otherwise record the warning "`what`; `done`." at `line` and go on.
+  void accept(PlcError kind, std::size_t line, const std::string& what, const std::string& done,
+              std::vector<std::int64_t> ids = {}) const;
+
   /// Stop reading with an Error of this kind at this line.
   [[noreturn]] void fail(PlcError kind, std::size_t line, std::string message,
                          std::vector<std::int64_t> ids = {}) const;
@@ -123,7 +138,9 @@ class TextScanner {
     }
     return item_count(i, std::string_view(things()));
   }
-  /// Field `i` as a 0/1 flag ("boundary markers present"); absent means 0.
+  /// Field `i` as a 0/1 flag ("boundary markers present"); absent means 0. Any other
+  /// integer means "present", as Triangle and TetGen read it (`if (markers)`), with a
+  /// warning; `strict` refuses it.
   bool flag_or_zero(std::size_t i, std::string_view what) const;
 
   /// Move to record `done + 1` of `declared` records (counted on `declared_line`), or
@@ -148,6 +165,8 @@ class TextScanner {
   std::size_t lines_read_ = 0;
   std::size_t record_line_ = 0;
   std::vector<std::string_view> fields_;
+  std::vector<InputWarning>* warnings_ = nullptr;
+  bool strict_ = false;
 };
 
 /// The leading integer of the first record of `text` (the point count of a .poly or
@@ -226,6 +245,15 @@ Polygon3 read_corner_list(const TextScanner& in, std::size_t first, std::size_t 
   }
   return polygon;
 }
+
+/// Merge exact duplicate points (equal coordinates, compared exactly; -0 equals 0; a
+/// non-finite point is never merged, validation reports it): every later copy is removed,
+/// the segments (and, in 3D, polygon corners) that used it use the first copy, and the
+/// points after it close the gap. A polygon corner repeating its predecessor after the
+/// remap is dropped. Appends one warning naming the first few merges and their count,
+/// about `points_file` (where the points were read). Call before `build_topology`.
+void merge_duplicate_points(Plc2& plc, const std::string& points_file);
+void merge_duplicate_points(Plc3& plc, const std::string& points_file);
 
 /// Points only from a TetGen .node file (read_plc3 on a 3D .node).
 Result<Plc3> read_tetgen_node(const std::string& path, const Read3Options& options);
