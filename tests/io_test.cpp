@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -851,6 +852,240 @@ TEST(BuildTopology, KeepsFreeSegmentsFirstAndIsIdempotent) {
   build_topology(plc);
   EXPECT_EQ(plc.segments.size(), segments);
   EXPECT_EQ(plc.faces[1].segments, face_segments);
+}
+
+// ---------------------------------------------------------------------------
+// Triangle's and TetGen's reading habits (issue 10): accepted with one warning each,
+// refused with `strict`. The CLI side is tests/data/quirks/CATALOGUE.tsv.
+
+std::string quirk(const std::string& name) {
+  return std::string(DELFS_SOURCE_DIR) + "/tests/data/quirks/" + name;
+}
+
+Read2Options strict2() {
+  Read2Options o;
+  o.strict = true;
+  return o;
+}
+Read3Options strict3() {
+  Read3Options o;
+  o.strict = true;
+  return o;
+}
+
+const char* const kSquareFlag2 =
+    "4 2 0 2\n1 0 0 3\n2 1 0 3\n3 1 1 4\n4 0 1 4\n4 2\n1 1 2 5\n2 2 3 5\n3 3 4 6\n4 4 1 6\n0\n";
+
+TEST(ReadingHabits, AnyNonZeroMarkerFlagMeansMarkersPresent) {
+  auto plc = parse_triangle_poly(kSquareFlag2, "flag.poly");
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->point_markers, (std::vector<int>{3, 3, 4, 4}));
+  EXPECT_EQ(plc->segments[2].marker, 6);
+  ASSERT_EQ(plc->warnings.size(), 2u);  // the point flag, then the segment flag
+  EXPECT_EQ(plc->warnings[0].line, 1u);
+  EXPECT_TRUE(contains(plc->warnings[0].message, "the point boundary marker flag is 2"));
+  EXPECT_EQ(plc->warnings[1].line, 6u);
+  EXPECT_EQ(format_warning(plc->warnings[1], plc->source),
+            "flag.poly:6: the segment boundary marker flag is 2, expected 0 or 1; it was read as "
+            "1 (markers present), as Triangle and TetGen read any non-zero flag.");
+  auto strict = parse_triangle_poly(kSquareFlag2, "flag.poly", {}, {}, strict2());
+  ASSERT_FALSE(strict.ok());
+  expect_error(strict.error(), PlcError::kSyntax, 1, {"the point boundary marker flag is 2"});
+  // TetGen's facet flag alike.
+  auto tet = parse_tetgen_poly("4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 -1\n1 0 7\n3 1 2 3\n",
+                               "flag3.poly");
+  ASSERT_TRUE(tet.ok()) << format_error(tet.error());
+  EXPECT_EQ(tet->faces[0].marker, 7);
+  ASSERT_EQ(tet->warnings.size(), 1u);
+  EXPECT_TRUE(contains(tet->warnings[0].message, "the facet boundary marker flag is -1"));
+}
+
+TEST(ReadingHabits, ExactDuplicatePointsMergeIntoTheFirstCopy) {
+  auto plc = read_plc2(quirk("outline-closed-by-copy.poly"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  ASSERT_EQ(plc->points.size(), 6u);
+  EXPECT_EQ(plc->point_lines.size(), 6u);
+  EXPECT_EQ(plc->point_markers.size(), 6u);
+  EXPECT_EQ(plc->segments[5].a.value, 5u);
+  EXPECT_EQ(plc->segments[5].b.value, 0u);  // point 7 became point 1
+  ASSERT_EQ(plc->warnings.size(), 1u);
+  EXPECT_EQ(plc->warnings[0].line, 10u);
+  EXPECT_EQ(plc->warnings[0].file, plc->source);
+  EXPECT_TRUE(contains(plc->warnings[0].message, "point 7 (line 10) is at the same place as point 1"));
+  auto strict = read_plc2(quirk("outline-closed-by-copy.poly"), strict2());
+  ASSERT_TRUE(strict.ok());
+  EXPECT_EQ(strict->points.size(), 7u);
+  EXPECT_TRUE(strict->warnings.empty());
+}
+
+TEST(ReadingHabits, MergingIsByExactEqualityOnly) {
+  // 0.1 + 0.2 is not 0.3 in binary; -0 is 0; NaN is never merged (validation reports it);
+  // a later point moves down one number per merged point before it.
+  auto plc = parse_triangle_node(
+      "6 2 0 0\n1 0.3 0\n2 0.30000000000000004 0\n3 -0 1\n4 0 1\n5 nan 0\n6 nan 0\n", "eq.node");
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  ASSERT_EQ(plc->points.size(), 5u);
+  EXPECT_EQ(plc->point_lines, (std::vector<std::size_t>{2, 3, 4, 6, 7}));
+  ASSERT_EQ(plc->warnings.size(), 1u);
+  EXPECT_TRUE(contains(plc->warnings[0].message, "point 4 (line 5) is at the same place as point 3"));
+}
+
+TEST(ReadingHabits, ManyMergesAreSummedUpInOneWarning) {
+  std::string text = "10 2 0 0\n";
+  for (int i = 1; i <= 10; ++i) text += std::to_string(i) + " " + std::to_string(i % 2) + " 0\n";
+  auto plc = parse_triangle_node(text, "many.node");
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->points.size(), 2u);
+  ASSERT_EQ(plc->warnings.size(), 1u);
+  EXPECT_EQ(plc->warnings[0].line, 4u);  // point 3, the first later copy
+  EXPECT_TRUE(contains(plc->warnings[0].message,
+                       "8 points are at the same place as earlier points, so each was merged into "
+                       "its first copy: 3 into 1, 4 into 2, 5 into 1, 6 into 2, 7 into 1 and 3 "
+                       "more"));
+}
+
+TEST(ReadingHabits, OffFaceClosedByACopyLosesTheRepeatedCorner) {
+  auto plc = parse_off("OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 0\n4 0 1 2 4\n3 0 1 3\n",
+                       "copy.off");
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->points.size(), 4u);
+  EXPECT_EQ(plc->faces[0].polygons[0].corners.size(), 3u);
+  EXPECT_EQ(plc->segments.size(), 5u);
+  ASSERT_EQ(plc->warnings.size(), 1u);
+  EXPECT_TRUE(contains(plc->warnings[0].message, "(1 polygon corner that repeated the corner "
+                                                 "before it was dropped)"));
+  auto strict = parse_off("OFF\n5 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 0\n3 0 1 4\n", "s.off",
+                          strict3());
+  ASSERT_TRUE(strict.ok());
+  EXPECT_EQ(strict->points.size(), 5u);
+}
+
+TEST(ReadingHabits, BarePolyZeroTakesItsDimensionFromTheNodeBeside) {
+  auto dim = detect_dimension(quirk("node-beside.poly"));
+  ASSERT_TRUE(dim.ok()) << format_error(dim.error());
+  EXPECT_EQ(*dim, InputDimension::k3);
+  auto plc = read_plc3(quirk("node-beside.poly"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->points.size(), 8u);
+  EXPECT_EQ(plc->faces.size(), 6u);
+  EXPECT_TRUE(plc->warnings.empty());
+  // A 2D pair alike, and a .node without a dimension is refused naming both files.
+  const std::string poly = write_scratch("bare2.poly", "0\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n");
+  write_scratch("bare2.node", "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n");
+  auto dim2 = detect_dimension(poly);
+  ASSERT_TRUE(dim2.ok()) << format_error(dim2.error());
+  EXPECT_EQ(*dim2, InputDimension::k2);
+  auto plc2 = read_plc2(poly);
+  ASSERT_TRUE(plc2.ok()) << format_error(plc2.error());
+  EXPECT_EQ(plc2->segments.size(), 3u);
+  const std::string lost = write_scratch("lost.poly", "0\n0 0\n");
+  write_scratch("lost.node", "3\n1 0 0\n");
+  auto unknown = detect_dimension(lost);
+  ASSERT_FALSE(unknown.ok());
+  expect_error(unknown.error(), PlcError::kBadDimension, 1, {"lost.poly", "2D (Triangle) or 3D"});
+  EXPECT_TRUE(contains(unknown.error().file, "lost.node"));
+  const std::string alone = write_scratch("alone.poly", "0\n0 0\n");
+  auto missing = detect_dimension(alone);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().kind, PlcError::kCannotOpen);
+}
+
+const char* const kWrappedTetrahedron =
+    "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n4 0\n"
+    "1\n3 1 2\n 3\n1\n3\n1\n2\n4\n1\n3 1 3 4\n1\n3 2 3 4\n";
+
+TEST(ReadingHabits, CornerListsMayRunOverSeveralLines) {
+  auto plc = parse_tetgen_poly(kWrappedTetrahedron, "wrap.poly");
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  ASSERT_EQ(plc->faces.size(), 4u);
+  EXPECT_EQ(plc->faces[0].polygons[0].corners.size(), 3u);
+  EXPECT_EQ(plc->faces[0].polygons[0].line, 8u);
+  EXPECT_EQ(plc->faces[1].polygons[0].corners[2].value, 3u);
+  EXPECT_EQ(plc->faces[2].line, 15u);
+  ASSERT_EQ(plc->warnings.size(), 1u);  // one warning for the habit, naming both lists
+  EXPECT_EQ(plc->warnings[0].line, 8u);
+  EXPECT_EQ(plc->warnings[0].message,
+            "2 corner lists run over several lines: polygon 1 of facet 1 (lines 8 to 9), "
+            "polygon 1 of facet 2 (lines 11 to 14); each was read as one list, as TetGen reads "
+            "corner lists that continue on the next lines.");
+  auto one = parse_tetgen_poly("4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 0\n1\n3 1\n2 3\n",
+                               "one.poly");
+  ASSERT_TRUE(one.ok()) << format_error(one.error());
+  ASSERT_EQ(one->warnings.size(), 1u);
+  EXPECT_TRUE(contains(one->warnings[0].message,
+                       "polygon 1 of facet 1 declares 3 corners but lists only 1 on line 8; the "
+                       "rest were read from the lines after it, up to line 9"));
+  auto strict = parse_tetgen_poly(kWrappedTetrahedron, "wrap.poly", {}, {}, strict3());
+  ASSERT_FALSE(strict.ok());
+  expect_error(strict.error(), PlcError::kSyntax, 8,
+               {"polygon 1 of facet 1 declares 3 corners but lists only 2"});
+  // A short list at the end of the file is short; one the file ends inside, truncated.
+  auto cut = parse_tetgen_poly("4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 0\n1\n3 1 2\n",
+                               "cut.poly");
+  ASSERT_FALSE(cut.ok());
+  expect_error(cut.error(), PlcError::kSyntax, 8, {"polygon 1 of facet 1 declares 3 corners but lists only 2"});
+  auto inside = parse_tetgen_poly(
+      "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 0\n1\n4 1\n2\n", "inside.poly");
+  ASSERT_FALSE(inside.ok());
+  expect_error(inside.error(), PlcError::kTruncated, 9, {"file ends after 2 of the 4 corners of polygon 1 of facet 1 declared on line 8"});
+  // .smesh facets alike; the marker is read after the last corner.
+  auto smesh = parse_tetgen_smesh("4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 1\n3 1\n2 3 9\n",
+                                  "wrap.smesh");
+  ASSERT_TRUE(smesh.ok()) << format_error(smesh.error());
+  EXPECT_EQ(smesh->faces[0].marker, 9);
+}
+
+TEST(ReadingHabits, FacetsOfOnlyShortPolygonsGiveFreeSegmentsAndPoints) {
+  auto plc = read_plc3(quirk("free-segment-facet.poly"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->faces.size(), 6u);
+  EXPECT_EQ(plc->points.size(), 11u);  // point 11, the free point, stays
+  // The free segment comes first (build_topology keeps file segments first) and is on no face.
+  EXPECT_EQ(plc->segments[0].a.value, 8u);
+  EXPECT_EQ(plc->segments[0].b.value, 9u);
+  EXPECT_EQ(plc->segments[0].line, 29u);
+  EXPECT_EQ(plc->segments.size(), 13u);
+  for (const Face3& face : plc->faces) {
+    EXPECT_EQ(std::count(face.segments.begin(), face.segments.end(), SegmentId{0}), 0);
+  }
+  ASSERT_EQ(plc->warnings.size(), 1u);
+  EXPECT_EQ(plc->warnings[0].line, 28u);
+  EXPECT_FALSE(contains(plc->warnings[0].message, "renumbered"));  // they were the last facets
+  auto strict = read_plc3(quirk("free-segment-facet.poly"), strict3());
+  ASSERT_TRUE(strict.ok());
+  EXPECT_EQ(strict->faces.size(), 8u);  // validation refuses them, as before
+  // In the middle of the list, later facets move down and the warning says so.
+  auto smesh = read_plc3(quirk("free-segment-facet.smesh"));
+  ASSERT_TRUE(smesh.ok()) << format_error(smesh.error());
+  EXPECT_EQ(smesh->faces.size(), 6u);
+  EXPECT_EQ(smesh->segments[0].marker, 7);
+  ASSERT_EQ(smesh->warnings.size(), 1u);
+  EXPECT_TRUE(contains(smesh->warnings[0].message, "later facets are renumbered"));
+}
+
+TEST(ReadingHabits, RecordsAfterTheDeclaredRegionsAreIgnored) {
+  auto plc = read_plc3(quirk("region-count-short.poly"));
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  EXPECT_EQ(plc->regions.size(), 1u);
+  ASSERT_EQ(plc->warnings.size(), 1u);
+  EXPECT_EQ(plc->warnings[0].line, 28u);
+  auto more = parse_tetgen_poly(
+      "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 0\n1\n3 1 2 3\n0\n0\n7 7\nx y\n",
+      "more.poly");
+  ASSERT_TRUE(more.ok()) << format_error(more.error());
+  ASSERT_EQ(more->warnings.size(), 1u);
+  EXPECT_EQ(more->warnings[0].message,
+            "2 records follow the 0 regions declared on line 10 (lines 11 to 12); they were "
+            "ignored, as TetGen reads only the regions its count declares.");
+  auto strict = read_plc3(quirk("region-count-short.poly"), strict3());
+  ASSERT_FALSE(strict.ok());
+  expect_error(strict.error(), PlcError::kTrailingData, 28, {"region section"});
+}
+
+TEST(ReadingHabits, FormatWarningNamesTheFileAndLine) {
+  EXPECT_EQ(format_warning({"it was so.", 3, ""}, "a.poly"), "a.poly:3: it was so.");
+  EXPECT_EQ(format_warning({"it was so.", 0, "a.node"}, "a.poly"), "a.node: it was so.");
+  EXPECT_EQ(format_warning({"it was so.", 0, ""}, ""), "it was so.");
 }
 
 }  // namespace

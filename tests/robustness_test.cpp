@@ -31,6 +31,7 @@ namespace {
 
 const std::string kData = DELFS_DATA_DIR;
 const fs::path kBad = fs::path(DELFS_SOURCE_DIR) / "tests" / "data" / "bad";
+const fs::path kQuirks = fs::path(DELFS_SOURCE_DIR) / "tests" / "data" / "quirks";
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -116,16 +117,21 @@ std::string test_name(const testing::TestParamInfo<Entry>& info) {
 
 /// The error the library gives for the entry (read, validate, and for Algorithm 1 the
 /// angle check), to compare its kind with the catalogue's.
-std::optional<Error> library_error(const Entry& e) {
-  const std::string path = (kBad / e.file).string();
+std::optional<Error> library_error(const Entry& e, const fs::path& folder = kBad) {
+  const std::string path = (folder / e.file).string();
+  const bool strict = e.options.find("--strict") != std::string::npos;
   Result<InputDimension> dim = detect_dimension(path);
   if (!dim) return dim.error();
   if (*dim == InputDimension::k3) {
-    Result<Plc3> plc = read_plc3(path);
+    Read3Options read;
+    read.strict = strict;
+    Result<Plc3> plc = read_plc3(path, read);
     if (!plc) return plc.error();
     return validate(*plc);
   }
-  Result<Plc2> plc = read_plc2(path);
+  Read2Options read;
+  read.strict = strict;
+  Result<Plc2> plc = read_plc2(path, read);
   if (!plc) return plc.error();
   if (auto v = validate(*plc)) return v;
   // Some checks (too few points, Algorithm 1's angles) belong to the estimate itself.
@@ -185,6 +191,120 @@ TEST(CatalogueFile, ListsEveryFileAndAtLeastThirtyKinds) {
     EXPECT_TRUE(std::any_of(entries.begin(), entries.end(),
                             [&](const Entry& e) { return e.file == name; }))
         << name << " is not in the catalogue";
+  }
+}
+
+// --- the catalogue of accepted quirks (issue 10): Triangle's and TetGen's reading habits ---
+
+struct Quirk {
+  std::string file, options;
+  int exit_code = 0;
+  std::size_t line = 0;
+  std::string words;
+};
+
+void PrintTo(const Quirk& q, std::ostream* os) { *os << q.file << " " << q.options; }
+
+std::vector<Quirk> quirks() {
+  std::vector<Quirk> rows;
+  std::ifstream in(kQuirks / "CATALOGUE.tsv");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> f = split_tabs(line);
+    if (f.size() != 5) continue;  // QuirkCatalogueFile counts the rows and catches this
+    rows.push_back({f[0], f[1], std::stoi(f[2]), std::stoul(f[3]), f[4]});
+  }
+  return rows;
+}
+
+std::string quirk_name(const testing::TestParamInfo<Quirk>& info) {
+  std::string name = info.param.file + (info.param.options.empty() ? "" : "_strict");
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
+
+class QuirkCatalogue : public testing::TestWithParam<Quirk> {};
+
+TEST_P(QuirkCatalogue, IsReadWithOneWarningOrRefusedWithStrict) {
+  const Quirk& q = GetParam();
+  const fs::path input = kQuirks / q.file;
+  const fs::path out = scratch("quirk");
+  const CliRun r =
+      run_delfs("estimate " + quoted(input) + " -q --no-svg --no-vtu -o " + quoted(out) + " " +
+                q.options);
+  ASSERT_EQ(r.code, q.exit_code) << r.err;
+  const std::string where =
+      input.string() + (q.line > 0 ? ":" + std::to_string(q.line) : std::string()) + ": ";
+  if (q.exit_code != 0) {
+    // --strict: today's refusal, one sentence, nothing written.
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("delfs: error: " + where, 0), 0u) << r.err << "expected: " << where;
+    EXPECT_NE(r.err.find(q.words), std::string::npos) << r.err << "expected words: " << q.words;
+    EXPECT_TRUE(fs::is_empty(out));
+    // check --strict reads the input the same way, so it refuses it too.
+    const CliRun c = run_delfs("check " + quoted(input) + " " + quoted(out / "none.node") + " " +
+                               q.options);
+    EXPECT_EQ(c.code, 2) << c.err;
+    EXPECT_NE(c.err.find(q.words), std::string::npos) << c.err;
+    const std::optional<Error> error = library_error({q.file, q.options, 2, "", 0, ""}, kQuirks);
+    ASSERT_TRUE(error.has_value());
+    EXPECT_EQ(error->line, q.line) << error->message;
+    return;
+  }
+  const fs::path json_path = out / (input.stem().string() + ".lfs.json");
+  ASSERT_TRUE(fs::exists(json_path));
+  const nlohmann::json warnings = nlohmann::json::parse(slurp(json_path)).at("warnings");
+  if (q.words.empty()) {
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    EXPECT_TRUE(warnings.empty()) << warnings.dump();
+    return;
+  }
+  // Exactly one warning line: file, line, the sentence; and the same warning in lfs.json.
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("delfs: warning: " + where, 0), 0u) << r.err << "expected: " << where;
+  EXPECT_NE(r.err.find(q.words), std::string::npos) << r.err << "expected words: " << q.words;
+  EXPECT_EQ(r.err.substr(r.err.size() - 2), ".\n") << r.err;
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].at("file"), input.string());
+  EXPECT_EQ(warnings[0].at("line"), q.line);
+  EXPECT_EQ("delfs: warning: " + where + warnings[0].at("message").get<std::string>() + "\n", r.err);
+  // The result is sound: check re-reads the input the same way and the bounds hold.
+  const fs::path node = out / (input.stem().string() + ".1.node");
+  const CliRun c = run_delfs("check " + quoted(input) + " " + quoted(node) + " -q");
+  EXPECT_EQ(c.code, 0) << c.out << c.err;
+  EXPECT_TRUE(c.err.empty()) << "check -q prints nothing: " << c.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(AcceptedQuirks, QuirkCatalogue, testing::ValuesIn(quirks()), quirk_name);
+
+TEST(QuirkCatalogueFile, ListsEveryFileWithAndWithoutStrict) {
+  const std::vector<Quirk> rows = quirks();
+  std::size_t lines = 0;
+  std::ifstream in(kQuirks / "CATALOGUE.tsv");
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != '#') ++lines;
+  }
+  EXPECT_EQ(rows.size(), lines) << "a row without five tab-separated fields";
+  for (const auto& f : fs::directory_iterator(kQuirks)) {
+    const fs::path p = f.path();
+    const std::string name = p.filename().string();
+    if (name == "CATALOGUE.tsv") continue;
+    // A .node beside a .poly of the same name holds that file's points.
+    if (p.extension() == ".node" && fs::exists(fs::path(p).replace_extension(".poly"))) continue;
+    EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [&](const Quirk& q) {
+      return q.file == name && q.options.empty();
+    })) << name << " has no row without options";
+    // Every quirk that warns is refused by --strict.
+    const bool warns = std::any_of(rows.begin(), rows.end(), [&](const Quirk& q) {
+      return q.file == name && q.options.empty() && !q.words.empty();
+    });
+    const bool strict = std::any_of(rows.begin(), rows.end(), [&](const Quirk& q) {
+      return q.file == name && q.options == "--strict" && q.exit_code == 2;
+    });
+    EXPECT_EQ(warns, strict) << name;
   }
 }
 
