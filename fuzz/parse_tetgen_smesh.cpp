@@ -1,20 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// libFuzzer target: delfs::parse_tetgen_smesh on arbitrary bytes (TetGen .smesh). Any input must
-// give a PLC or an Error, never a crash, a hang or a sanitizer report.
+// libFuzzer target: delfs::parse_tetgen_smesh on arbitrary bytes (TetGen .smesh), with and without
+// `strict`. Any input must give a PLC or an Error, never a crash, a hang or a sanitizer
+// report; errors and warnings are sentences (reader_checks.h).
 #include <cstddef>
 #include <cstdint>
-#include <string>
 #include <string_view>
 
 #include "delfs/io.h"
+#include "reader_checks.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  const auto result = delfs::parse_tetgen_smesh(text, "fuzz.smesh");
-  // A rejection is one sentence: a message that is empty or lacks its full stop is a finding.
-  if (!result.ok()) {
-    const std::string& message = result.error().message;
-    if (message.empty() || message.back() != '.') __builtin_trap();
-  }
+  fuzz::check_reader([&](bool strict) {
+    delfs::Read3Options options;
+    options.strict = strict;
+    return delfs::parse_tetgen_smesh(text, "fuzz.smesh", options);
+  });
   return 0;
 }

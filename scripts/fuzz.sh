@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/, clang) in build/fuzz and runs each for FUZZ_SECONDS
-# (default 60) on a seed corpus made from ../shared/data and tests/data/bad. Exits non-zero
-# on the first finding; the reproducer is left in build/fuzz/findings/TARGET/.
-# Usage: FUZZ_SECONDS=60 scripts/fuzz.sh [TARGET...]
+# (default 60), or for FUZZ_RUNS executions when that is set, one target at a time with one
+# job, on a seed corpus made from ../shared/data, tests/data/bad and tests/data/quirks (a
+# .poly whose points are in a .node beside it is one seed: the .poly, a NUL byte, the .node).
+# Exits non-zero on the first finding; the reproducer is left in build/fuzz/findings/TARGET/.
+# Usage: FUZZ_SECONDS=60 scripts/fuzz.sh [TARGET...]   FUZZ_RUNS=10000000 scripts/fuzz.sh ...
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-60}"
@@ -27,11 +29,26 @@ seed_files() {
     parse_off) pattern='*.off' ;;
     parse_stl) pattern='*.stl' ;;
   esac
-  find "$data" tests/data/bad examples -type f -path "*$pattern" 2>/dev/null || true
+  find "$data" tests/data/bad tests/data/quirks examples -type f -path "*$pattern" 2>/dev/null || true
   case "$1" in
-    parse_triangle_poly) find tests/data/bad -name '*.poly' ;;
-    parse_tetgen_poly) find tests/data/bad -name '*.poly'; find examples/3d -name '*.poly' ;;
+    parse_triangle_poly) find tests/data/bad tests/data/quirks -name '*.poly' ;;
+    parse_tetgen_poly) find tests/data/bad tests/data/quirks -name '*.poly'; find examples/3d -name '*.poly' ;;
+    parse_tetgen_smesh) find tests/data/quirks -name '*.smesh' ;;
+    parse_off) find tests/data/quirks -name '*.off' ;;
   esac
+}
+
+# companion_seeds TARGET CORPUS: NAME.poly, a NUL byte, NAME.node, for the .poly readers.
+companion_seeds() {
+  local poly node i=0
+  case "$1" in parse_triangle_poly|parse_tetgen_poly) ;; *) return 0 ;; esac
+  for poly in tests/data/io/zero_points.poly tests/data/io/zero_points3.poly \
+              tests/data/quirks/*.poly; do
+    node="${poly%.poly}.node"
+    [ -f "$node" ] || continue
+    { cat "$poly"; printf '\0'; cat "$node"; } > "$2/companion-$i"
+    i=$((i + 1))
+  done
 }
 
 # The pipeline target's first byte picks the format (fuzz/read_validate_estimate.cpp);
@@ -58,10 +75,17 @@ for t in "${targets[@]}"; do
     pipeline_seeds "$corpus"
   else
     seed_files "$t" | sort -u | while IFS= read -r f; do cp "$f" "$corpus/"; done
+    companion_seeds "$t" "$corpus"
   fi
   log="$build/$t.log"
-  echo "fuzz: $t for $seconds s ($(ls "$corpus" | wc -l) files in the corpus)"
-  if ! "$build/fuzz_$t" "$corpus" -max_total_time="$seconds" -max_len=65536 -timeout=20 \
+  if [ -n "${FUZZ_RUNS:-}" ]; then
+    budget=(-runs="$FUZZ_RUNS")
+    echo "fuzz: $t for $FUZZ_RUNS executions ($(ls "$corpus" | wc -l) files in the corpus)"
+  else
+    budget=(-max_total_time="$seconds")
+    echo "fuzz: $t for $seconds s ($(ls "$corpus" | wc -l) files in the corpus)"
+  fi
+  if ! "$build/fuzz_$t" "$corpus" "${budget[@]}" -max_len=65536 -timeout=20 \
         -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 >"$log" 2>&1; then
     tail -n 40 "$log" >&2
     echo "fuzz: $t found a problem; reproducer in $findings/" >&2
