@@ -5,6 +5,7 @@
 # .poly whose points are in a .node beside it is one seed: the .poly, a NUL byte, the .node).
 # Exits non-zero on the first finding; the reproducer is left in build/fuzz/findings/TARGET/.
 # Usage: FUZZ_SECONDS=60 scripts/fuzz.sh [TARGET...]   FUZZ_RUNS=10000000 scripts/fuzz.sh ...
+# (FUZZ_RUNS with FUZZ_SECONDS: whichever comes first).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-60}"
@@ -79,7 +80,9 @@ for t in "${targets[@]}"; do
   fi
   log="$build/$t.log"
   if [ -n "${FUZZ_RUNS:-}" ]; then
+    # With FUZZ_SECONDS too, whichever ends first.
     budget=(-runs="$FUZZ_RUNS")
+    [ -n "${FUZZ_SECONDS:-}" ] && budget+=(-max_total_time="$FUZZ_SECONDS")
     echo "fuzz: $t for $FUZZ_RUNS executions ($(ls "$corpus" | wc -l) files in the corpus)"
   else
     budget=(-max_total_time="$seconds")

@@ -364,9 +364,13 @@ std::string merge_warning_text(const Plc& plc, const Merges& m, std::size_t drop
   if (m.merged.size() == 1) {
     const auto [later, first] = m.merged.front();
     text += fmt::format(", as Triangle and TetGen ignore an exact duplicate vertex; {} now use "
-                        "point {}, and the points after point {} are numbered one lower in "
-                        "messages and outputs",
-                        uses, user(first), user(later));
+                        "point {}",
+                        uses, user(first));
+    if (later + 1 < plc.points.size()) {
+      text += fmt::format(", and the points after point {} are numbered one lower in messages "
+                          "and outputs",
+                          user(later));
+    }
   } else {
     text += fmt::format(", as Triangle and TetGen ignore exact duplicate vertices; {} now use "
                         "the first copies, and later points are renumbered to close the gaps "
