@@ -153,8 +153,9 @@ PointId point_id(std::int64_t v, const char* record, std::size_t index, std::siz
 // PLCs
 // ---------------------------------------------------------------------------------------
 
-/// A validated PLC as Python sees it. `warnings` are the reader's (always empty for now:
-/// README, "Using delfs from Python").
+/// A validated PLC as Python sees it. `warnings` are the reader's sentences (what it
+/// accepted as Triangle and TetGen do, and did: README, "What delfs accepts that Triangle
+/// and TetGen accept"); empty for PLCs built from arrays.
 struct PyPlc2 {
   std::shared_ptr<const Plc2> plc;
   std::vector<std::string> warnings;
@@ -258,6 +259,8 @@ struct PyReadOptions {
   bool merge_coplanar = false;
   double weld_tolerance = 0;
   std::size_t max_records = ReadLimits{}.max_records;
+  bool strict = false;
+  double planarity_tolerance = kDefaultPlanarityTolerance;
 };
 
 /// Read and validate through the library's front door (load.h), as `delfs estimate` does.
@@ -266,12 +269,20 @@ py::object read_plc(const std::string& path, const PyReadOptions& o) {
   read.limits.max_records = o.max_records;
   read.stl_weld_tolerance = o.weld_tolerance;
   read.merge_coplanar = o.merge_coplanar;
+  read.strict = o.strict;
+  read.planarity_tolerance = o.planarity_tolerance;
   AnyPlc any = take(load_plc(path, read));
+  auto sentences = [](const auto& plc) {
+    std::vector<std::string> out;
+    for (const InputWarning& w : plc.warnings) out.push_back(format_warning(w, plc.source));
+    return out;
+  };
   if (Plc2* plc2 = std::get_if<Plc2>(&any)) {
-    return py::cast(PyPlc2{std::make_shared<Plc2>(std::move(*plc2)), {}});
+    auto plc = std::make_shared<Plc2>(std::move(*plc2));
+    return py::cast(PyPlc2{plc, sentences(*plc)});
   }
   auto plc = std::make_shared<Plc3>(std::move(std::get<Plc3>(any)));
-  return py::cast(PyPlc3{plc, {}, o.merge_coplanar, o.weld_tolerance});
+  return py::cast(PyPlc3{plc, sentences(*plc), o.merge_coplanar, o.weld_tolerance});
 }
 
 // ---------------------------------------------------------------------------------------
@@ -879,12 +890,16 @@ PYBIND11_MODULE(delfs, m) {
 
   m.def(
       "read",
-      [](const fs::path& path, bool merge_coplanar, double weld_tolerance, std::size_t max_records) {
+      [](const fs::path& path, bool merge_coplanar, double weld_tolerance, std::size_t max_records,
+         bool strict, double planarity_tolerance) {
         if (!(weld_tolerance >= 0)) throw py::value_error("weld_tolerance must be >= 0");
-        return read_plc(path.string(), {merge_coplanar, weld_tolerance, max_records});
+        if (!(planarity_tolerance >= 0)) throw py::value_error("planarity_tolerance must be >= 0");
+        return read_plc(path.string(),
+                        {merge_coplanar, weld_tolerance, max_records, strict, planarity_tolerance});
       },
       py::arg("path"), py::kw_only(), py::arg("merge_coplanar") = false, py::arg("weld_tolerance") = 0.0,
-      py::arg("max_records") = ReadLimits{}.max_records,
+      py::arg("max_records") = ReadLimits{}.max_records, py::arg("strict") = false,
+      py::arg("planarity_tolerance") = kDefaultPlanarityTolerance,
       "Read and validate a PLC file (2D Triangle .poly/.node; 3D TetGen .poly/.smesh, OFF, STL); "
       "returns a Plc2 or Plc3, raises delfs.InputError.");
 

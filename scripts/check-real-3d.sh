@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 delfs="${DELFS:-build/release/delfs}"
-data=../shared/data/3d
+data="${DELFS_DATA_DIR:-../shared/data}/3d"
 out=build/check-real-3d
 rm -rf "$out"
 mkdir -p "$out"

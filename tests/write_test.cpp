@@ -223,8 +223,8 @@ TEST(Write3d, JsonHasTheDocumentedKeysInOrder) {
   for (const auto& item : in_order.items()) keys.push_back(item.key());
   const std::vector<std::string> expected = {
       "delfs",  "input",  "dimension", "algorithm", "status", "partial", "options", "read",
-      "estimate", "bounds", "planarity", "first_id", "counts", "seconds", "step2a", "steps",
-      "points", "subsegments"};
+      "warnings", "estimate", "bounds", "planarity", "first_id", "counts", "seconds", "step2a",
+      "steps", "points", "subsegments"};
   EXPECT_EQ(keys, expected);
   // Exactly planar faces: nothing off its plane (README, "Faces that are planar up to
   // rounding").

@@ -46,12 +46,12 @@ struct Estimate2dOptions {
   bool force = false;
   std::size_t max_vertices = 20'000'000;  ///< total vertices, input points included
   double time_limit_seconds = 0;          ///< 0: none
-  std::function<void(const Progress&)> progress;  ///< called about every 4096 insertions
+  std::function<void(const Progress&)> progress;  ///< called about every 1024 insertions
 };
 
 enum class VertexKind : std::uint8_t { kInputPoint, kSegmentInterior };
 
-/// A vertex of the final mesh and the label that says where it lives (ALGORITHMS.md §2).
+/// A vertex of the final mesh and the label that says where it lives (docs/ALGORITHMS.md §2).
 struct MeshVertex2 {
   Point2 p;
   VertexKind kind = VertexKind::kInputPoint;

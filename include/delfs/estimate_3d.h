@@ -37,7 +37,7 @@ struct Estimate3dOptions {
 
 enum class VertexKind3 : std::uint8_t { kInputPoint, kSegmentInterior, kFaceInterior };
 
-/// A final vertex and its label (ALGORITHMS.md §2).
+/// A final vertex and its label (docs/ALGORITHMS.md §2).
 struct MeshVertex3 {
   Point3 p;
   VertexKind3 kind = VertexKind3::kInputPoint;

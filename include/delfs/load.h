@@ -30,8 +30,9 @@ struct ReadOptions {
   /// 3D: merge adjacent exactly coplanar faces into one face before validation
   /// (`--merge-coplanar`; meant for OFF and STL, which triangulate their faces).
   bool merge_coplanar = false;
-  /// Treat what the readers would only warn about as an error (`--strict`).
-  /// Recorded in NAME.lfs.json; not yet acted on by the readers of this version.
+  /// Refuse what Triangle and TetGen accept and the readers would only warn about
+  /// (duplicate points, marker flags other than 0 or 1, facets of free segments...: README,
+  /// "What delfs accepts that Triangle and TetGen accept") (`--strict`).
   bool strict = false;
   /// 3D: a face is accepted as planar when each of its points lies within this distance of
   /// its plane, relative to the face's size (`--planarity-tolerance`; 0: exactly planar

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// \file oracle.h
 /// The brute-force oracle: local feature size and its relatives computed from their
-/// definitions (paper, Definitions 2 and 3; ALGORITHMS.md §3), for checking results.
+/// definitions (paper, Definitions 2 and 3; docs/ALGORITHMS.md §3), for checking results.
 /// It is what "what users do today" costs: no Delaunay information, only distances, with
 /// a bounding-volume hierarchy so that each query visits features nearest first and stops
 /// as soon as no farther pair can improve the answer.

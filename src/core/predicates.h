@@ -25,7 +25,7 @@ inline CPoint2 to_cgal(const Point2& p) { return {p.x, p.y}; }
 inline CPoint3 to_cgal(const Point3& p) { return {p.x, p.y, p.z}; }
 
 /// True when p lies strictly inside the diametral disk of segment ab (2D).
-/// ALGORITHMS.md §5.4: the boundary never counts, in every algorithm, consistently.
+/// docs/ALGORITHMS.md §5.4: the boundary never counts, in every algorithm, consistently.
 inline bool in_diametral_disk(const CPoint2& a, const CPoint2& b, const CPoint2& p) {
   // p is inside iff (p - a).(p - b) < 0. A certified floating-point filter first: each
   // difference is rounded once (relative error u = 2^-53), each product once more, the

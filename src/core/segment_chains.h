@@ -32,7 +32,7 @@ struct SubEntry {
   Sub sub;
 };
 
-/// Longest first (ALGORITHMS.md §5.5: ties by segment id, then by end indices, so runs are
+/// Longest first (docs/ALGORITHMS.md §5.5: ties by segment id, then by end indices, so runs are
 /// deterministic). A max-heap comparator for std::priority_queue. The length orders the
 /// queue; it never decides anything.
 struct LongestFirst {
@@ -45,7 +45,7 @@ struct LongestFirst {
 };
 
 /// Is a vertex inside input segment `other` a 1-feature-size witness for subsegment s of
-/// another segment (ALGORITHMS.md §3)? Yes unless `other` is s's own segment or holds an
+/// another segment (docs/ALGORITHMS.md §3)? Yes unless `other` is s's own segment or holds an
 /// end of s; only an input-point end of s can lie on another segment (valid PLC), and
 /// input points are the vertices numbered below `input_points`.
 inline bool segment_point_is_1fs_witness(SegmentId other, const Segment& other_segment,

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Input segments of a 3D PLC from its faces: every polygon edge is an input segment
-// (ALGORITHMS.md §1), and an edge shared by several polygons or faces is one segment.
+// (docs/ALGORITHMS.md §1), and an edge shared by several polygons or faces is one segment.
 #include <algorithm>
 #include <cstdint>
 #include <unordered_map>

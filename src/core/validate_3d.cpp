@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Validation of a 3D PLC (ALGORITHMS.md §1): features may meet only in shared
+// Validation of a 3D PLC (docs/ALGORITHMS.md §1): features may meet only in shared
 // lower-dimensional features. Record-level checks come first, then each face on its own
 // (planar, not degenerate, not crossing itself, hole points inside), then pairs of
 // features, found as candidates by bounding-box intersection and decided by exact

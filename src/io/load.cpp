@@ -21,6 +21,7 @@ Read3Options reader_options_3d(const ReadOptions& options) {
   Read3Options read;
   read.limits = options.limits;
   read.stl_weld_tolerance = options.stl_weld_tolerance;
+  read.strict = options.strict;
   return read;
 }
 
@@ -28,7 +29,10 @@ Read3Options reader_options_3d(const ReadOptions& options) {
 
 Result<Plc2> load_plc2(const std::string& path, const ReadOptions& options, LoadTimes* times) {
   auto t = Clock::now();
-  Result<Plc2> plc = read_plc2(path, options.limits);
+  Read2Options read;
+  read.limits = options.limits;
+  read.strict = options.strict;
+  Result<Plc2> plc = read_plc2(path, read);
   if (!plc) return plc;
   if (times) times->seconds_read = seconds_since(t);
   t = Clock::now();

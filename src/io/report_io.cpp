@@ -41,7 +41,8 @@ Error json_error(const std::string& path, const std::string& message) {
 
 /// Old result files (before the "read" record): the options `estimate` recorded that change
 /// how the input is read, taken from the saved command line: the words after
-/// --merge-coplanar and --weld-tolerance (also in the --weld-tolerance=T spelling).
+/// --merge-coplanar, --weld-tolerance (also in the --weld-tolerance=T spelling) and
+/// --strict.
 ReadOptions read_options_from_command_line(const std::string& command_line) {
   ReadOptions options;
   std::istringstream words(command_line);
@@ -49,6 +50,8 @@ ReadOptions read_options_from_command_line(const std::string& command_line) {
   while (words >> word) {
     if (word == "--merge-coplanar") {
       options.merge_coplanar = true;
+    } else if (word == "--strict") {
+      options.strict = true;
     } else if (word == "--weld-tolerance") {
       std::string value;
       if (words >> value) options.stl_weld_tolerance = std::strtod(value.c_str(), nullptr);

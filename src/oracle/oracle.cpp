@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The brute-force oracle (oracle.h): feature sizes computed from their definitions
-// (paper, Definitions 2 and 3; ALGORITHMS.md §3), with an AABB tree over the convex pieces
+// (paper, Definitions 2 and 3; docs/ALGORITHMS.md §3), with an AABB tree over the convex pieces
 // of the features (points, segments, face triangles) visited nearest first.
 //
 // Distances here are measurements, not decisions: they are computed in double and never

@@ -50,7 +50,7 @@ class Algorithm3Rule final : public SegmentRule {
                const std::function<void(const Sub&)>& push) const override;
 };
 
-/// Is vertex p a 1-feature-size witness for subsegment s (ALGORITHMS.md §3)? Decided from
+/// Is vertex p a 1-feature-size witness for subsegment s (docs/ALGORITHMS.md §3)? Decided from
 /// labels only: an input point that is not an end of s, or a vertex inside another input
 /// segment that contains no end of s.
 bool is_1fs_witness(const Mesh2d& mesh, VertexIndex p, const Sub& s);

@@ -3,7 +3,7 @@
 /// One face's 2D mesh for Algorithm 4: a constrained Delaunay triangulation of the mesh
 /// vertices on the face, in an orthonormal frame of the face's plane (so that "Delaunay"
 /// means what it means in the plane: empty circumcircles in the plane's own metric), with
-/// the face's current subsegments as constraints (ALGORITHMS.md §5.1). Every triangle knows
+/// the face's current subsegments as constraints (docs/ALGORITHMS.md §5.1). Every triangle knows
 /// whether it lies inside the face (non-convex outlines, holes); that status is set by a
 /// flood fill at Step 0 and then kept locally at each insertion.
 #pragma once
@@ -85,7 +85,7 @@ class FaceMesh {
   /// Where a candidate point (a circumcentre) falls, walking straight from triangle
   /// `from`'s centroid: the triangle holding it (or the unconstrained edge it is on), or a
   /// null spot when the walk leaves the face, crosses or meets a constraint, or meets a
-  /// vertex (ALGORITHMS.md §5.2). A constrained Delaunay triangle sees no vertex inside its
+  /// vertex (docs/ALGORITHMS.md §5.2). A constrained Delaunay triangle sees no vertex inside its
   /// circumcircle, so a walk to its circumcentre meets a vertex only behind a constraint.
   /// Its answers are remembered until this mesh next changes and given again for the same
   /// `from` and c; and a point strictly outside slabs that hold every vertex of the mesh is

@@ -3,7 +3,7 @@
 /// The labelled mesh Algorithm 4 refines: one Delaunay tetrahedralization (CGAL) of all
 /// current vertices, one FaceMesh per input face, and every input segment as a chain of
 /// subsegments. Each vertex carries its label (input point, inside a segment, inside a
-/// face: ALGORITHMS.md §2), from which "is p on face f", the witness tests and "which
+/// face: docs/ALGORITHMS.md §2), from which "is p on face f", the witness tests and "which
 /// face meshes hold this vertex" are answered without any coordinate. All queries are
 /// local: Delaunay neighbours, subsegments at a vertex, triangles at a vertex.
 #pragma once
@@ -83,7 +83,7 @@ class Mesh3d {
   Location3 locate(const CPoint3& p, VertexIndex near) const;
   /// The vertices that would be p's Delaunay neighbours if it were inserted (the
   /// vertices of its conflict zone, in no particular order), without inserting it
-  /// (ALGORITHMS.md §5.3). The conflict zone is kept, so that inserting p next
+  /// (docs/ALGORITHMS.md §5.3). The conflict zone is kept, so that inserting p next
   /// (insert_in_face) does not search it again.
   void future_neighbours(const CPoint3& p, const Location3& where, std::vector<VertexIndex>& out) const;
   /// Inserts a new vertex at p inside face f: in the 3D mesh at `where`, and in f's mesh

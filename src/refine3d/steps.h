@@ -38,7 +38,7 @@ class StepContext {
   double seconds() const { return run.seconds(); }
 };
 
-// Witness tests (ALGORITHMS.md §3), from labels only.
+// Witness tests (docs/ALGORITHMS.md §3), from labels only.
 /// p lies on a point or segment disjoint from subsegment s itself.
 bool is_1fs_witness(const Mesh3d& mesh, VertexIndex p, const Sub& s);
 /// Some feature holding p is disjoint from s's input segment S.
@@ -128,7 +128,7 @@ bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array
                                   std::vector<VertexIndex>& scratch);
 
 /// Step 2b's safety rule for triangle t of face f with circumcentre c (3D): unsafe when c
-/// falls outside the face or across a constraint (ALGORITHMS.md §5.2), onto a vertex, or
+/// falls outside the face or across a constraint (docs/ALGORITHMS.md §5.2), onto a vertex, or
 /// when a vertex of its future conflict zone is an end q of a subsegment s of f with
 /// |c - q| < |s|. When safe, `where`, `plane` and `spot` say where to insert it.
 bool step2b_triangle_safe(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, const CPoint3& c,

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The witness tests of ALGORITHMS.md §3, decided from vertex labels: two features of a
+// The witness tests of docs/ALGORITHMS.md §3, decided from vertex labels: two features of a
 // valid PLC are disjoint exactly when their point sets share no input point.
 #include "refine3d/steps.h"
 
