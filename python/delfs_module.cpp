@@ -974,7 +974,8 @@ PYBIND11_MODULE(delfs, m) {
       "estimate",
       [](const py::object& what, const std::string& algorithm, bool force, const std::string& step2a,
          std::size_t max_vertices, double time_limit, double gradation, std::optional<bool> snapshots,
-         const py::object& progress, bool merge_coplanar, double weld_tolerance) {
+         const py::object& progress, bool merge_coplanar, double weld_tolerance, bool strict,
+         double planarity_tolerance) {
         if (max_vertices == 0) throw py::value_error("max_vertices must be positive");
         if (!(time_limit >= 0)) throw py::value_error("time_limit must be >= 0 (0: none)");
         if (!(gradation > 0) || !std::isfinite(gradation)) throw py::value_error("gradation must be positive");
@@ -984,7 +985,8 @@ PYBIND11_MODULE(delfs, m) {
         py::object plc = what;
         if (py::isinstance<py::str>(what) || py::hasattr(what, "__fspath__")) {
           const std::string path = py::module_::import("os").attr("fspath")(what).cast<std::string>();
-          plc = read_plc(path, {merge_coplanar, weld_tolerance, ReadLimits{}.max_records});
+          plc = read_plc(path, {merge_coplanar, weld_tolerance, ReadLimits{}.max_records, strict,
+                                planarity_tolerance});
         }
         EstimateArgs a{algorithm, force, step2a, max_vertices, time_limit, gradation, snapshots, progress};
         if (py::isinstance<PyPlc2>(plc)) return estimate_plc2(plc.cast<const PyPlc2&>(), a);
@@ -995,7 +997,8 @@ PYBIND11_MODULE(delfs, m) {
       py::arg("step2a") = "fourths", py::arg("max_vertices") = std::size_t{20'000'000},
       py::arg("time_limit") = 0.0, py::arg("gradation") = kDefaultGradation,
       py::arg("snapshots") = py::none(), py::arg("progress") = py::none(),
-      py::arg("merge_coplanar") = false, py::arg("weld_tolerance") = 0.0,
+      py::arg("merge_coplanar") = false, py::arg("weld_tolerance") = 0.0, py::arg("strict") = false,
+      py::arg("planarity_tolerance") = kDefaultPlanarityTolerance,
       "Estimate lfs (2D: Algorithm 3 or 1; 3D: Algorithm 4) without holding the GIL. A budget "
       "stop returns a Result with partial == True.");
 

@@ -153,6 +153,8 @@ def test_every_broken_input_raises_input_error_with_the_cli_sentence(tmp_path, r
     kwargs = {}
     if options == "--algorithm ruppert":
         kwargs["algorithm"] = "ruppert"
+    elif options == "--strict":
+        kwargs["strict"] = True
     elif options:
         pytest.fail(f"no Python equivalent of {options} known to this test")
     with pytest.raises(delfs.InputError) as caught:
@@ -207,7 +209,7 @@ def test_arrays_are_validated_with_the_readers_sentences(tmp_path, points, segme
         text += [f"{len(segs)} 0"] + [f"{i} {s[0]} {s[1]}" for i, s in enumerate(segs)] + ["0"]
         path.write_text("\n".join(text) + "\n")
         with pytest.raises(delfs.InputError) as from_file:
-            delfs.read(path)
+            delfs.read(path, strict=True)  # by default a reader merges exact duplicates
         assert from_file.value.kind == kind
         assert from_file.value.message == e.message
 
