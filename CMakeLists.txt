@@ -183,7 +183,9 @@ if(DELFS_BUILD_TESTS)
   add_dependencies(planar_test delfs)
   # The package proven: install this build into a temporary prefix, then configure, build
   # and run tests/consumer (find_package(delfs), a 2D and a 3D PLC estimated and checked).
-  if(DELFS_INSTALL)
+  # Off in the sanitize preset: nobody installs sanitizer-instrumented libraries.
+  option(DELFS_TEST_PACKAGE "Test the installed package with a consumer project" ON)
+  if(DELFS_INSTALL AND DELFS_TEST_PACKAGE)
     add_test(NAME package_consumer
              COMMAND "${CMAKE_COMMAND}"
                      "-DDELFS_BUILD_DIR=${PROJECT_BINARY_DIR}"
