@@ -67,15 +67,7 @@ std::string lfs_json_2d(const Plc2& plc, const Estimate2dResult& r, const RunInf
   if (!r.stop_message.empty()) j["stop_message"] = r.stop_message;
   j["options"] = info.command_line;
   j["read"] = read_options_record(info.read);
-  // What the reader accepted and did (README, "What delfs accepts that Triangle and TetGen
-  // accept"), as printed on stderr; an empty array when nothing.
-  ordered_json warnings = ordered_json::array();
-  for (const InputWarning& w : plc.warnings) {
-    warnings.push_back({{"file", w.file.empty() ? plc.source : w.file},
-                        {"line", w.line},
-                        {"message", w.message}});
-  }
-  j["warnings"] = std::move(warnings);
+  j["warnings"] = warnings_record(plc.warnings, plc.source);
   j["estimate"] =
       "N(q0): distance from input point q0 to its nearest neighbour in the final Delaunay mesh";
   j["bounds"] = {{"theorem", r.algorithm == Algorithm2d::kLfs ? "Theorems 2 and 3" : "Theorem 1"},

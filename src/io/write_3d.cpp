@@ -79,15 +79,7 @@ std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInf
   if (!r.stopped_in_step.empty()) j["stopped_in_step"] = r.stopped_in_step;
   j["options"] = info.command_line;
   j["read"] = read_options_record(info.read);
-  // What the reader accepted and did (README, "What delfs accepts that Triangle and TetGen
-  // accept"), as printed on stderr; an empty array when nothing.
-  ordered_json warnings = ordered_json::array();
-  for (const InputWarning& w : plc.warnings) {
-    warnings.push_back({{"file", w.file.empty() ? plc.source : w.file},
-                        {"line", w.line},
-                        {"message", w.message}});
-  }
-  j["warnings"] = std::move(warnings);
+  j["warnings"] = warnings_record(plc.warnings, plc.source);
   j["estimate"] =
       "|s| for every subsegment s of the final mesh; N(q0): distance from input point q0 to "
       "its nearest neighbour in the final mesh";

@@ -47,13 +47,8 @@ class Step1bLevel {
     return chains_.alive(e.sub) && step1b_unacceptable(mesh_, e.sub, scratch_);
   }
   refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }  // always safe
-  VertexIndex insert(const Element& e) {
-    return mesh_.insert_on_segment(e.sub, midpoint3(mesh_.point(e.sub.a), mesh_.point(e.sub.b)));
-  }
-  std::string describe(const Element& e) const {
-    return "the midpoint of a subsegment of segment " +
-           std::to_string(e.sub.segment.value + mesh_.plc().first_id);
-  }
+  VertexIndex insert(const Element& e) { return insert_midpoint(mesh_, e.sub); }
+  std::string describe(const Element& e) const { return describe_midpoint(mesh_, e.sub); }
   /// After an insertion only three things change: the two new halves (tested in full),
   /// the spindles of the end segments at an input point whose end segment was split
   /// (tested in full), and the neighbours of the new vertex m, which gained m and nothing

@@ -38,13 +38,8 @@ class Step2aLevel {
   /// Every subsegment is split: there is nothing to re-test.
   bool is_unacceptable(const Element&) const { return true; }
   refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }
-  VertexIndex insert(const Element& e) {
-    return mesh_.insert_on_segment(e.sub, midpoint3(mesh_.point(e.sub.a), mesh_.point(e.sub.b)));
-  }
-  std::string describe(const Element& e) const {
-    return "the midpoint of a subsegment of segment " +
-           std::to_string(e.sub.segment.value + mesh_.plc().first_id);
-  }
+  VertexIndex insert(const Element& e) { return insert_midpoint(mesh_, e.sub); }
+  std::string describe(const Element& e) const { return describe_midpoint(mesh_, e.sub); }
   void after_insertion(const Element& e, VertexIndex m) {
     if (e.splits < 2) return;
     queue_.push_front(Element{Sub{m, e.sub.b, e.sub.segment}, e.splits - 1});

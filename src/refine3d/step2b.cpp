@@ -252,13 +252,8 @@ class Step2bSegments {
   }
   refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }  // always safe
   void dropped(const Element&) {}
-  VertexIndex insert(const Element& e) {
-    return mesh_.insert_on_segment(e.sub, midpoint3(mesh_.point(e.sub.a), mesh_.point(e.sub.b)));
-  }
-  std::string describe(const Element& e) const {
-    return "the midpoint of a subsegment of segment " +
-           std::to_string(e.sub.segment.value + mesh_.plc().first_id);
-  }
+  VertexIndex insert(const Element& e) { return insert_midpoint(mesh_, e.sub); }
+  std::string describe(const Element& e) const { return describe_midpoint(mesh_, e.sub); }
   void after_insertion(const Element&, VertexIndex m) { q_.after_insertion(m); }
 
  private:

@@ -145,4 +145,13 @@ inline CPoint3 midpoint3(const CPoint3& a, const CPoint3& b) {
   return CPoint3((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, (a.z() + b.z()) / 2);
 }
 
+/// The action of every subsegment level (Steps 1b, 2a, 2b): insert the midpoint of s
+/// (kNoVertex when it rounds onto a vertex), and how a precision stop names it.
+inline VertexIndex insert_midpoint(Mesh3d& mesh, const Sub& s) {
+  return mesh.insert_on_segment(s, midpoint3(mesh.point(s.a), mesh.point(s.b)));
+}
+inline std::string describe_midpoint(const Mesh3d& mesh, const Sub& s) {
+  return "the midpoint of a subsegment of segment " + std::to_string(s.segment.value + mesh.plc().first_id);
+}
+
 }  // namespace delfs::refine3d
