@@ -365,6 +365,26 @@ struct EstimateArgs {
   py::object progress;
 };
 
+/// Runs `estimate` (and `derive`, the per-vertex spacing and sizing, on success) with the
+/// GIL released; progress reaches Python through a relay that takes the GIL, and an
+/// exception raised there is raised once the run is over. Returns the result or raises.
+template <class Options, class Estimate, class Derive>
+auto run_without_gil(const EstimateArgs& a, Options& o, Estimate estimate, Derive derive) {
+  std::optional<ProgressRelay> relay;
+  if (!a.progress.is_none()) {
+    relay.emplace(a.progress);
+    o.progress = [&](const Progress& p) { (*relay)(p); };
+  }
+  std::optional<decltype(estimate())> r;
+  {
+    py::gil_scoped_release nogil;
+    r.emplace(estimate());
+    if (r->ok()) derive(r->value());
+  }
+  if (relay) relay->rethrow();
+  return take(std::move(*r));
+}
+
 PyResult estimate_plc2(const PyPlc2& in, const EstimateArgs& a) {
   if (a.algorithm != "lfs" && a.algorithm != "ruppert") {
     throw py::value_error("algorithm must be 'lfs' (Algorithm 3) or 'ruppert' (Algorithm 1)");
@@ -378,22 +398,11 @@ PyResult estimate_plc2(const PyPlc2& in, const EstimateArgs& a) {
   o.force = a.force;
   o.max_vertices = a.max_vertices;
   o.time_limit_seconds = a.time_limit;
-  std::optional<ProgressRelay> relay;
-  if (!a.progress.is_none()) {
-    relay.emplace(a.progress);
-    o.progress = [&](const Progress& p) { (*relay)(p); };
-  }
-  std::optional<Result<Estimate2dResult>> r;
-  {
-    py::gil_scoped_release nogil;
-    r.emplace(estimate_2d(*in.plc, o));
-    if (r->ok()) {
-      out.spacing = local_spacing_2d(r->value());
-      out.sizing = sizing_2d(r->value(), a.gradation);
-    }
-  }
-  if (relay) relay->rethrow();
-  out.r2 = std::make_shared<const Estimate2dResult>(take(std::move(*r)));
+  out.r2 = std::make_shared<const Estimate2dResult>(run_without_gil(
+      a, o, [&] { return estimate_2d(*in.plc, o); }, [&](const Estimate2dResult& r) {
+        out.spacing = local_spacing_2d(r);
+        out.sizing = sizing_2d(r, a.gradation);
+      }));
   return out;
 }
 
@@ -419,22 +428,11 @@ PyResult estimate_plc3(const PyPlc3& in, const EstimateArgs& a) {
   o.keep_tetrahedra = true;
   out.options = {a.algorithm, a.force, a.step2a, a.max_vertices, a.time_limit, a.gradation,
                  o.keep_snapshots};
-  std::optional<ProgressRelay> relay;
-  if (!a.progress.is_none()) {
-    relay.emplace(a.progress);
-    o.progress = [&](const Progress& p) { (*relay)(p); };
-  }
-  std::optional<Result<Estimate3dResult>> r;
-  {
-    py::gil_scoped_release nogil;
-    r.emplace(estimate_3d(*in.plc, o));
-    if (r->ok()) {
-      out.spacing = local_spacing_3d(r->value());
-      out.sizing = sizing_3d(r->value(), a.gradation);
-    }
-  }
-  if (relay) relay->rethrow();
-  out.r3 = std::make_shared<const Estimate3dResult>(take(std::move(*r)));
+  out.r3 = std::make_shared<const Estimate3dResult>(run_without_gil(
+      a, o, [&] { return estimate_3d(*in.plc, o); }, [&](const Estimate3dResult& r) {
+        out.spacing = local_spacing_3d(r);
+        out.sizing = sizing_3d(r, a.gradation);
+      }));
   return out;
 }
 
