@@ -349,7 +349,8 @@ int run_estimate(const std::vector<std::string>& args) {
     j["status"] = run_status_name(r->status);
     j["seconds_read"] = seconds_read;
     j["seconds"] = seconds;
-    j["steps"] = {{"triangulate", r->seconds_triangulate}, {"refine", r->seconds_refine}};
+    j["steps"] = {{"triangulate", step_seconds(r->steps, "0")},
+                  {"refine", step_seconds(r->steps, "refine")}};
     d = 2;
     for (const MeshVertex2& v : r->vertices) xyz.insert(xyz.end(), {v.p.x, v.p.y});
   }

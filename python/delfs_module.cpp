@@ -582,12 +582,11 @@ py::array_t<std::uint32_t> face_triangle_faces_of(const PyResult& r) {
 
 py::list steps_of(const PyResult& r) {
   py::list steps;
+  auto add = [&](const StepRecord& s) { steps.append(py::make_tuple(s.step, s.vertices, s.seconds)); };
   if (r.dimension == 2) {
-    // Algorithm 1/3: Step 0 triangulates the input points, Step 1 refines.
-    steps.append(py::make_tuple("0", r.r2->input_points, r.r2->seconds_triangulate));
-    steps.append(py::make_tuple("1", r.r2->vertices.size(), r.r2->seconds_refine));
+    for (const StepRecord& s : r.r2->steps) add(s);
   } else {
-    for (const StepSnapshot& s : r.r3->steps) steps.append(py::make_tuple(s.step, s.vertices, s.seconds));
+    for (const StepSnapshot& s : r.r3->steps) add(s);
   }
   return steps;
 }
@@ -796,7 +795,7 @@ py::list report_result(const py::object& plc_obj, const PyResult& r, std::size_t
     expect_same_plc(*plc.plc, *r.plc2);
     first_id = plc.plc->first_id;
     py::gil_scoped_release nogil;
-    spots = find_thin_spots_2d(*plc.plc, r.r2->estimates, top);
+    spots = find_thin_spots_2d(*plc.plc, r.r2->nearest_distance, top);
   } else {
     const PyPlc3& plc = plc_obj.cast<const PyPlc3&>();
     expect_same_plc(*plc.plc, *r.plc3);
@@ -914,7 +913,7 @@ PYBIND11_MODULE(delfs, m) {
         return r.dimension == 2 ? r.r2->stop_message : r.r3->stop_message;
       })
       .def_property_readonly("stopped_in_step", [](const PyResult& r) {
-        return r.dimension == 2 ? std::string() : r.r3->stopped_in_step;
+        return r.dimension == 2 ? r.r2->stopped_in_step : r.r3->stopped_in_step;
       })
       .def_property_readonly("algorithm", [](const PyResult& r) {
         return r.dimension == 2 ? r.options.algorithm : std::string("algorithm4-") + r.options.step2a;
@@ -943,10 +942,10 @@ PYBIND11_MODULE(delfs, m) {
         return array_2d<std::uint32_t>(0, 4, [](std::size_t, std::size_t) { return 0u; });
       })
       .def_property_readonly("estimates", [](const PyResult& r) {
-        return array_1d(r.dimension == 2 ? r.r2->estimates : r.r3->nearest_distance);
+        return array_1d(r.dimension == 2 ? r.r2->nearest_distance : r.r3->nearest_distance);
       })
       .def_property_readonly("nearest", [](const PyResult& r) {
-        return array_1d(r.dimension == 2 ? r.r2->nearest : std::vector<std::uint32_t>{});
+        return array_1d(r.dimension == 2 ? r.r2->nearest : r.r3->nearest);
       })
       .def_property_readonly("spacing", [](const PyResult& r) { return array_1d(r.spacing); })
       .def_property_readonly("sizing", [](const PyResult& r) { return array_1d(r.sizing); })

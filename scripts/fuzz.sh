@@ -88,7 +88,7 @@ for t in "${targets[@]}"; do
     budget=(-max_total_time="$seconds")
     echo "fuzz: $t for $seconds s ($(ls "$corpus" | wc -l) files in the corpus)"
   fi
-  if ! "$build/fuzz_$t" "$corpus" "${budget[@]}" -max_len=65536 -timeout=20 \
+  if ! "$build/fuzz_$t" "$corpus" "${budget[@]}" -max_len="${FUZZ_MAX_LEN:-65536}" -timeout=20 \
         -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 >"$log" 2>&1; then
     tail -n 40 "$log" >&2
     echo "fuzz: $t found a problem; reproducer in $findings/" >&2

@@ -358,9 +358,10 @@ TEST(Refinement2dSteps, StepByStepGivesEstimate2dsResultAndTheoremTwoHoldsPartWa
       EXPECT_FALSE(run->run_next_step());
       auto whole = estimate_2d(plc);
       ASSERT_TRUE(whole.ok());
-      EXPECT_EQ(stepped.estimates, whole->estimates);
+      EXPECT_EQ(stepped.nearest_distance, whole->nearest_distance);
       ASSERT_EQ(stepped.vertices.size(), whole->vertices.size());
-      EXPECT_EQ(stepped.splits, whole->splits);
+      EXPECT_EQ(stepped.steps.back().inserted, whole->steps.back().inserted);
+      EXPECT_EQ(whole->steps.back().inserted, whole->vertices.size() - plc.points.size());
 
       const Oracle oracle(plc);
       const std::size_t inserted = whole->vertices.size() - plc.points.size();
@@ -372,7 +373,7 @@ TEST(Refinement2dSteps, StepByStepGivesEstimate2dsResultAndTheoremTwoHoldsPartWa
         const Estimate2dResult r = partial->finish();
         for (std::uint32_t q = 0; q < plc.points.size(); ++q) {
           const double lfs = oracle.lfs_at_point(PointId{q}).value;
-          EXPECT_GE(r.estimates[q], lfs / 2 * (1 - kSlack)) << "point " << q << " after " << part;
+          EXPECT_GE(r.nearest_distance[q], lfs / 2 * (1 - kSlack)) << "point " << q << " after " << part;
         }
       }
     }

@@ -432,8 +432,8 @@ TEST(Gmsh, MeshesOurBackgroundMeshGradedIn2dAnd3dOnRealFiles) {
   ASSERT_TRUE(static_cast<bool>(r));
   // Near: the input point of smallest estimate; far: a corner of the enclosing rectangle
   // (the input's bounding box grown by a tenth of its diagonal).
-  const std::size_t q = std::min_element(r->estimates.begin(), r->estimates.end()) -
-                        r->estimates.begin();
+  const std::size_t q = std::min_element(r->nearest_distance.begin(), r->nearest_distance.end()) -
+                        r->nearest_distance.begin();
   Point2 lo = la->points[0], hi = lo;
   for (const Point2& p : la->points) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
@@ -441,7 +441,7 @@ TEST(Gmsh, MeshesOurBackgroundMeshGradedIn2dAnd3dOnRealFiles) {
   }
   const double diagonal = std::hypot(hi.x - lo.x, hi.y - lo.y);
   expect_graded(mesh2, 2, {la->points[q].x, la->points[q].y, 0},
-                {hi.x + 0.08 * diagonal, hi.y + 0.08 * diagonal, 0}, 4 * r->estimates[q],
+                {hi.x + 0.08 * diagonal, hi.y + 0.08 * diagonal, 0}, 4 * r->nearest_distance[q],
                 0.05 * diagonal, "gmsh la.poly");
   ASSERT_EQ(run(delfs_binary() + " example three-squares -o " + dir.string()), 0);
   const Case3d c = tetgen_cases(dir)[0];

@@ -67,14 +67,14 @@ Estimate2dResult run(const Plc2& plc, Algorithm2d algorithm) {
 // reported N(q0) is the true nearest-neighbour distance among all final vertices.
 void expect_bounds(const Plc2& plc, const Estimate2dResult& r, Worst& worst) {
   ASSERT_EQ(r.status, RunStatus::kComplete) << plc.source << ": " << r.stop_message;
-  ASSERT_EQ(r.estimates.size(), plc.points.size());
+  ASSERT_EQ(r.nearest_distance.size(), plc.points.size());
   Oracle oracle(plc);
   std::vector<Point2> vertices;
   for (const MeshVertex2& v : r.vertices) vertices.push_back(v.p);
   const std::vector<double> nn = nearest_neighbour_distances(vertices, plc.points.size());
   for (std::uint32_t i = 0; i < plc.points.size(); ++i) {
     const double lfs = oracle.lfs_at_point(PointId{i}).value;
-    const double n = r.estimates[i];
+    const double n = r.nearest_distance[i];
     EXPECT_EQ(n, nn[i]) << plc.source << " point " << i;
     const double ratio = n / lfs;
     EXPECT_GE(ratio, kLowerBound * (1 - kCheckSlack)) << plc.source << " point " << i
@@ -237,7 +237,7 @@ TEST_P(RandomPlc, TransformedCopies) {
       const Estimate2dResult r = run(scaled, Algorithm2d::kLfs);
       ASSERT_EQ(r.vertices.size(), base.vertices.size());
       for (std::size_t i = 0; i < plc.points.size(); ++i) {
-        EXPECT_EQ(r.estimates[i], k * base.estimates[i]) << plc.source << " point " << i;
+        EXPECT_EQ(r.nearest_distance[i], k * base.nearest_distance[i]) << plc.source << " point " << i;
       }
     }
     struct T {
@@ -315,10 +315,32 @@ TEST(Estimate2d, PointsOnlyGiveNearestNeighbourExactly) {
   plc.points = {{0, 0}, {3, 0}, {0, 1}, {10, 10}};
   const Estimate2dResult r = run(plc, Algorithm2d::kLfs);
   EXPECT_EQ(r.vertices.size(), 4u);
-  EXPECT_EQ(r.estimates[0], 1.0);
-  EXPECT_EQ(r.estimates[1], 3.0);
-  EXPECT_EQ(r.estimates[3], std::sqrt(7.0 * 7.0 + 10.0 * 10.0));
+  EXPECT_EQ(r.nearest_distance[0], 1.0);
+  EXPECT_EQ(r.nearest_distance[1], 3.0);
+  EXPECT_EQ(r.nearest_distance[3], std::sqrt(7.0 * 7.0 + 10.0 * 10.0));
   EXPECT_EQ(r.nearest[0], 2u);
+}
+
+// The result's shape is 3D's: one record per step ("0", then "refine"), counts adding
+// up to the final vertex list, and the step a partial run stopped in.
+TEST(Estimate2d, ResultRecordsEveryStep) {
+  const Plc2 plc = testing::random_plc_2d(Family2d::kNearlyTouching, 3);
+  const Estimate2dResult r = run(plc, Algorithm2d::kLfs);
+  ASSERT_EQ(r.steps.size(), 2u);
+  EXPECT_EQ(r.steps[0].step, "0");
+  EXPECT_EQ(r.steps[0].vertices, plc.points.size());
+  EXPECT_EQ(r.steps[0].inserted, plc.points.size());
+  EXPECT_EQ(r.steps[1].step, "refine");
+  EXPECT_EQ(r.steps[1].vertices, r.vertices.size());
+  EXPECT_EQ(r.steps[1].inserted, r.vertices.size() - plc.points.size());
+  EXPECT_TRUE(r.stopped_in_step.empty());
+  Estimate2dOptions options;
+  options.max_vertices = plc.points.size() + 2;
+  const Result<Estimate2dResult> partial = estimate_2d(plc, options);
+  ASSERT_TRUE(partial.ok());
+  EXPECT_EQ(partial->stopped_in_step, "refine");
+  ASSERT_EQ(partial->steps.size(), 2u);
+  EXPECT_EQ(partial->steps[1].vertices, plc.points.size() + 2);
 }
 
 TEST(Estimate2d, VertexBudgetStopsWithPartialResult) {
@@ -332,7 +354,7 @@ TEST(Estimate2d, VertexBudgetStopsWithPartialResult) {
   EXPECT_EQ(r->status, RunStatus::kVertexBudget);
   EXPECT_EQ(r->vertices.size(), plc.points.size() + 2);
   EXPECT_NE(r->stop_message.find("vertex budget"), std::string::npos);
-  EXPECT_EQ(r->estimates.size(), plc.points.size());
+  EXPECT_EQ(r->nearest_distance.size(), plc.points.size());
 }
 
 TEST(Estimate2d, Deterministic) {

@@ -122,6 +122,32 @@ TEST(Algorithm4, TwoParallelSquares) {
   worst.print("two squares");
 }
 
+// The result's shape is 2D's: N(q0), the vertex attaining it, and one record per step
+// whose counts add up to the final vertex list.
+TEST(Algorithm4, ResultRecordsTheNearestVertexAndEveryStep) {
+  const Plc3 plc = two_squares(0.05);
+  const Estimate3dResult r = run(plc);
+  ASSERT_EQ(r.nearest.size(), plc.points.size());
+  ASSERT_EQ(r.nearest_distance.size(), plc.points.size());
+  for (std::size_t q = 0; q < plc.points.size(); ++q) {
+    ASSERT_LT(r.nearest[q], r.vertices.size());
+    EXPECT_NE(r.nearest[q], q);
+    const Point3 a = r.vertices[q].p, b = r.vertices[r.nearest[q]].p;
+    EXPECT_EQ(std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z)),
+              r.nearest_distance[q]) << "point " << q;
+  }
+  const std::vector<std::string> names = {"0", "1a", "1b", "2a", "2b"};
+  ASSERT_EQ(r.steps.size(), names.size());
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(r.steps[i].step, names[i]);
+    total += r.steps[i].inserted;
+    EXPECT_EQ(r.steps[i].vertices, total);
+  }
+  EXPECT_EQ(total, r.vertices.size());
+  EXPECT_TRUE(r.stopped_in_step.empty());
+}
+
 TEST(Algorithm4, PaperExamplesFourths) {
   for (const std::string& name : paper_example_names()) {
     std::optional<Plc3> plc = paper_example(name);

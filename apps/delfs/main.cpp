@@ -211,8 +211,8 @@ int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
   std::vector<std::string> written;
   if (const int code = write_outputs(base, outs, written)) return code;
   if (!args.quiet) {
-    double lo = r->estimates.empty() ? 0 : r->estimates[0], hi = lo;
-    for (double e : r->estimates) {
+    double lo = r->nearest_distance.empty() ? 0 : r->nearest_distance[0], hi = lo;
+    for (double e : r->nearest_distance) {
       lo = std::min(lo, e);
       hi = std::max(hi, e);
     }
@@ -220,10 +220,10 @@ int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
                 args.input.c_str(), plc->points.size(), plc->segments.size(),
                 options.algorithm == Algorithm2d::kLfs ? "Algorithm 3" : "Algorithm 1",
                 r->vertices.size(), r->vertices.size() - r->input_points,
-                r->seconds_triangulate + r->seconds_refine);
+                total_seconds(r->steps));
     std::printf("  lfs estimate N(q0): smallest %.6g, largest %.6g\n", lo, hi);
     for (const std::string& w : written) std::printf("  wrote %s\n", w.c_str());
-    print_thin_summary(find_thin_spots_2d(*plc, r->estimates, kSummarySpots), 2, plc->first_id,
+    print_thin_summary(find_thin_spots_2d(*plc, r->nearest_distance, kSummarySpots), 2, plc->first_id,
                        base + ".lfs.json");
   }
   if (r->status != RunStatus::kComplete) return report_partial(r->stop_message);
@@ -264,8 +264,7 @@ int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
   if (const int code = write_outputs(base, outs, written)) return code;
 
   if (!args.quiet) {
-    double refine = 0;
-    for (const StepSnapshot& s : r->steps) refine += s.seconds;
+    const double refine = total_seconds(r->steps);
     std::printf("%s: %zu input points, %zu segments, %zu faces; Algorithm 4 (Step 2a in %s): "
                 "%zu vertices, %zu subsegments, %.3f s\n",
                 args.input.c_str(), plc->points.size(), plc->segments.size(), plc->faces.size(),

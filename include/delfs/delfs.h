@@ -20,6 +20,7 @@
 #include "delfs/plc.h"
 #include "delfs/refinement_2d.h"
 #include "delfs/report.h"
+#include "delfs/run.h"
 #include "delfs/sizing.h"
 #include "delfs/validate.h"
 #include "delfs/version.h"

@@ -18,27 +18,11 @@
 
 #include "delfs/error.h"
 #include "delfs/plc.h"
+#include "delfs/run.h"
 
 namespace delfs {
 
 enum class Algorithm2d { kLfs, kRuppert };
-
-/// Why a run stopped.
-enum class RunStatus {
-  kComplete,         ///< the queue emptied: the theorems hold
-  kVertexBudget,     ///< --max-vertices reached; the result is partial
-  kTimeBudget,       ///< --time-limit reached; the result is partial
-  kPrecisionLimit,   ///< a midpoint rounded onto an existing vertex (features near 1e-16 relative)
-};
-const char* run_status_name(RunStatus status);
-
-/// Reported to the caller during long runs (the core never prints).
-struct Progress {
-  const char* step = "";          ///< e.g. "refine"
-  std::size_t vertices = 0;       ///< vertices in the mesh now
-  std::size_t queued = 0;         ///< entries waiting in the queue
-  double seconds = 0;             ///< since the step started
-};
 
 struct Estimate2dOptions {
   Algorithm2d algorithm = Algorithm2d::kLfs;
@@ -64,6 +48,9 @@ struct Subsegment2 {
   SegmentId segment;
 };
 
+/// The shape is Estimate3dResult's where the two mean the same thing: status and
+/// stop_message, stopped_in_step, vertices, subsegments, input_points, nearest_distance,
+/// nearest, steps.
 struct Estimate2dResult {
   RunStatus status = RunStatus::kComplete;
   Algorithm2d algorithm = Algorithm2d::kLfs;
@@ -73,14 +60,14 @@ struct Estimate2dResult {
   std::vector<std::array<std::uint32_t, 3>> triangles;
   /// All subsegments, input segment by input segment, each from its first end to its last.
   std::vector<Subsegment2> subsegments;
-  /// N(q0) for every input point (a distance, not squared), and the vertex attaining it.
-  std::vector<double> estimates;
-  std::vector<std::uint32_t> nearest;
   std::size_t input_points = 0;
-  std::size_t splits = 0;               ///< midpoints inserted
-  double seconds_triangulate = 0;       ///< Step 0: Delaunay triangulation of the input points
-  double seconds_refine = 0;            ///< Step 1: refinement
+  /// N(q0): distance from each input point to its nearest neighbour in the final mesh
+  /// (not squared), and that neighbour's vertex index.
+  std::vector<double> nearest_distance;
+  std::vector<std::uint32_t> nearest;
+  std::vector<StepRecord> steps;        ///< "0" then "refine", as far as the run got
   std::string stop_message;             ///< why a partial run stopped (empty when complete)
+  std::string stopped_in_step;          ///< the step running when it stopped ("refine"), else empty
 };
 
 /// Runs Algorithm 1 or 3 on a valid PLC (validate() returned nothing).

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "delfs/error.h"
-#include "delfs/estimate_2d.h"  // RunStatus, Progress
 #include "delfs/plc.h"
+#include "delfs/run.h"
 
 namespace delfs {
 
@@ -56,16 +56,14 @@ struct FaceTriangle {
   FaceId face;
 };
 
-/// The state after one step.
-struct StepSnapshot {
-  std::string step;                    ///< "0", "1a", "1b", "2a", "2b"
-  std::size_t vertices = 0;            ///< vertices [0, vertices) of the final list existed
-  double seconds = 0;                  ///< time the step took
-  std::size_t inserted = 0;            ///< vertices the step inserted
+/// The state after one step: its record, and with keep_snapshots the subsegments and face
+/// triangulations as they were then.
+struct StepSnapshot : StepRecord {
   std::vector<Subsegment3> subsegments;      ///< only with keep_snapshots
   std::vector<FaceTriangle> face_triangles;  ///< only with keep_snapshots
 };
 
+/// The shape is Estimate2dResult's where the two mean the same thing (see there).
 struct Estimate3dResult {
   RunStatus status = RunStatus::kComplete;
   std::string stop_message;            ///< why a partial run stopped
@@ -77,8 +75,10 @@ struct Estimate3dResult {
   std::vector<FaceTriangle> face_triangles;   ///< face by face
   std::vector<std::array<std::uint32_t, 4>> tetrahedra;  ///< only with keep_tetrahedra
   std::size_t input_points = 0;
-  /// N(q0): distance from each input point to its nearest neighbour in the final mesh.
+  /// N(q0): distance from each input point to its nearest neighbour in the final mesh
+  /// (not squared), and that neighbour's vertex index.
   std::vector<double> nearest_distance;
+  std::vector<std::uint32_t> nearest;
   std::vector<StepSnapshot> steps;            ///< one per step run, in order
   std::size_t unsafe_triangles = 0;           ///< Step 2b triangles dropped by the safety rule
 };

@@ -32,7 +32,7 @@
 #include <string>
 
 #include "core/segment_chains.h"  // VertexIndex, kNoVertex
-#include "delfs/estimate_2d.h"     // RunStatus, Progress
+#include "delfs/run.h"
 
 namespace delfs::refine {
 

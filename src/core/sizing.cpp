@@ -151,8 +151,8 @@ std::vector<double> spacing_2d(const Estimate2dResult& r, const Setup& s) {
   std::vector<double> spacing = nearest_neighbour(s.graph, s.points);
   // N(q0) from the run is the same number for every input point (its nearest neighbour
   // is a Delaunay neighbour); taking it keeps the estimate bit for bit.
-  for (std::size_t v = 0; v < r.estimates.size() && v < spacing.size(); ++v) {
-    spacing[v] = r.estimates[v];
+  for (std::size_t v = 0; v < r.nearest_distance.size() && v < spacing.size(); ++v) {
+    spacing[v] = r.nearest_distance[v];
   }
   return spacing;
 }

@@ -83,8 +83,8 @@ std::string lfs_json_2d(const Plc2& plc, const Estimate2dResult& r, const RunInf
   if (info.timings) {
     j["seconds"] = {{"read", info.seconds_read},
                     {"validate", info.seconds_validate},
-                    {"triangulate", r.seconds_triangulate},
-                    {"refine", r.seconds_refine}};
+                    {"triangulate", step_seconds(r.steps, "0")},
+                    {"refine", step_seconds(r.steps, "refine")}};
   }
   ordered_json points = ordered_json::array();
   for (std::size_t i = 0; i < r.input_points; ++i) {
@@ -92,7 +92,7 @@ std::string lfs_json_2d(const Plc2& plc, const Estimate2dResult& r, const RunInf
     p["id"] = i + plc.first_id;
     p["x"] = plc.points[i].x;
     p["y"] = plc.points[i].y;
-    p["estimate"] = r.estimates[i];
+    p["estimate"] = r.nearest_distance[i];
     p["nearest"] = r.nearest[i] + plc.first_id;
     points.push_back(std::move(p));
   }

@@ -104,8 +104,7 @@ std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInf
                  {"subsegments", r.subsegments.size()},
                  {"face_triangles", r.face_triangles.size()},
                  {"unsafe_triangles", r.unsafe_triangles}};
-  double seconds_refine = 0;
-  for (const StepSnapshot& step : r.steps) seconds_refine += step.seconds;
+  const double seconds_refine = total_seconds(r.steps);
   if (info.timings) {
     j["seconds"] = {{"read", info.seconds_read},
                     {"validate", info.seconds_validate},

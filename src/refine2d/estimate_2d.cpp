@@ -151,8 +151,7 @@ struct Refinement2d::Impl {
   }
   const Plc2& plc;
   Estimate2dOptions options;
-  Estimate2dResult result;      // status, stop message, counts and seconds so far
-  std::string stopped_in_step;  // 2D has one refinement step
+  Estimate2dResult result;      // status, stop message and the steps so far
   std::unique_ptr<Mesh2d> mesh;
   std::size_t next = 0;
 };
@@ -204,7 +203,8 @@ bool Refinement2d::run_next_step() {
   if (r.next++ == 0) {  // Step 0: the Delaunay triangulation of the input points
     const auto t0 = Clock::now();
     r.mesh = std::make_unique<Mesh2d>(r.plc);
-    r.result.seconds_triangulate = seconds_since(t0);
+    r.result.steps.push_back(StepRecord{kSteps[0], r.mesh->vertex_count(), seconds_since(t0),
+                                        r.mesh->vertex_count()});
     return true;
   }
   std::unique_ptr<refine2d::SegmentRule> rule;
@@ -215,13 +215,13 @@ bool Refinement2d::run_next_step() {
   }
   const auto t1 = Clock::now();
   refine::RunControl run(r.options.max_vertices, r.options.time_limit_seconds, r.options.progress,
-                         r.result.status, r.result.stop_message, r.stopped_in_step);
+                         r.result.status, r.result.stop_message, r.result.stopped_in_step);
   run.begin("refine", "the refinement step");
   SubsegmentLevel2d level(*r.mesh, *rule);
   level.scan();
   refine::refine(run, level);
-  r.result.splits = run.insertions();
-  r.result.seconds_refine = seconds_since(t1);
+  r.result.steps.push_back(
+      StepRecord{kSteps[1], r.mesh->vertex_count(), seconds_since(t1), run.insertions()});
   return true;
 }
 

@@ -70,7 +70,7 @@ void Mesh2d::export_result(Estimate2dResult& out) const {
   }
   // N(q0): the nearest neighbour of a point is always one of its Delaunay neighbours.
   out.input_points = plc_.points.size();
-  out.estimates.assign(plc_.points.size(), std::numeric_limits<double>::infinity());
+  out.nearest_distance.assign(plc_.points.size(), std::numeric_limits<double>::infinity());
   out.nearest.assign(plc_.points.size(), kNoVertex);
   for (VertexIndex q = 0; q < plc_.points.size(); ++q) {
     double best = std::numeric_limits<double>::infinity();
@@ -82,7 +82,7 @@ void Mesh2d::export_result(Estimate2dResult& out) const {
         arg = p;
       }
     });
-    out.estimates[q] = std::sqrt(best);
+    out.nearest_distance[q] = std::sqrt(best);
     out.nearest[q] = arg;
   }
 }

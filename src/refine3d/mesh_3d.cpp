@@ -181,13 +181,24 @@ void Mesh3d::export_result(Estimate3dResult& out, bool tetrahedra) const {
   out.subsegments = subsegments();
   out.face_triangles = face_triangles();
   out.input_points = plc_.points.size();
+  // N(q0): the nearest neighbour of a point is always one of its Delaunay neighbours
+  // (ties to the smallest index, as in 2D).
   out.nearest_distance.assign(plc_.points.size(), std::numeric_limits<double>::infinity());
+  out.nearest.assign(plc_.points.size(), kNoVertex);
   std::vector<VertexIndex> nb;
   for (VertexIndex q = 0; q < plc_.points.size(); ++q) {
     neighbours(q, nb);
     double best = std::numeric_limits<double>::infinity();
-    for (VertexIndex p : nb) best = std::min(best, CGAL::squared_distance(records_[q].p, records_[p].p));
+    VertexIndex arg = kNoVertex;
+    for (VertexIndex p : nb) {
+      const double d2 = CGAL::squared_distance(records_[q].p, records_[p].p);
+      if (d2 < best || (d2 == best && p < arg)) {
+        best = d2;
+        arg = p;
+      }
+    }
     out.nearest_distance[q] = std::sqrt(best);
+    out.nearest[q] = arg;
   }
   out.tetrahedra.clear();
   if (tetrahedra) {

@@ -92,7 +92,7 @@ def test_2d_result_arrays_describe_the_final_mesh(comb):
     assert r.sizing.shape == (len(v),) and r.spacing.shape == (len(v),)
     np.testing.assert_array_equal(r.spacing[:n], r.estimates)  # s(q0) = N(q0) in 2D
     assert (r.sizing <= r.spacing * (1 + 1e-12)).all()  # h <= s
-    assert [s[:2] for s in r.steps] == [("0", n), ("1", len(v))]
+    assert [s[:2] for s in r.steps] == [("0", n), ("refine", len(v))]
 
 
 def test_2d_theorem_bounds_hold_on_the_arrays_and_agree_with_check(comb):
@@ -149,6 +149,7 @@ def test_3d_result_arrays_and_the_theorem_bounds(three_squares):
     assert set(r.face_triangle_faces) == set(range(len(plc.faces)))
     assert len(r.tetrahedra) > 0
     np.testing.assert_allclose(r.estimates, nearest_neighbour_distances(v, n), rtol=1e-15)
+    np.testing.assert_allclose(r.estimates, np.linalg.norm(v[r.nearest] - v[:n], axis=1), rtol=1e-15)
     c = delfs.check(plc, r)
     assert c["dimension"] == 3 and c["all_hold"] and c["lower_holds"]
     length = np.linalg.norm(v[r.subsegments[:, 0]] - v[r.subsegments[:, 1]], axis=1)
@@ -273,6 +274,7 @@ def test_a_vertex_budget_gives_a_partial_result_not_an_exception(three_squares):
     assert len(r.vertices) < len(full.vertices)
     r2 = delfs.estimate(COMB, max_vertices=30)
     assert r2.partial and r2.status == "vertex-budget" and len(r2.vertices) <= 30
+    assert r2.stopped_in_step == "refine"
 
 
 def test_bad_options_are_usage_errors(comb):
