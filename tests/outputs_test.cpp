@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/vec3.h"
 #include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
 #include "delfs/examples.h"
@@ -169,11 +170,9 @@ struct Element {
   double measure = 0;  ///< volume (tetrahedra) or area (triangles)
 };
 
-Point3 sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-double norm(const Point3& a) { return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z); }
-Point3 cross(const Point3& a, const Point3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
+using vec3::cross;
+using vec3::norm;
+using vec3::sub;
 
 Element element(const std::vector<Point3>& p) {
   Element e;

@@ -8,11 +8,14 @@
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Handle_hash_function.h>
 #include <CGAL/Triangulation_data_structure_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <array>
+#include <deque>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -21,6 +24,34 @@
 #include "delfs/plc.h"
 
 namespace delfs {
+
+/// The rule for which triangles of a face's constrained triangulation lie inside the face
+/// (TetGen's facet semantics, docs/ALGORITHMS.md §1): a triangle is outside when the
+/// unbounded region or one of the face's hole points (`holes`, already in the CDT's plane)
+/// reaches it without crossing a constraint; every other triangle is inside. Calls
+/// `mark_outside(t)` on every outside triangle, infinite ones included; it marks t and
+/// returns true, or returns false when t was already marked. The one statement of the rule:
+/// FaceCdt (validation, `triangulate_face`) and the refinement's face meshes
+/// (refine3d::FaceMesh) both call it.
+template <class Cdt, class Holes, class MarkOutside>
+void flood_outside(const Cdt& cdt, const Holes& holes, MarkOutside mark_outside) {
+  if (cdt.dimension() < 2) return;
+  // Breadth first, no recursion: faces can have millions of triangles.
+  std::deque<typename Cdt::Face_handle> queue;
+  auto seed = [&](typename Cdt::Face_handle t) {
+    if (mark_outside(t)) queue.push_back(t);
+  };
+  auto around = cdt.incident_faces(cdt.infinite_vertex()), done = around;
+  do seed(around); while (++around != done);
+  for (const auto& hole : holes) seed(cdt.locate(hole));
+  while (!queue.empty()) {
+    const typename Cdt::Face_handle t = queue.front();
+    queue.pop_front();
+    for (int i = 0; i < 3; ++i) {
+      if (!t->is_constrained(i)) seed(t->neighbor(i));
+    }
+  }
+}
 
 /// Per-triangle data: the region (connected set of triangles not separated by a
 /// constraint) it belongs to.
@@ -72,15 +103,17 @@ class FaceCdt {
   /// The vertex of input point `id`, or a null handle if `id` was not inserted.
   VertexHandle vertex(PointId id) const;
 
-  /// Finite triangles of the regions for which `keep(region)` is true, as input point
-  /// ids, counter-clockwise in the frame, each rotated to start at its smallest id, and
-  /// sorted: a deterministic list.
-  template <class Keep>
-  std::vector<std::array<PointId, 3>> triangles(Keep keep) const {
+  /// The finite triangles inside the face whose hole points are `holes` (projected by the
+  /// frame), by the rule of `flood_outside`: as input point ids, counter-clockwise in the
+  /// frame, each rotated to start at its smallest id, and sorted (a deterministic list).
+  template <class Holes>
+  std::vector<std::array<PointId, 3>> inside_triangles(const Holes& holes) const {
+    std::unordered_set<FaceHandle, CGAL::Handle_hash_function> outside;
+    flood_outside(cdt_, holes, [&](FaceHandle t) { return outside.insert(t).second; });
     std::vector<std::array<PointId, 3>> out;
     if (cdt_.dimension() < 2) return out;
     for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
-      if (!keep(f->info().region)) continue;
+      if (outside.count(f) != 0) continue;
       out.push_back(canonical_triangle(f->vertex(0)->info(), f->vertex(1)->info(),
                                        f->vertex(2)->info()));
     }

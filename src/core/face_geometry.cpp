@@ -8,6 +8,7 @@
 #include "core/assert.h"
 #include "core/face_cdt.h"
 #include "core/predicates.h"
+#include "core/vec3.h"
 
 namespace delfs {
 
@@ -20,7 +21,7 @@ const Polygon3* first_proper_polygon(const Face3& face) {
   return nullptr;
 }
 
-double coordinate(const Point3& p, int axis) { return axis == 0 ? p.x : axis == 1 ? p.y : p.z; }
+using vec3::coordinate;
 
 // Newell's normal, with coordinates taken relative to the first corner: the formula is
 // translation invariant, and subtracting first keeps the products small for models far
@@ -324,7 +325,7 @@ FacePlane face_plane(const Plc3& plc, const Face3& face) {
   for (const Polygon3& polygon : face.polygons) {
     if (polygon.corners.size() < 3) continue;
     const Point3 v = newell_normal(plc, polygon);
-    const double squared = v.x * v.x + v.y * v.y + v.z * v.z;
+    const double squared = vec3::squared_norm(v);
     if (squared > best) {
       best = squared;
       normal = v;
@@ -335,10 +336,8 @@ FacePlane face_plane(const Plc3& plc, const Face3& face) {
     const Point3& a = plc.points[corners[0].value];
     const Point3& b = plc.points[corners[1].value];
     const Point3& c = plc.points[corners[2].value];
-    const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-    const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
-    normal = {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
-    best = normal.x * normal.x + normal.y * normal.y + normal.z * normal.z;
+    normal = vec3::cross(vec3::sub(b, a), vec3::sub(c, a));
+    best = vec3::squared_norm(normal);
   }
   const double norm = std::sqrt(best);
   out.normal = {normal.x / norm, normal.y / norm, normal.z / norm};
@@ -397,14 +396,9 @@ std::vector<std::array<PointId, 3>> triangulate_face(const Plc3& plc, FaceId f) 
   const FaceCdt cdt(plc, frame, face.points, constraints);
   DELFS_ASSERT(cdt.valid());
 
-  // TetGen's rule: outside is what the unbounded region or a hole point's region is.
-  std::vector<char> outside(static_cast<std::size_t>(cdt.region_count()), 0);
-  if (!outside.empty()) outside[FaceCdt::kUnbounded] = 1;
-  for (const Point3& hole : face.holes) {
-    const FaceCdt::Location where = cdt.locate(to_cgal(project(frame, hole)));
-    if (where.region >= 0) outside[static_cast<std::size_t>(where.region)] = 1;
-  }
-  return cdt.triangles([&](int region) { return !outside[static_cast<std::size_t>(region)]; });
+  std::vector<CPoint2> holes;
+  for (const Point3& hole : face.holes) holes.push_back(to_cgal(project(frame, hole)));
+  return cdt.inside_triangles(holes);
 }
 
 }  // namespace delfs

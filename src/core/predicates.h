@@ -23,6 +23,7 @@ using CPoint3 = Kernel::Point_3;
 
 inline CPoint2 to_cgal(const Point2& p) { return {p.x, p.y}; }
 inline CPoint3 to_cgal(const Point3& p) { return {p.x, p.y, p.z}; }
+inline Point3 from_cgal(const CPoint3& p) { return {p.x(), p.y(), p.z()}; }
 
 /// True when p lies strictly inside the diametral disk of segment ab (2D).
 /// docs/ALGORITHMS.md §5.4: the boundary never counts, in every algorithm, consistently.

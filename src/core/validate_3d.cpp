@@ -433,9 +433,10 @@ class Validator3 {
       }
       const FaceCdt cdt(plc_, data.frame, face.points, constraints);
       DELFS_ASSERT(cdt.valid());  // guaranteed by the self-intersection check
-      std::vector<char> removed(static_cast<std::size_t>(cdt.region_count()), 0);
+      std::vector<CPoint2> holes;
       for (std::uint32_t h = 0; h < face.holes.size(); ++h) {
-        const FaceCdt::Location where = cdt.locate(to_cgal(project(data.frame, face.holes[h])));
+        holes.push_back(to_cgal(project(data.frame, face.holes[h])));
+        const FaceCdt::Location where = cdt.locate(holes.back());
         if (where.place == FaceCdt::Place::kOnVertex) {
           return hole_error(h, "lies on one of the face's points, so it marks no region");
         }
@@ -443,10 +444,8 @@ class Validator3 {
           return hole_error(h, "lies on one of the face's segments, so it marks no region");
         }
         if (where.region == FaceCdt::kUnbounded) return hole_error(h, "is outside the face");
-        removed[static_cast<std::size_t>(where.region)] = 1;
       }
-      removed[FaceCdt::kUnbounded] = 1;
-      if (std::find(removed.begin(), removed.end(), 0) == removed.end()) {
+      if (cdt.inside_triangles(holes).empty()) {
         return make_error(plc_, PlcError::kFaceZeroArea, face.line, {user_id(plc_, f)},
                           face_text(plc_, f) +
                               " has zero area: its hole points remove all of it.");

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/vec3.h"
 #include "delfs/sizing.h"
 #include "delfs/write.h"
 
@@ -322,12 +323,9 @@ std::string gmsh_geo_3d(const Plc3& plc, const Estimate3dResult& r,
       for (std::size_t i = 1; i + 1 < c.size(); ++i) {
         const Point3& p = plc.points[c[i].value];
         const Point3& q = plc.points[c[i + 1].value];
-        const Point3 u{p.x - o.x, p.y - o.y, p.z - o.z}, v{q.x - o.x, q.y - o.y, q.z - o.z};
-        area.x += u.y * v.z - u.z * v.y;
-        area.y += u.z * v.x - u.x * v.z;
-        area.z += u.x * v.y - u.y * v.x;
+        area = vec3::add(area, vec3::cross(vec3::sub(p, o), vec3::sub(q, o)));
       }
-      loops.push_back({std::sqrt(area.x * area.x + area.y * area.y + area.z * area.z), k});
+      loops.push_back({vec3::norm(area), k});
     }
     std::stable_sort(loops.begin(), loops.end(),
                      [](const auto& x, const auto& y) { return x.first > y.first; });

@@ -21,29 +21,19 @@
 
 #include "core/face_cdt.h"
 #include "core/face_geometry.h"
+#include "core/vec3.h"
 #include "delfs/write.h"
 #include "io/svg_common.h"
 
 namespace delfs {
 
-namespace {
+using vec3::cross;
+using vec3::dot;
+using vec3::normalized;
+using vec3::scale;
+using vec3::sub;
 
-struct Vec3 {
-  double x = 0, y = 0, z = 0;
-};
-Vec3 to_vec(const Point3& p) { return {p.x, p.y, p.z}; }
-Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec3 operator*(double k, const Vec3& a) { return {k * a.x, k * a.y, k * a.z}; }
-double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-/// a / |a|, or the zero vector for a zero (or non-finite length) a.
-Vec3 normalized(const Vec3& a) {
-  const double length = std::sqrt(dot(a, a));
-  if (!(length > 0) || !std::isfinite(length)) return {};
-  return (1 / length) * a;
-}
+namespace {
 
 // Layout of the per-face pictures, in pixels.
 constexpr double kFaceWidth = 400;    // width of one face picture (and of a page cell)
@@ -60,9 +50,9 @@ constexpr std::size_t kOverviewTriangleLimit = 200'000;
 /// ((p - origin).u, (p - origin).v). Seen from the side the face frame normal points to,
 /// so the face triangles (counter-clockwise around that normal) stay counter-clockwise.
 struct PictureFrame {
-  Vec3 origin, u, v;
+  Point3 origin, u, v;
   Point2 map(const Point3& p) const {
-    const Vec3 d = to_vec(p) - origin;
+    const Point3 d = sub(p, origin);
     return {dot(d, u), dot(d, v)};
   }
 };
@@ -71,39 +61,38 @@ PictureFrame picture_frame(const Plc3& plc, FaceId f) {
   const Face3& face = plc.faces[f.value];
   const FaceFrame frame = face_frame(plc, f);
   PictureFrame out;
-  Vec3 normal = to_vec(frame.normal);
+  Point3 normal = frame.normal;
   std::array<PointId, 3> corners;
   if (face_plane_corners(plc, f, corners)) {
     // Three well-spread corners give a normal that rounding cannot turn.
-    const Vec3 a = to_vec(plc.points[corners[0].value]);
+    const Point3 a = plc.points[corners[0].value];
     out.origin = a;
-    const Vec3 spread = cross(to_vec(plc.points[corners[1].value]) - a,
-                              to_vec(plc.points[corners[2].value]) - a);
-    normal = dot(spread, to_vec(frame.normal)) < 0 ? -1.0 * spread : spread;
+    const Point3 spread = cross(sub(plc.points[corners[1].value], a), sub(plc.points[corners[2].value], a));
+    normal = dot(spread, frame.normal) < 0 ? scale(-1.0, spread) : spread;
   } else if (!face.points.empty()) {
-    out.origin = to_vec(plc.points[face.points.front().value]);
+    out.origin = plc.points[face.points.front().value];
   }
   normal = normalized(normal);
   if (dot(normal, normal) == 0) normal = {0, 0, 1};
   // u along the face's longest input segment, so that a rectangle is drawn upright; the
   // first longest one in segment order, for a deterministic picture.
-  Vec3 u;
+  Point3 u;
   double best = 0;
   for (const SegmentId s : face.segments) {
     const Segment& segment = plc.segments[s.value];
-    const Vec3 d = to_vec(plc.points[segment.b.value]) - to_vec(plc.points[segment.a.value]);
+    const Point3 d = sub(plc.points[segment.b.value], plc.points[segment.a.value]);
     if (dot(d, d) > best) {
       best = dot(d, d);
       u = d;
     }
   }
-  u = normalized(u - dot(u, normal) * normal);
+  u = normalized(sub(u, scale(dot(u, normal), normal)));
   if (dot(u, u) == 0) {
     // No usable segment: any direction in the plane, across the normal's smallest axis.
     const double ax = std::abs(normal.x), ay = std::abs(normal.y), az = std::abs(normal.z);
-    const Vec3 axis = ax <= ay && ax <= az ? Vec3{1, 0, 0}
-                      : ay <= az           ? Vec3{0, 1, 0}
-                                           : Vec3{0, 0, 1};
+    const Point3 axis = ax <= ay && ax <= az ? Point3{1, 0, 0}
+                        : ay <= az           ? Point3{0, 1, 0}
+                                             : Point3{0, 0, 1};
     u = normalized(cross(axis, normal));
   }
   out.u = u;
@@ -265,7 +254,7 @@ std::string svg_overview_3d(const Plc3& plc, const Estimate3dResult& r) {
   // to the right, Y up and D away from the viewer.
   const double turn = 30 * std::numbers::pi / 180, tilt = 25 * std::numbers::pi / 180;
   const double ct = std::cos(turn), st = std::sin(turn), cl = std::cos(tilt), sl = std::sin(tilt);
-  std::vector<Vec3> view(r.vertices.size());
+  std::vector<Point3> view(r.vertices.size());
   for (std::size_t i = 0; i < r.vertices.size(); ++i) {
     const Point3& p = r.vertices[i].p;
     const double x1 = ct * p.x - st * p.y, y1 = st * p.x + ct * p.y;
@@ -276,7 +265,7 @@ std::string svg_overview_3d(const Plc3& plc, const Estimate3dResult& r) {
     min_x = max_x = view.front().x;
     min_y = max_y = view.front().y;
   }
-  for (const Vec3& q : view) {
+  for (const Point3& q : view) {
     min_x = std::min(min_x, q.x);
     max_x = std::max(max_x, q.x);
     min_y = std::min(min_y, q.y);
@@ -349,14 +338,14 @@ std::string svg_overview_3d(const Plc3& plc, const Estimate3dResult& r) {
 
   // Two-sided Lambert shade, light from the viewer's upper left; 16 grey levels keep the
   // file small.
-  const Vec3 light = normalized({-0.4, 0.6, -1});
+  const Point3 light = normalized({-0.4, 0.6, -1});
   const double radius = svg_dot_radius(input_points, kOverviewSize);
   out += "<g stroke=\"#555\" stroke-width=\"0.3\" stroke-linejoin=\"round\" "
          "stroke-linecap=\"round\">\n";
   for (const Item& item : items) {
     if (item.kind == kTriangle) {
       const auto& v = r.face_triangles[item.index].v;
-      const Vec3 normal = normalized(cross(view[v[1]] - view[v[0]], view[v[2]] - view[v[0]]));
+      const Point3 normal = normalized(cross(sub(view[v[1]], view[v[0]]), sub(view[v[2]], view[v[0]])));
       const double level = std::round(std::abs(dot(normal, light)) * 16) / 16;
       const int grey = static_cast<int>(std::lround(175 + 70 * level));
       out += fmt::format("<path d=\"M{:.2f} {:.2f}L{:.2f} {:.2f}L{:.2f} {:.2f}Z\" "

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/vec3.h"
 #include "delfs/sizing.h"
 #include "delfs/write.h"
 
@@ -116,9 +117,7 @@ std::string document(const std::vector<Point3>& points, const PointData& pd,
   return out;
 }
 
-double length(const Point3& p, const Point3& q) {
-  return std::sqrt((p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z));
-}
+using vec3::distance;
 
 }  // namespace
 
@@ -139,7 +138,7 @@ std::string vtu_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector
   for (const Subsegment2& s : r.subsegments) {
     Cell c{{s.a, s.b, 0, 0}, 2, kVtkLine};
     c.segment_id = static_cast<long long>(s.segment.value) + plc.first_id;
-    c.length = length(points[s.a], points[s.b]);
+    c.length = distance(points[s.a], points[s.b]);
     cells.push_back(c);
   }
   return document(points, pd, cells, false);
@@ -168,7 +167,7 @@ std::string vtu_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector
   for (const Subsegment3& s : r.subsegments) {
     Cell c{{s.a, s.b, 0, 0}, 2, kVtkLine};
     c.segment_id = static_cast<long long>(s.segment.value) + plc.first_id;
-    c.length = length(points[s.a], points[s.b]);
+    c.length = distance(points[s.a], points[s.b]);
     cells.push_back(c);
   }
   if (with_tetrahedra) {

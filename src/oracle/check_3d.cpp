@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/predicates.h"
+#include "core/vec3.h"
 #include "delfs/check.h"
 
 namespace delfs {
@@ -45,10 +46,7 @@ void record(BoundCheck& b, double estimate, double reference, std::int64_t item)
   if (!ok) b.holds = false;
 }
 
-double squared_length(const Point3& a, const Point3& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
-  return dx * dx + dy * dy + dz * dz;
-}
+using vec3::squared_distance;
 
 // Where along segment [a, b] the projection of p falls: 0 at a, 1 at b.
 double parameter_along(const Point3& a, const Point3& b, const Point3& p) {
@@ -80,7 +78,7 @@ CheckReport3d check_3d(const Plc3& plc, const std::vector<Point3>& vertices,
       const Point3& a = vertices[s.a];
       const Point3& b = vertices[s.b];
       s.end_segment = s.a < input_points || s.b < input_points;
-      s.length = std::sqrt(squared_length(a, b));
+      s.length = std::sqrt(squared_distance(a, b));
       s.fs_1 = oracle.fs_1(a, b, s.end_segment).value;
       s.lfs = oracle.lfs(a, b).value;
       const auto item = static_cast<std::int64_t>(i);
@@ -119,7 +117,7 @@ CheckReport3d check_3d(const Plc3& plc, const std::vector<Point3>& vertices, std
   for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
     const Point3& a = plc.points[plc.segments[s].a.value];
     const Point3& b = plc.points[plc.segments[s].b.value];
-    const double pad = kOnSegmentTolerance * std::sqrt(squared_length(a, b));
+    const double pad = kOnSegmentTolerance * std::sqrt(squared_distance(a, b));
     const CGAL::Bbox_3 box(std::min(a.x, b.x) - pad, std::min(a.y, b.y) - pad,
                            std::min(a.z, b.z) - pad, std::max(a.x, b.x) + pad,
                            std::max(a.y, b.y) + pad, std::max(a.z, b.z) + pad);

@@ -20,28 +20,19 @@
 #include <vector>
 
 #include "core/face_geometry.h"
+#include "core/vec3.h"
 
 namespace delfs {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// --- small vector algebra on Point3 (named functions, so no operator can clash) ---
+using vec3::along;
+using vec3::cross;
+using vec3::distance;
+using vec3::dot;
+using vec3::sub;
 
-double coord(const Point3& p, int axis) { return axis == 0 ? p.x : axis == 1 ? p.y : p.z; }
-Point3 sub(const Point3& u, const Point3& v) { return {u.x - v.x, u.y - v.y, u.z - v.z}; }
-double dot(const Point3& u, const Point3& v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
-Point3 cross(const Point3& u, const Point3& v) {
-  return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
-}
-/// a + t d.
-Point3 along(const Point3& a, const Point3& d, double t) {
-  return {a.x + t * d.x, a.y + t * d.y, a.z + t * d.z};
-}
-double distance(const Point3& p, const Point3& q) {
-  const Point3 d = sub(p, q);
-  return std::sqrt(dot(d, d));
-}
 double clamp01(double t) { return t < 0 ? 0 : (t > 1 ? 1 : t); }
 
 // --- distances from a point ---
@@ -177,8 +168,8 @@ struct Box {
   std::array<double, 3> hi{-kInfinity, -kInfinity, -kInfinity};
   void add(const Point3& p) {
     for (int i = 0; i < 3; ++i) {
-      lo[i] = std::min(lo[i], coord(p, i));
-      hi[i] = std::max(hi[i], coord(p, i));
+      lo[i] = std::min(lo[i], vec3::coordinate(p, i));
+      hi[i] = std::max(hi[i], vec3::coordinate(p, i));
     }
   }
   void add(const Box& b) {
@@ -199,7 +190,7 @@ Box piece_box(const Piece& p) {
 double point_box_distance(const Point3& x, const Box& box) {
   double sum = 0;
   for (int i = 0; i < 3; ++i) {
-    const double c = coord(x, i);
+    const double c = vec3::coordinate(x, i);
     const double excess = std::max({0.0, box.lo[i] - c, c - box.hi[i]});
     sum += excess * excess;
   }
@@ -216,10 +207,10 @@ double segment_box_distance(const Point3& a, const Point3& d, const Box& box) {
   breaks[count++] = 0;
   breaks[count++] = 1;
   for (int i = 0; i < 3; ++i) {
-    const double di = coord(d, i);
+    const double di = vec3::coordinate(d, i);
     if (di == 0) continue;
     for (double bound : {box.lo[i], box.hi[i]}) {
-      const double t = (bound - coord(a, i)) / di;
+      const double t = (bound - vec3::coordinate(a, i)) / di;
       if (t > 0 && t < 1) breaks[count++] = t;
     }
   }
@@ -240,7 +231,7 @@ double segment_box_distance(const Point3& a, const Point3& d, const Box& box) {
     std::array<bool, 3> active{};
     double qa = 0, qb = 0;
     for (int i = 0; i < 3; ++i) {
-      const double ai = coord(a, i), di = coord(d, i);
+      const double ai = vec3::coordinate(a, i), di = vec3::coordinate(d, i);
       const double x = ai + mid * di;
       if (x < box.lo[i]) {
         offset[i] = ai - box.lo[i];
@@ -257,7 +248,7 @@ double segment_box_distance(const Point3& a, const Point3& d, const Box& box) {
     double sum = 0;
     for (int i = 0; i < 3; ++i) {
       if (!active[i]) continue;
-      const double e = offset[i] + t * coord(d, i);
+      const double e = offset[i] + t * vec3::coordinate(d, i);
       sum += e * e;
     }
     best = std::min(best, sum);

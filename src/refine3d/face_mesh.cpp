@@ -11,24 +11,17 @@
 #include "core/assert.h"
 #include "core/face_cdt.h"
 #include "core/face_geometry.h"
+#include "core/vec3.h"
 
 namespace delfs::refine3d {
 
 namespace {
 
-std::array<double, 3> sub3(const CPoint3& p, const CPoint3& q) {
-  return {p.x() - q.x(), p.y() - q.y(), p.z() - q.z()};
-}
-std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-std::array<double, 3> normalized(const std::array<double, 3>& a) {
-  const double n = std::sqrt(dot(a, a));
-  return {a[0] / n, a[1] / n, a[2] / n};
-}
+using vec3::cross;
+using vec3::dot;
+using vec3::normalized;
+using vec3::scale;
+using vec3::sub;
 
 /// The sign of det(b - a, c - p), exactly: which side of the line through p parallel to
 /// ab the point c is on (interval filter, then exact rationals).
@@ -58,16 +51,16 @@ FaceMesh::FaceMesh(const Plc3& plc, FaceId f, std::vector<VertexHandle>& handles
   exactly_planar_ = plane.exact;
   if (exactly_planar_) {
     origin_ = a;
-    u_ = normalized(sub3(b, a));
-    const std::array<double, 3> n = normalized(cross(sub3(b, a), sub3(c, a)));
+    const Point3 ab = sub(from_cgal(b), from_cgal(a)), ac = sub(from_cgal(c), from_cgal(a));
+    u_ = normalized(ab);
+    const Point3 n = normalized(cross(ab, ac));
     v_ = normalized(cross(n, u_));
   } else {
     // The face's plane (docs/ALGORITHMS.md §7): u along ab projected into it.
     origin_ = to_cgal(plane.origin);
-    const std::array<double, 3> n = {plane.normal.x, plane.normal.y, plane.normal.z};
-    const std::array<double, 3> ab = sub3(b, a);
-    const double along = dot(ab, n);
-    u_ = normalized({ab[0] - along * n[0], ab[1] - along * n[1], ab[2] - along * n[2]});
+    const Point3 n = plane.normal;
+    const Point3 ab = sub(from_cgal(b), from_cgal(a));
+    u_ = normalized(sub(ab, scale(dot(ab, n), n)));
     v_ = normalized(cross(n, u_));
   }
 
@@ -97,14 +90,14 @@ FaceMesh::FaceMesh(const Plc3& plc, FaceId f, std::vector<VertexHandle>& handles
 }
 
 CPoint2 FaceMesh::to_plane(const CPoint3& p) const {
-  const std::array<double, 3> d = sub3(p, origin_);
+  const Point3 d = sub(from_cgal(p), from_cgal(origin_));
   return CPoint2(dot(d, u_), dot(d, v_));
 }
 
 CPoint3 FaceMesh::to_space(const CPoint2& c) const {
-  return CPoint3(origin_.x() + c.x() * u_[0] + c.y() * v_[0],
-                 origin_.y() + c.x() * u_[1] + c.y() * v_[1],
-                 origin_.z() + c.x() * u_[2] + c.y() * v_[2]);
+  return CPoint3(origin_.x() + c.x() * u_.x + c.y() * v_.x,
+                 origin_.y() + c.x() * u_.y + c.y() * v_.y,
+                 origin_.z() + c.x() * u_.z + c.y() * v_.z);
 }
 
 CPoint3 FaceMesh::circumcentre(FaceHandle t, const CPoint3& a, const CPoint3& b, const CPoint3& c) const {
@@ -113,32 +106,17 @@ CPoint3 FaceMesh::circumcentre(FaceHandle t, const CPoint3& a, const CPoint3& b,
 }
 
 void FaceMesh::mark_by_flood_fill() {
-  // TetGen's facet semantics: outside is what the unbounded region or a hole point reaches
-  // without crossing a constraint; everything else is inside.
+  // The one rule of what is inside a face (flood_outside, core/face_cdt.h).
   for (auto t = cdt_.all_faces_begin(); t != cdt_.all_faces_end(); ++t) {
     t->info().inside = true;
     t->info().known = false;
   }
-  std::deque<FaceHandle> queue;
-  auto seed = [&](FaceHandle t) {
-    if (!t->info().known) {
-      t->info().known = true;
-      t->info().inside = false;
-      queue.push_back(t);
-    }
-  };
-  auto inf = cdt_.incident_faces(cdt_.infinite_vertex()), done = inf;
-  if (inf != nullptr) {
-    do seed(inf); while (++inf != done);
-  }
-  for (const CPoint2& hole : holes_) seed(cdt_.locate(hole));
-  while (!queue.empty()) {
-    const FaceHandle t = queue.front();
-    queue.pop_front();
-    for (int i = 0; i < 3; ++i) {
-      if (!t->is_constrained(i)) seed(t->neighbor(i));
-    }
-  }
+  flood_outside(cdt_, holes_, [](FaceHandle t) {
+    if (t->info().known) return false;
+    t->info().known = true;
+    t->info().inside = false;
+    return true;
+  });
   for (auto t = cdt_.all_faces_begin(); t != cdt_.all_faces_end(); ++t) t->info().known = false;
 }
 

@@ -145,7 +145,7 @@ class FaceMesh {
   FaceId id_;
   FaceCdt2 cdt_;
   CPoint3 origin_;
-  std::array<double, 3> u_{}, v_{};
+  Point3 u_, v_;  ///< orthonormal axes of the plane, in space
   bool exactly_planar_ = true;
   std::vector<CPoint2> holes_;  // the face's hole points in plane coordinates
 

@@ -176,7 +176,7 @@ void Mesh3d::export_result(Estimate3dResult& out, bool tetrahedra) const {
   out.vertices.clear();
   out.vertices.reserve(records_.size());
   for (const Record& r : records_) {
-    out.vertices.push_back(MeshVertex3{Point3{r.p.x(), r.p.y(), r.p.z()}, r.kind, r.feature});
+    out.vertices.push_back(MeshVertex3{from_cgal(r.p), r.kind, r.feature});
   }
   out.subsegments = subsegments();
   out.face_triangles = face_triangles();
