@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/predicates.h"
+#include "core/vec3.h"
 #include "delfs/check.h"
 #include "delfs/estimate_3d.h"
 #include "delfs/examples.h"
@@ -132,9 +133,8 @@ TEST(Algorithm4, ResultRecordsTheNearestVertexAndEveryStep) {
   for (std::size_t q = 0; q < plc.points.size(); ++q) {
     ASSERT_LT(r.nearest[q], r.vertices.size());
     EXPECT_NE(r.nearest[q], q);
-    const Point3 a = r.vertices[q].p, b = r.vertices[r.nearest[q]].p;
-    EXPECT_EQ(std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z)),
-              r.nearest_distance[q]) << "point " << q;
+    EXPECT_EQ(vec3::distance(r.vertices[q].p, r.vertices[r.nearest[q]].p), r.nearest_distance[q])
+        << "point " << q;
   }
   const std::vector<std::string> names = {"0", "1a", "1b", "2a", "2b"};
   ASSERT_EQ(r.steps.size(), names.size());
