@@ -372,6 +372,54 @@ TEST(Step1b, LongestFirstWithDeterministicTies) {
   }
 }
 
+// Step 2b's off-face bounds only skip walks whose answer they know: on every face triangle
+// the test gives the same answer with them as without, when they are first set, when they
+// are used, and after insertions near the faces (each followed by OffFaceBounds::inserted).
+TEST(Step2b, OffFaceBoundsNeverChangeTheTrianglesAnswer) {
+  std::size_t compared = 0, unacceptable = 0;
+  for (Family3d family : {Family3d::kDihedral, Family3d::kParallel, Family3d::kHoles}) {
+    for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+      const Plc3 plc = testing::random_plc_3d(family, seed);
+      Stepped run(plc);
+      run.through("2a");
+      refine3d::Mesh3d& mesh = run.mesh;
+      refine3d::OffFaceBounds bounds;
+      std::vector<VertexIndex> scratch, near;
+      auto compare_all = [&](const char* when) {
+        for (std::uint32_t f = 0; f < mesh.face_count(); ++f) {
+          const auto& cdt = mesh.face_mesh(FaceId{f}).cdt();
+          for (auto t = cdt.finite_faces_begin(); t != cdt.finite_faces_end(); ++t) {
+            if (!refine3d::FaceMesh::inside(t)) continue;
+            const std::array<VertexIndex, 3> v = {t->vertex(0)->info(), t->vertex(1)->info(),
+                                                  t->vertex(2)->info()};
+            const bool plain = refine3d::step2b_triangle_unacceptable(mesh, FaceId{f}, v, scratch);
+            const bool with = refine3d::step2b_triangle_unacceptable(mesh, FaceId{f}, v, scratch, &bounds);
+            ASSERT_EQ(plain, with) << family_name(family) << " #" << seed << ", face " << f << ", " << when;
+            ++compared;
+            unacceptable += plain ? 1 : 0;
+          }
+        }
+      };
+      compare_all("bounds being set");
+      compare_all("bounds set");
+      // Split every subsegment, three times over: new vertices on segments come closer to
+      // the other faces' vertices than their off-face neighbours were.
+      for (int round = 0; round < 3; ++round) {
+        for (const Subsegment3& s : mesh.subsegments()) {
+          const VertexIndex m = refine3d::insert_midpoint(mesh, Sub{s.a, s.b, s.segment});
+          if (m == kNoVertex) continue;
+          mesh.neighbours(m, near);
+          bounds.inserted(mesh, m, near);
+        }
+        compare_all("after insertions");
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000u);
+  EXPECT_GT(unacceptable, 0u);
+  EXPECT_LT(unacceptable, compared);
+}
+
 TEST(Step2a, SplitsEverySubsegmentIntoFourthsOrHalves) {
   const Plc3 plc = two_squares(0.05);
   for (Step2aSplit split : {Step2aSplit::kFourths, Step2aSplit::kHalves}) {

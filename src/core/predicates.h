@@ -118,6 +118,34 @@ CGAL::Sign circumdiameter_sign(const CPoint3& p, const CPoint3& q, const CPoint3
 
 }  // namespace detail
 
+/// A lower bound on |p - q|^2, rigorous (interval arithmetic on the stored coordinates).
+inline double squared_distance_lower_bound(const CPoint3& p, const CPoint3& q) {
+  CGAL::Protect_FPU_rounding<true> guard;
+  return detail::squared_length_as<CGAL::Interval_nt<false>>(p, q).inf();
+}
+
+/// True only when no point p with |p - q|^2 >= `squared_lower` (any q) can satisfy
+/// |p - q| < 2 R_t for triangle t = abc, i.e. (2 R_t)^2 <= squared_lower, certainly
+/// (interval arithmetic); false when that is not certain (then ask the exact predicate).
+inline bool circumdiameter_at_most(double squared_lower, const CPoint3& a, const CPoint3& b,
+                                   const CPoint3& c) {
+  CGAL::Protect_FPU_rounding<true> guard;
+  using I = CGAL::Interval_nt<false>;
+  try {
+    const I ab2 = detail::squared_length_as<I>(a, b), bc2 = detail::squared_length_as<I>(b, c),
+            ca2 = detail::squared_length_as<I>(c, a);
+    const I ux = I(b.x()) - I(a.x()), uy = I(b.y()) - I(a.y()), uz = I(b.z()) - I(a.z());
+    const I vx = I(c.x()) - I(a.x()), vy = I(c.y()) - I(a.y()), vz = I(c.z()) - I(a.z());
+    const I nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    const I n2 = nx * nx + ny * ny + nz * nz;
+    // As in circumdiameter_sign: |p - q| < 2 R_t iff ab2 bc2 ca2 - |p - q|^2 n2 > 0, and
+    // that is at most ab2 bc2 ca2 - squared_lower n2 (n2 >= 0).
+    return (ab2 * bc2 * ca2 - I(squared_lower) * n2).sup() <= 0;
+  } catch (const CGAL::Uncertain_conversion_exception&) {
+    return false;
+  }
+}
+
 /// |p - q| < 2 R_t for triangle t = abc in 3D (R_t its circumradius), exactly. A
 /// collinear triangle has an infinite circumradius, so the answer is then true.
 inline bool closer_than_circumdiameter(const CPoint3& p, const CPoint3& q, const CPoint3& a,

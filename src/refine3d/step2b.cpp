@@ -13,7 +13,9 @@
 //   |c - q| < |s| (or c falls outside f or across a constraint). Unsafe triangles are
 //   dropped from the queue, not split.
 // Lemma 10: min(fs_1/16, lfs/4) <= |s| throughout; Lemmas 11, 12: the upper bounds after.
+#include <algorithm>
 #include <deque>
+#include <limits>
 #include <queue>
 #include <unordered_set>
 
@@ -28,18 +30,58 @@ bool step2b_segment_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<V
   });
 }
 
+int OffFaceBounds::slot(const Mesh3d& mesh, VertexIndex v, FaceId f) {
+  switch (mesh.kind(v)) {
+    case VertexKind3::kFaceInterior: return 0;  // its one face is f
+    case VertexKind3::kSegmentInterior: {
+      const auto& faces = mesh.faces_of_segment(SegmentId{mesh.feature(v)});
+      for (int i = 0; i < 2 && i < static_cast<int>(faces.size()); ++i) {
+        if (faces[static_cast<std::size_t>(i)] == f) return faces.size() <= 2 ? i : -1;
+      }
+      return -1;
+    }
+    case VertexKind3::kInputPoint: return -1;
+  }
+  return -1;
+}
+
+void OffFaceBounds::inserted(const Mesh3d& mesh, VertexIndex m, const std::vector<VertexIndex>& neighbours) {
+  for (VertexIndex v : neighbours) {
+    if (v >= lower_.size()) continue;
+    for (int i = 0; i < 2; ++i) {
+      const double known = lower_[v][i];
+      if (known == kUnknown) continue;
+      const FaceId f = mesh.kind(v) == VertexKind3::kFaceInterior
+                           ? FaceId{mesh.feature(v)}
+                           : mesh.faces_of_segment(SegmentId{mesh.feature(v)})[static_cast<std::size_t>(i)];
+      if (mesh.on_face(m, f)) continue;
+      lower_[v][i] = std::min(known, squared_distance_lower_bound(mesh.point(m), mesh.point(v)));
+    }
+  }
+}
+
 bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array<VertexIndex, 3>& t,
-                                  std::vector<VertexIndex>& scratch) {
+                                  std::vector<VertexIndex>& scratch, OffFaceBounds* bounds) {
   const CPoint3& a = mesh.point(t[0]);
   const CPoint3& b = mesh.point(t[1]);
   const CPoint3& c = mesh.point(t[2]);
   for (VertexIndex q : t) {
-    mesh.neighbours(q, scratch);
-    for (VertexIndex p : scratch) {
-      if (!mesh.on_face(p, f) && closer_than_circumdiameter(mesh.point(p), mesh.point(q), a, b, c)) {
-        return true;
-      }
+    // Input points are always walked around (they keep no bound).
+    const int slot = bounds != nullptr ? OffFaceBounds::slot(mesh, q, f) : -1;
+    const bool bounded = slot >= 0;
+    if (bounded) {
+      const double known = bounds->get(q, slot);
+      if (known == std::numeric_limits<double>::infinity()) continue;  // no neighbour off f
+      if (known != OffFaceBounds::kUnknown && circumdiameter_at_most(known, a, b, c)) continue;
     }
+    mesh.neighbours(q, scratch);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (VertexIndex p : scratch) {
+      if (mesh.on_face(p, f)) continue;
+      if (closer_than_circumdiameter(mesh.point(p), mesh.point(q), a, b, c)) return true;
+      if (bounded) nearest = std::min(nearest, squared_distance_lower_bound(mesh.point(p), mesh.point(q)));
+    }
+    if (bounded) bounds->set(q, slot, nearest);
   }
   return false;
 }
@@ -105,6 +147,7 @@ class Step2bQueues {
   std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> segments;
   std::deque<TriangleKey> triangles;
   std::unordered_set<TriangleKey, TriangleKeyHash> queued;
+  OffFaceBounds bounds;
 
   void push_segment(const Sub& s) {
     segments.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
@@ -117,7 +160,7 @@ class Step2bQueues {
   }
   void offer_triangle(FaceId f, FaceMesh::FaceHandle t) {
     const TriangleKey k = key_of(f, t);
-    if (queued.count(k) == 0 && step2b_triangle_unacceptable(mesh, f, k.v, scratch)) push_triangle(k);
+    if (queued.count(k) == 0 && step2b_triangle_unacceptable(mesh, f, k.v, scratch, &bounds)) push_triangle(k);
   }
 
   /// Every subsegment and every face triangle inside its face, tested in full.
@@ -140,6 +183,9 @@ class Step2bQueues {
   /// corner) are tested in full; every other simplex can only have become unacceptable
   /// through its vertices' one new Delaunay neighbour, m, so it is tested against m alone.
   void after_insertion(VertexIndex m) {
+    // First the bounds of m's neighbours (m is the one neighbour each of them gained).
+    mesh.neighbours(m, near);
+    bounds.inserted(mesh, m, near);
     mesh.chains().for_each_incident_sub(m, [&](const Sub& s) { offer_segment(s); });
     // A split end segment at q0 changes the spindle of every end segment at q0.
     mesh.chains().for_each_incident_sub(m, [&](const Sub& half) {
@@ -154,7 +200,6 @@ class Step2bQueues {
       mesh.face_mesh(f).for_each_inside_triangle_at(h, [&](FaceMesh::FaceHandle t) { offer_triangle(f, t); });
     }
     const CPoint3& pm = mesh.point(m);
-    mesh.neighbours(m, near);
     for (VertexIndex v : near) {
       const CPoint3& pv = mesh.point(v);
       for_each_spindle_reaching(mesh, v, [&](const Sub& s) {
@@ -202,7 +247,7 @@ class Step2bTriangles {
     const auto ha = handle_in(mesh_, k.v[0], f), hb = handle_in(mesh_, k.v[1], f),
                hc = handle_in(mesh_, k.v[2], f);
     if (!mesh_.face_mesh(f).find_triangle(ha, hb, hc, triangle_)) return false;
-    return step2b_triangle_unacceptable(mesh_, f, k.v, q_.scratch);
+    return step2b_triangle_unacceptable(mesh_, f, k.v, q_.scratch, &q_.bounds);
   }
   /// The safety rule, at the circumcentre; a safe one's location is kept for insert().
   refine::Veto veto(const Element& k) {

@@ -122,10 +122,37 @@ bool step1b_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexInd
 /// of Lemma 12 relies on (README, "Notes on the algorithm").
 bool step2b_segment_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch);
 
+/// Step 2b's memory of how far a vertex is from everything off one of its faces: per vertex
+/// inside a face (its face) or inside a segment of at most two faces (each of them), a lower
+/// bound on the squared distance to its nearest Delaunay neighbour not on that face
+/// (`kUnknown` until a walk around the vertex sets it). An insertion only adds one
+/// neighbour to a vertex, the new vertex m (every new Delaunay edge ends at m), so after
+/// `inserted(m, neighbours of m)` every bound still holds. It decides nothing:
+/// step2b_triangle_unacceptable skips a corner's walk only when no neighbour that far can be
+/// within 2 R_t (interval arithmetic), which is the walk's own answer.
+class OffFaceBounds {
+ public:
+  static constexpr double kUnknown = -1;
+  /// Which of v's bounds is for face f: 0 or 1, or -1 when v keeps none for f (input
+  /// points, and vertices of segments on more than two faces).
+  static int slot(const Mesh3d& mesh, VertexIndex v, FaceId f);
+  double get(VertexIndex v, int slot) const { return v < lower_.size() ? lower_[v][slot] : kUnknown; }
+  void set(VertexIndex v, int slot, double squared_lower) {
+    if (v >= lower_.size()) lower_.resize(v + 1, {kUnknown, kUnknown});
+    lower_[v][slot] = squared_lower;
+  }
+  /// After inserting m, whose Delaunay neighbours are `neighbours`.
+  void inserted(const Mesh3d& mesh, VertexIndex m, const std::vector<VertexIndex>& neighbours);
+
+ private:
+  std::vector<std::array<double, 2>> lower_;
+};
+
 /// Step 2b, triangles: a vertex q of t (in face f) has a Delaunay neighbour p not on f with
-/// |p - q| < 2 R_t.
+/// |p - q| < 2 R_t. With `bounds`, corners inside f whose bound rules every off-face
+/// neighbour out are not walked around, and a full walk sets the corner's bound.
 bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array<VertexIndex, 3>& t,
-                                  std::vector<VertexIndex>& scratch);
+                                  std::vector<VertexIndex>& scratch, OffFaceBounds* bounds = nullptr);
 
 /// Step 2b's safety rule for triangle t of face f with circumcentre c (3D): unsafe when c
 /// falls outside the face or across a constraint (docs/ALGORITHMS.md §5.2), onto a vertex, or
