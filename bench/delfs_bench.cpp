@@ -7,7 +7,17 @@
 //                            segments, one pair per cell of a grid), wheels3d (N copies of the paper's wheel on a
 //                            grid), triangles3d (N random triangles, one per cell of a grid)
 //   estimate INPUT [opts]    read + validate + estimate (Algorithm 3 / 1 in 2D, 4 in 3D);
-//                            --dump FILE writes the final vertices for `floor`
+//                            --dump FILE writes the final vertices for `floor`;
+//                            --time-limit S and --max-vertices N stop the run after S
+//                            seconds or at N vertices (partial result, status
+//                            "time-budget" or "vertex-budget"); in 3D the vertices on segments and on
+//                            faces (their labels) and each step's inserted vertices
+//   measure INPUT [opts]     3D: estimate, then the output-size measure of issue 11 from
+//                            the oracle with its BVH (check.h, check_3d): count(subsegments)
+//                            / sum over s of |s| / min(sqrt 2 fs_1(s), 5/3 lfs(s)); skipped
+//                            ("measured": false, with the reason) when the check would take
+//                            over --measure-budget S seconds (default 120), predicted from a
+//                            seeded random sample of the subsegments
 //   floor DUMP               CGAL's Delaunay triangulation of those vertices from scratch
 //                            (range insertion, which sorts along a Hilbert curve first)
 //   oracle INPUT [--index none|bvh] [--budget S]
@@ -35,6 +45,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <string>
@@ -45,6 +56,7 @@
 
 #include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
+#include "delfs/check.h"
 #include "delfs/examples.h"
 #include "delfs/io.h"
 #include "delfs/load.h"
@@ -74,7 +86,10 @@ int usage() {
   std::fprintf(stderr,
                "usage: delfs-bench generate segments2d|wheels3d|triangles3d N OUT\n"
                "       delfs-bench estimate INPUT [--algorithm lfs|ruppert] [--merge-coplanar]\n"
-               "                            [--step2a fourths|halves] [--dump FILE]\n"
+               "                            [--step2a fourths|halves] [--time-limit SECONDS]\n"
+               "                            [--max-vertices N] [--dump FILE]\n"
+               "       delfs-bench measure INPUT3D [--merge-coplanar] [--step2a fourths|halves]\n"
+               "                            [--time-limit SECONDS] [--max-vertices N] [--measure-budget SECONDS]\n"
                "       delfs-bench floor DUMP\n"
                "       delfs-bench oracle INPUT [--merge-coplanar] [--index none|bvh] [--budget SECONDS]\n"
                "       delfs-bench conforming INPUT.poly\n");
@@ -238,6 +253,9 @@ struct Options {
   std::string dump;
   bool merge_coplanar = false;
   double budget = 60;
+  double time_limit = 0;        ///< seconds; 0: none
+  std::size_t max_vertices = 0;  ///< 0: the library's default
+  double measure_budget = 120;  ///< seconds the measure's check may take
   OracleIndex index = OracleIndex::kNone;
 };
 
@@ -261,6 +279,12 @@ bool parse_options(const std::vector<std::string>& args, Options& o) {
       o.index = v == "bvh" ? OracleIndex::kBvh : OracleIndex::kNone;
     } else if (a == "--budget" && has_value) {
       o.budget = std::stod(args[++i]);
+    } else if (a == "--time-limit" && has_value) {
+      o.time_limit = std::stod(args[++i]);
+    } else if (a == "--max-vertices" && has_value) {
+      o.max_vertices = std::stoull(args[++i]);
+    } else if (a == "--measure-budget" && has_value) {
+      o.measure_budget = std::stod(args[++i]);
     } else {
       return false;
     }
@@ -298,6 +322,40 @@ Result<Plc2> read_valid_2d(const Options& o, double* seconds_read) {
   return plc;
 }
 
+Estimate3dOptions options_3d(const Options& o) {
+  Estimate3dOptions options;
+  options.step2a = o.step2a == "halves" ? Step2aSplit::kHalves : Step2aSplit::kFourths;
+  options.time_limit_seconds = o.time_limit;
+  if (o.max_vertices > 0) options.max_vertices = o.max_vertices;
+  return options;
+}
+
+/// Algorithm 4 with the options `o` asks for; *seconds is the estimate's time alone.
+Result<Estimate3dResult> timed_estimate_3d(const Plc3& plc, const Options& o, double* seconds) {
+  const auto t = Clock::now();
+  Result<Estimate3dResult> r = estimate_3d(plc, options_3d(o));
+  *seconds = seconds_since(t);
+  return r;
+}
+
+/// The final vertices by label (docs/ALGORITHMS.md §2): input points, vertices inside
+/// segments, vertices inside faces.
+struct VertexSplit {
+  std::size_t input_points = 0, on_segments = 0, on_faces = 0;
+};
+
+VertexSplit split_by_kind(const Estimate3dResult& r) {
+  VertexSplit split;
+  for (const MeshVertex3& v : r.vertices) {
+    switch (v.kind) {
+      case VertexKind3::kInputPoint: ++split.input_points; break;
+      case VertexKind3::kSegmentInterior: ++split.on_segments; break;
+      case VertexKind3::kFaceInterior: ++split.on_faces; break;
+    }
+  }
+  return split;
+}
+
 int run_estimate(const std::vector<std::string>& args) {
   Options o;
   if (!parse_options(args, o)) return usage();
@@ -310,24 +368,37 @@ int run_estimate(const std::vector<std::string>& args) {
   if (*dim == InputDimension::k3) {
     Result<Plc3> plc = read_valid_3d(o, &seconds_read);
     if (!plc) return fail(format_error(plc.error()));
-    Estimate3dOptions options;
-    options.step2a = o.step2a == "halves" ? Step2aSplit::kHalves : Step2aSplit::kFourths;
-    const auto t = Clock::now();
-    Result<Estimate3dResult> r = estimate_3d(*plc, options);
-    const double seconds = seconds_since(t);
+    double seconds = 0;
+    Result<Estimate3dResult> r = timed_estimate_3d(*plc, o, &seconds);
     if (!r) return fail(format_error(r.error()));
     Json steps = Json::object();
-    for (const StepSnapshot& s : r->steps) steps[s.step] = {{"vertices", s.vertices}, {"seconds", s.seconds}};
+    for (const StepSnapshot& s : r->steps) {
+      steps[s.step] = {{"vertices", s.vertices}, {"seconds", s.seconds}, {"inserted", s.inserted}};
+    }
+    const VertexSplit split = split_by_kind(*r);
     j["dimension"] = 3;
     j["algorithm"] = "4";
     j["points"] = plc->points.size();
     j["segments"] = plc->segments.size();
     j["faces"] = plc->faces.size();
     j["vertices"] = r->vertices.size();
+    j["input_points"] = split.input_points;
+    j["on_segments"] = split.on_segments;
+    j["on_faces"] = split.on_faces;
+    j["subsegments"] = r->subsegments.size();
     j["status"] = run_status_name(r->status);
+    j["stopped_in_step"] = r->stopped_in_step;
     j["seconds_read"] = seconds_read;
     j["seconds"] = seconds;
     j["steps"] = steps;
+    // Step 2b's throughput: the vertices it inserted over the seconds it ran (a stopped
+    // run's partial Step 2b included).
+    for (const StepSnapshot& s : r->steps) {
+      if (s.step != "2b") continue;
+      j["step2b_inserted"] = s.inserted;
+      j["step2b_seconds"] = s.seconds;
+      if (s.seconds > 0) j["step2b_rate"] = static_cast<double>(s.inserted) / s.seconds;
+    }
     j["unsafe_triangles"] = r->unsafe_triangles;
     j["closed"] = plc_encloses_volume(*plc);
     d = 3;
@@ -337,6 +408,8 @@ int run_estimate(const std::vector<std::string>& args) {
     if (!plc) return fail(format_error(plc.error()));
     Estimate2dOptions options;
     options.algorithm = o.algorithm == "ruppert" ? Algorithm2d::kRuppert : Algorithm2d::kLfs;
+    options.time_limit_seconds = o.time_limit;
+    if (o.max_vertices > 0) options.max_vertices = o.max_vertices;
     const auto t = Clock::now();
     Result<Estimate2dResult> r = estimate_2d(*plc, options);
     const double seconds = seconds_since(t);
@@ -468,6 +541,105 @@ int run_oracle(const std::vector<std::string>& args) {
   return 0;
 }
 
+// --- measure ------------------------------------------------------------------------
+
+/// Issue 11's output-size measure of a complete 3D result: the number of subsegments over
+/// the sum, over subsegments s, of |s| / min(sqrt 2 fs_1(s), 5/3 lfs(s)) (Theorem 5's upper
+/// bound): 1 if every subsegment sat at the bound, k if they are k times shorter on the
+/// whole. fs_1 and lfs come from check_3d (the oracle with its BVH). The check's cost is
+/// predicted first from a seeded random sample of the subsegments (the oracle's build
+/// timed on its own, the sample's queries scaled to all of them), and the check is skipped
+/// when the prediction exceeds the budget.
+int run_measure(const std::vector<std::string>& args) {
+  Options o;
+  if (!parse_options(args, o)) return usage();
+  Result<InputDimension> dim = detect_dimension(o.input);
+  if (!dim) return fail(format_error(dim.error()));
+  if (*dim != InputDimension::k3) return fail("measure is for 3D inputs");
+  double seconds_read = 0;
+  Result<Plc3> plc = read_valid_3d(o, &seconds_read);
+  if (!plc) return fail(format_error(plc.error()));
+  double seconds_estimate = 0;
+  Result<Estimate3dResult> r = timed_estimate_3d(*plc, o, &seconds_estimate);
+  if (!r) return fail(format_error(r.error()));
+  const VertexSplit split = split_by_kind(*r);
+  Json j{{"input", o.input},
+         {"points", plc->points.size()},
+         {"segments", plc->segments.size()},
+         {"faces", plc->faces.size()},
+         {"vertices", r->vertices.size()},
+         {"on_segments", split.on_segments},
+         {"on_faces", split.on_faces},
+         {"subsegments", r->subsegments.size()},
+         {"status", run_status_name(r->status)},
+         {"seconds_estimate", seconds_estimate},
+         {"measure_budget", o.measure_budget}};
+  auto skip = [&](const std::string& reason) {
+    j["measured"] = false;
+    j["reason"] = reason;
+    j["peak_rss_kib"] = peak_rss_kib();
+    std::printf("%s\n", j.dump().c_str());
+    return 0;
+  };
+  if (r->status != RunStatus::kComplete) {
+    return skip(fmt::format("the run stopped ({}): Theorem 5 holds only for a complete run",
+                            run_status_name(r->status)));
+  }
+  std::vector<Point3> vertices;
+  vertices.reserve(r->vertices.size());
+  for (const MeshVertex3& v : r->vertices) vertices.push_back(v.p);
+  std::vector<CheckedSubsegment3> all;
+  all.reserve(r->subsegments.size());
+  for (const Subsegment3& s : r->subsegments) all.push_back(CheckedSubsegment3{s.a, s.b, s.segment});
+  const std::size_t n = all.size();
+  if (n == 0) return skip("no subsegments");
+
+  auto t_build = Clock::now();
+  { const Oracle oracle(*plc); }
+  const double seconds_build = seconds_since(t_build);
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), std::mt19937_64(7));
+  const std::size_t k = std::min(n, std::max<std::size_t>(256, n / 200));
+  std::vector<CheckedSubsegment3> sample;
+  sample.reserve(k);
+  for (std::size_t i = 0; i < k; ++i) sample.push_back(all[order[i]]);
+  const auto t_sample = Clock::now();
+  (void)check_3d(*plc, vertices, sample);
+  const double seconds_sample = seconds_since(t_sample);
+  const double predicted =
+      seconds_build + std::max(0.0, seconds_sample - seconds_build) * static_cast<double>(n) /
+                          static_cast<double>(k);
+  j["check_predicted_seconds"] = predicted;
+  j["check_sample"] = k;
+  if (predicted > o.measure_budget) {
+    return skip(fmt::format("the check would take about {:.0f} s (predicted from {} of {} "
+                            "subsegments), over the budget of {:.0f} s",
+                            predicted, k, n, o.measure_budget));
+  }
+  const auto t_check = Clock::now();
+  const CheckReport3d report = check_3d(*plc, vertices, all);
+  const double seconds_check = seconds_since(t_check);
+  std::vector<double> ratios;  // |s| / Theorem 5's upper bound
+  ratios.reserve(n);
+  double sum = 0;
+  for (const CheckedSubsegment3& s : report.subsegments) {
+    const double bound = std::min(std::numbers::sqrt2 * s.fs_1, 5.0 / 3 * s.lfs);
+    ratios.push_back(s.length / bound);
+    sum += ratios.back();
+  }
+  std::nth_element(ratios.begin(), ratios.begin() + static_cast<std::ptrdiff_t>(n / 2), ratios.end());
+  j["measured"] = true;
+  j["seconds_check"] = seconds_check;
+  j["sum_of_ratios"] = sum;
+  j["measure"] = static_cast<double>(n) / sum;
+  j["median_ratio_to_upper_bound"] = ratios[n / 2];
+  j["bounds_hold"] = report.all_hold();
+  j["peak_rss_kib"] = peak_rss_kib();
+  std::printf("%s\n", j.dump().c_str());
+  return 0;
+}
+
 // --- conforming -----------------------------------------------------------------------
 
 int run_conforming(const std::vector<std::string>& args) {
@@ -505,6 +677,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "generate") return run_generate(args);
     if (command == "estimate") return run_estimate(args);
+    if (command == "measure") return run_measure(args);
     if (command == "floor") return run_floor(args);
     if (command == "oracle") return run_oracle(args);
     if (command == "conforming") return run_conforming(args);
