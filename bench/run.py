@@ -8,6 +8,10 @@ are the in-process seconds each program reports for the part named (delfs-bench 
 them), or the whole process's wall-clock seconds for programs that report none
 (TetGen); peak memory is each process's maximum resident set (wait4). The inputs are
 generated deterministically by delfs-bench or taken from ../shared/data/.
+
+With --before REV, REV's delfs-bench is built in a git worktree under build/ and every
+delfs figure (time, vertices, memory, Step 2b rate, output-size measure) is measured with
+both binaries in the same run, interleaved per input (before, after, before, after, ...).
 """
 
 import argparse
@@ -17,6 +21,7 @@ import math
 import os
 import platform
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -37,7 +42,9 @@ class Timeout(RuntimeError):
 
 def measure(cmd, cwd=None, timeout=None):
     """Runs cmd once; returns (stdout, wall seconds, peak RSS KiB) from wait4. Raises
-    Timeout (after killing it) past `timeout` seconds, RuntimeError on a failure."""
+    Timeout (after killing it) past `timeout` seconds, RuntimeError on a failure. The
+    process's address space is limited to MEM_LIMIT bytes (a shared machine: a run that
+    would take all its memory fails instead)."""
     start = time.perf_counter()
     out_path = os.path.join(WORK, "stdout.tmp")
     err_path = os.path.join(WORK, "stderr.tmp")
@@ -47,6 +54,8 @@ def measure(cmd, cwd=None, timeout=None):
             try:
                 if cwd:
                     os.chdir(cwd)
+                if MEM_LIMIT:
+                    resource.setrlimit(resource.RLIMIT_AS, (MEM_LIMIT, MEM_LIMIT))
                 os.dup2(out_f.fileno(), 1)
                 os.dup2(err_f.fileno(), 2)
                 os.execvp(cmd[0], cmd)
@@ -56,7 +65,7 @@ def measure(cmd, cwd=None, timeout=None):
             done, status, usage = os.wait4(pid, os.WNOHANG if timeout else 0)
             if done:
                 break
-            if time.perf_counter() - start > timeout:
+            if timeout and time.perf_counter() - start > timeout:
                 os.kill(pid, 9)
                 os.wait4(pid, 0)
                 raise Timeout(f"did not finish in {timeout:.0f} s")
@@ -94,30 +103,49 @@ def med(results, key):
 
 # --- cases ---------------------------------------------------------------------------
 
+# Pairs of segments whose final mesh has about 10 million vertices: 400,000 pairs give
+# 3,762,768, and the count grows linearly with the pairs.
+SEGMENTS2D_10M = 1_063_000
+
+# The triangulated mechanical parts of ../shared/data/3d (SOURCES.md), with their options.
+CAD_PARTS = [("fandisk.off", ["--merge-coplanar"]), ("joint.off", []), ("casting.off", []),
+             ("anchor.off", []), ("step.off", [])]
+CAD_PARTS_QUICK = [("joint.off", []), ("step.off", [])]
+
+
 def cases(quick):
-    """(family, label, input path or generator spec, delfs options, dimension)."""
+    """Dicts: family, label, spec (input path or generator spec), opts (delfs options),
+    dim, and optionally reps (overrides --reps), scaling_only (delfs and the floor only:
+    no oracle, no peers) and cad (a CAD part: run under --cad-time-limit)."""
     if quick:
-        seg2d = [1000, 10000]
+        seg2d = [1100, 10000]
         wheels = [1, 4]
         tri3d = [125, 1000]
     else:
-        seg2d = [1000, 10000, 100000, 400000]
+        seg2d = [1100, 10000, 100000, 400000]
         wheels = [1, 4, 16, 64]
         tri3d = [125, 1000, 4096, 14300]
     out = []
+
+    def add(family, label, spec, opts, dim, **extra):
+        out.append(dict(family=family, label=label, spec=spec, opts=opts, dim=dim, **extra))
+
     for n in seg2d:
-        out.append(("segments2d", f"segments2d-{n}", ("segments2d", n), [], 2))
-    for f in ["la.poly", "square_circle_hole.poly", "fish-and-rectangle.poly", "A.poly"]:
-        out.append(("real2d", f, os.path.join(DATA, "2d", f), [], 2))
-    for n in wheels:
-        out.append(("wheels3d", f"wheels3d-{n}", ("wheels3d", n), [], 3))
-    for n in tri3d:
-        out.append(("triangles3d", f"triangles3d-{n}", ("triangles3d", n), [], 3))
-    real3d = [("spike-1-10.smesh", []), ("wedge-1.smesh", [])]
+        add("segments2d", f"segments2d-{n}", ("segments2d", n), [], 2)
     if not quick:
-        real3d.append(("fandisk.off", ["--merge-coplanar"]))
-    for f, opts in real3d:
-        out.append(("real3d", f + (" (merged)" if opts else ""), os.path.join(DATA, "3d", f), opts, 3))
+        add("segments2d", f"segments2d-{SEGMENTS2D_10M}", ("segments2d", SEGMENTS2D_10M), [], 2,
+            reps=1, scaling_only=True)
+    for f in ["la.poly", "square_circle_hole.poly", "fish-and-rectangle.poly", "A.poly"]:
+        add("real2d", f, os.path.join(DATA, "2d", f), [], 2)
+    for n in wheels:
+        add("wheels3d", f"wheels3d-{n}", ("wheels3d", n), [], 3)
+    for n in tri3d:
+        add("triangles3d", f"triangles3d-{n}", ("triangles3d", n), [], 3)
+    for f in ["spike-1-10.smesh", "wedge-1.smesh"]:
+        add("real3d", f, os.path.join(DATA, "3d", f), [], 3)
+    for f, opts in CAD_PARTS_QUICK if quick else CAD_PARTS:
+        add("cad", f + (" (merged)" if opts else ""), os.path.join(DATA, "3d", f), opts, 3,
+            reps=1, cad=True)
     return out
 
 
@@ -132,30 +160,189 @@ def input_path(spec):
     return path
 
 
+def off_triangles(path):
+    """The face count in an OFF file's header (the part's triangles), None otherwise."""
+    if not path.endswith(".off"):
+        return None
+    with open(path) as f:
+        words = []
+        for line in f:
+            line = line.split("#", 1)[0].strip()
+            if line:
+                words += line.split()
+            if len(words) >= 4:
+                break
+    return int(words[2]) if words and words[0] == "OFF" else int(words[1])
+
+
 def tetgen_points(stdout):
     m = re.search(r"Mesh points:\s*(\d+)", stdout)
     return int(m.group(1)) if m else None
 
 
-def run_case(case, reps, oracle_budget):
-    family, label, spec, opts, dim = case
-    path = input_path(spec)
-    log(f"[bench] {label}")
-    row = {"family": family, "label": label, "dimension": dim, "input": os.path.relpath(path, ROOT)}
-    dump = os.path.join(WORK, "dump.bin")
-    results, _, peak = repeat([BENCH, "estimate", path, *opts, "--dump", dump], reps)
+# --- the two binaries ----------------------------------------------------------------
+
+class Binary:
+    """One delfs-bench: its path, its name in the report, and what its usage text lists
+    (verbs and options), so that an older one is only asked what it knows."""
+
+    def __init__(self, name, path):
+        self.name, self.path = name, path
+        usage = subprocess.run([path], capture_output=True, text=True).stderr
+        self.words = set(re.findall(r"--[a-z0-9-]+|(?<=delfs-bench )[a-z]+", usage))
+
+    def knows(self, word):
+        return word in self.words
+
+
+def build_before(rev, build_root):
+    """Builds REV's delfs-bench (Release, ccache if present) in a git worktree under
+    build/ and returns its path and REV's short hash and subject."""
+    wt = os.path.join(build_root, "bench-before")
+    if os.path.isdir(os.path.join(wt, ".git")) or os.path.isfile(os.path.join(wt, ".git")):
+        subprocess.run(["git", "-C", wt, "checkout", "--quiet", "--detach", "--force", rev], check=True)
+    else:
+        subprocess.run(["git", "-C", ROOT, "worktree", "add", "--detach", wt, rev], check=True,
+                       stdout=subprocess.DEVNULL)
+    bdir = os.path.join(wt, "build", "bench")
+    config = ["cmake", "-S", wt, "-B", bdir, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+              "-DDELFS_BUILD_BENCH=ON", "-DDELFS_BUILD_TESTS=OFF", "-DDELFS_BUILD_PYTHON=OFF",
+              "-DDELFS_INSTALL=OFF"]
+    if shutil.which("ccache"):
+        config.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
+    log(f"[bench] building {rev}'s delfs-bench in {os.path.relpath(wt, ROOT)}")
+    subprocess.run(config, check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(["cmake", "--build", bdir, "-j2", "--target", "delfs-bench"], check=True,
+                   stdout=subprocess.DEVNULL)
+    described = subprocess.run(["git", "-C", wt, "log", "-1", "--format=%h%n%s"], check=True,
+                               capture_output=True, text=True).stdout.strip().split("\n", 1)
+    return os.path.join(bdir, "delfs-bench"), described[0], described[-1]
+
+
+def limit_options(case, binary, args):
+    """The stop options a CAD part runs with, as far as `binary` knows them, and the
+    driver's own timeout (the only limit for a binary without --time-limit)."""
+    if not case.get("cad"):
+        return [], None
+    opts = []
+    if binary.knows("--time-limit"):
+        opts += ["--time-limit", str(args.cad_time_limit)]
+    if binary.knows("--max-vertices"):
+        opts += ["--max-vertices", str(args.cad_max_vertices)]
+    timeout = args.cad_time_limit * 1.5 + 120 if binary.knows("--time-limit") else args.cad_time_limit
+    return opts, timeout
+
+
+def delfs_figures(results, peaks, dim):
+    """The delfs figures of one binary's runs of one input (medians)."""
     last = results[-1]
-    row.update(points=last["points"], segments=last["segments"], faces=last.get("faces", 0),
+    fig = dict(points=last["points"], segments=last["segments"], faces=last.get("faces", 0),
                vertices=last["vertices"], status=last["status"],
                seconds=med(results, "seconds"), seconds_read=med(results, "seconds_read"),
-               peak_kib=peak, runs=[r["seconds"] for r in results])
-    row["features"] = row["points"] + row["segments"] + row["faces"]
+               peak_kib=median(peaks), runs=[r["seconds"] for r in results])
+    fig["features"] = fig["points"] + fig["segments"] + fig["faces"]
+    for key in ("on_segments", "on_faces", "subsegments", "stopped_in_step", "closed"):
+        if key in last:
+            fig[key] = last[key]
     if dim == 3:
-        row["steps"] = {k: median([r["steps"][k]["seconds"] for r in results]) for k in last["steps"]}
+        fig["steps"] = {k: median([r["steps"][k]["seconds"] for r in results]) for k in last["steps"]}
+        two_b = last["steps"].get("2b")
+        if two_b:
+            # Older binaries give no "inserted": the vertex counts after Steps 2a and 2b.
+            inserted = two_b.get("inserted", two_b["vertices"] - last["steps"].get("2a", {}).get("vertices", 0))
+            seconds = fig["steps"]["2b"]
+            fig["step2b_inserted"] = inserted
+            fig["step2b_seconds"] = seconds
+            fig["step2b_rate"] = inserted / seconds if seconds > 0 else None
+    return fig
+
+
+def run_delfs(case, path, binaries, reps, args):
+    """Runs `delfs-bench estimate` with each binary, interleaved (A, B, A, B, ...);
+    returns one dict of figures per binary (or {"error": ...})."""
+    runs = {b.name: ([], []) for b in binaries}
+    errors = {}
+    for _ in range(reps):
+        for b in binaries:
+            if b.name in errors:
+                continue
+            opts, timeout = limit_options(case, b, args)
+            dump = os.path.join(WORK, f"dump-{b.name}.bin")
+            try:
+                out, _, peak = measure([b.path, "estimate", path, *case["opts"], *opts, "--dump", dump],
+                                       timeout=timeout)
+                runs[b.name][0].append(json.loads(out.strip().splitlines()[-1]))
+                runs[b.name][1].append(peak)
+            except Timeout as e:
+                errors[b.name] = {"error": f"stopped by the driver ({e}; no --time-limit in this binary)",
+                                  "status": "killed"}
+            except RuntimeError as e:
+                errors[b.name] = {"error": str(e)[:300], "status": "failed"}
+    figs = {}
+    for b in binaries:
+        results, peaks = runs[b.name]
+        figs[b.name] = delfs_figures(results, peaks, case["dim"]) if results else errors[b.name]
+    return figs
+
+
+def run_measure(case, path, binaries, row, args):
+    """The output-size measure (delfs-bench measure) with each binary that has the verb,
+    once each, interleaved; a stopped run is not measured."""
+    out = {}
+    for b in binaries:
+        fig = row if b.name == "after" else row.get("before", {})
+        if not b.knows("measure"):
+            out[b.name] = {"measured": False, "missing": True,
+                           "reason": f"{b.name}'s delfs-bench has no measure verb"}
+            continue
+        if fig.get("status") != "complete":
+            out[b.name] = {"measured": False, "reason": f"the run did not complete ({fig.get('status', 'failed')})"}
+            continue
+        opts, _ = limit_options(case, b, args)
+        timeout = 3 * fig["seconds"] + 2 * args.measure_budget + 120
+        try:
+            res, _, _ = repeat([b.path, "measure", path, *case["opts"], *opts,
+                                "--measure-budget", str(args.measure_budget)], 1, timeout=timeout)
+            out[b.name] = res[0]
+        except RuntimeError as e:
+            out[b.name] = {"measured": False, "reason": str(e)[:200]}
+    return out
+
+
+def run_case(case, binaries, args):
+    family, label, opts, dim = case["family"], case["label"], case["opts"], case["dim"]
+    reps = case.get("reps", args.reps)
+    path = input_path(case["spec"])
+    log(f"[bench] {label}")
+    row = {"family": family, "label": label, "dimension": dim, "input": os.path.relpath(path, ROOT),
+           "reps": reps, "cad": bool(case.get("cad")), "scaling_only": bool(case.get("scaling_only")),
+           "triangles": off_triangles(path)}
+    figs = run_delfs(case, path, binaries, reps, args)
+    if "error" in figs["after"]:
+        raise RuntimeError(f"{label}: {figs['after']['error']}")
+    row.update(figs["after"])
+    dump = os.path.join(WORK, "dump-after.bin")
     floor, _, floor_peak = repeat([BENCH, "floor", dump], reps)
     row.update(floor_seconds=med(floor, "seconds"), floor_peak_kib=floor_peak)
-    oracle, _, _ = repeat([BENCH, "oracle", path, *opts, "--budget", str(oracle_budget)], 1)
+    if "before" in figs:
+        before = row["before"] = figs["before"]
+        if "error" not in before:
+            if before["vertices"] == row["vertices"]:
+                before.update(floor_seconds=row["floor_seconds"], floor_peak_kib=row["floor_peak_kib"])
+            else:  # a different output: its own floor
+                fl, _, fl_peak = repeat([BENCH, "floor", os.path.join(WORK, "dump-before.bin")], reps)
+                before.update(floor_seconds=med(fl, "seconds"), floor_peak_kib=fl_peak)
+    if dim == 3:
+        measures = run_measure(case, path, binaries, row, args)
+        row["measure"] = measures["after"]
+        if "before" in row and "before" in measures:
+            row["before"]["measure"] = measures["before"]
+    if row["scaling_only"]:
+        return row
+    oracle, _, _ = repeat([BENCH, "oracle", path, *opts, "--budget", str(args.oracle_budget)], 1)
     row["oracle"] = oracle[0]
+    bvh, _, _ = repeat([BENCH, "oracle", path, *opts, "--index", "bvh", "--budget", str(args.oracle_budget)], 1)
+    row["oracle_bvh"] = bvh[0]
     if dim == 2:
         a1 = None
         try:
@@ -174,7 +361,7 @@ def run_case(case, reps, oracle_budget):
         shutil.copy(path, local)
         # An input that encloses no volume keeps its convex hull (-c): without it TetGen
         # removes every tetrahedron as exterior.
-        hull = "" if last["closed"] else "c"
+        hull = "" if row.get("closed") else "c"
         for key, switches in (("tetgen_p", f"-p{hull}NEF"), ("tetgen_pq", f"-pq{hull}NEF")):
             row[key] = {"switches": switches[:-3]}
             try:
@@ -203,7 +390,7 @@ def fit_exponent(rows):
 def oracle_ratio_at(rows, family, features):
     """Brute-force oracle / delfs at `features` input features in `family`: the case with
     that many, or the log-log interpolation between the two cases around it."""
-    fam = sorted((r for r in rows if r["family"] == family), key=lambda r: r["features"])
+    fam = sorted((r for r in rows if r["family"] == family and "oracle" in r), key=lambda r: r["features"])
     ratio = {id(r): r["oracle"]["seconds"] / r["seconds"] for r in fam}
     below = [r for r in fam if r["features"] <= features]
     above = [r for r in fam if r["features"] >= features]
@@ -241,7 +428,7 @@ def scaling_svg(rows):
     """Two log-log panels: time and peak memory against final vertices, delfs (filled)
     and the floor (hollow), one colour per family."""
     colours = {"segments2d": "#1f77b4", "real2d": "#17becf", "wheels3d": "#d62728",
-               "triangles3d": "#ff7f0e", "real3d": "#9467bd"}
+               "triangles3d": "#ff7f0e", "real3d": "#9467bd", "cad": "#2ca02c"}
     W, H, M = 460, 360, 60
     xs = [r["vertices"] for r in rows]
     panels = [("seconds", "floor_seconds", "time (s)"),
@@ -327,31 +514,200 @@ def version_of(cmd):
         return "not found"
 
 
-def report(rows, args, profile_text, started):
+def ratio(a, b):
+    return a / b if a is not None and b else None
+
+
+def fmt_r(x, digits=2):
+    return "-" if x is None else f"{x:.{digits}f}"
+
+
+def yes(value, target, lower=False):
+    if value is None:
+        return "-"
+    return "yes" if (value >= target if lower else value <= target) else "no"
+
+
+def complete(fig):
+    return fig is not None and fig.get("status") == "complete"
+
+
+def side(row, which):
+    """A row's figures for `which` ("after": the row itself; "before": row["before"]),
+    None where that binary gave none."""
+    if which == "after":
+        return row
+    fig = row.get("before")
+    return fig if fig and "error" not in fig else None
+
+
+def floor_ratio(fig):
+    return ratio(fig.get("seconds"), fig.get("floor_seconds")) if fig else None
+
+
+def memory_ratio(fig):
+    return ratio(fig.get("peak_kib"), fig.get("floor_peak_kib")) if fig else None
+
+
+def goal_figures(rows, which):
+    """Issue 11's goal figures for one binary: {name: (value, detail)}."""
+    g = {}
+    figs = [(r, side(r, which)) for r in rows]
+    seg = [(r, f) for r, f in figs if r["family"] == "segments2d" and f]
+    pairs = [(r, f) for r, f in seg if r["label"] == "segments2d-400000"] or \
+        sorted((x for x in seg if not x[0]["scaling_only"]), key=lambda x: x[0]["vertices"])[-1:]
+    if pairs:
+        r, f = pairs[0]
+        g["floor2d"] = (floor_ratio(f), f"{r['label']}, {fmt_n(f['vertices'])} vertices")
+    three = [(r, f) for r, f in figs if r["family"] in ("wheels3d", "triangles3d", "cad")
+             or r["label"].startswith("fandisk")]
+    done3 = [(r, f) for r, f in three if f and complete(f) and floor_ratio(f)]
+    unfinished = [r["label"] for r, f in three if not complete(f)]
+    if done3:
+        r, f = max(done3, key=lambda x: floor_ratio(x[1]))
+        detail = f"worst: {r['label']}, {fmt_n(f['vertices'])} vertices, of {len(done3)} finished"
+        if unfinished:
+            detail += f"; did not finish: {', '.join(unfinished)}"
+        g["floor3d"] = (floor_ratio(f), detail, not unfinished)
+    for fam in ("segments2d", "wheels3d", "triangles3d"):
+        fam_figs = [f for r, f in figs if r["family"] == fam and f and complete(f) and f["vertices"] >= 10000]
+        e = fit_exponent(fam_figs)
+        if e is not None:
+            lo, hi = min(f["vertices"] for f in fam_figs), max(f["vertices"] for f in fam_figs)
+            g["exp_" + fam] = (e, f"{len(fam_figs)} inputs, {fmt_n(lo)} to {fmt_n(hi)} vertices")
+    for d in (2, 3):
+        done = [(r, f) for r, f in figs if r["dimension"] == d and f and complete(f) and f.get("floor_peak_kib")]
+        if done:
+            r, f = max(done, key=lambda x: x[1]["vertices"])
+            g[f"mem{d}d"] = (memory_ratio(f), f"largest finished {d}D input, {r['label']}")
+    measured = [(r, (f.get("measure") or {})) for r, f in figs if r["dimension"] == 3 and f]
+    ok = [(r, m) for r, m in measured if m.get("measured")]
+    missing = [r["label"] for r, m in measured if not m.get("measured")]
+    if ok:
+        r, m = max(ok, key=lambda x: x[1]["measure"])
+        detail = f"worst: {r['label']}, of {len(ok)} measured"
+        if missing:
+            detail += f"; not measured: {len(missing)}"
+        g["measure"] = (m["measure"], detail)
+    rates = [(r, f["step2b_rate"]) for r, f in figs if r["dimension"] == 3 and f and f.get("step2b_rate")]
+    if len(rates) >= 2:
+        mid = median([x for _, x in rates])
+        r, low = min(rates, key=lambda x: x[1])
+        g["rate"] = (low / mid, f"lowest: {r['label']}, {low:,.0f} vertices/s; median {mid:,.0f}, "
+                                f"of {len(rates)} inputs")
+    return g
+
+
+GOALS = [  # key, description, target text, target, is_lower, our goal (or None)
+    ("floor2d", "delfs / floor, 2D", "<= 2 (our goal 1.5)", 2.0, False, 1.5),
+    ("floor3d", "delfs / floor, 3D: triangle soups, wheels, fandisk, CAD parts", "<= 3 (our goal 2)",
+     3.0, False, 2.0),
+    ("exp_segments2d", "exponent of time against final vertices, segments2d (issue 11: 10^4 to 10^7 vertices)",
+     "<= 1.1", 1.1, False, None),
+    ("exp_wheels3d", "exponent of time against final vertices, wheels3d (>= 10^4 vertices)", "<= 1.1",
+     1.1, False, None),
+    ("exp_triangles3d", "exponent of time against final vertices, triangles3d (>= 10^4 vertices)",
+     "<= 1.1", 1.1, False, None),
+    ("mem2d", "peak memory / floor's, 2D", "<= 1.5", 1.5, False, None),
+    ("mem3d", "peak memory / floor's, 3D", "<= 1.5", 1.5, False, None),
+    ("measure", "output-size measure (issue 11), 3D", "<= 2", 2.0, False, None),
+    ("rate", "lowest Step 2b rate / median rate, 3D", ">= 1/3", 1 / 3, True, None),
+]
+
+
+def goals_table(rows, have_before, before_name):
+    after = goal_figures(rows, "after")
+    before = goal_figures(rows, "before") if have_before else {}
+    lines = []
+    if have_before:
+        lines += [f"| goal | target | before ({before_name}) | after | after / before | met (after) |",
+                  "| --- | --- | ---: | ---: | ---: | --- |"]
+    else:
+        lines += ["| goal | target | measured | met |", "| --- | --- | ---: | --- |"]
+    for key, desc, target_text, target, lower, ours in GOALS:
+        if key not in after:
+            lines.append(f"| {desc} | {target_text} | " + ("- | " if have_before else "")
+                         + ("not measured in this run | - | -" if have_before else "not measured in this run | -")
+                         + " |")
+            continue
+        value, detail = after[key][0], after[key][1]
+        met = yes(value, target, lower)
+        if len(after[key]) > 2 and not after[key][2]:
+            met = "no (a run did not finish)"
+        elif ours is not None and value is not None:
+            met += f" (our goal: {yes(value, ours, lower)})"
+        cell = f"{value:.2f}" if value is not None else "-"
+        if have_before:
+            b = before.get(key, (None,))[0]
+            lines.append(f"| {desc} ({detail}) | {target_text} | {fmt_r(b)} | {cell} "
+                         f"| {fmt_r(ratio(value, b))} | {met} |")
+        else:
+            lines.append(f"| {desc} ({detail}) | {target_text} | {cell} | {met} |")
+    for d, fam in ((2, "segments2d"), (3, "triangles3d")):
+        fam_rows = [r for r in rows if r["family"] == fam and "oracle" in r]
+        if not fam_rows:
+            continue
+        value, how = oracle_ratio_at(rows, fam, 1e5)
+        desc = f"brute-force oracle / delfs at 100,000 features, {d}D ({how})"
+        if have_before:
+            lines.append(f"| {desc} | >= 1000 | - | {value:,.0f} | - | {yes(value, 1000, True)} |")
+        else:
+            lines.append(f"| {desc} | >= 1000 | {value:,.0f} | {yes(value, 1000, True)} |")
+    return lines
+
+
+def label_of(r):
+    return r["label"] + ("" if complete(r) else f" ({r['status']})")
+
+
+def measure_cell(m):
+    if not m:
+        return "-"
+    if m.get("measured"):
+        return f"{m['measure']:.2f}"
+    return "-" if m.get("missing") else "not measured"
+
+
+def report(rows, args, profile_text, started, before_name=None, before_subject=""):
     lines = []
     add = lines.append
+    have_before = any("before" in r for r in rows)
     two = [r for r in rows if r["dimension"] == 2]
     three = [r for r in rows if r["dimension"] == 3]
-    largest2 = max(two, key=lambda r: r["vertices"])
-    largest3 = max(three, key=lambda r: r["vertices"])
-    exps = {fam: fit_exponent([r for r in rows if r["family"] == fam and r["vertices"] >= 10000])
-            for fam in ("segments2d", "wheels3d", "triangles3d")}
+    full = [r for r in rows if not r["scaling_only"]]
 
     add("# delfs benchmarks")
     add("")
+    reps_note = sorted({r["label"] for r in rows if r["reps"] != args.reps})
     add(f"Written by `{args.command}` (bench/run.py) on {started}, on {machine()}; "
-        f"{args.reps} runs per measurement, medians. CGAL {CGAL_VERSION}, {TETGEN_VERSION}. "
+        f"{args.reps} runs per measurement, medians"
+        + (f" (one run for {', '.join(reps_note)})" if reps_note else "")
+        + f". CGAL {CGAL_VERSION}, {TETGEN_VERSION}. "
         "Release build (-O2). The machine is shared and noisy: compare figures of one run "
         "with each other (every ratio below is of two figures measured in the same run), "
         "not with another run's.")
     add("")
+    if have_before:
+        add(f"**Before and after.** *After* is this tree ({AFTER_NAME}); *before* is `{before_name}` "
+            f"({before_subject}), "
+            "its `delfs-bench` built in a git worktree under build/ (Release, -O2). Every delfs "
+            "figure was measured with both binaries in this run, interleaved per input (before, "
+            "after, before, after, ...); the floor, the oracle and the peers with after's only. A "
+            "\"-\" is a figure the before binary does not report (a verb or JSON field it lacks).")
+        add("")
     add("What is measured:")
     add("- **delfs**: `delfs-bench estimate` (bench/delfs_bench.cpp): Algorithm 3 (2D) or 4 (3D) "
         "on a read and validated input, in-process seconds of the estimate alone; peak resident "
-        "memory of the whole process (reading included).")
+        "memory of the whole process (reading included). In 3D also the final vertices by "
+        "label (on segments, on faces) and Step 2b's inserted vertices and seconds.")
     add("- **floor**: CGAL's Delaunay triangulation (`Delaunay_triangulation_2/3`, Epick, range "
         "insertion with spatial sort) of delfs's own final vertex set, built from scratch in a "
         "process of its own. No Delaunay refinement can cost less than building its output.")
+    add("- **output-size measure** (issue 11): `delfs-bench measure` runs the estimate again and "
+        "checks every subsegment s with the oracle and its BVH (`check_3d`): the number of "
+        "subsegments over the sum of |s| / min(sqrt(2) fs_1(s), 5/3 lfs(s)); 1 if every "
+        "subsegment sat at Theorem 5's upper bound. Skipped where the check would take over "
+        f"{args.measure_budget:.0f} s (predicted from a random sample of the subsegments).")
     add("- **brute-force oracle**: delfs's exact lfs oracle (`oracle.h`) with `OracleIndex::kNone`: "
         "every feature measured at every query, which is what a user without delfs does (the "
         "O(n^2) scan). Queries: lfs at every input point (2D), lfs on every input segment (3D), "
@@ -363,35 +719,51 @@ def report(rows, args, profile_text, started):
         "Debian's `tetgen -p` (constrained Delaunay tetrahedralization) and `tetgen -pq` "
         "(quality mesh) on the same files, whole-process wall time, no output files written "
         "(`-NEF`).")
+    big = [r for r in rows if r["scaling_only"]]
+    if big:
+        add(f"- **{', '.join(r['label'] for r in big)}** (about 10^7 final vertices) is timed "
+            "against the floor only (no oracle, no peers), one run, for the 2D exponent.")
+    cad = [r for r in rows if r["cad"]]
+    if cad:
+        add(f"- **CAD parts** run with `--time-limit {args.cad_time_limit:g}` and `--max-vertices "
+            f"{args.cad_max_vertices}` (a stopped run is reported as stopped, with its vertex "
+            "count), one run each.")
     add("")
 
     add("## Goals")
     add("")
-    add("| goal | target | measured | met |")
-    add("| --- | --- | --- | --- |")
-    r2 = largest2["seconds"] / largest2["floor_seconds"]
-    r3 = largest3["seconds"] / largest3["floor_seconds"]
-    add(f"| delfs / floor, largest 2D input ({largest2['label']}, {fmt_n(largest2['vertices'])} vertices) "
-        f"| <= 1.5 | {r2:.2f} | {'yes' if r2 <= 1.5 else 'no'} |")
-    add(f"| delfs / floor, largest 3D input ({largest3['label']}, {fmt_n(largest3['vertices'])} vertices) "
-        f"| <= 2.0 | {r3:.2f} | {'yes' if r3 <= 2.0 else 'no'} |")
-    for fam, e in exps.items():
-        if e is not None:
-            add(f"| exponent of time against final vertices, {fam} (inputs with >= 10,000 vertices) "
-                f"| <= 1.1 | {e:.2f} | {'yes' if e <= 1.1 else 'no'} |")
-    for d, fam in ((2, "segments2d"), (3, "triangles3d")):
-        ratio, how = oracle_ratio_at(rows, fam, 1e5)
-        add(f"| brute-force oracle / delfs at 100,000 features, {d}D ({how}) | >= 1000 | {ratio:,.0f} "
-            f"| {'yes' if ratio >= 1000 else 'no'} |")
-    m2 = largest2["peak_kib"] / largest2["floor_peak_kib"]
-    m3 = largest3["peak_kib"] / largest3["floor_peak_kib"]
-    add(f"| peak memory / floor's, largest 2D input | <= 1.5 | {m2:.2f} | {'yes' if m2 <= 1.5 else 'no'} |")
-    add(f"| peak memory / floor's, largest 3D input | <= 1.5 | {m3:.2f} | {'yes' if m3 <= 1.5 else 'no'} |")
+    lines += goals_table(rows, have_before, before_name)
     add("")
-    add("Where a goal is missed, the section \"Where time goes\" says why.")
+    add("Goals and targets are issue 11's. A run that did not finish counts against the 3D "
+        "goal; the other ratios are of finished runs. Where a goal is missed, the section "
+        "\"Where time goes\" and the reading below say what is known.")
     add("")
     add(READING)
     add("")
+
+    if have_before:
+        add("## Before and after")
+        add("")
+        add("| input | vertices before | after | s before | after | after / before | peak MiB before "
+            "| after | after / before | delfs / floor before | after | Step 2b rate before | after |")
+        add("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+        for r in rows:
+            b = side(r, "before") or {}
+            err = r.get("before", {}).get("error")
+            bv = fmt_n(b.get("vertices")) + ("" if not b or complete(b) else f" ({b['status']})")
+            if err:
+                bv = r["before"]["status"]
+            add(f"| {label_of(r)} | {bv} | {fmt_n(r['vertices'])} | {fmt_s(b.get('seconds'))} "
+                f"| {fmt_s(r['seconds'])} | {fmt_r(ratio(r['seconds'], b.get('seconds')))} "
+                f"| {fmt_mib(b.get('peak_kib'))} | {r['peak_kib'] / 1024:.1f} "
+                f"| {fmt_r(ratio(r['peak_kib'], b.get('peak_kib')))} | {fmt_r(floor_ratio(b))} "
+                f"| {fmt_r(floor_ratio(r))} | {fmt_rate(b.get('step2b_rate'))} | {fmt_rate(r.get('step2b_rate'))} |")
+        add("")
+        errs = [(r["label"], r["before"]["error"]) for r in rows if "error" in r.get("before", {})]
+        for label, e in errs:
+            add(f"- before on {label}: {e}")
+        if errs:
+            add("")
 
     add("## Cost against the floor, memory")
     add("")
@@ -399,24 +771,99 @@ def report(rows, args, profile_text, started):
         "| peak MiB | floor peak MiB | memory / floor | bytes per vertex | floor bytes per vertex |")
     add("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for r in rows:
-        add(f"| {r['label']} | {fmt_n(r['features'])} | {fmt_n(r['vertices'])} | {fmt_s(r['seconds'])} "
+        add(f"| {label_of(r)} | {fmt_n(r['features'])} | {fmt_n(r['vertices'])} | {fmt_s(r['seconds'])} "
             f"| {fmt_s(r['floor_seconds'])} | {r['seconds'] / r['floor_seconds']:.2f} "
             f"| {1e6 * r['seconds'] / r['vertices']:.2f} | {r['peak_kib'] / 1024:.1f} "
             f"| {r['floor_peak_kib'] / 1024:.1f} | {r['peak_kib'] / r['floor_peak_kib']:.2f} "
             f"| {1024 * r['peak_kib'] / r['vertices']:.0f} | {1024 * r['floor_peak_kib'] / r['vertices']:.0f} |")
     add("")
     add("Peak memory includes the process's fixed start-up share (a few MiB), which dominates "
-        "the small inputs' ratios.")
+        "the small inputs' ratios. A stopped run's floor is that of its partial vertex set.")
     add("")
+
+    add("## Step 2b throughput")
+    add("")
+    rates = [r["step2b_rate"] for r in three if r.get("step2b_rate")]
+    mid = median(rates) if rates else None
+    add("Vertices Step 2b inserted over the seconds it took (in-process; a stopped run's partial "
+        "Step 2b included), and each input's rate over the median of the 3D inputs"
+        + (f" ({mid:,.0f} vertices per second)." if mid else "."))
+    add("")
+    add("| input | Step 2b vertices | Step 2b s | vertices per s | rate / median |"
+        + (" before: vertices per s |" if have_before else ""))
+    add("| --- | ---: | ---: | ---: | ---: |" + (" ---: |" if have_before else ""))
+    for r in three:
+        rate = r.get("step2b_rate")
+        cells = (f"| {label_of(r)} | {fmt_n(r.get('step2b_inserted'))} | {fmt_s(r.get('step2b_seconds'))} "
+                 f"| {fmt_rate(rate)} | {fmt_r(ratio(rate, mid))} |")
+        if "step2b_inserted" not in r:
+            cells = f"| {label_of(r)} | Step 2b not reached | - | - | - |"
+        if have_before:
+            cells += f" {fmt_rate((side(r, 'before') or {}).get('step2b_rate'))} |"
+        add(cells)
+    add("")
+
+    add("## Output size")
+    add("")
+    add("Per 3D input: the final vertices inside segments and inside faces (their labels), the "
+        "subsegments per input segment, the final vertices per input feature (points + "
+        "segments + faces), and the output-size measure (1 = every subsegment at Theorem 5's "
+        "upper bound; issue 11's goal 2) with the median |s| over its upper bound and whether "
+        "the check found every bound of Theorems 4 and 5 holding.")
+    add("")
+    add("| input | features | final vertices | on segments | on faces | subsegments per input segment "
+        "| vertices per feature | measure | median |s| / upper bound | bounds hold |"
+        + (" before: measure |" if have_before else ""))
+    add("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |" + (" ---: |" if have_before else ""))
+    notes = []
+    for r in three:
+        m = r.get("measure") or {}
+        if not m.get("measured"):
+            notes.append(f"- {r['label']}: not measured: {m.get('reason', 'no measure')}.")
+        hold = ("yes" if m.get("bounds_hold") else "no") if m.get("measured") else "-"
+        med_ratio = fmt_r(m.get("median_ratio_to_upper_bound"), 3) if m.get("measured") else "-"
+        cells = (f"| {label_of(r)} | {fmt_n(r['features'])} | {fmt_n(r['vertices'])} "
+                 f"| {fmt_n(r.get('on_segments'))} | {fmt_n(r.get('on_faces'))} "
+                 f"| {fmt_r(ratio(r.get('subsegments'), r['segments']), 1)} "
+                 f"| {fmt_r(ratio(r['vertices'], r['features']), 1)} | {measure_cell(m)} | {med_ratio} | {hold} |")
+        if have_before:
+            cells += f" {measure_cell((side(r, 'before') or {}).get('measure'))} |"
+        add(cells)
+    add("")
+    lines += notes
+    if notes:
+        add("")
+
+    if cad:
+        add("## CAD parts")
+        add("")
+        add("The triangulated mechanical parts of `../shared/data/3d` (OFF; sources in "
+            f"`../shared/data/SOURCES.md`), each with `--time-limit {args.cad_time_limit:g}` and "
+            f"`--max-vertices {args.cad_max_vertices}`, one run. `fandisk.off` with `--merge-coplanar`.")
+        add("")
+        add("| input | triangles | s | final vertices | on segments / on faces | Step 2b vertices per s "
+            "| delfs / floor | status |" + (" before: s | before: vertices | before: status |" if have_before else ""))
+        add("| --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |" + (" ---: | ---: | --- |" if have_before else ""))
+        for r in cad:
+            status = r["status"] + (f" in Step {r['stopped_in_step']}" if r.get("stopped_in_step") else "")
+            cells = (f"| {r['label']} | {fmt_n(r.get('triangles'))} | {fmt_s(r['seconds'])} | {fmt_n(r['vertices'])} "
+                     f"| {fmt_n(r.get('on_segments'))} / {fmt_n(r.get('on_faces'))} | {fmt_rate(r.get('step2b_rate'))} "
+                     f"| {fmt_r(floor_ratio(r))} | {status} |")
+            if have_before:
+                b = r.get("before", {})
+                cells += (f" {fmt_s(b.get('seconds'))} | {fmt_n(b.get('vertices'))} "
+                          f"| {b.get('status', '-')} |")
+            add(cells)
+        add("")
 
     add("## Against the brute-force oracle")
     add("")
     add("| input | features | queries | brute-force oracle s | oracle / delfs | oracle with BVH s |")
     add("| --- | ---: | ---: | ---: | ---: | ---: |")
-    for r in rows:
+    for r in full:
         o = r["oracle"]
         bvh = r.get("oracle_bvh")
-        add(f"| {r['label']} | {fmt_n(r['features'])} | {fmt_n(o['queries'])} "
+        add(f"| {label_of(r)} | {fmt_n(r['features'])} | {fmt_n(o['queries'])} "
             f"| {fmt_s(o['seconds'])}{'*' if o['extrapolated'] else ''} "
             f"| {o['seconds'] / r['seconds']:,.1f} | {fmt_s(bvh['seconds']) if bvh else '-'} |")
     add("")
@@ -433,7 +880,7 @@ def report(rows, args, profile_text, started):
     add("")
     add("| input | Algorithm 3 vertices | s | Algorithm 1 vertices | s | CGAL conforming vertices | s |")
     add("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
-    for r in two:
+    for r in (r for r in two if not r["scaling_only"]):
         a1 = (f"{fmt_n(r['a1_vertices'])} | {fmt_s(r['a1_seconds'])}" if "a1_vertices" in r
               else "refused (acute input) | -")
         add(f"| {r['label']} | {fmt_n(r['vertices'])} | {fmt_s(r['seconds'])} | {a1} "
@@ -450,7 +897,7 @@ def report(rows, args, profile_text, started):
             t = r.get(key, {})
             cells.append(f"`{t.get('switches', '')}` | {fmt_n(t.get('points'))} | {fmt_s(t.get('seconds'))}"
                          if "seconds" in t else f"`{t.get('switches', '')}` | {t.get('error', 'failed')} | -")
-        add(f"| {r['label']} | {fmt_n(r['vertices'])} | {fmt_s(r['seconds'])} | {cells[0]} | {cells[1]} |")
+        add(f"| {label_of(r)} | {fmt_n(r['vertices'])} | {fmt_s(r['seconds'])} | {cells[0]} | {cells[1]} |")
     add("")
     add("TetGen solves a different problem (a tetrahedral mesh, conforming and, with -q, of "
         "bounded radius-edge ratio) and gives no lfs estimate; it is here as the cost of the "
@@ -461,10 +908,16 @@ def report(rows, args, profile_text, started):
     add("")
     add("![time and memory against final vertices](bench/scaling.svg)")
     add("")
-    add("| family | exponent of time against final vertices (>= 10,000 vertices) |")
-    add("| --- | ---: |")
-    for fam, e in exps.items():
-        add(f"| {fam} | {'-' if e is None else f'{e:.2f}'} |")
+    add("Finished runs only. Exponents fitted to the inputs with at least 10,000 final vertices:")
+    add("")
+    add("| family | inputs | final vertices | exponent of time against final vertices |")
+    add("| --- | ---: | --- | ---: |")
+    for fam in ("segments2d", "wheels3d", "triangles3d"):
+        fam_rows = [r for r in rows if r["family"] == fam and complete(r) and r["vertices"] >= 10000]
+        e = fit_exponent(fam_rows)
+        span = (f"{fmt_n(min(r['vertices'] for r in fam_rows))} to {fmt_n(max(r['vertices'] for r in fam_rows))}"
+                if fam_rows else "-")
+        add(f"| {fam} | {len(fam_rows)} | {span} | {'-' if e is None else f'{e:.2f}'} |")
     add("")
     add("3D seconds per step (medians):")
     add("")
@@ -472,7 +925,7 @@ def report(rows, args, profile_text, started):
     add("| --- | ---: | ---: | ---: | ---: | ---: |")
     for r in three:
         s = r["steps"]
-        add(f"| {r['label']} | " + " | ".join(fmt_s(s.get(k)) for k in ("0", "1a", "1b", "2a", "2b")) + " |")
+        add(f"| {label_of(r)} | " + " | ".join(fmt_s(s.get(k)) for k in ("0", "1a", "1b", "2a", "2b")) + " |")
     add("")
 
     add("## Where time goes")
@@ -482,10 +935,20 @@ def report(rows, args, profile_text, started):
     return "\n".join(lines) + "\n"
 
 
+def fmt_mib(kib):
+    return "-" if not kib else f"{kib / 1024:.1f}"
+
+
+def fmt_rate(x):
+    return "-" if not x else f"{x:,.0f}"
+
+
 # What the figures mean and why the goals that are missed are missed. Kept by hand with
-# the code (it describes the algorithms, not one run); the figures it quotes are the
-# tables' own.
-READING = """**Reading the goals.**
+# the code (it describes the algorithms, not one run). Sentences whose figures come from
+# an earlier run, not from the run that writes the report, are marked as such.
+READING = """**Reading the goals.** Sentences marked *(earlier run)* quote figures of the
+2026-12-13 run of `make bench` or of checks made by hand while writing it; they are not
+figures of this run.
 
 - *delfs / floor.* The floor builds one Delaunay triangulation of points it gets all at
   once, sorted along a space-filling curve. delfs builds the same final triangulation one
@@ -497,33 +960,35 @@ READING = """**Reading the goals.**
   its three corners, finds the circumcentre's future Delaunay neighbours (its conflict
   zone in the tetrahedralization) for the safety rule before inserting it, keeps a
   constrained triangulation per face in step, and throws away the triangles the safety
-  rule rejects (on the wheels about two for every vertex inserted). None of this is a
+  rule rejects (on the wheels about two for every vertex inserted *(earlier run)*). None of this is a
   rescan; it is a constant amount of work per vertex, several times what inserting the
   vertex costs, which is why the ratio is flat in the input size rather than near 1. The
-  profile below shows the split (on the largest input, a soup of triangles: neighbour
-  walks around the corners of new face triangles and their tests lead). The goals of 2.0
-  in 3D and 1.5 in 2D are missed by these factors. What the profiles showed out of
-  proportion was fixed while writing this benchmark: the 2D re-queue re-tested every
-  subsegment near a new vertex in full (now against the new vertex alone, 2.2 times
-  faster), the diametral tests had no floating-point filter of their own, and 3D Step 2b
-  searched each circumcentre's conflict zone twice (once for the safety rule, once to
-  insert) and walked around the same vertices again and again between two insertions
-  (the zone is now reused and the walks cached: about 20% off Step 2b; outputs unchanged,
-  byte for byte).
-- *Exponent.* In 3D time per final vertex stays nearly constant from ten thousand to a
-  million vertices (the work is local). In 2D it grows slowly (about 2 µs per vertex at
-  100,000 vertices, 5 at 3.8 million): the refinement inserts its vertices longest
+  profile below shows the split in this run. *(Earlier run:)* on the largest soup of
+  triangles, neighbour walks around the corners of new face triangles and their tests
+  led, and the goals of 2.0 in 3D and 1.5 in 2D were missed by these factors. What the
+  profiles showed out of proportion was fixed while writing this benchmark *(earlier run,
+  figures measured then)*: the 2D re-queue re-tested every subsegment near a new vertex
+  in full (now against the new vertex alone, 2.2 times faster), the diametral tests had
+  no floating-point filter of their own, and 3D Step 2b searched each circumcentre's
+  conflict zone twice (once for the safety rule, once to insert) and walked around the
+  same vertices again and again between two insertions (the zone is now reused and the
+  walks cached: about 20% off Step 2b; outputs unchanged, byte for byte).
+- *Exponent.* In 3D the work per vertex is local, so time per final vertex should stay
+  nearly constant with the size (the exponents above say how nearly). In 2D it grew
+  slowly in the earlier run *(earlier run: about 2 µs per vertex at 100,000 vertices, 5
+  at 3.8 million; the µs-per-vertex column above has this run's)*. Our reading: the refinement inserts its vertices longest
   subsegment first over the whole input, so consecutive insertions land far apart in
   memory once the mesh outgrows the caches, where the floor inserts in spatial order.
   (That is our reading; this machine's perf gives no hardware cache counters to confirm
   it.) Processing in spatial order within a length class would keep the work local in
   memory too, but the proofs use strict longest-first order, so we have not changed it.
 - *Brute-force oracle.* In 2D the oracle measures every feature at every input point:
-  quadratic, so the ratio grows with the input: short of 1,000 at 100,000 features (by
-  interpolation), past it at 600,000. In 3D the oracle is asked for lfs on the input segments only (one query per
+  quadratic, so the ratio grows with the input *(earlier run: short of 1,000 at 100,000
+  features by interpolation, past it at 600,000)*. In 3D the oracle is asked for lfs on the input segments only (one query per
   input segment), while delfs refines the whole PLC (segments and faces, to the theorems'
-  bounds, with 10 to 100 vertices per input feature on these inputs): at 100,000 features
-  the quadratic oracle is still cheaper than the whole 3D refinement.
+  bounds, with many vertices per input feature: see "Output size"), so in 3D the
+  quadratic oracle can be cheaper than the whole 3D refinement (the table above says at
+  which sizes).
 - *Memory.* delfs keeps, besides the triangulation the floor builds, a label per vertex,
   the subsegment chains, one constrained triangulation per face (3D; its share is small
   on the triangle soups, large on the wheels and CAD parts, which have many vertices on
@@ -533,10 +998,15 @@ READING = """**Reading the goals.**
   both of delfs's rules empty diametral disks (Gabriel edges) and Algorithm 3 resolves the
   local feature size. TetGen's `-p` inserts no vertex at all (a constrained Delaunay
   tetrahedralization of the input) and `-pq` only what its quality bound needs; neither
-  resolves lfs, which is why they are two orders of magnitude faster. `-pqc` on the open
-  `wedge-1.smesh` (not run here: the closed file takes `-pq`) ran past 60 s, and on
-  `spike-1-10.smesh` aborted, in a check made while writing this benchmark: small input
-  angles, the inputs delfs is for."""
+  resolves lfs, which is why they are far faster. *(Earlier check by hand, not run here:)*
+  `-pqc` on the open `wedge-1.smesh` (the closed file takes `-pq`) ran past 60 s, and on
+  `spike-1-10.smesh` aborted: small input angles, the inputs delfs is for.
+- *Output size and Step 2b rate* (issue 11). The measure counts how many times more
+  subsegments delfs makes than the segments would need if each sat at Theorem 5's upper
+  bound; the Step 2b rate is vertices inserted per second of Step 2b, whose flatness
+  across inputs says whether some input makes each insertion costlier (churn: unsafe
+  triangles tested again and again). Both are this run's figures; nothing in this text
+  quotes them."""
 
 
 # --- the profile ---------------------------------------------------------------------
@@ -603,21 +1073,37 @@ def strip_templates(symbol):
 
 
 def main():
-    global WORK, BENCH, TETGEN, CGAL_VERSION, TETGEN_VERSION, TETGEN_TIMEOUT, REPORT_ONLY
+    global WORK, BENCH, TETGEN, CGAL_VERSION, TETGEN_VERSION, TETGEN_TIMEOUT, REPORT_ONLY, MEM_LIMIT, AFTER_NAME
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--build", default=os.path.join(ROOT, "build", "release"))
     p.add_argument("--reps", type=int, default=3)
     p.add_argument("--oracle-budget", type=float, default=30.0)
     p.add_argument("--quick", action="store_true", help="small inputs only (a smoke run)")
     p.add_argument("--tetgen-timeout", type=int, default=120)
+    p.add_argument("--before", metavar="REV",
+                   help="also build REV's delfs-bench (git worktree build/bench-before) and measure "
+                        "every delfs figure with both, interleaved per input")
+    p.add_argument("--measure-budget", type=float, default=120.0,
+                   help="seconds the output-size measure's oracle check may take per input")
+    p.add_argument("--cad-time-limit", type=float, default=None,
+                   help="--time-limit of the CAD parts' runs (default 600 s, 20 s with --quick)")
+    p.add_argument("--cad-max-vertices", type=int, default=5_000_000,
+                   help="--max-vertices of the CAD parts' runs (memory: about 1 to 2 KiB per vertex)")
+    p.add_argument("--mem-limit-gib", type=float, default=16.0,
+                   help="address-space limit of every measured process (0: none)")
     p.add_argument("--report-only", action="store_true",
                    help="rewrite the report from the last run's results.json and perf.data")
     p.add_argument("--no-profile", action="store_true")
     p.add_argument("--out", default=os.path.join(ROOT, "BENCHMARKS.md"))
     p.add_argument("--svg", default=os.path.join(ROOT, "bench", "scaling.svg"))
     args = p.parse_args()
-    args.command = "make bench" if not args.quick else "bench/run.py --quick"
+    if args.cad_time_limit is None:
+        args.cad_time_limit = 20.0 if args.quick else 600.0
+    args.command = ("make bench" if not args.quick else "bench/run.py --quick") + \
+        (f" --before {args.before}" if args.before else "")
+    wall_start = time.perf_counter()
     BENCH = os.path.join(args.build, "delfs-bench")
+    MEM_LIMIT = int(args.mem_limit_gib * 2 ** 30)
     TETGEN_TIMEOUT = args.tetgen_timeout
     TETGEN = shutil.which("tetgen") or "tetgen"
     WORK = os.path.join(args.build, "bench-work")
@@ -630,33 +1116,50 @@ def main():
     except OSError:
         pass
     TETGEN_VERSION = "TetGen (Debian package " + version_of(["dpkg-query", "-W", "-f=${Version}", "tetgen"]) + ")"
+    head = subprocess.run(["git", "-C", ROOT, "log", "-1", "--format=%h"], capture_output=True, text=True).stdout.strip()
+    dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no"],
+                           capture_output=True, text=True).stdout.strip()
+    AFTER_NAME = f"`{head}`" + (" with uncommitted changes" if dirty else "")
     REPORT_ONLY = args.report_only
     started = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     results_path = os.path.join(WORK, "results.json")
     rows = []
+    before_name, before_subject = None, ""
     if REPORT_ONLY:
         with open(results_path) as f:
             saved = json.load(f)
-        rows, started = saved["rows"], saved["started"]
-    for case in [] if REPORT_ONLY else cases(args.quick):
-        row = run_case(case, args.reps, args.oracle_budget)
-        bvh, _, _ = repeat([BENCH, "oracle", input_path(case[2]), *case[3], "--index", "bvh",
-                            "--budget", str(args.oracle_budget)], 1)
-        row["oracle_bvh"] = bvh[0]
-        rows.append(row)
-        log(f"[bench]   {row['vertices']} vertices, {row['seconds']:.3f} s, floor {row['floor_seconds']:.3f} s")
-    if not REPORT_ONLY:
+        rows, started, before_name = saved["rows"], saved["started"], saved.get("before")
+        before_subject = saved.get("before_subject", "")
+        AFTER_NAME = saved.get("after", AFTER_NAME)
+    else:
+        binaries = [Binary("after", BENCH)]
+        if args.before:
+            path, before_name, before_subject = build_before(args.before, os.path.join(ROOT, "build"))
+            binaries.insert(0, Binary("before", path))  # before runs first in each pair
+        for case in cases(args.quick):
+            row = run_case(case, binaries, args)
+            rows.append(row)
+            msg = f"[bench]   {row['vertices']} vertices ({row['status']}), {row['seconds']:.3f} s, " \
+                  f"floor {row['floor_seconds']:.3f} s"
+            if "before" in row:
+                b = row["before"]
+                msg += f"; before: {b.get('vertices', '-')} vertices, {b.get('seconds', b.get('error'))} s"
+            log(msg)
         with open(results_path, "w") as f:
-            json.dump({"started": started, "rows": rows}, f, indent=1)
-    largest3 = max((c for c in cases(args.quick) if c[4] == 3),
-                   key=lambda c: next(r["vertices"] for r in rows if r["label"] == c[1]))
+            json.dump({"started": started, "rows": rows, "before": before_name,
+                       "before_subject": before_subject, "after": AFTER_NAME}, f, indent=1)
+    # The profile is of the largest generated or small real 3D input (not a CAD part,
+    # whose runs take minutes; perf's call graphs of those would be gigabytes).
+    profiled = max((c for c in cases(args.quick) if c["dim"] == 3 and not c.get("cad")),
+                   key=lambda c: next(r["vertices"] for r in rows if r["label"] == c["label"]))
     profile_text = ("No profile in this run (--no-profile)." if args.no_profile
-                    else profile(input_path(largest3[2]), largest3[3]))
+                    else profile(input_path(profiled["spec"]), profiled["opts"]))
     with open(args.svg, "w") as f:
-        f.write(scaling_svg(rows))
+        f.write(scaling_svg([r for r in rows if complete(r)]))
     with open(args.out, "w") as f:
-        f.write(report(rows, args, profile_text, started))
-    log(f"[bench] wrote {os.path.relpath(args.out, ROOT)} and {os.path.relpath(args.svg, ROOT)}")
+        f.write(report(rows, args, profile_text, started, before_name, before_subject))
+    log(f"[bench] wrote {os.path.relpath(args.out, ROOT)} and {os.path.relpath(args.svg, ROOT)} "
+        f"in {time.perf_counter() - wall_start:.0f} s")
 
 
 if __name__ == "__main__":
