@@ -589,7 +589,8 @@ def goal_figures(rows, which):
         if missing:
             detail += f"; not measured: {len(missing)}"
         g["measure"] = (m["measure"], detail)
-    rates = [(r, f["step2b_rate"]) for r, f in figs if r["dimension"] == 3 and f and f.get("step2b_rate")]
+    rates = [(r, f["step2b_rate"]) for r, f in figs
+             if r["dimension"] == 3 and f and f.get("step2b_rate") is not None]
     if len(rates) >= 2:
         mid = median([x for _, x in rates])
         r, low = min(rates, key=lambda x: x[1])
@@ -783,7 +784,7 @@ def report(rows, args, profile_text, started, before_name=None, before_subject="
 
     add("## Step 2b throughput")
     add("")
-    rates = [r["step2b_rate"] for r in three if r.get("step2b_rate")]
+    rates = [r["step2b_rate"] for r in three if r.get("step2b_rate") is not None]
     mid = median(rates) if rates else None
     add("Vertices Step 2b inserted over the seconds it took (in-process; a stopped run's partial "
         "Step 2b included), and each input's rate over the median of the 3D inputs"
@@ -940,7 +941,7 @@ def fmt_mib(kib):
 
 
 def fmt_rate(x):
-    return "-" if not x else f"{x:,.0f}"
+    return "-" if x is None else f"{x:,.0f}"
 
 
 # What the figures mean and why the goals that are missed are missed. Kept by hand with
@@ -1130,6 +1131,7 @@ def main():
             saved = json.load(f)
         rows, started, before_name = saved["rows"], saved["started"], saved.get("before")
         before_subject = saved.get("before_subject", "")
+        args.command = saved.get("command", args.command)
         AFTER_NAME = saved.get("after", AFTER_NAME)
     else:
         binaries = [Binary("after", BENCH)]
@@ -1147,7 +1149,8 @@ def main():
             log(msg)
         with open(results_path, "w") as f:
             json.dump({"started": started, "rows": rows, "before": before_name,
-                       "before_subject": before_subject, "after": AFTER_NAME}, f, indent=1)
+                       "before_subject": before_subject, "after": AFTER_NAME, "command": args.command},
+                      f, indent=1)
     # The profile is of the largest generated or small real 3D input (not a CAD part,
     # whose runs take minutes; perf's call graphs of those would be gigabytes).
     profiled = max((c for c in cases(args.quick) if c["dim"] == 3 and not c.get("cad")),
