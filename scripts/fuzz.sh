@@ -5,7 +5,9 @@
 # .poly whose points are in a .node beside it is one seed: the .poly, a NUL byte, the .node).
 # Exits non-zero on the first finding; the reproducer is left in build/fuzz/findings/TARGET/.
 # Usage: FUZZ_SECONDS=60 scripts/fuzz.sh [TARGET...]   FUZZ_RUNS=10000000 scripts/fuzz.sh ...
-# (FUZZ_RUNS with FUZZ_SECONDS: whichever comes first).
+# (FUZZ_RUNS with FUZZ_SECONDS: whichever comes first). FUZZ_MAX_LEN (default 65536) is
+# libFuzzer's -max_len, FUZZ_TIMEOUT (default 20 s, wall clock) its -timeout: a starved
+# process (run under nice while the machine compiles) can pass it on a fast input.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-60}"
@@ -88,7 +90,7 @@ for t in "${targets[@]}"; do
     budget=(-max_total_time="$seconds")
     echo "fuzz: $t for $seconds s ($(ls "$corpus" | wc -l) files in the corpus)"
   fi
-  if ! "$build/fuzz_$t" "$corpus" "${budget[@]}" -max_len="${FUZZ_MAX_LEN:-65536}" -timeout=20 \
+  if ! "$build/fuzz_$t" "$corpus" "${budget[@]}" -max_len="${FUZZ_MAX_LEN:-65536}" -timeout="${FUZZ_TIMEOUT:-20}" \
         -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 >"$log" 2>&1; then
     tail -n 40 "$log" >&2
     echo "fuzz: $t found a problem; reproducer in $findings/" >&2
