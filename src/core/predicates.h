@@ -7,6 +7,8 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Interval_nt.h>
@@ -102,18 +104,23 @@ CGAL::Sign compare_length_to_scaled(const P& a, const P& b, double k, const P& c
 
 namespace detail {
 
+/// (2R)^2 of triangle abc as a fraction: {|ab|^2 |bc|^2 |ca|^2, |(b - a) x (c - a)|^2}.
 template <class NT>
-CGAL::Sign circumdiameter_sign(const CPoint3& p, const CPoint3& q, const CPoint3& a,
-                               const CPoint3& b, const CPoint3& c) {
-  const NT d2 = squared_length_as<NT>(p, q);
+std::pair<NT, NT> squared_circumdiameter_fraction(const CPoint3& a, const CPoint3& b, const CPoint3& c) {
   const NT ab2 = squared_length_as<NT>(a, b), bc2 = squared_length_as<NT>(b, c),
            ca2 = squared_length_as<NT>(c, a);
   const NT ux = NT(b.x()) - NT(a.x()), uy = NT(b.y()) - NT(a.y()), uz = NT(b.z()) - NT(a.z());
   const NT vx = NT(c.x()) - NT(a.x()), vy = NT(c.y()) - NT(a.y()), vz = NT(c.z()) - NT(a.z());
   const NT nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-  const NT n2 = nx * nx + ny * ny + nz * nz;
-  // (2R)^2 = |ab|^2 |bc|^2 |ca|^2 / |(b - a) x (c - a)|^2.
-  return CGAL::sign(ab2 * bc2 * ca2 - d2 * n2);
+  return {ab2 * bc2 * ca2, nx * nx + ny * ny + nz * nz};
+}
+
+template <class NT>
+CGAL::Sign circumdiameter_sign(const CPoint3& p, const CPoint3& q, const CPoint3& a,
+                               const CPoint3& b, const CPoint3& c) {
+  const NT d2 = squared_length_as<NT>(p, q);
+  const auto [numerator, n2] = squared_circumdiameter_fraction<NT>(a, b, c);
+  return CGAL::sign(numerator - d2 * n2);
 }
 
 }  // namespace detail
@@ -124,26 +131,14 @@ inline double squared_distance_lower_bound(const CPoint3& p, const CPoint3& q) {
   return detail::squared_length_as<CGAL::Interval_nt<false>>(p, q).inf();
 }
 
-/// True only when no point p with |p - q|^2 >= `squared_lower` (any q) can satisfy
-/// |p - q| < 2 R_t for triangle t = abc, i.e. (2 R_t)^2 <= squared_lower, certainly
-/// (interval arithmetic); false when that is not certain (then ask the exact predicate).
-inline bool circumdiameter_at_most(double squared_lower, const CPoint3& a, const CPoint3& b,
-                                   const CPoint3& c) {
+/// An upper bound on (2 R_t)^2 for triangle t = abc, rigorous (interval arithmetic);
+/// +infinity when the triangle may be degenerate. A point p with |p - q|^2 at least this
+/// bound is not closer than the circumdiameter (closer_than_circumdiameter is false).
+inline double squared_circumdiameter_upper_bound(const CPoint3& a, const CPoint3& b, const CPoint3& c) {
   CGAL::Protect_FPU_rounding<true> guard;
-  using I = CGAL::Interval_nt<false>;
-  try {
-    const I ab2 = detail::squared_length_as<I>(a, b), bc2 = detail::squared_length_as<I>(b, c),
-            ca2 = detail::squared_length_as<I>(c, a);
-    const I ux = I(b.x()) - I(a.x()), uy = I(b.y()) - I(a.y()), uz = I(b.z()) - I(a.z());
-    const I vx = I(c.x()) - I(a.x()), vy = I(c.y()) - I(a.y()), vz = I(c.z()) - I(a.z());
-    const I nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    const I n2 = nx * nx + ny * ny + nz * nz;
-    // As in circumdiameter_sign: |p - q| < 2 R_t iff ab2 bc2 ca2 - |p - q|^2 n2 > 0, and
-    // that is at most ab2 bc2 ca2 - squared_lower n2 (n2 >= 0).
-    return (ab2 * bc2 * ca2 - I(squared_lower) * n2).sup() <= 0;
-  } catch (const CGAL::Uncertain_conversion_exception&) {
-    return false;
-  }
+  const auto [numerator, n2] = detail::squared_circumdiameter_fraction<CGAL::Interval_nt<false>>(a, b, c);
+  if (!(n2.inf() > 0)) return std::numeric_limits<double>::infinity();
+  return (numerator / n2).sup();
 }
 
 /// |p - q| < 2 R_t for triangle t = abc in 3D (R_t its circumradius), exactly. A

@@ -35,8 +35,9 @@ int OffFaceBounds::slot(const Mesh3d& mesh, VertexIndex v, FaceId f) {
     case VertexKind3::kFaceInterior: return 0;  // its one face is f
     case VertexKind3::kSegmentInterior: {
       const auto& faces = mesh.faces_of_segment(SegmentId{mesh.feature(v)});
-      for (int i = 0; i < 2 && i < static_cast<int>(faces.size()); ++i) {
-        if (faces[static_cast<std::size_t>(i)] == f) return faces.size() <= 2 ? i : -1;
+      if (faces.size() > 2) return -1;
+      for (std::size_t i = 0; i < faces.size(); ++i) {
+        if (faces[i] == f) return static_cast<int>(i);
       }
       return -1;
     }
@@ -48,6 +49,7 @@ int OffFaceBounds::slot(const Mesh3d& mesh, VertexIndex v, FaceId f) {
 void OffFaceBounds::inserted(const Mesh3d& mesh, VertexIndex m, const std::vector<VertexIndex>& neighbours) {
   for (VertexIndex v : neighbours) {
     if (v >= lower_.size()) continue;
+    double squared = -1;  // |m - v|^2's lower bound, computed when first needed
     for (int i = 0; i < 2; ++i) {
       const double known = lower_[v][i];
       if (known == kUnknown) continue;
@@ -55,7 +57,8 @@ void OffFaceBounds::inserted(const Mesh3d& mesh, VertexIndex m, const std::vecto
                            ? FaceId{mesh.feature(v)}
                            : mesh.faces_of_segment(SegmentId{mesh.feature(v)})[static_cast<std::size_t>(i)];
       if (mesh.on_face(m, f)) continue;
-      lower_[v][i] = std::min(known, squared_distance_lower_bound(mesh.point(m), mesh.point(v)));
+      if (squared < 0) squared = squared_distance_lower_bound(mesh.point(m), mesh.point(v));
+      lower_[v][i] = std::min(known, squared);
     }
   }
 }
@@ -65,6 +68,7 @@ bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array
   const CPoint3& a = mesh.point(t[0]);
   const CPoint3& b = mesh.point(t[1]);
   const CPoint3& c = mesh.point(t[2]);
+  double squared_diameter = -1;  // an upper bound on (2 R_t)^2, computed when first needed
   for (VertexIndex q : t) {
     // Input points are always walked around (they keep no bound).
     const int slot = bounds != nullptr ? OffFaceBounds::slot(mesh, q, f) : -1;
@@ -72,7 +76,10 @@ bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array
     if (bounded) {
       const double known = bounds->get(q, slot);
       if (known == std::numeric_limits<double>::infinity()) continue;  // no neighbour off f
-      if (known != OffFaceBounds::kUnknown && circumdiameter_at_most(known, a, b, c)) continue;
+      if (known != OffFaceBounds::kUnknown) {
+        if (squared_diameter < 0) squared_diameter = squared_circumdiameter_upper_bound(a, b, c);
+        if (known >= squared_diameter) continue;  // no neighbour off f is that close
+      }
     }
     mesh.neighbours(q, scratch);
     double nearest = std::numeric_limits<double>::infinity();
