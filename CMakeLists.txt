@@ -181,6 +181,30 @@ if(DELFS_BUILD_TESTS)
   add_dependencies(package_test delfs)
   delfs_test(planar_test tests/planar_test.cpp tests/random_plc_3d.cpp)
   add_dependencies(planar_test delfs)
+  # The fuzz targets replayed (fuzz/replay_main.cpp): each libFuzzer target compiled with a
+  # plain main() and run once on every input of the repository (tests/data, examples), so
+  # a target that no longer compiles, or an input that trips its assertions, fails here and
+  # not only under `make fuzz` (clang, CI only).
+  foreach(target IN ITEMS parse_triangle_poly parse_triangle_node parse_tetgen_poly
+                 parse_tetgen_smesh parse_off parse_stl read_validate_estimate)
+    add_executable(fuzz_replay_${target} fuzz/${target}.cpp fuzz/replay_main.cpp)
+    target_include_directories(fuzz_replay_${target} PRIVATE fuzz)
+    target_link_libraries(fuzz_replay_${target} PRIVATE delfs_io delfs_core)
+    if(NOT target STREQUAL "read_validate_estimate")
+      add_test(NAME fuzz_replay.${target}
+               COMMAND fuzz_replay_${target} "${CMAKE_SOURCE_DIR}/tests/data"
+                       "${CMAKE_SOURCE_DIR}/examples")
+      set_tests_properties(fuzz_replay.${target} PROPERTIES TIMEOUT 300)
+    endif()
+  endforeach()
+  # The pipeline target once per format byte (0 Triangle .poly, 1 .node, 2 TetGen .poly,
+  # 3 .smesh, 4 OFF, 5 STL), each on every input: those of its format reach the refinement.
+  foreach(byte RANGE 5)
+    add_test(NAME fuzz_replay.read_validate_estimate.${byte}
+             COMMAND fuzz_replay_read_validate_estimate --first-byte ${byte}
+                     "${CMAKE_SOURCE_DIR}/tests/data" "${CMAKE_SOURCE_DIR}/examples")
+    set_tests_properties(fuzz_replay.read_validate_estimate.${byte} PROPERTIES TIMEOUT 300)
+  endforeach()
   # The package proven: install this build into a temporary prefix, then configure, build
   # and run tests/consumer (find_package(delfs), a 2D and a 3D PLC estimated and checked).
   # Off in the sanitize preset: nobody installs sanitizer-instrumented libraries.

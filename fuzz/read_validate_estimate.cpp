@@ -32,9 +32,9 @@ void run_2d(delfs::Result<delfs::Plc2> plc) {
   auto r = delfs::estimate_2d(*plc, options);
   if (!r) return check_error(r.error());
   // Every input point gets an estimate, and a complete run's estimates are positive.
-  if (r->estimates.size() != plc->points.size()) __builtin_trap();
+  if (r->nearest_distance.size() != plc->points.size()) __builtin_trap();
   if (r->status == delfs::RunStatus::kComplete) {
-    for (double e : r->estimates) {
+    for (double e : r->nearest_distance) {
       if (!(e > 0)) __builtin_trap();
     }
   }
