@@ -28,6 +28,11 @@ namespace delfs::refine3d {
 struct FaceTriangleInfo {
   bool inside = false;  ///< the triangle lies inside the face
   bool known = false;   ///< scratch for the local update after an insertion
+  /// Step 2b: this triangle is in its queue. Every triangle an insertion makes or changes
+  /// (CGAL reuses a flipped triangle's record) has the new vertex as a corner, and the
+  /// insertion clears their flags (FaceMesh::changed), so a flag always speaks of the
+  /// triangle the record holds now.
+  bool queued = false;
 };
 
 using FmVb = CGAL::Triangulation_vertex_base_with_info_2<VertexIndex, Kernel>;

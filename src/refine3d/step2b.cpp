@@ -17,7 +17,6 @@
 #include <deque>
 #include <limits>
 #include <queue>
-#include <unordered_set>
 
 #include "core/assert.h"
 #include "refine3d/steps.h"
@@ -123,13 +122,6 @@ struct TriangleKey {
   std::array<VertexIndex, 3> v;  // sorted
   bool operator==(const TriangleKey&) const = default;
 };
-struct TriangleKeyHash {
-  std::size_t operator()(const TriangleKey& k) const {
-    std::size_t h = k.face;
-    for (VertexIndex v : k.v) h = h * 1000003u ^ v;
-    return h;
-  }
-};
 
 TriangleKey key_of(FaceId f, FaceMesh::FaceHandle t) {
   std::array<VertexIndex, 3> v = {t->vertex(0)->info(), t->vertex(1)->info(), t->vertex(2)->info()};
@@ -152,22 +144,26 @@ class Step2bQueues {
   Mesh3d& mesh;
   std::vector<VertexIndex> scratch, near;
   std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> segments;
+  // Each queued triangle once: its record's `queued` flag (face_mesh.h) says it is in
+  // the queue, an O(1) test with no hash table (which cost a tenth of Step 2b's time).
+  // A triangle destroyed while queued stays in the deque and is skipped when popped.
   std::deque<TriangleKey> triangles;
-  std::unordered_set<TriangleKey, TriangleKeyHash> queued;
   OffFaceBounds bounds;
 
   void push_segment(const Sub& s) {
     segments.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
   }
-  void push_triangle(const TriangleKey& k) {
-    if (queued.insert(k).second) triangles.push_back(k);
+  void push_triangle(FaceId f, FaceMesh::FaceHandle t) {
+    if (t->info().queued) return;
+    t->info().queued = true;
+    triangles.push_back(key_of(f, t));
   }
   void offer_segment(const Sub& s) {
     if (mesh.chains().alive(s) && step2b_segment_unacceptable(mesh, s, scratch)) push_segment(s);
   }
   void offer_triangle(FaceId f, FaceMesh::FaceHandle t) {
-    const TriangleKey k = key_of(f, t);
-    if (queued.count(k) == 0 && step2b_triangle_unacceptable(mesh, f, k.v, scratch, &bounds)) push_triangle(k);
+    if (t->info().queued) return;
+    if (step2b_triangle_unacceptable(mesh, f, key_of(f, t).v, scratch, &bounds)) push_triangle(f, t);
   }
 
   /// Every subsegment and every face triangle inside its face, tested in full.
@@ -223,7 +219,7 @@ class Step2bQueues {
           if (closer_than_circumdiameter(pm, pv, mesh.point(t->vertex(0)->info()),
                                          mesh.point(t->vertex(1)->info()),
                                          mesh.point(t->vertex(2)->info()))) {
-            push_triangle(key_of(f, t));
+            push_triangle(f, t);
           }
         });
       }
@@ -245,7 +241,6 @@ class Step2bTriangles {
   Element pop() {
     const TriangleKey k = q_.triangles.front();
     q_.triangles.pop_front();
-    q_.queued.erase(k);
     return k;
   }
   /// Still a triangle of its face (not split since it was queued), and unacceptable.
@@ -254,6 +249,7 @@ class Step2bTriangles {
     const auto ha = handle_in(mesh_, k.v[0], f), hb = handle_in(mesh_, k.v[1], f),
                hc = handle_in(mesh_, k.v[2], f);
     if (!mesh_.face_mesh(f).find_triangle(ha, hb, hc, triangle_)) return false;
+    triangle_->info().queued = false;  // out of the queue
     return step2b_triangle_unacceptable(mesh_, f, k.v, q_.scratch, &q_.bounds);
   }
   /// The safety rule, at the circumcentre; a safe one's location is kept for insert().
