@@ -375,6 +375,30 @@ TEST(Step1b, LongestFirstWithDeterministicTies) {
 // Step 2b's off-face bounds only skip walks whose answer they know: on every face triangle
 // the test gives the same answer with them as without, when they are first set, when they
 // are used, and after insertions near the faces (each followed by OffFaceBounds::inserted).
+// The neighbour lists kept across insertions (Mesh3d::neighbours) are the lists CGAL's walk
+// gives, in the same order, at every use in a whole run of Steps 1a to 2b: random PLCs of
+// every family and the sliver of anchor.off, whose Step 2b asks for the same corners most.
+TEST(Mesh3d, NeighbourListsKeptAcrossInsertionsAreCurrent) {
+  std::vector<Plc3> plcs;
+  for (Family3d family : {Family3d::kDihedral, Family3d::kParallel, Family3d::kNonConvex, Family3d::kHoles,
+                          Family3d::kFreeSegments}) {
+    for (std::uint32_t seed = 1; seed <= 2; ++seed) plcs.push_back(testing::random_plc_3d(family, seed));
+  }
+  Result<Plc3> sliver = read_plc3(std::string(DELFS_SOURCE_DIR) + "/tests/data/regress/anchor-sliver.off");
+  ASSERT_TRUE(sliver.ok());
+  plcs.push_back(*sliver);
+  std::size_t hits = 0;
+  for (std::size_t i = 0; i < plcs.size(); ++i) {
+    Stepped run(plcs[i]);
+    run.mesh.set_neighbour_cache_check(true);
+    run.through("2b");
+    ASSERT_FALSE(run.ctx.stopped()) << i;
+    EXPECT_EQ(run.mesh.neighbour_cache_mismatches(), 0u) << "PLC " << i;
+    hits += run.mesh.neighbour_cache_hits();
+  }
+  EXPECT_GT(hits, 10000u);
+}
+
 TEST(Step2b, OffFaceBoundsNeverChangeTheTrianglesAnswer) {
   std::size_t compared = 0, unacceptable = 0;
   for (Family3d family : {Family3d::kDihedral, Family3d::kParallel, Family3d::kHoles}) {

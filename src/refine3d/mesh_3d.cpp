@@ -14,15 +14,27 @@ void Mesh3d::neighbours(VertexIndex v, std::vector<VertexIndex>& out) const {
   CachedList& slot = cached_lists_[v % kCacheSlots];
   if (slot.v == v && slot.generation == cache_generation_) {
     out.assign(cached_vertices_.begin() + slot.first, cached_vertices_.begin() + slot.first + slot.count);
+    if (!check_cache_) return;
+    ++cache_hits_;
+    std::vector<VertexIndex> cached = out;
+    out.clear();
+    scratch_.clear();
+    dt_.finite_adjacent_vertices(records_[v].handle, std::back_inserter(scratch_));
+    for (const auto& h : scratch_) out.push_back(h->info());
+    if (out != cached) ++cache_mismatches_;
     return;
   }
   scratch_.clear();
   dt_.finite_adjacent_vertices(records_[v].handle, std::back_inserter(scratch_));
   for (const auto& h : scratch_) out.push_back(h->info());
-  if (cached_vertices_.size() + out.size() > kCachedVerticesMax) clear_neighbour_cache();
-  slot = CachedList{v, cache_generation_, static_cast<std::uint32_t>(cached_vertices_.size()),
-                    static_cast<std::uint32_t>(out.size())};
-  cached_vertices_.insert(cached_vertices_.end(), out.begin(), out.end());
+  cache_list(v, out);
+}
+
+void Mesh3d::cache_list(VertexIndex v, const std::vector<VertexIndex>& list) const {
+  if (cached_vertices_.size() + list.size() > kCachedVerticesMax) clear_neighbour_cache();
+  cached_lists_[v % kCacheSlots] = CachedList{v, cache_generation_, static_cast<std::uint32_t>(cached_vertices_.size()),
+                                              static_cast<std::uint32_t>(list.size())};
+  cached_vertices_.insert(cached_vertices_.end(), list.begin(), list.end());
 }
 
 void Mesh3d::clear_neighbour_cache() const {
@@ -33,14 +45,34 @@ void Mesh3d::clear_neighbour_cache() const {
   }
 }
 
-void Mesh3d::invalidate_caches() {
-  clear_neighbour_cache();
-  conflict_kept_ = false;
+Delaunay3::Vertex_handle Mesh3d::insert_3d(const CPoint3& p, const Location3& where, VertexIndex m) {
+  const bool was_3d = dt_.dimension() == 3;
+  const Delaunay3::Vertex_handle h = insert_into_tetrahedralization(p, where);
+  h->info() = m;
+  if (!was_3d) {  // a lower-dimensional mesh grew or changed shape: forget every list
+    clear_neighbour_cache();
+    return h;
+  }
+  // The insertion replaced the tetrahedra whose circumsphere holds p by tetrahedra at m,
+  // and every vertex of the removed ones is a corner of those: the vertices whose
+  // neighbours changed are exactly m's neighbours (docs/ALGORITHMS.md §8).
+  std::vector<VertexIndex>& list = neighbour_scratch_;
+  list.clear();
+  scratch_.clear();
+  dt_.finite_adjacent_vertices(h, std::back_inserter(scratch_));
+  for (const auto& v : scratch_) {
+    const VertexIndex q = v->info();
+    list.push_back(q);
+    CachedList& slot = cached_lists_[q % kCacheSlots];
+    if (slot.v == q) slot.v = kNoVertex;
+  }
+  cache_list(m, list);
+  return h;
 }
 
-Delaunay3::Vertex_handle Mesh3d::insert_3d(const CPoint3& p, const Location3& where) {
+Delaunay3::Vertex_handle Mesh3d::insert_into_tetrahedralization(const CPoint3& p, const Location3& where) {
   const bool kept = conflict_kept_ && conflict_point_ == p && dt_.dimension() == 3;
-  invalidate_caches();
+  conflict_kept_ = false;
   if (kept) {
     // The conflict zone CGAL's insert would search for (the same test, the same walk, so
     // the same cells and boundary facets in the same order), filled as CGAL fills it: a
@@ -123,8 +155,7 @@ VertexIndex Mesh3d::insert_on_segment(const Sub& s, const CPoint3& p) {
   r.p = p;
   r.kind = VertexKind3::kSegmentInterior;
   r.feature = s.segment.value;
-  r.handle = insert_3d(p, where);
-  r.handle->info() = m;
+  r.handle = insert_3d(p, where, m);
   // The subsegment is a constraint of every face containing its segment: split it there.
   for (FaceId f : segment_faces_[s.segment.value]) {
     FaceMesh::VertexHandle va, vb;
@@ -146,8 +177,7 @@ VertexIndex Mesh3d::insert_in_face(FaceId f, const CPoint3& p, const Location3& 
   r.p = p;
   r.kind = VertexKind3::kFaceInterior;
   r.feature = f.value;
-  r.handle = insert_3d(p, where);
-  r.handle->info() = m;
+  r.handle = insert_3d(p, where, m);
   r.faces.emplace_back(f, faces_[f.value]->insert_at(m, c, spot));
   records_.push_back(std::move(r));
   chains_.add_off_segment_vertex();

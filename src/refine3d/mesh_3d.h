@@ -52,10 +52,18 @@ class Mesh3d {
   bool is_input_point(VertexIndex v) const { return records_[v].kind == VertexKind3::kInputPoint; }
 
   /// The finite Delaunay neighbours of v (3D), into `out` (cleared first). The lists of
-  /// the vertices asked for are kept (up to a few thousand) until the next insertion: the steps ask for
-  /// the same corners' neighbours many times between two insertions (the profile in
+  /// the vertices asked for are kept (a few thousand) across insertions: an insertion
+  /// forgets only the lists of the new vertex's neighbours, the one vertices whose
+  /// neighbours it changes (docs/ALGORITHMS.md §8), and keeps the new vertex's own. The
+  /// steps ask for the same corners' neighbours again and again (the profile in
   /// BENCHMARKS.md), and CGAL's walk around a vertex is the costly part.
   void neighbours(VertexIndex v, std::vector<VertexIndex>& out) const;
+  /// For tests: every list served from the cache is compared with CGAL's walk (order
+  /// included); neighbour_cache_hits() counts the lists served, neighbour_cache_mismatches()
+  /// the ones that differ (always 0 unless the cache is broken).
+  void set_neighbour_cache_check(bool on) { check_cache_ = on; }
+  std::size_t neighbour_cache_hits() const { return cache_hits_; }
+  std::size_t neighbour_cache_mismatches() const { return cache_mismatches_; }
 
   /// Is vertex p on face f (from its label)?
   bool on_face(VertexIndex p, FaceId f) const;
@@ -111,16 +119,18 @@ class Mesh3d {
   SegmentChains chains_;
   std::vector<std::unique_ptr<FaceMesh>> faces_;  // stable addresses: handles point in
   std::vector<std::vector<FaceId>> segment_faces_;
-  /// Inserts p into the 3D mesh: into the kept conflict zone if it is p's, else at `where`.
-  Delaunay3::Vertex_handle insert_3d(const CPoint3& p, const Location3& where);
-  /// Forgets what depends on the current tetrahedralization (before it changes).
-  void invalidate_caches();
+  /// Inserts p into the 3D mesh as vertex m: into the kept conflict zone if it is p's, else
+  /// at `where`.
+  Delaunay3::Vertex_handle insert_3d(const CPoint3& p, const Location3& where, VertexIndex m);
+  Delaunay3::Vertex_handle insert_into_tetrahedralization(const CPoint3& p, const Location3& where);
 
   mutable std::vector<Delaunay3::Vertex_handle> scratch_;
-  // The neighbour lists of recently asked vertices, valid until the next insertion: a
-  // direct-mapped table (slot v % kCacheSlots) of (vertex, first, count) into
-  // cached_vertices_, whose entries are current when their generation is. Step 2b asks
-  // for the corners of many triangles between two insertions when it drops unsafe ones
+  std::vector<VertexIndex> neighbour_scratch_;
+  // The neighbour lists of recently asked vertices: a direct-mapped table (slot
+  // v % kCacheSlots) of (vertex, first, count) into cached_vertices_, whose entries are
+  // current when their generation is; an insertion empties the slots of the vertices it
+  // changes, and a full cached_vertices_ starts a new generation. Step 2b asks for the
+  // corners of many triangles between two insertions when it drops unsafe ones
   // (thousands on anchor.off), more than a short list can hold.
   static constexpr std::size_t kCacheSlots = 4096;
   static constexpr std::size_t kCachedVerticesMax = 1 << 18;
@@ -133,6 +143,9 @@ class Mesh3d {
   mutable std::uint32_t cache_generation_ = 1;
   mutable std::vector<VertexIndex> cached_vertices_;
   void clear_neighbour_cache() const;
+  void cache_list(VertexIndex v, const std::vector<VertexIndex>& list) const;
+  bool check_cache_ = false;
+  mutable std::size_t cache_hits_ = 0, cache_mismatches_ = 0;
   // The conflict zone of the last future_neighbours call (dimension 3 only).
   mutable bool conflict_kept_ = false;
   mutable CPoint3 conflict_point_;
