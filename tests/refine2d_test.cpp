@@ -144,6 +144,47 @@ TEST(Predicates, DiametralFilterAgreesWithTheExactPredicate) {
   EXPECT_FALSE(in_diametral_ball(CPoint3(0, 0, 0), CPoint3(2, 0, 0), CPoint3(1, 0, 1)));
 }
 
+/// closer_than's floating-point filter and its Mpzf fallback agree with CGAL's exact
+/// Compare_distance on equal lengths (a segment and its translate, rotated copies with
+/// exactly equal squared lengths), lengths a few ulps apart, random ones, at extreme scales.
+TEST(Predicates, CloserThanAgreesWithTheExactPredicate) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int closer = 0, not_closer = 0, ties = 0;
+  for (double scale : {1e-150, 1e-12, 1.0, 1e12, 1e150}) {
+    for (int i = 0; i < 4000; ++i) {
+      double c[12];
+      for (double& x : c) x = unit(rng) * scale;
+      const CPoint3 p(c[0], c[1], c[2]), q(c[3], c[4], c[5]);
+      CPoint3 a(c[6], c[7], c[8]), b(c[9], c[10], c[11]);
+      switch (i % 4) {
+        case 0:  // b - a = q - p exactly when the sums round back: often an exact tie
+          b = CPoint3(c[6] + (c[3] - c[0]), c[7] + (c[4] - c[1]), c[8] + (c[5] - c[2]));
+          break;
+        case 1:  // the same coordinates permuted and negated: an exact tie
+          a = CPoint3(-c[1], c[2], c[0]);
+          b = CPoint3(-c[4], c[5], c[3]);
+          break;
+        case 2:  // a tie nudged by one ulp
+          a = CPoint3(c[0], c[1], c[2]);
+          b = CPoint3(std::nextafter(c[3], i % 8 < 4 ? 0.0 : 1e300), c[4], c[5]);
+          break;
+        default: break;
+      }
+      const bool exact3 = Kernel::Compare_distance_3()(p, q, a, b) == CGAL::SMALLER;
+      ASSERT_EQ(closer_than(p, q, a, b), exact3) << i << " at scale " << scale;
+      ties += Kernel::Compare_distance_3()(p, q, a, b) == CGAL::EQUAL ? 1 : 0;
+      (exact3 ? closer : not_closer)++;
+      const CPoint2 p2(p.x(), p.y()), q2(q.x(), q.y()), a2(a.x(), a.y()), b2(b.x(), b.y());
+      ASSERT_EQ(closer_than(p2, q2, a2, b2), Kernel::Compare_distance_2()(p2, q2, a2, b2) == CGAL::SMALLER);
+    }
+  }
+  EXPECT_GT(closer, 2000);
+  EXPECT_GT(not_closer, 2000);
+  EXPECT_GT(ties, 4000);  // the fallback is exercised, not only the filter
+  EXPECT_FALSE(closer_than(CPoint3(0, 0, 0), CPoint3(1, 2, 2), CPoint3(5, 5, 5), CPoint3(8, 5, 5)));  // 3 = 3
+}
+
 Plc2 read_2d(const std::string& name) {
   Result<Plc2> plc = read_plc2(delfs_test::data_dir() + "/2d/" + name);
   EXPECT_TRUE(plc.ok()) << (plc.ok() ? "" : format_error(plc.error()));
