@@ -7,7 +7,6 @@
 /// two computed doubles when one of these answers the question.
 #pragma once
 
-#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -65,53 +64,6 @@ inline bool in_diametral_ball(const CPoint3& a, const CPoint3& b, const CPoint3&
 
 namespace detail {
 
-/// Sum over the coordinates of (x[i] - y[i])^2 in NT, for N coordinates.
-template <class NT, std::size_t N>
-NT squared_difference(const std::array<double, N>& x, const std::array<double, N>& y) {
-  NT sum(0);
-  for (std::size_t i = 0; i < N; ++i) {
-    const NT d = NT(x[i]) - NT(y[i]);
-    sum = sum + d * d;
-  }
-  return sum;
-}
-
-/// |p - q| < |a - b|, exactly, for points given by N coordinates. A certified
-/// floating-point filter first: each squared length is a sum of positive terms, each
-/// rounded at most five times (difference, square, up to three additions), so each is
-/// within 5u (u = 2^-53, 5u < 5.6e-16) of its exact value, relatively; 1e-15 of their sum
-/// is a safe margin for the difference. Lengths that are equal or within the margin (a
-/// subsegment and its equally long neighbour, every few tests in Step 2b) are decided
-/// exactly with CGAL::Mpzf, exact for sums and products of doubles and, unlike rationals,
-/// with no allocation for numbers this short.
-template <std::size_t N>
-bool closer_than(const std::array<double, N>& p, const std::array<double, N>& q,
-                 const std::array<double, N>& a, const std::array<double, N>& b) {
-  const double d1 = squared_difference<double, N>(p, q), d2 = squared_difference<double, N>(a, b);
-  const double size = d1 + d2;
-  if (size > 1e-280 && size < 1e300) {
-    if (d1 < d2 - 1e-15 * size) return true;
-    if (d1 > d2 + 1e-15 * size) return false;
-  }
-  return squared_difference<CGAL::Mpzf, N>(p, q) < squared_difference<CGAL::Mpzf, N>(a, b);
-}
-
-}  // namespace detail
-
-/// |p - q| < |a - b|, exactly (2D).
-inline bool closer_than(const CPoint2& p, const CPoint2& q, const CPoint2& a, const CPoint2& b) {
-  using A = std::array<double, 2>;
-  return detail::closer_than<2>(A{p.x(), p.y()}, A{q.x(), q.y()}, A{a.x(), a.y()}, A{b.x(), b.y()});
-}
-/// |p - q| < |a - b|, exactly (3D).
-inline bool closer_than(const CPoint3& p, const CPoint3& q, const CPoint3& a, const CPoint3& b) {
-  using A = std::array<double, 3>;
-  return detail::closer_than<3>(A{p.x(), p.y(), p.z()}, A{q.x(), q.y(), q.z()}, A{a.x(), a.y(), a.z()},
-                                A{b.x(), b.y(), b.z()});
-}
-
-namespace detail {
-
 template <class NT>
 NT squared_length_as(const CPoint2& a, const CPoint2& b) {
   NT dx = NT(b.x()) - NT(a.x()), dy = NT(b.y()) - NT(a.y());
@@ -123,7 +75,35 @@ NT squared_length_as(const CPoint3& a, const CPoint3& b) {
   return dx * dx + dy * dy + dz * dz;
 }
 
+/// |p - q| < |a - b|, exactly (CPoint2 or CPoint3). A certified floating-point filter
+/// first: each squared length is a sum of positive terms, each rounded at most four times
+/// (difference, square, up to two additions), so each is within 4u (u = 2^-53, 4u < 4.5e-16)
+/// of its exact value, relatively; 1e-15 of their sum is a safe margin for the difference.
+/// Lengths that are equal or within the margin (a subsegment and its equally long
+/// neighbour, every few tests in Step 2b) are decided exactly with CGAL::Mpzf, exact for
+/// sums and products of doubles and, unlike rationals, with no allocation for numbers this
+/// short.
+template <class P>
+bool closer_than(const P& p, const P& q, const P& a, const P& b) {
+  const double d1 = squared_length_as<double>(p, q), d2 = squared_length_as<double>(a, b);
+  const double size = d1 + d2;
+  if (size > 1e-280 && size < 1e300) {
+    if (d1 < d2 - 1e-15 * size) return true;
+    if (d1 > d2 + 1e-15 * size) return false;
+  }
+  return squared_length_as<CGAL::Mpzf>(p, q) < squared_length_as<CGAL::Mpzf>(a, b);
+}
+
 }  // namespace detail
+
+/// |p - q| < |a - b|, exactly (2D).
+inline bool closer_than(const CPoint2& p, const CPoint2& q, const CPoint2& a, const CPoint2& b) {
+  return detail::closer_than(p, q, a, b);
+}
+/// |p - q| < |a - b|, exactly (3D).
+inline bool closer_than(const CPoint3& p, const CPoint3& q, const CPoint3& a, const CPoint3& b) {
+  return detail::closer_than(p, q, a, b);
+}
 
 /// Sign of |a - b|^2 - k^2 |c - d|^2, exactly, for a small exact factor k (k*k exact).
 /// Used for "|s| is more than twice the shortest segment in Spind(s)" (Algorithm 3).

@@ -10,24 +10,25 @@
 namespace delfs::refine3d {
 
 void Mesh3d::neighbours(VertexIndex v, std::vector<VertexIndex>& out) const {
-  out.clear();
   CachedList& slot = cached_lists_[v % kCacheSlots];
   if (slot.v == v && slot.generation == cache_generation_) {
     out.assign(cached_vertices_.begin() + slot.first, cached_vertices_.begin() + slot.first + slot.count);
     if (!check_cache_) return;
     ++cache_hits_;
-    std::vector<VertexIndex> cached = out;
-    out.clear();
-    scratch_.clear();
-    dt_.finite_adjacent_vertices(records_[v].handle, std::back_inserter(scratch_));
-    for (const auto& h : scratch_) out.push_back(h->info());
+    const std::vector<VertexIndex> cached = out;
+    walk_neighbours(records_[v].handle, out);
     if (out != cached) ++cache_mismatches_;
     return;
   }
-  scratch_.clear();
-  dt_.finite_adjacent_vertices(records_[v].handle, std::back_inserter(scratch_));
-  for (const auto& h : scratch_) out.push_back(h->info());
+  walk_neighbours(records_[v].handle, out);
   cache_list(v, out);
+}
+
+void Mesh3d::walk_neighbours(Delaunay3::Vertex_handle h, std::vector<VertexIndex>& out) const {
+  out.clear();
+  scratch_.clear();
+  dt_.finite_adjacent_vertices(h, std::back_inserter(scratch_));
+  for (const auto& v : scratch_) out.push_back(v->info());
 }
 
 void Mesh3d::cache_list(VertexIndex v, const std::vector<VertexIndex>& list) const {
@@ -57,12 +58,8 @@ Delaunay3::Vertex_handle Mesh3d::insert_3d(const CPoint3& p, const Location3& wh
   // and every vertex of the removed ones is a corner of those: the vertices whose
   // neighbours changed are exactly m's neighbours (docs/ALGORITHMS.md §8).
   std::vector<VertexIndex>& list = neighbour_scratch_;
-  list.clear();
-  scratch_.clear();
-  dt_.finite_adjacent_vertices(h, std::back_inserter(scratch_));
-  for (const auto& v : scratch_) {
-    const VertexIndex q = v->info();
-    list.push_back(q);
+  walk_neighbours(h, list);
+  for (const VertexIndex q : list) {
     CachedList& slot = cached_lists_[q % kCacheSlots];
     if (slot.v == q) slot.v = kNoVertex;
   }

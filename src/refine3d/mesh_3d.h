@@ -144,6 +144,8 @@ class Mesh3d {
   mutable std::vector<VertexIndex> cached_vertices_;
   void clear_neighbour_cache() const;
   void cache_list(VertexIndex v, const std::vector<VertexIndex>& list) const;
+  /// CGAL's walk around h: its finite neighbours' indices, into `out` (cleared first).
+  void walk_neighbours(Delaunay3::Vertex_handle h, std::vector<VertexIndex>& out) const;
   bool check_cache_ = false;
   mutable std::size_t cache_hits_ = 0, cache_mismatches_ = 0;
   // The conflict zone of the last future_neighbours call (dimension 3 only).
