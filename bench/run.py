@@ -1094,6 +1094,9 @@ def main():
                    help="address-space limit of every measured process (0: none)")
     p.add_argument("--report-only", action="store_true",
                    help="rewrite the report from the last run's results.json and perf.data")
+    p.add_argument("--resume", action="store_true",
+                   help="keep the inputs already measured by an interrupted run of the same "
+                        "options (results.partial.json) and measure only the rest")
     p.add_argument("--no-profile", action="store_true")
     p.add_argument("--out", default=os.path.join(ROOT, "BENCHMARKS.md"))
     p.add_argument("--svg", default=os.path.join(ROOT, "bench", "scaling.svg"))
@@ -1138,9 +1141,28 @@ def main():
         if args.before:
             path, before_name, before_subject = build_before(args.before, os.path.join(ROOT, "build"))
             binaries.insert(0, Binary("before", path))  # before runs first in each pair
+        # Each input's row is saved as soon as it is measured, so that a run stopped part
+        # of the way (a crash, a killed session) can go on with --resume.
+        partial_path = os.path.join(WORK, "results.partial.json")
+        done = {}
+        if args.resume and os.path.exists(partial_path):
+            with open(partial_path) as f:
+                saved = json.load(f)
+            if saved.get("command") == args.command and saved.get("after") == AFTER_NAME:
+                done = {r["label"]: r for r in saved["rows"]}
+                started = saved["started"]
+                log(f"[bench] resuming: {len(done)} inputs already measured")
+            else:
+                log("[bench] not resuming: the partial results are of other options or another commit")
         for case in cases(args.quick):
+            if case["label"] in done:
+                rows.append(done[case["label"]])
+                continue
             row = run_case(case, binaries, args)
             rows.append(row)
+            with open(partial_path, "w") as f:
+                json.dump({"started": started, "rows": rows, "command": args.command,
+                           "after": AFTER_NAME}, f, indent=1)
             msg = f"[bench]   {row['vertices']} vertices ({row['status']}), {row['seconds']:.3f} s, " \
                   f"floor {row['floor_seconds']:.3f} s"
             if "before" in row:
