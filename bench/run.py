@@ -1087,7 +1087,7 @@ def main():
     p.add_argument("--measure-budget", type=float, default=120.0,
                    help="seconds the output-size measure's oracle check may take per input")
     p.add_argument("--cad-time-limit", type=float, default=None,
-                   help="--time-limit of the CAD parts' runs (default 600 s, 20 s with --quick)")
+                   help="--time-limit of the CAD parts' runs (default 400 s: anchor.off, the longest that finishes, takes about 260; 20 s with --quick)")
     p.add_argument("--cad-max-vertices", type=int, default=5_000_000,
                    help="--max-vertices of the CAD parts' runs (memory: about 1 to 2 KiB per vertex)")
     p.add_argument("--mem-limit-gib", type=float, default=16.0,
@@ -1102,7 +1102,7 @@ def main():
     p.add_argument("--svg", default=os.path.join(ROOT, "bench", "scaling.svg"))
     args = p.parse_args()
     if args.cad_time_limit is None:
-        args.cad_time_limit = 20.0 if args.quick else 600.0
+        args.cad_time_limit = 20.0 if args.quick else 400.0
     args.command = ("make bench" if not args.quick else "bench/run.py --quick") + \
         (f" --before {args.before}" if args.before else "")
     wall_start = time.perf_counter()
