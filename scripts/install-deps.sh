@@ -15,8 +15,9 @@ pkgs=(build-essential cmake ninja-build libcgal-dev libgmp-dev libmpfr-dev libbo
 if ! command -v npm >/dev/null; then pkgs+=(npm); fi
 # --fuzz adds clang and its runtime (libFuzzer, sanitizers) for `make fuzz`.
 if [ "${1:-}" = "--fuzz" ]; then pkgs+=(clang libclang-rt-14-dev); fi
-# --bench adds perf, for the profile section of BENCHMARKS.md (`make bench`).
-if [ "${1:-}" = "--bench" ]; then pkgs+=(linux-perf); fi
+# --bench adds perf, for the profile section of BENCHMARKS.md (`make bench`), and scipy
+# for bench/face_vertices.py (how far face vertices lie from the subsegments).
+if [ "${1:-}" = "--bench" ]; then pkgs+=(linux-perf python3-scipy); fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
