@@ -686,7 +686,10 @@ def report(rows, args, profile_text, started, before_name=None, before_subject="
         + f". CGAL {CGAL_VERSION}, {TETGEN_VERSION}. "
         "Release build (-O2). The machine is shared and noisy: compare figures of one run "
         "with each other (every ratio below is of two figures measured in the same run), "
-        "not with another run's.")
+        "not with another run's."
+        + "".join(f" The row of {r['label']} was measured again on {r['at']} (`--redo`), the "
+                  "first measurement having shared the machine with another job."
+                  for r in getattr(args, "redone", [])))
     add("")
     if have_before:
         add(f"**Before and after.** *After* is this tree ({AFTER_NAME}); *before* is `{before_name}` "
@@ -1097,6 +1100,9 @@ def main():
     p.add_argument("--resume", action="store_true",
                    help="keep the inputs already measured by an interrupted run of the same "
                         "options (results.partial.json) and measure only the rest")
+    p.add_argument("--redo", metavar="LABEL", action="append", default=[],
+                   help="measure these inputs again (repeatable; same options as the last run) "
+                        "and rewrite the report from the last run's results.json with their new rows")
     p.add_argument("--no-profile", action="store_true")
     p.add_argument("--out", default=os.path.join(ROOT, "BENCHMARKS.md"))
     p.add_argument("--svg", default=os.path.join(ROOT, "bench", "scaling.svg"))
@@ -1124,11 +1130,12 @@ def main():
     dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no"],
                            capture_output=True, text=True).stdout.strip()
     AFTER_NAME = f"`{head}`" + (" with uncommitted changes" if dirty else "")
-    REPORT_ONLY = args.report_only
+    REPORT_ONLY = args.report_only or bool(args.redo)
     started = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     results_path = os.path.join(WORK, "results.json")
     rows = []
     before_name, before_subject = None, ""
+    args.redone = []
     if REPORT_ONLY:
         with open(results_path) as f:
             saved = json.load(f)
@@ -1136,6 +1143,26 @@ def main():
         before_subject = saved.get("before_subject", "")
         args.command = saved.get("command", args.command)
         AFTER_NAME = saved.get("after", AFTER_NAME)
+        redone = saved.get("redone", [])
+        if args.redo:
+            # Inputs whose runs were disturbed (another job on the machine): measured again
+            # with the same binaries and options, their new rows replacing the old ones.
+            by_label = {c["label"]: c for c in cases(args.quick)}
+            unknown = [label for label in args.redo if label not in by_label]
+            if unknown:
+                sys.exit(f"bench: --redo: no input labelled {', '.join(unknown)}")
+            binaries = [Binary("after", BENCH)]
+            if before_name:
+                path, _, _ = build_before(before_name, os.path.join(ROOT, "build"))
+                binaries.insert(0, Binary("before", path))
+            for label in args.redo:
+                row = run_case(by_label[label], binaries, args)
+                rows = [row if r["label"] == label else r for r in rows]
+                redone.append({"label": label,
+                               "at": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")})
+            with open(results_path, "w") as f:
+                json.dump(dict(saved, rows=rows, redone=redone), f, indent=1)
+        args.redone = redone
     else:
         binaries = [Binary("after", BENCH)]
         if args.before:
