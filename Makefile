@@ -30,8 +30,8 @@ fuzz:
 	@scripts/install-deps.sh --fuzz
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz.sh
 
-# The benchmarks (bench/run.py): writes BENCHMARKS.md and bench/scaling.svg. About an hour
-# on 2 cores, about two with BENCH_ARGS="--before REV" (REV's delfs-bench built in a git
+# The benchmarks (bench/run.py): writes BENCHMARKS.md and bench/scaling.svg. About 70
+# minutes on 2 cores with BENCH_ARGS="--before REV" (REV's delfs-bench built in a git
 # worktree under build/ and measured in the same run, interleaved); BENCH_ARGS=--quick is a
 # smoke run of a few minutes. `bench/run.py --help` lists the options.
 BENCH_ARGS ?=

@@ -561,11 +561,18 @@ def goal_figures(rows, which):
         g["floor2d"] = (floor_ratio(f), f"{r['label']}, {fmt_n(f['vertices'])} vertices")
     three = [(r, f) for r, f in figs if r["family"] in ("wheels3d", "triangles3d", "cad")
              or r["label"].startswith("fandisk")]
-    done3 = [(r, f) for r, f in three if f and complete(f) and floor_ratio(f)]
-    unfinished = [r["label"] for r, f in three if not complete(f)]
+    # A run stopped by the vertex budget did all its work at the rate measured (the
+    # theorems ask for more vertices than the budget allows: step.off's needles); its
+    # partial ratio counts. A run stopped by the clock, or killed, counts against the goal.
+    capped = [(r, f) for r, f in three if f and f.get("status") == "vertex-budget" and floor_ratio(f)]
+    done3 = [(r, f) for r, f in three if f and complete(f) and floor_ratio(f)] + capped
+    unfinished = [r["label"] for r, f in three
+                  if not complete(f) and not (f and f.get("status") == "vertex-budget")]
     if done3:
         r, f = max(done3, key=lambda x: floor_ratio(x[1]))
-        detail = f"worst: {r['label']}, {fmt_n(f['vertices'])} vertices, of {len(done3)} finished"
+        detail = f"worst: {r['label']}, {fmt_n(f['vertices'])} vertices, of {len(done3)} runs"
+        if capped:
+            detail += "; " + ", ".join(x[0]["label"] for x in capped) + " stopped at the vertex budget (its partial run counts)"
         if unfinished:
             detail += f"; did not finish: {', '.join(unfinished)}"
         g["floor3d"] = (floor_ratio(f), detail, not unfinished)
@@ -669,6 +676,17 @@ def measure_cell(m):
     return "-" if m.get("missing") else "not measured"
 
 
+def redone_sentence(redone):
+    """One sentence naming the rows measured again with --redo, and when."""
+    if not redone:
+        return ""
+    labels = ", ".join(r["label"] for r in redone)
+    times = sorted(r["at"] for r in redone)
+    when = times[0] if times[0] == times[-1] else f"{times[0]} to {times[-1][-9:]}"
+    return (f" The rows of {labels} were measured again ({when}, `bench/run.py --redo`): "
+            "their first measurement had shared the machine with another job of ours.")
+
+
 def report(rows, args, profile_text, started, before_name=None, before_subject=""):
     lines = []
     add = lines.append
@@ -687,9 +705,7 @@ def report(rows, args, profile_text, started, before_name=None, before_subject="
         "Release build (-O2). The machine is shared and noisy: compare figures of one run "
         "with each other (every ratio below is of two figures measured in the same run), "
         "not with another run's."
-        + "".join(f" The row of {r['label']} was measured again on {r['at']} (`--redo`), the "
-                  "first measurement having shared the machine with another job."
-                  for r in getattr(args, "redone", [])))
+        + redone_sentence(getattr(args, "redone", [])))
     add("")
     if have_before:
         add(f"**Before and after.** *After* is this tree ({AFTER_NAME}); *before* is `{before_name}` "
@@ -793,15 +809,24 @@ def report(rows, args, profile_text, started, before_name=None, before_subject="
         "Step 2b included), and each input's rate over the median of the 3D inputs"
         + (f" ({mid:,.0f} vertices per second)." if mid else "."))
     add("")
-    add("| input | Step 2b vertices | Step 2b s | vertices per s | rate / median |"
+    add("The last two columns say where a low rate comes from: the share of the final "
+        "vertices that Step 2b inserts, and Step 2b's seconds per final vertex (its work also "
+        "includes testing every face triangle it finds, inserted or not).")
+    add("")
+    add("| input | Step 2b vertices | Step 2b s | vertices per s | rate / median "
+        "| Step 2b's share of the vertices | Step 2b µs per final vertex |"
         + (" before: vertices per s |" if have_before else ""))
-    add("| --- | ---: | ---: | ---: | ---: |" + (" ---: |" if have_before else ""))
+    add("| --- | ---: | ---: | ---: | ---: | ---: | ---: |" + (" ---: |" if have_before else ""))
     for r in three:
         rate = r.get("step2b_rate")
+        share = ratio(r.get("step2b_inserted"), r["vertices"])
+        per_vertex = ratio(r.get("step2b_seconds"), r["vertices"])
         cells = (f"| {label_of(r)} | {fmt_n(r.get('step2b_inserted'))} | {fmt_s(r.get('step2b_seconds'))} "
-                 f"| {fmt_rate(rate)} | {fmt_r(ratio(rate, mid))} |")
+                 f"| {fmt_rate(rate)} | {fmt_r(ratio(rate, mid))} "
+                 f"| {'-' if share is None else f'{100 * share:.0f}%'} "
+                 f"| {'-' if per_vertex is None else f'{1e6 * per_vertex:.1f}'} |")
         if "step2b_inserted" not in r:
-            cells = f"| {label_of(r)} | Step 2b not reached | - | - | - |"
+            cells = f"| {label_of(r)} | Step 2b not reached | - | - | - | - | - |"
         if have_before:
             cells += f" {fmt_rate((side(r, 'before') or {}).get('step2b_rate'))} |"
         add(cells)
@@ -936,6 +961,13 @@ def report(rows, args, profile_text, started, before_name=None, before_subject="
     add("")
     add(profile_text)
     add("")
+    add("## Measured by hand")
+    add("")
+    add("- [Step 2b safety test: before and after](bench/step2b-safety-test.md) (2026-12-15): "
+        "what made `anchor.off` stall in Step 2b, what changed, and the CPU seconds before and after.")
+    add("- [How much of the output the proofs use](docs/ALGORITHMS.md#9-how-much-of-the-output-the-proofs-use) "
+        "(2026-12-15): face vertices by their distance from the subsegments (`bench/face_vertices.py`).")
+    add("")
     return "\n".join(lines) + "\n"
 
 
@@ -950,67 +982,84 @@ def fmt_rate(x):
 # What the figures mean and why the goals that are missed are missed. Kept by hand with
 # the code (it describes the algorithms, not one run). Sentences whose figures come from
 # an earlier run, not from the run that writes the report, are marked as such.
-READING = """**Reading the goals.** Sentences marked *(earlier run)* quote figures of the
-2026-12-13 run of `make bench` or of checks made by hand while writing it; they are not
-figures of this run.
+READING = """**Reading the goals.** Figures in the tables are this run's. Sentences marked
+*(by hand)* quote measurements made outside `make bench` on 2026-12-15 (the command is
+named with them); no other sentence here quotes a figure, so that this text stays true
+when the tables change.
 
-- *delfs / floor.* The floor builds one Delaunay triangulation of points it gets all at
-  once, sorted along a space-filling curve. delfs builds the same final triangulation one
-  point at a time, each point chosen by a test on the current mesh, and for each
-  insertion does the paper's local work: in 2D it re-tests the subsegments at the new
-  vertex's Delaunay neighbours against it (one exact predicate each) and tests each
-  subsegment in full when it leaves the queue; in 3D Step 2b, which inserts nine in ten
-  of the vertices, it tests every new face triangle against the Delaunay neighbours of
-  its three corners, finds the circumcentre's future Delaunay neighbours (its conflict
-  zone in the tetrahedralization) for the safety rule before inserting it, keeps a
-  constrained triangulation per face in step, and throws away the triangles the safety
-  rule rejects (on the wheels about two for every vertex inserted *(earlier run)*). None of this is a
-  rescan; it is a constant amount of work per vertex, several times what inserting the
-  vertex costs, which is why the ratio is flat in the input size rather than near 1. The
-  profile below shows the split in this run. *(Earlier run:)* on the largest soup of
-  triangles, neighbour walks around the corners of new face triangles and their tests
-  led, and the goals of 2.0 in 3D and 1.5 in 2D were missed by these factors. What the
-  profiles showed out of proportion was fixed while writing this benchmark *(earlier run,
-  figures measured then)*: the 2D re-queue re-tested every subsegment near a new vertex
-  in full (now against the new vertex alone, 2.2 times faster), the diametral tests had
-  no floating-point filter of their own, and 3D Step 2b searched each circumcentre's
-  conflict zone twice (once for the safety rule, once to insert) and walked around the
-  same vertices again and again between two insertions (the zone is now reused and the
-  walks cached: about 20% off Step 2b; outputs unchanged, byte for byte).
-- *Exponent.* In 3D the work per vertex is local, so time per final vertex should stay
-  nearly constant with the size (the exponents above say how nearly). In 2D it grew
-  slowly in the earlier run *(earlier run: about 2 µs per vertex at 100,000 vertices, 5
-  at 3.8 million; the µs-per-vertex column above has this run's)*. Our reading: the refinement inserts its vertices longest
-  subsegment first over the whole input, so consecutive insertions land far apart in
-  memory once the mesh outgrows the caches, where the floor inserts in spatial order.
-  (That is our reading; this machine's perf gives no hardware cache counters to confirm
-  it.) Processing in spatial order within a length class would keep the work local in
-  memory too, but the proofs use strict longest-first order, so we have not changed it.
+- *delfs / floor, 3D.* The ratio follows where the vertices are. A triangle soup's
+  vertices are nearly all on segments, inserted by Steps 1b and 2a with one Delaunay
+  insertion and a few witness tests each: there the goal is met. The wheels', the small
+  real files' and the CAD parts' are mostly inside faces, inserted by Step 2b, and each of
+  those costs, besides the floor's one insertion, an insertion into its face's
+  constrained triangulation, the triangle test on every new face triangle (the Delaunay
+  neighbours of its three corners within 2 R_t, after the off-face bounds have ruled out
+  the corners they can), the conflict zone of each circumcentre for the safety rule
+  before it is inserted, and the triangles the safety rule rejects (popped, tested and
+  dropped: *(by hand, with a counter added for the purpose)* 1.99 million drops for 1.19 million
+  final vertices on `fandisk.off`). The second profile below (the input with the most
+  face vertices) shows that split: the safety rule's conflict zones lead, and most of
+  them are computed for triangles that are then dropped. It is a constant amount of work per vertex (the 3D
+  exponents are near 1), several times one insertion. What is left to try, each of which
+  changes the order of insertions and so needs the bounds re-checked on every family and
+  real file: re-queue a dropped triangle only when the subsegment whose end made it unsafe
+  is split, instead of whenever an insertion changes the triangle; insert Step 2a's
+  points (all known in advance, a third of the soup's profile) in bulk, spatially
+  sorted; batch each face's circumcentres.
+- *delfs / floor, 2D.* The floor inserts all points at once, sorted along a
+  space-filling curve. Algorithm 3 inserts nine in ten of them one at a time, longest
+  subsegment first, each with a point location from a hint and a re-test of the
+  subsegments at the new vertex's Delaunay neighbours (one exact predicate each), and
+  tests each subsegment in full when it leaves the queue. None of this is a rescan, but
+  it is several times one sorted insertion.
+- *Exponent, 2D.* Time per vertex grows with the size (the µs-per-vertex column): the
+  longest-first order makes consecutive insertions land far apart in memory once the mesh
+  outgrows the caches, where the floor's spatial sort keeps them close. (Our reading; this
+  machine's perf gives no hardware cache counters to confirm it.) Processing a class of
+  equal lengths in spatial order would keep the work local, but the proofs use strict
+  longest-first order, so we have not changed it.
+- *Memory.* *(By hand: valgrind's massif on `segments2d-100000`, peak heap 305 MB, at
+  the end of the run while the result is built.)* CGAL's triangulation 136 MB (45%, what
+  the floor holds too); delfs's per-vertex records 51 MB (point, kind, segment and handle:
+  32 bytes a vertex, the point a copy of CGAL's); the result built from the mesh while the
+  mesh still exists (vertices, triangles, subsegments) 64 MB; the subsegment chains 29 MB;
+  the input 14 MB. After this run the records were cut to 8 bytes a vertex (README,
+  "Performance"; about 1.6 on this input). Below 1.5 needs the result not to coexist with
+  the mesh (written out as it is exported), which is an API change we have not made. In
+  3D delfs keeps, besides the floor's tetrahedralization, one constrained triangulation
+  per face and per-vertex caches (neighbour lists, off-face bounds): small on the soups,
+  large where most vertices are inside faces.
+- *Output-size measure.* docs/ALGORITHMS.md §9: Step 2a splits every subsegment into
+  fourths after Step 1b has brought each within sqrt(2) fs_1, so every subsegment that
+  Step 2b does not split again sits at a quarter of its fs_1 bound or less (the median
+  |s| / upper bound column), and the measure is 4 or more wherever fs_1 sets the bound.
+  The proof of Lemma 11 uses the fourths, and the paper leaves an adaptive Step 2a as
+  future work: the goal of 2 is out of reach of the proven algorithm as it stands.
+  Face vertices *(by hand, `bench/face_vertices.py` on five outputs, §9)*: the median one
+  lies 1.5 to 2 subsegment lengths from the nearest subsegment end, where Lemma 11's
+  triangles are; 28 to 51% lie farther than 2 lengths, placed by neither lemma's argument,
+  which bounds what a rule restricted to the lemmas' needs could save.
+- *Step 2b rate.* Inserted vertices per second of Step 2b. On the inputs with face work
+  it is flat; on the triangle soups it is low because Step 2b inserts few vertices there
+  and spends its time testing the face triangles Steps 1b and 2a left, rejecting nearly
+  all of them: per final vertex (last column) the soups' Step 2b is the cheapest of all.
+  That is not churn, but the goal as written does not tell the two apart. The lowest
+  rate over the median sits near the goal's 1/3 and moves with the machine's noise: the
+  first measurement of this run's wheels (see the note at the top) put the median higher
+  and the soups at 0.27 of it; re-measured, 0.35. The table's "yes" is therefore
+  narrow, and we do not claim the goal on it.
 - *Brute-force oracle.* In 2D the oracle measures every feature at every input point:
-  quadratic, so the ratio grows with the input *(earlier run: short of 1,000 at 100,000
-  features by interpolation, past it at 600,000)*. In 3D the oracle is asked for lfs on the input segments only (one query per
-  input segment), while delfs refines the whole PLC (segments and faces, to the theorems'
-  bounds, with many vertices per input feature: see "Output size"), so in 3D the
-  quadratic oracle can be cheaper than the whole 3D refinement (the table above says at
-  which sizes).
-- *Memory.* delfs keeps, besides the triangulation the floor builds, a label per vertex,
-  the subsegment chains, one constrained triangulation per face (3D; its share is small
-  on the triangle soups, large on the wheels and CAD parts, which have many vertices on
-  faces) and its queues.
+  quadratic, so the ratio grows with the input. In 3D the oracle is asked for lfs on the
+  input segments only (one query per input segment), while delfs refines the whole PLC
+  (segments and faces, to the theorems' bounds, with many vertices per input feature: see
+  "Output size"), so in 3D the quadratic oracle can be cheaper than the whole 3D
+  refinement (the table says at which sizes).
 - *Peers.* CGAL's `make_conforming_Delaunay_2` inserts fewer vertices than Algorithms 1
   and 3 because it only needs every segment to become a union of Delaunay edges, while
   both of delfs's rules empty diametral disks (Gabriel edges) and Algorithm 3 resolves the
   local feature size. TetGen's `-p` inserts no vertex at all (a constrained Delaunay
   tetrahedralization of the input) and `-pq` only what its quality bound needs; neither
-  resolves lfs, which is why they are far faster. *(Earlier check by hand, not run here:)*
-  `-pqc` on the open `wedge-1.smesh` (the closed file takes `-pq`) ran past 60 s, and on
-  `spike-1-10.smesh` aborted: small input angles, the inputs delfs is for.
-- *Output size and Step 2b rate* (issue 11). The measure counts how many times more
-  subsegments delfs makes than the segments would need if each sat at Theorem 5's upper
-  bound; the Step 2b rate is vertices inserted per second of Step 2b, whose flatness
-  across inputs says whether some input makes each insertion costlier (churn: unsafe
-  triangles tested again and again). Both are this run's figures; nothing in this text
-  quotes them."""
+  resolves lfs, which is why they are far faster."""
 
 
 # --- the profile ---------------------------------------------------------------------
@@ -1027,19 +1076,19 @@ PROFILE_GROUPS = [
     ("  Delaunay neighbour queries (Mesh3d::neighbours)", r"Mesh3d::neighbours"),
     ("  Step 2b triangle test (step2b_triangle_unacceptable)", r"step2b_triangle_unacceptable"),
     ("  witness tests (spindle_sees_witness)", r"spindle_sees_witness"),
-    ("  queue work (hash set of queued triangles, heaps)", r"_Hashtable|__adjust_heap|__push_heap"),
+    ("  queue work (hash tables, heaps)", r"_Hashtable|__adjust_heap|__push_heap"),
     ("  exact arithmetic fallbacks (Mpzf, GMP)", r"Mpzf|__gmp|Gmpq"),
 ]
 
 
-def profile(case_path, opts):
+def profile(case_path, opts, data_name="perf.data", record=True):
     if not shutil.which("perf"):
         return "perf is not installed (Debian's linux-perf): no profile in this run."
-    data = os.path.join(WORK, "perf.data")
+    data = os.path.join(WORK, data_name)
     cmd = ["perf", "record", "-F", "49", "--call-graph", "dwarf,16384", "-o", data, "--",
            BENCH, "estimate", case_path, *opts]
     try:
-        if not REPORT_ONLY:
+        if record or not os.path.exists(data):
             subprocess.run(cmd, check=True, capture_output=True, text=True)
         rep = subprocess.run(["perf", "report", "-i", data, "--children", "--stdio", "-g", "none",
                               "--percent-limit", "0.2"], check=True, capture_output=True, text=True).stdout
@@ -1103,6 +1152,8 @@ def main():
     p.add_argument("--redo", metavar="LABEL", action="append", default=[],
                    help="measure these inputs again (repeatable; same options as the last run) "
                         "and rewrite the report from the last run's results.json with their new rows")
+    p.add_argument("--profile-again", action="store_true",
+                   help="with --report-only or --redo: record the profiles again (else the last run's perf data)")
     p.add_argument("--no-profile", action="store_true")
     p.add_argument("--out", default=os.path.join(ROOT, "BENCHMARKS.md"))
     p.add_argument("--svg", default=os.path.join(ROOT, "bench", "scaling.svg"))
@@ -1202,10 +1253,22 @@ def main():
                       f, indent=1)
     # The profile is of the largest generated or small real 3D input (not a CAD part,
     # whose runs take minutes; perf's call graphs of those would be gigabytes).
-    profiled = max((c for c in cases(args.quick) if c["dim"] == 3 and not c.get("cad")),
-                   key=lambda c: next(r["vertices"] for r in rows if r["label"] == c["label"]))
-    profile_text = ("No profile in this run (--no-profile)." if args.no_profile
-                    else profile(input_path(profiled["spec"]), profiled["opts"]))
+    # Two profiles: the largest such input, and the one with the most vertices inside
+    # faces (Step 2b's face work, which the triangle soups hardly have).
+    three_cases = [c for c in cases(args.quick) if c["dim"] == 3 and not c.get("cad")]
+    row_of = {r["label"]: r for r in rows}
+    largest = max(three_cases, key=lambda c: row_of[c["label"]]["vertices"])
+    most_faces = max(three_cases, key=lambda c: row_of[c["label"]].get("on_faces") or 0)
+    record = not REPORT_ONLY or args.profile_again
+    if args.no_profile:
+        profile_text = "No profile in this run (--no-profile)."
+    else:
+        parts = [f"**{largest['label']}** (the largest generated or small real 3D input):", "",
+                 profile(input_path(largest["spec"]), largest["opts"], "perf.data", record)]
+        if most_faces["label"] != largest["label"]:
+            parts += ["", f"**{most_faces['label']}** (the most vertices inside faces):", "",
+                      profile(input_path(most_faces["spec"]), most_faces["opts"], "perf-faces.data", record)]
+        profile_text = "\n".join(parts)
     with open(args.svg, "w") as f:
         f.write(scaling_svg([r for r in rows if complete(r)]))
     with open(args.out, "w") as f:
