@@ -754,8 +754,9 @@ def report(rows, args, profile_text, started, before_name=None, before_subject="
     add("")
     lines += goals_table(rows, have_before, before_name)
     add("")
-    add("Goals and targets are issue 11's. A run that did not finish counts against the 3D "
-        "goal; the other ratios are of finished runs. Where a goal is missed, the section "
+    add("Goals and targets are issue 11's. A run stopped by the clock, or killed, counts against "
+        "the 3D goal; one stopped by the vertex budget counts with its partial ratio; the other "
+        "ratios are of finished runs. Where a goal is missed, the section "
         "\"Where time goes\" and the reading below say what is known.")
     add("")
     add(READING)

@@ -10,52 +10,44 @@ namespace delfs::refine2d {
 
 Mesh2d::Mesh2d(const Plc2& plc)
     : plc_(plc), chains_(plc.segments, plc.points.size()) {
-  records_.reserve(plc.points.size() + 2 * plc.segments.size());
+  handles_.reserve(plc.points.size() + 2 * plc.segments.size());
+  handles_.resize(plc.points.size());
   std::vector<std::pair<CPoint2, VertexIndex>> batch;
   batch.reserve(plc.points.size());
-  for (std::uint32_t i = 0; i < plc.points.size(); ++i) {
-    Record r;
-    r.p = to_cgal(plc.points[i]);
-    r.kind = VertexKind::kInputPoint;
-    r.feature = i;
-    records_.push_back(r);
-    batch.emplace_back(r.p, i);
-  }
+  for (std::uint32_t i = 0; i < plc.points.size(); ++i) batch.emplace_back(to_cgal(plc.points[i]), i);
   // Batch insertion sorts spatially (Step 0): much faster than one by one.
   dt_.insert(batch.begin(), batch.end());
+  DELFS_ASSERT(dt_.number_of_vertices() == plc.points.size());  // valid: no duplicate point
   for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v) {
-    records_[v->info()].handle = v;
+    handles_[v->info()] = v;
   }
 }
 
 VertexIndex Mesh2d::split(const Sub& s) {
   DELFS_ASSERT(alive(s));
-  const CPoint2& pa = records_[s.a].p;
-  const CPoint2& pb = records_[s.b].p;
+  const CPoint2& pa = point(s.a);
+  const CPoint2& pb = point(s.b);
   // The midpoint, rounded: its label (not its coordinates) says it is on the segment.
   const CPoint2 m((pa.x() + pb.x()) / 2, (pa.y() + pb.y()) / 2);
-  const auto hint = records_[s.a].handle->face();
+  const auto hint = handles_[s.a]->face();
   Delaunay::Locate_type lt;
   int li;
   const auto face = dt_.locate(m, lt, li, hint);
   if (lt == Delaunay::VERTEX) return kNoVertex;
-  const VertexIndex index = static_cast<VertexIndex>(records_.size());
-  Record r;
-  r.p = m;
-  r.kind = VertexKind::kSegmentInterior;
-  r.feature = s.segment.value;
-  r.handle = dt_.insert(m, lt, face, li);
-  r.handle->info() = index;
-  records_.push_back(r);
+  const VertexIndex index = static_cast<VertexIndex>(handles_.size());
+  const VertexHandle h = dt_.insert(m, lt, face, li);
+  h->info() = index;
+  handles_.push_back(h);
   chains_.split(s, index);
   return index;
 }
 
 void Mesh2d::export_result(Estimate2dResult& out) const {
   out.vertices.clear();
-  out.vertices.reserve(records_.size());
-  for (const Record& r : records_) {
-    out.vertices.push_back(MeshVertex2{Point2{r.p.x(), r.p.y()}, r.kind, r.feature});
+  out.vertices.reserve(handles_.size());
+  for (VertexIndex v = 0; v < handles_.size(); ++v) {
+    const CPoint2& p = point(v);
+    out.vertices.push_back(MeshVertex2{Point2{p.x(), p.y()}, kind(v), feature(v)});
   }
   out.triangles.clear();
   out.triangles.reserve(dt_.number_of_faces());
@@ -63,6 +55,8 @@ void Mesh2d::export_result(Estimate2dResult& out) const {
     out.triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
   }
   out.subsegments.clear();
+  // One subsegment per segment, and one more per vertex inside a segment.
+  out.subsegments.reserve(plc_.segments.size() + handles_.size() - plc_.points.size());
   for (std::uint32_t s = 0; s < plc_.segments.size(); ++s) {
     chains_.for_each_sub_of(SegmentId{s}, [&](const Sub& sub) {
       out.subsegments.push_back(Subsegment2{sub.a, sub.b, sub.segment});
@@ -76,7 +70,7 @@ void Mesh2d::export_result(Estimate2dResult& out) const {
     double best = std::numeric_limits<double>::infinity();
     VertexIndex arg = kNoVertex;
     for_each_neighbour(q, [&](VertexIndex p) {
-      const double d2 = CGAL::squared_distance(records_[q].p, records_[p].p);
+      const double d2 = CGAL::squared_distance(point(q), point(p));
       if (d2 < best || (d2 == best && p < arg)) {
         best = d2;
         arg = p;

@@ -37,13 +37,16 @@ class Mesh2d {
   explicit Mesh2d(const Plc2& plc);
 
   const Plc2& plc() const { return plc_; }
-  std::size_t vertex_count() const { return records_.size(); }
+  std::size_t vertex_count() const { return handles_.size(); }
   std::size_t input_point_count() const { return plc_.points.size(); }
-  const CPoint2& point(VertexIndex v) const { return records_[v].p; }
-  VertexKind kind(VertexIndex v) const { return records_[v].kind; }
+  const CPoint2& point(VertexIndex v) const { return handles_[v]->point(); }
+  /// Vertices are numbered input points first, so the number says the kind.
+  VertexKind kind(VertexIndex v) const {
+    return is_input_point(v) ? VertexKind::kInputPoint : VertexKind::kSegmentInterior;
+  }
   /// PointId value of an input point, SegmentId value of a segment-interior vertex.
-  std::uint32_t feature(VertexIndex v) const { return records_[v].feature; }
-  bool is_input_point(VertexIndex v) const { return records_[v].kind == VertexKind::kInputPoint; }
+  std::uint32_t feature(VertexIndex v) const { return is_input_point(v) ? v : chains_.segment_of(v); }
+  bool is_input_point(VertexIndex v) const { return v < plc_.points.size(); }
 
   /// Is `s` still a subsegment (its ends consecutive on its segment)?
   bool alive(const Sub& s) const { return chains_.alive(s); }
@@ -53,7 +56,7 @@ class Mesh2d {
   /// Calls f(VertexIndex) for every finite Delaunay neighbour of v.
   template <class F>
   void for_each_neighbour(VertexIndex v, F&& f) const {
-    auto c = dt_.incident_vertices(records_[v].handle), done = c;
+    auto c = dt_.incident_vertices(handles_[v]), done = c;
     if (c == nullptr) return;
     do {
       if (!dt_.is_infinite(c)) f(c->info());
@@ -83,16 +86,12 @@ class Mesh2d {
   void export_result(Estimate2dResult& out) const;
 
  private:
-  struct Record {
-    CPoint2 p;
-    VertexKind kind = VertexKind::kInputPoint;
-    std::uint32_t feature = 0;
-    VertexHandle handle;
-  };
-
   const Plc2& plc_;
   Delaunay dt_;
-  std::vector<Record> records_;
+  // Per vertex only its CGAL handle: the point lives in the triangulation's vertex, the
+  // kind follows from the number and the segment is the chains' (8 bytes a vertex instead
+  // of 32; BENCHMARKS.md, memory).
+  std::vector<VertexHandle> handles_;
   SegmentChains chains_;
 };
 
