@@ -16,6 +16,7 @@ both binaries in the same run, interleaved per input (before, after, before, aft
 
 import argparse
 import datetime
+import hashlib
 import json
 import math
 import os
@@ -193,6 +194,13 @@ class Binary:
 
     def knows(self, word):
         return word in self.words
+
+
+def digest(path):
+    """The SHA-256 of a file: which delfs-bench measured a row (--resume and --redo only
+    mix rows of the same binary)."""
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
 
 
 def build_before(rev, build_root):
@@ -564,15 +572,14 @@ def goal_figures(rows, which):
     # A run stopped by the vertex budget did all its work at the rate measured (the
     # theorems ask for more vertices than the budget allows: step.off's needles); its
     # partial ratio counts. A run stopped by the clock, or killed, counts against the goal.
-    capped = [(r, f) for r, f in three if f and f.get("status") == "vertex-budget" and floor_ratio(f)]
-    done3 = [(r, f) for r, f in three if f and complete(f) and floor_ratio(f)] + capped
-    unfinished = [r["label"] for r, f in three
-                  if not complete(f) and not (f and f.get("status") == "vertex-budget")]
+    capped = [r["label"] for r, f in three if f and f.get("status") == "vertex-budget"]
+    done3 = [(r, f) for r, f in three if f and (complete(f) or r["label"] in capped) and floor_ratio(f)]
+    unfinished = [r["label"] for r, f in three if not complete(f) and r["label"] not in capped]
     if done3:
         r, f = max(done3, key=lambda x: floor_ratio(x[1]))
         detail = f"worst: {r['label']}, {fmt_n(f['vertices'])} vertices, of {len(done3)} runs"
         if capped:
-            detail += "; " + ", ".join(x[0]["label"] for x in capped) + " stopped at the vertex budget (its partial run counts)"
+            detail += "; " + ", ".join(capped) + " stopped at the vertex budget (its partial run counts)"
         if unfinished:
             detail += f"; did not finish: {', '.join(unfinished)}"
         g["floor3d"] = (floor_ratio(f), detail, not unfinished)
@@ -1203,6 +1210,9 @@ def main():
             unknown = [label for label in args.redo if label not in by_label]
             if unknown:
                 sys.exit(f"bench: --redo: no input labelled {', '.join(unknown)}")
+            if saved.get("after_binary") != digest(BENCH):
+                sys.exit(f"bench: --redo: {os.path.relpath(BENCH, ROOT)} is not the binary that "
+                         "measured the last run (rebuilt since?); run make bench again instead")
             binaries = [Binary("after", BENCH)]
             if before_name:
                 path, _, _ = build_before(before_name, os.path.join(ROOT, "build"))
@@ -1227,12 +1237,12 @@ def main():
         if args.resume and os.path.exists(partial_path):
             with open(partial_path) as f:
                 saved = json.load(f)
-            if saved.get("command") == args.command and saved.get("after") == AFTER_NAME:
+            if saved.get("command") == args.command and saved.get("after_binary") == digest(BENCH):
                 done = {r["label"]: r for r in saved["rows"]}
                 started = saved["started"]
                 log(f"[bench] resuming: {len(done)} inputs already measured")
             else:
-                log("[bench] not resuming: the partial results are of other options or another commit")
+                log("[bench] not resuming: the partial results are of other options or another binary")
         for case in cases(args.quick):
             if case["label"] in done:
                 rows.append(done[case["label"]])
@@ -1241,7 +1251,7 @@ def main():
             rows.append(row)
             with open(partial_path, "w") as f:
                 json.dump({"started": started, "rows": rows, "command": args.command,
-                           "after": AFTER_NAME}, f, indent=1)
+                           "after": AFTER_NAME, "after_binary": digest(BENCH)}, f, indent=1)
             msg = f"[bench]   {row['vertices']} vertices ({row['status']}), {row['seconds']:.3f} s, " \
                   f"floor {row['floor_seconds']:.3f} s"
             if "before" in row:
@@ -1250,7 +1260,8 @@ def main():
             log(msg)
         with open(results_path, "w") as f:
             json.dump({"started": started, "rows": rows, "before": before_name,
-                       "before_subject": before_subject, "after": AFTER_NAME, "command": args.command},
+                       "before_subject": before_subject, "after": AFTER_NAME, "command": args.command,
+                       "after_binary": digest(BENCH)},
                       f, indent=1)
     # The profile is of the largest generated or small real 3D input (not a CAD part,
     # whose runs take minutes; perf's call graphs of those would be gigabytes).

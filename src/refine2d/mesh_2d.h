@@ -90,7 +90,7 @@ class Mesh2d {
   Delaunay dt_;
   // Per vertex only its CGAL handle: the point lives in the triangulation's vertex, the
   // kind follows from the number and the segment is the chains' (8 bytes a vertex instead
-  // of 32; BENCHMARKS.md, memory).
+  // of 32; README, "Performance").
   std::vector<VertexHandle> handles_;
   SegmentChains chains_;
 };
