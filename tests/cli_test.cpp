@@ -231,6 +231,23 @@ TEST(Cli, Budget3dNamesTheStep) {
   EXPECT_EQ(j["stopped_in_step"], "1b");
 }
 
+// A binary STL triangle 3.3e22 long with a 1-long edge (the fuzzer's find): the face's
+// rounded plane merges two of its points, a precision stop in Step 0 with exit code 3 and
+// the Delaunay estimate N(q0) written, marked partial.
+TEST(Cli, PrecisionStopInStep0ExitsThree) {
+  const fs::path d = fresh_dir("precision3d");
+  CliRun r = run_delfs("estimate " + std::string(DELFS_SOURCE_DIR) + "/tests/data/regress/far-triangle.stl -o " + d.string());
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("points 1 and 2 of face 0 round onto one point in the face's plane in Step 0"),
+            std::string::npos) << r.err;
+  std::ifstream in(d / "far-triangle.lfs.json");
+  ASSERT_TRUE(in.good());
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["partial"], true);
+  EXPECT_EQ(j["status"], "precision-limit");
+  EXPECT_EQ(j["stopped_in_step"], "0");
+}
+
 TEST(Cli, UnknownExampleIsRefused) {
   CliRun r = run_delfs("example teapot");
   EXPECT_EQ(r.code, 2);

@@ -632,6 +632,54 @@ TEST(Algorithm4, DeterministicAndBudgeted) {
   EXPECT_NE(r->stop_message.find("Step 2a"), std::string::npos);
 }
 
+// Faces whose rounded projection into their plane loses what is apart in space (an
+// extent some 20 orders of magnitude above the smallest feature; found by the fuzzer):
+// a precision stop naming what was lost, never a crash or a corrupt face mesh.
+Result<Estimate3dResult> run_far_triangle(double far_x, double far_y, double near_length) {
+  Plc3Builder b;
+  const auto p0 = b.point(far_x, far_y, 0), p1 = b.point(1, 0, 0), p2 = b.point(1 + near_length, 0, 0);
+  b.face({p0, p1, p2});
+  const Plc3 plc = b.finish();
+  EXPECT_FALSE(validate(plc));  // valid: exact predicates tell its points apart
+  Estimate3dOptions options;
+  options.max_vertices = 100'000;
+  return estimate_3d(plc, options);
+}
+
+TEST(Algorithm4, PointsMergedByTheFacePlaneStopStep0) {
+  const Result<Estimate3dResult> r = run_far_triangle(5.7e19, -3.3e22, 1.0);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->status, RunStatus::kPrecisionLimit);
+  EXPECT_EQ(r->stopped_in_step, "0");
+  EXPECT_NE(r->stop_message.find("points 1 and 2 of face 0 round onto one point in the face's plane"),
+            std::string::npos) << r->stop_message;
+  ASSERT_EQ(r->vertices.size(), 3u);
+  EXPECT_TRUE(r->face_triangles.empty());
+  EXPECT_EQ(r->nearest_distance[1], 1.0);  // N(q0) of the Delaunay mesh of the points
+  EXPECT_EQ(r->nearest_distance[2], 1.0);
+}
+
+TEST(Algorithm4, SplitPointsMergedByTheFacePlaneAreAPrecisionStop) {
+  // A square 1e17 across with a 100-long edge at one corner; the plane's origin is the
+  // far corner (point 0), so the plane resolves about 16 near the short edge: its ends
+  // are apart there, but the midpoints of its subsegments soon are not, although in
+  // space (coordinates near 0) they are.
+  Plc3Builder b;
+  const auto p0 = b.point(1e17, 1e17, 0), p1 = b.point(0, 1e17, 0), p2 = b.point(0, 0, 0),
+             p3 = b.point(100, 0, 0);
+  b.face({p0, p1, p2, p3});
+  const Plc3 plc = b.finish();
+  ASSERT_FALSE(validate(plc));
+  Estimate3dOptions options;
+  options.max_vertices = 100'000;
+  const Result<Estimate3dResult> r = estimate_3d(plc, options);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->status, RunStatus::kPrecisionLimit) << r->stop_message;
+  EXPECT_NE(r->stopped_in_step, "0");
+  EXPECT_NE(r->stop_message.find("rounds onto an existing vertex"), std::string::npos) << r->stop_message;
+  std::printf("[ stop     ] %s (%zu vertices)\n", r->stop_message.c_str(), r->vertices.size());
+}
+
 class RandomPlc3 : public ::testing::TestWithParam<Family3d> {};
 
 // 5 families x 20 seeds = 100 random PLCs.

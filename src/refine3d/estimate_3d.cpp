@@ -90,6 +90,14 @@ bool Algorithm4::run_next_step() {
     r.mesh = std::make_unique<refine3d::Mesh3d>(r.plc);
     r.ctx = std::make_unique<refine3d::StepContext>(*r.mesh, r.options, r.result);
     r.record(name, refine3d::since(t0), 0);
+    if (!r.mesh->precision_problem().empty()) {
+      r.result.status = RunStatus::kPrecisionLimit;
+      r.result.stop_message = r.mesh->precision_problem() +
+                              " in Step 0: the input's features are too close for double "
+                              "precision beside its extent";
+      r.result.stopped_in_step = name;
+      r.stopped = true;
+    }
     return true;
   }
   using StepFn = void (*)(refine3d::StepContext&);

@@ -66,10 +66,41 @@ FaceMesh::FaceMesh(const Plc3& plc, FaceId f, std::vector<VertexHandle>& handles
 
   handles.clear();
   handles.reserve(face.points.size());
+  // The projection is rounded: an input far larger than its smallest features can lose
+  // them here even though they are apart in space. Each way that can happen is found
+  // (not assumed away) and stops the run at Step 0 with what was lost (problem()).
+  auto point_text = [&](PointId p) { return "point " + std::to_string(p.value + plc.first_id); };
+  auto face_text = [&] {
+    return "face " + std::to_string(f.value + plc.first_id) +
+           (face.line > 0 ? " (line " + std::to_string(face.line) + ")" : "");
+  };
+  const bool finite_frame = std::isfinite(u_.x) && std::isfinite(u_.y) && std::isfinite(u_.z) &&
+                            std::isfinite(v_.x) && std::isfinite(v_.y) && std::isfinite(v_.z);
+  if (!finite_frame) {
+    problem_ = "the plane of " + face_text() + " overflows double precision";
+    return;
+  }
   for (PointId p : face.points) {
-    VertexHandle h = cdt_.insert(to_plane(to_cgal(plc.points[p.value])));
+    const std::size_t before = cdt_.number_of_vertices();
+    const CPoint2 c = to_plane(to_cgal(plc.points[p.value]));
+    if (!std::isfinite(c.x()) || !std::isfinite(c.y())) {
+      problem_ = point_text(p) + " of " + face_text() + " overflows double precision in the face's plane";
+      return;
+    }
+    VertexHandle h = cdt_.insert(c);
+    if (cdt_.number_of_vertices() == before) {
+      const std::uint32_t earlier = h->info();  // face.points is sorted: earlier < p
+      problem_ = "points " + std::to_string(earlier + plc.first_id) + " and " +
+                 std::to_string(p.value + plc.first_id) + " of " + face_text() +
+                 " round onto one point in the face's plane";
+      return;
+    }
     h->info() = p.value;
     handles.push_back(h);
+  }
+  if (cdt_.dimension() < 2) {
+    problem_ = "the points of " + face_text() + " round onto one line in the face's plane";
+    return;
   }
   auto handle_of = [&](PointId p) {
     const auto it = std::lower_bound(face.points.begin(), face.points.end(), p);
@@ -77,7 +108,20 @@ FaceMesh::FaceMesh(const Plc3& plc, FaceId f, std::vector<VertexHandle>& handles
   };
   for (SegmentId s : face.segments) {
     const Segment& seg = plc.segments[s.value];
-    cdt_.insert_constraint(handle_of(seg.a), handle_of(seg.b));
+    auto seg_text = [&] { return "segment " + std::to_string(s.value + plc.first_id); };
+    try {
+      cdt_.insert_constraint(handle_of(seg.a), handle_of(seg.b));
+    } catch (const FaceCdt2::Intersection_of_constraints_exception&) {
+      problem_ = seg_text() + " of " + face_text() + " crosses another of its segments in the face's plane";
+      return;
+    }
+    FaceHandle t;
+    int i = 0;
+    if (cdt_.number_of_vertices() != face.points.size() ||
+        !cdt_.is_edge(handle_of(seg.a), handle_of(seg.b), t, i)) {
+      problem_ = "a point of " + face_text() + " rounds onto its " + seg_text() + " in the face's plane";
+      return;
+    }
   }
   if (face.segments.size() <= kMaxSegmentSlabs) {
     for (SegmentId s : face.segments) {

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -54,6 +55,12 @@ class FaceMesh {
   FaceMesh(const Plc3& plc, FaceId f, std::vector<VertexHandle>& handles);
 
   FaceId id() const { return id_; }
+  /// Empty, or why this mesh could not be made: the rounded projection into the face's
+  /// plane lost part of the face (two points onto one, all onto a line, a point onto a
+  /// segment, segments crossing, or an overflow), which only inputs whose extent dwarfs
+  /// their smallest features by about 16 orders of magnitude can do. The mesh is then
+  /// unusable, and Step 0 stops the run (a precision stop).
+  const std::string& problem() const { return problem_; }
   const FaceCdt2& cdt() const { return cdt_; }
 
   /// Plane coordinates of a 3D point: its orthogonal projection onto the face's plane,
@@ -148,6 +155,7 @@ class FaceMesh {
   void add_to_slabs(const CPoint2& p) const;
 
   FaceId id_;
+  std::string problem_;
   FaceCdt2 cdt_;
   CPoint3 origin_;
   Point3 u_, v_;  ///< orthonormal axes of the plane, in space

@@ -2,12 +2,26 @@
 #include "refine3d/mesh_3d.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/assert.h"
 
 namespace delfs::refine3d {
+
+namespace {
+
+/// Is c strictly between a and b along the coordinate in which they differ most (exact
+/// comparisons)? A split point of edge ab that is not has rounded onto an end or past it.
+bool strictly_between(const CPoint2& c, const CPoint2& a, const CPoint2& b) {
+  const int axis = std::abs(b.x() - a.x()) >= std::abs(b.y() - a.y()) ? 0 : 1;
+  const double ca = a[axis], cb = b[axis], cc = c[axis];
+  return ca < cb ? (ca < cc && cc < cb) : (cb < cc && cc < ca);
+}
+
+}  // namespace
 
 void Mesh3d::neighbours(VertexIndex v, std::vector<VertexIndex>& out) const {
   CachedList& slot = cached_lists_[v % kCacheSlots];
@@ -147,19 +161,34 @@ VertexIndex Mesh3d::insert_on_segment(const Sub& s, const CPoint3& p) {
   DELFS_ASSERT(chains_.alive(s));
   const Location3 where = locate(p, s.a);
   if (where.type == Delaunay3::VERTEX) return kNoVertex;
+  // The subsegment is a constraint of every face containing its segment, split there
+  // too: its ends in each face's mesh, and p must fall strictly between them in the
+  // face's plane (rounded projections can merge what is apart in space).
+  const std::vector<FaceId>& faces = segment_faces_[s.segment.value];
+  std::array<std::pair<FaceMesh::VertexHandle, FaceMesh::VertexHandle>, 8> ends_few;
+  std::vector<std::pair<FaceMesh::VertexHandle, FaceMesh::VertexHandle>> ends_many;
+  auto* ends = ends_few.data();
+  if (faces.size() > ends_few.size()) {
+    ends_many.resize(faces.size());
+    ends = ends_many.data();
+  }
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    const FaceId f = faces[k];
+    FaceMesh::VertexHandle va, vb;
+    for (const auto& [g, h] : records_[s.a].faces) if (g == f) va = h;
+    for (const auto& [g, h] : records_[s.b].faces) if (g == f) vb = h;
+    DELFS_ASSERT(va != FaceMesh::VertexHandle() && vb != FaceMesh::VertexHandle());
+    if (!strictly_between(faces_[f.value]->to_plane(p), va->point(), vb->point())) return kNoVertex;
+    ends[k] = {va, vb};
+  }
   const VertexIndex m = static_cast<VertexIndex>(records_.size());
   Record r;
   r.p = p;
   r.kind = VertexKind3::kSegmentInterior;
   r.feature = s.segment.value;
   r.handle = insert_3d(p, where, m);
-  // The subsegment is a constraint of every face containing its segment: split it there.
-  for (FaceId f : segment_faces_[s.segment.value]) {
-    FaceMesh::VertexHandle va, vb;
-    for (const auto& [g, h] : records_[s.a].faces) if (g == f) va = h;
-    for (const auto& [g, h] : records_[s.b].faces) if (g == f) vb = h;
-    DELFS_ASSERT(va != FaceMesh::VertexHandle() && vb != FaceMesh::VertexHandle());
-    r.faces.emplace_back(f, faces_[f.value]->insert_on_constraint(m, p, va, vb));
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    r.faces.emplace_back(faces[k], faces_[faces[k].value]->insert_on_constraint(m, p, ends[k].first, ends[k].second));
   }
   records_.push_back(std::move(r));
   chains_.split(s, m);

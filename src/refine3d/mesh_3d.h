@@ -77,6 +77,9 @@ class Mesh3d {
   }
   const FaceMesh& face_mesh(FaceId f) const { return *faces_[f.value]; }
   std::size_t face_count() const { return faces_.size(); }
+  /// Empty, or the FaceMesh::problem of the face that stopped Step 0 (then the mesh holds
+  /// no face meshes, only the Delaunay mesh of the input points, and no step may follow).
+  const std::string& precision_problem() const { return precision_problem_; }
   /// FaceMesh::set_walk_reuse on every face mesh (for tests).
   void set_walk_reuse(bool on) {
     for (auto& f : faces_) f->set_walk_reuse(on);
@@ -119,6 +122,7 @@ class Mesh3d {
   SegmentChains chains_;
   std::vector<std::unique_ptr<FaceMesh>> faces_;  // stable addresses: handles point in
   std::vector<std::vector<FaceId>> segment_faces_;
+  std::string precision_problem_;
   /// Inserts p into the 3D mesh as vertex m: into the kept conflict zone if it is p's, else
   /// at `where`.
   Delaunay3::Vertex_handle insert_3d(const CPoint3& p, const Location3& where, VertexIndex m);

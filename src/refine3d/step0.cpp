@@ -2,7 +2,8 @@
 // Step 0 (Section 5): the Delaunay tetrahedralization of the input points, and for every
 // face the constrained Delaunay triangulation of its points with its segments as
 // constraints (the mesh each later step refines). After it, for every input point,
-// lfs_2(q0) <= lfs_1(q0) <= lfs_0(q0) = N(q0).
+// lfs_2(q0) <= lfs_1(q0) <= lfs_0(q0) = N(q0). A face whose rounded projection loses part
+// of it (FaceMesh::problem) ends the run here instead (Mesh3d::precision_problem).
 #include <memory>
 #include <utility>
 #include <vector>
@@ -33,6 +34,15 @@ Mesh3d::Mesh3d(const Plc3& plc)
   std::vector<FaceMesh::VertexHandle> handles;
   for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
     faces_.push_back(std::make_unique<FaceMesh>(plc, FaceId{f}, handles));
+    if (!faces_.back()->problem().empty()) {
+      // A face lost in its rounded projection (FaceMesh::problem): no face mesh is kept,
+      // and the run stops here with the Delaunay mesh of the input points.
+      precision_problem_ = faces_.back()->problem();
+      faces_.clear();
+      for (Record& r : records_) r.faces.clear();
+      for (auto& list : segment_faces_) list.clear();
+      return;
+    }
     const Face3& face = plc.faces[f];
     for (std::size_t k = 0; k < face.points.size(); ++k) {
       records_[face.points[k].value].faces.emplace_back(FaceId{f}, handles[k]);
