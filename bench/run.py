@@ -1004,22 +1004,34 @@ when the tables change.
   neighbours of its three corners within 2 R_t, after the off-face bounds have ruled out
   the corners they can), the conflict zone of each circumcentre for the safety rule
   before it is inserted, and the triangles the safety rule rejects (popped, tested and
-  dropped: *(by hand, with a counter added for the purpose)* 1.99 million drops for 1.19 million
-  final vertices on `fandisk.off`). The second profile below (the input with the most
-  face vertices) shows that split: the safety rule's conflict zones lead, and most of
-  them are computed for triangles that are then dropped. It is a constant amount of work per vertex (the 3D
+  dropped). *(By hand, with counters added for the purpose, `fandisk.off
+  --merge-coplanar`, 814,831 final vertices: more than 1.57 million safety tests, nine in
+  ten of them on a triangle tested for the first time; of the re-tests of a triangle
+  dropped before, 99.99% were answered by its witness.)* A dropped triangle keeps the
+  vertex that made it unsafe, and a re-test first checks that this vertex is still in
+  the circumcentre's conflict zone (from its own tetrahedra) with its subsegment still
+  too close: the same answer without a walk or a conflict-zone search, so a dropped
+  triangle is tested in full again only when what decided its safety has changed (README,
+  "Performance"). What remains is the first test of each new triangle. The second
+  profile below (the input with the most face vertices) shows that split: the safety
+  rule's conflict zones lead. It is a constant amount of work per vertex (the 3D
   exponents are near 1), several times one insertion. What is left to try, each of which
   changes the order of insertions and so needs the bounds re-checked on every family and
-  real file: re-queue a dropped triangle only when the subsegment whose end made it unsafe
-  is split, instead of whenever an insertion changes the triangle; insert Step 2a's
-  points (all known in advance, a third of the soup's profile) in bulk, spatially
-  sorted; batch each face's circumcentres.
+  real file: insert Step 2a's points (all known in advance, a third of the soup's
+  profile) in bulk, spatially sorted; batch each face's circumcentres, so that one
+  conflict-zone search serves several.
 - *delfs / floor, 2D.* The floor inserts all points at once, sorted along a
   space-filling curve. Algorithm 3 inserts nine in ten of them one at a time, longest
   subsegment first, each with a point location from a hint and a re-test of the
   subsegments at the new vertex's Delaunay neighbours (one exact predicate each), and
   tests each subsegment in full when it leaves the queue. None of this is a rescan, but
-  it is several times one sorted insertion.
+  it is several times one sorted insertion. The third profile below (the 2D goals'
+  input) gives the split between the insertions, the full test of each subsegment
+  leaving the queue, the re-tests at each new vertex's neighbours, validation and the
+  result (built while the mesh exists); the floor pays for none but the insertions, and
+  for those sorted and in one batch. The tests are the paper's rule (a witness of `fs_1`
+  or `lfs` near the subsegment, one exact predicate per Delaunay neighbour looked at);
+  we know no cheaper test of the same rule.
 - *Exponent, 2D.* Time per vertex grows with the size (the µs-per-vertex column): the
   longest-first order makes consecutive insertions land far apart in memory once the mesh
   outgrows the caches, where the floor's spatial sort keeps them close. (Our reading; this
@@ -1088,8 +1100,23 @@ PROFILE_GROUPS = [
     ("  exact arithmetic fallbacks (Mpzf, GMP)", r"Mpzf|__gmp|Gmpq"),
 ]
 
+# 2D (Algorithm 3): the triangulation of the input points, the refinement loop and what
+# each of its insertions costs, the result.
+PROFILE_GROUPS_2D = [
+    ("Validation (exact, before refinement)", r"delfs::validate\b|Box_intersection_d"),
+    ("Step 0: Delaunay triangulation of the input points (Mesh2d constructor)", r"Mesh2d::Mesh2d"),
+    ("Refinement (Refinement2d::run_next_step)", r"Refinement2d::run_next_step"),
+    ("  insertion of a midpoint (Mesh2d::split: location and insertion)", r"Mesh2d::split"),
+    ("  point location from the end's triangle (Triangulation_2::locate)", r"Triangulation_2::locate\b|Triangulation_2::march_locate|Triangulation_2::exact_locate"),
+    ("  subsegment test on leaving the queue (Algorithm3Rule::is_unacceptable)", r"Algorithm3Rule::is_unacceptable"),
+    ("  re-tests at the new vertex's neighbours (Algorithm3Rule::requeue)", r"Algorithm3Rule::requeue"),
+    ("  queue work (heaps; where inlined, counted in the refinement's own samples)", r"__adjust_heap|__push_heap|__pop_heap"),
+    ("Result (Mesh2d::export_result)", r"Mesh2d::export_result"),
+    ("exact arithmetic fallbacks (Mpzf, GMP)", r"Mpzf|__gmp|Gmpq"),
+]
 
-def profile(case_path, opts, data_name="perf.data", record=True):
+
+def profile(case_path, opts, data_name="perf.data", record=True, groups=PROFILE_GROUPS):
     if not shutil.which("perf"):
         return "perf is not installed (Debian's linux-perf): no profile in this run."
     data = os.path.join(WORK, data_name)
@@ -1114,7 +1141,7 @@ def profile(case_path, opts, data_name="perf.data", record=True):
            "then `perf report --children`: the share of all samples spent in each part, callees "
            "included (the indented parts are inside the steps, and may overlap each other).",
            "", "| part | share of samples |", "| --- | ---: |"]
-    for name, pattern in PROFILE_GROUPS:
+    for name, pattern in groups:
         share = max((c for c, _, sym in entries if re.search(pattern, sym)), default=0.0)
         out.append(f"| {name} | {share:.1f}% |")
     out.append("")
@@ -1280,6 +1307,14 @@ def main():
         if most_faces["label"] != largest["label"]:
             parts += ["", f"**{most_faces['label']}** (the most vertices inside faces):", "",
                       profile(input_path(most_faces["spec"]), most_faces["opts"], "perf-faces.data", record)]
+        # The 2D goals' input: where Algorithm 3's time goes against the floor's.
+        two_cases = [c for c in cases(args.quick) if c["dim"] == 2 and not c.get("scaling_only")
+                     and c["family"] == "segments2d"]
+        if two_cases:
+            largest2 = max(two_cases, key=lambda c: row_of[c["label"]]["vertices"])
+            parts += ["", f"**{largest2['label']}** (the 2D goals' input):", "",
+                      profile(input_path(largest2["spec"]), largest2["opts"], "perf-2d.data", record,
+                              PROFILE_GROUPS_2D)]
         profile_text = "\n".join(parts)
     with open(args.svg, "w") as f:
         f.write(scaling_svg([r for r in rows if complete(r)]))

@@ -613,6 +613,75 @@ TEST(Step2b, ReusedAndSkippedSafetyWalksGiveTheSameMesh) {
   worst.print("anchor-sliver.off");
 }
 
+// The safety rule's witness (FaceTriangleInfo::unsafe_at): a dropped triangle tested again
+// is first tested at the vertex that made it unsafe, and when that still holds it is
+// dropped without a walk or a conflict-zone search. The same mesh as testing in full.
+TEST(Step2b, SafetyWitnessGivesTheSameMesh) {
+  std::optional<Plc3> wheel = paper_example("wheel");
+  ASSERT_TRUE(wheel);
+  std::vector<Plc3> plcs = {*wheel, testing::random_plc_3d(Family3d::kHoles, 3),
+                            testing::random_plc_3d(Family3d::kDihedral, 4)};
+  std::size_t hits = 0;
+  for (std::size_t i = 0; i < plcs.size(); ++i) {
+    Stepped fast(plcs[i]), slow(plcs[i]);
+    slow.mesh.set_witness_reuse(false);
+    fast.through("2b");
+    slow.through("2b");
+    ASSERT_FALSE(fast.ctx.stopped()) << i;
+    Estimate3dResult a, b;
+    fast.mesh.export_result(a, false);
+    slow.mesh.export_result(b, false);
+    ASSERT_EQ(a.vertices.size(), b.vertices.size()) << i;
+    for (std::size_t v = 0; v < a.vertices.size(); ++v) {
+      ASSERT_EQ(a.vertices[v].p.x, b.vertices[v].p.x) << i << " " << v;
+      ASSERT_EQ(a.vertices[v].p.y, b.vertices[v].p.y) << i << " " << v;
+      ASSERT_EQ(a.vertices[v].p.z, b.vertices[v].p.z) << i << " " << v;
+    }
+    ASSERT_EQ(a.face_triangles.size(), b.face_triangles.size()) << i;
+    EXPECT_EQ(fast.result.unsafe_triangles, slow.result.unsafe_triangles) << i;
+    EXPECT_EQ(slow.mesh.witness_hits(), 0u);
+    hits += fast.mesh.witness_hits();
+  }
+  std::printf("[ witness  ] %zu safety tests answered by the witness\n", hits);
+  EXPECT_GT(hits, 1000u);
+}
+
+// Mesh3d::in_conflict_zone(q, p) is membership in future_neighbours(p), for every vertex
+// q and points p all over the mesh (inside and outside its hull).
+TEST(Mesh3d, InConflictZoneIsMembershipOfTheFutureNeighbours) {
+  for (std::uint32_t seed : {1u, 2u}) {
+    const Plc3 plc = testing::random_plc_3d(Family3d::kNonConvex, seed);  // outlives the mesh
+    Stepped run(plc);
+    run.through("2a");
+    const refine3d::Mesh3d& mesh = run.mesh;
+    CGAL::Bbox_3 box;
+    for (VertexIndex v = 0; v < mesh.vertex_count(); ++v) box += mesh.point(v).bbox();
+    std::uint64_t state = 12345 + seed;
+    auto uniform = [&](double lo, double hi) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      const double u = static_cast<double>(state >> 11) / 9007199254740992.0;
+      const double pad = 0.2 * (hi - lo);
+      return lo - pad + u * (hi - lo + 2 * pad);
+    };
+    std::vector<VertexIndex> zone;
+    std::size_t members = 0;
+    for (int k = 0; k < 60; ++k) {
+      const CPoint3 p(uniform(box.xmin(), box.xmax()), uniform(box.ymin(), box.ymax()),
+                      uniform(box.zmin(), box.zmax()));
+      const refine3d::Location3 where = mesh.locate(p, 0);
+      ASSERT_NE(where.type, refine3d::Delaunay3::VERTEX);
+      mesh.future_neighbours(p, where, zone);
+      std::vector<char> in(mesh.vertex_count(), 0);
+      for (VertexIndex q : zone) in[q] = 1;
+      for (VertexIndex q = 0; q < mesh.vertex_count(); ++q) {
+        ASSERT_EQ(mesh.in_conflict_zone(q, p), in[q] != 0) << "seed " << seed << " point " << k << " vertex " << q;
+      }
+      members += zone.size();
+    }
+    EXPECT_GT(members, 60u * 4);
+  }
+}
+
 TEST(Algorithm4, DeterministicAndBudgeted) {
   const Plc3 plc = testing::random_plc_3d(Family3d::kHoles, 2);
   const Estimate3dResult a = run(plc), b = run(plc);

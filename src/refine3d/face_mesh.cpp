@@ -250,7 +250,10 @@ void FaceMesh::update_status_around(VertexHandle m, const Sides& sides) {
 
 void FaceMesh::changed(VertexHandle m) {
   auto t = cdt_.incident_faces(m), done = t;
-  do t->info().queued = false; while (++t != done);
+  do {
+    t->info().queued = false;
+    t->info().unsafe_at = kNoVertex;
+  } while (++t != done);
   walk_memo_.clear();
   if (slabs_made_) add_to_slabs(m->point());
 }

@@ -34,6 +34,12 @@ struct FaceTriangleInfo {
   /// insertion clears their flags (FaceMesh::changed), so a flag always speaks of the
   /// triangle the record holds now.
   bool queued = false;
+  /// Step 2b: the vertex q whose subsegment made this triangle's circumcentre unsafe when
+  /// the safety rule last dropped it (step2b_triangle_safe's `witness`), or kNoVertex.
+  /// While q is still in the circumcentre's conflict zone with such a subsegment, the
+  /// rule's answer is still "unsafe", found without walking or searching the zone again.
+  /// Cleared with `queued`, for the same reason.
+  VertexIndex unsafe_at = kNoVertex;
 };
 
 using FmVb = CGAL::Triangulation_vertex_base_with_info_2<VertexIndex, Kernel>;

@@ -157,6 +157,16 @@ void Mesh3d::future_neighbours(const CPoint3& p, const Location3& where,
   }
 }
 
+bool Mesh3d::in_conflict_zone(VertexIndex q, const CPoint3& p) const {
+  if (dt_.dimension() < 3) return true;  // future_neighbours: every vertex
+  star_cells_.clear();
+  dt_.incident_cells(records_[q].handle, std::back_inserter(star_cells_));
+  for (const auto& c : star_cells_) {
+    if (dt_.side_of_sphere(c, p, true) == CGAL::ON_BOUNDED_SIDE) return true;
+  }
+  return false;
+}
+
 VertexIndex Mesh3d::insert_on_segment(const Sub& s, const CPoint3& p) {
   DELFS_ASSERT(chains_.alive(s));
   const Location3 where = locate(p, s.a);

@@ -84,6 +84,14 @@ class Mesh3d {
   void set_walk_reuse(bool on) {
     for (auto& f : faces_) f->set_walk_reuse(on);
   }
+  /// Step 2b: a dropped triangle tested again is first tested at the vertex that made it
+  /// unsafe (FaceTriangleInfo::unsafe_at, step2b_still_unsafe_at). false: every test is a
+  /// full one (for tests: the mesh must be the same). witness_hits() counts the tests
+  /// answered by the witness.
+  void set_witness_reuse(bool on) { witness_reuse_ = on; }
+  bool witness_reuse() const { return witness_reuse_; }
+  void count_witness_hit() { ++witness_hits_; }
+  std::size_t witness_hits() const { return witness_hits_; }
 
   /// Inserts a new vertex at p on alive subsegment s (into the 3D mesh and the mesh of
   /// every face containing s's segment). Returns kNoVertex when p coincides with an
@@ -97,6 +105,11 @@ class Mesh3d {
   /// (docs/ALGORITHMS.md §5.3). The conflict zone is kept, so that inserting p next
   /// (insert_in_face) does not search it again.
   void future_neighbours(const CPoint3& p, const Location3& where, std::vector<VertexIndex>& out) const;
+  /// Is vertex q one of future_neighbours(p), for p not a vertex? Decided from q's own
+  /// tetrahedra with the test CGAL's conflict search uses (a cell is in conflict when p is
+  /// inside its circumsphere, perturbed); p's conflict zone is connected, so q is in it
+  /// exactly when one of its cells is. The kept conflict zone is left alone.
+  bool in_conflict_zone(VertexIndex q, const CPoint3& p) const;
   /// Inserts a new vertex at p inside face f: in the 3D mesh at `where`, and in f's mesh
   /// at plane point c, at `spot`.
   VertexIndex insert_in_face(FaceId f, const CPoint3& p, const Location3& where, const CPoint2& c,
@@ -157,6 +170,9 @@ class Mesh3d {
   mutable CPoint3 conflict_point_;
   mutable std::vector<Delaunay3::Cell_handle> conflict_cells_;
   mutable std::vector<Delaunay3::Facet> conflict_facets_;  // its boundary
+  mutable std::vector<Delaunay3::Cell_handle> star_cells_;  // in_conflict_zone's scratch
+  bool witness_reuse_ = true;
+  std::size_t witness_hits_ = 0;
   // future_neighbours' duplicate filter: stamp_[v] == stamp_now_ once v is listed.
   mutable std::vector<std::uint32_t> stamp_;
   mutable std::uint32_t stamp_now_ = 0;

@@ -92,9 +92,26 @@ bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array
   return false;
 }
 
+namespace {
+
+/// The safety rule at one vertex q: a subsegment s of face f at q with |c - q| < |s|.
+bool encroaches_at(const Mesh3d& mesh, FaceId f, const CPoint3& c, VertexIndex q) {
+  bool unsafe = false;
+  mesh.chains().for_each_incident_sub(q, [&](const Sub& s) {
+    if (unsafe) return;
+    const auto& faces = mesh.faces_of_segment(s.segment);
+    if (std::find(faces.begin(), faces.end(), f) == faces.end()) return;
+    if (closer_than(c, mesh.point(q), mesh.point(s.a), mesh.point(s.b))) unsafe = true;
+  });
+  return unsafe;
+}
+
+}  // namespace
+
 bool step2b_triangle_safe(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, const CPoint3& c,
                           Location3& where, CPoint2& plane, FaceMesh::Spot& spot,
-                          std::vector<VertexIndex>& scratch) {
+                          std::vector<VertexIndex>& scratch, VertexIndex* witness) {
+  if (witness != nullptr) *witness = kNoVertex;
   const FaceMesh& fm = mesh.face_mesh(f);
   plane = fm.to_plane(c);
   spot = fm.locate_visible(plane, t);
@@ -103,16 +120,16 @@ bool step2b_triangle_safe(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, 
   if (where.type == Delaunay3::VERTEX) return false;
   mesh.future_neighbours(c, where, scratch);
   for (VertexIndex q : scratch) {
-    bool unsafe = false;
-    mesh.chains().for_each_incident_sub(q, [&](const Sub& s) {
-      if (unsafe) return;
-      const auto& faces = mesh.faces_of_segment(s.segment);
-      if (std::find(faces.begin(), faces.end(), f) == faces.end()) return;
-      if (closer_than(c, mesh.point(q), mesh.point(s.a), mesh.point(s.b))) unsafe = true;
-    });
-    if (unsafe) return false;
+    if (encroaches_at(mesh, f, c, q)) {
+      if (witness != nullptr) *witness = q;
+      return false;
+    }
   }
   return true;
+}
+
+bool step2b_still_unsafe_at(const Mesh3d& mesh, FaceId f, const CPoint3& c, VertexIndex q) {
+  return encroaches_at(mesh, f, c, q) && mesh.in_conflict_zone(q, c);
 }
 
 namespace {
@@ -258,9 +275,18 @@ class Step2bTriangles {
     // the 2D circumcentre lifted into the face's plane, docs/ALGORITHMS.md §7).
     c_ = mesh_.face_mesh(FaceId{k.face}).circumcentre(triangle_, mesh_.point(k.v[0]), mesh_.point(k.v[1]),
                                                       mesh_.point(k.v[2]));
-    return step2b_triangle_safe(mesh_, FaceId{k.face}, triangle_, c_, where_, plane_, spot_, q_.scratch)
-               ? refine::Veto::kInsert
-               : refine::Veto::kDrop;
+    // Still unsafe for the reason it was last dropped: the same answer, found locally.
+    FaceTriangleInfo& info = triangle_->info();
+    if (info.unsafe_at != kNoVertex && mesh_.witness_reuse() &&
+        step2b_still_unsafe_at(mesh_, FaceId{k.face}, c_, info.unsafe_at)) {
+      mesh_.count_witness_hit();
+      return refine::Veto::kDrop;
+    }
+    if (step2b_triangle_safe(mesh_, FaceId{k.face}, triangle_, c_, where_, plane_, spot_, q_.scratch,
+                             &info.unsafe_at)) {
+      return refine::Veto::kInsert;
+    }
+    return refine::Veto::kDrop;
   }
   void dropped(const Element&) { ++unsafe_; }
   VertexIndex insert(const Element& k) { return mesh_.insert_in_face(FaceId{k.face}, c_, where_, plane_, spot_); }

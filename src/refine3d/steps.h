@@ -157,10 +157,18 @@ bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array
 /// Step 2b's safety rule for triangle t of face f with circumcentre c (3D): unsafe when c
 /// falls outside the face or across a constraint (docs/ALGORITHMS.md §5.2), onto a vertex, or
 /// when a vertex of its future conflict zone is an end q of a subsegment s of f with
-/// |c - q| < |s|. When safe, `where`, `plane` and `spot` say where to insert it.
+/// |c - q| < |s|. When safe, `where`, `plane` and `spot` say where to insert it; when unsafe
+/// by the last rule, `*witness` is that q (else kNoVertex).
 bool step2b_triangle_safe(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, const CPoint3& c,
                           Location3& where, CPoint2& plane, FaceMesh::Spot& spot,
-                          std::vector<VertexIndex>& scratch);
+                          std::vector<VertexIndex>& scratch,
+                          VertexIndex* witness = nullptr);
+
+/// Is the circumcentre c of a triangle of face f still unsafe by the safety rule's last
+/// reason, vertex q (its `witness`): q in c's conflict zone, with a subsegment s of f at q
+/// and |c - q| < |s|? If so, step2b_triangle_safe would say unsafe too (it tests every
+/// vertex of that zone, q among them, unless it stops earlier, unsafe for another reason).
+bool step2b_still_unsafe_at(const Mesh3d& mesh, FaceId f, const CPoint3& c, VertexIndex q);
 
 void step1a(StepContext& ctx);
 void step1b(StepContext& ctx);
