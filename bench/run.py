@@ -1064,10 +1064,11 @@ when the tables change.
   and spends its time testing the face triangles Steps 1b and 2a left, rejecting nearly
   all of them: per final vertex (last column) the soups' Step 2b is the cheapest of all.
   That is not churn, but the goal as written does not tell the two apart. The lowest
-  rate over the median sits near the goal's 1/3 and moves with the machine's noise: the
-  first measurement of this run's wheels (see the note at the top) put the median higher
-  and the soups at 0.27 of it; re-measured, 0.35. The table's "yes" is therefore
-  narrow, and we do not claim the goal on it.
+  rate over the median sits near the goal's 1/3 and moves with the machine's noise and
+  with the median, which the face-heavy inputs set: the faster their Step 2b (the
+  safety rule's witness made the wheels' faster), the lower the soups' ratio, with no
+  change in the soups. The lowest input is a soup in every run we made; no input with
+  face work comes near a third of the median.
 - *Brute-force oracle.* In 2D the oracle measures every feature at every input point:
   quadratic, so the ratio grows with the input. In 3D the oracle is asked for lfs on the
   input segments only (one query per input segment), while delfs refines the whole PLC
