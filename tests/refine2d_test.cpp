@@ -273,8 +273,10 @@ TEST_P(RandomPlc, TransformedCopies) {
   for (std::uint32_t seed = 1; seed <= 10; ++seed) {
     const Plc2 plc = testing::random_plc_2d(GetParam(), seed);
     const Estimate2dResult base = run(plc, Algorithm2d::kLfs);
-    for (double k : {0.125, 1024.0}) {
+    // Also near both ends of the coordinate range (docs/ALGORITHMS.md §5, item 7).
+    for (double k : {0.125, 1024.0, 0x1p160, 0x1p-140}) {
       const Plc2 scaled = testing::transformed(plc, k, 0, 0, 0);
+      ASSERT_FALSE(validate(scaled)) << plc.source << " scaled by " << k;
       const Estimate2dResult r = run(scaled, Algorithm2d::kLfs);
       ASSERT_EQ(r.vertices.size(), base.vertices.size());
       for (std::size_t i = 0; i < plc.points.size(); ++i) {

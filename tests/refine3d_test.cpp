@@ -264,12 +264,21 @@ TEST(Algorithm4, TransformedCopies) {
     for (std::uint32_t seed = 1; seed <= 4; ++seed) {
       const Plc3 plc = testing::random_plc_3d(family, seed);
       const Estimate3dResult base = run(plc);
-      const Plc3 scaled = testing::transformed(plc, 0.25, 0, {0, 0, 0});
-      const Estimate3dResult r = run(scaled);
-      ASSERT_EQ(r.vertices.size(), base.vertices.size()) << plc.source;
-      for (std::size_t i = 0; i < r.vertices.size(); ++i) {
-        EXPECT_EQ(r.vertices[i].p.x, 0.25 * base.vertices[i].p.x);
-        EXPECT_EQ(r.vertices[i].p.z, 0.25 * base.vertices[i].p.z);
+      // 0.25, and powers of two near both ends of the coordinate range (docs/ALGORITHMS.md
+      // §5, item 7), where squares and fourth powers of differences are far from 1.
+      for (double k : {0.25, 0x1p160, 0x1p-140}) {
+        const Plc3 scaled = testing::transformed(plc, k, 0, {0, 0, 0});
+        ASSERT_FALSE(validate(scaled)) << plc.source << " scaled by " << k;
+        const Estimate3dResult r = run(scaled);
+        ASSERT_EQ(r.vertices.size(), base.vertices.size()) << plc.source << " scaled by " << k;
+        for (std::size_t i = 0; i < r.vertices.size(); ++i) {
+          EXPECT_EQ(r.vertices[i].p.x, k * base.vertices[i].p.x);
+          EXPECT_EQ(r.vertices[i].p.y, k * base.vertices[i].p.y);
+          EXPECT_EQ(r.vertices[i].p.z, k * base.vertices[i].p.z);
+        }
+        for (std::size_t i = 0; i < plc.points.size(); ++i) {
+          EXPECT_EQ(r.nearest_distance[i], k * base.nearest_distance[i]) << plc.source << " point " << i;
+        }
       }
       Plc3 moved = testing::transformed(plc, 3.0, 0, {10.5, -2.25, 7});
       if (!validate(moved)) {  // translation can round a face off its plane

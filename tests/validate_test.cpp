@@ -206,6 +206,30 @@ TEST(Validate2d, NonFiniteCoordinate) {
   expect_error(validate(plc), PlcError::kNonFiniteCoordinate, 11, {2});
 }
 
+TEST(Validate2d, CoordinateTooLarge) {
+  // A square of side 1e300: its squared lengths overflow to infinity.
+  const Plc2 plc = make_plc2({{0, 0}, {1e300, 0}, {1e300, 1e300}, {0, 1e300}}, {{0, 1}, {1, 2}});
+  const auto error = validate(plc);
+  expect_error(error, PlcError::kCoordinateOutOfRange, 11, {2});
+  EXPECT_EQ(error->message,
+            "point 2 (1e+300, 0) has a coordinate 1e+300, too large for double precision "
+            "arithmetic (non-zero coordinates must have magnitudes from 1e-50 to 1e50; scale "
+            "the input).");
+}
+
+TEST(Validate2d, CoordinateTooSmall) {
+  // Two points 1e-300 apart: their squared distance underflows to zero.
+  const Plc2 plc = make_plc2({{1, 0}, {0, 0}, {0, -1e-300}}, {});
+  const auto error = validate(plc);
+  expect_error(error, PlcError::kCoordinateOutOfRange, 12, {3});
+  EXPECT_NE(error->message.find("too small"), std::string::npos) << error->message;
+}
+
+TEST(Validate2dValid, CoordinatesAtTheEndsOfTheRangeAndZero) {
+  EXPECT_FALSE(validate(make_plc2({{0, 0}, {1e50, -1e50}, {1e-50, 0}}, {{0, 1}})).has_value());
+  EXPECT_FALSE(validate(make_plc2({{-0.0, 0}, {1e-50, 1e-50}}, {})).has_value());
+}
+
 TEST(Validate2d, IndexOutOfRange) {
   const Plc2 plc = make_plc2({{0, 0}, {1, 0}}, {{0, 1}, {1, 7}});
   const auto error = validate(plc);
@@ -323,6 +347,31 @@ TEST(Validate3d, NonFiniteHolePoint) {
   expect_error(validate(plc), PlcError::kNonFiniteCoordinate, 100, {0, 0});
 }
 
+TEST(Validate3d, CoordinateTooSmall) {
+  const Plc3 plc = make_plc3(with(unit_square(), {{0.5, 0.5, 1e-60}}), {{{0, 1, 2, 3}}});
+  const auto error = validate(plc);
+  expect_error(error, PlcError::kCoordinateOutOfRange, 14, {4});
+  EXPECT_EQ(error->message,
+            "point 4 (0.5, 0.5, 1e-60) has a coordinate 1e-60, too small for double precision "
+            "arithmetic (non-zero coordinates must have magnitudes from 1e-50 to 1e50; scale "
+            "the input).");
+}
+
+TEST(Validate3d, CoordinateTooLarge) {
+  const Plc3 plc = make_plc3(with(unit_square(), {{0, 0, -2e50}}), {{{0, 1, 2, 3}}});
+  expect_error(validate(plc), PlcError::kCoordinateOutOfRange, 14, {4});
+}
+
+TEST(Validate3d, HolePointOutOfRange) {
+  Plc3 plc = make_plc3(unit_square(), {{{0, 1, 2, 3}}});
+  plc.faces[0].holes.push_back({0.5, 1e-51, 0});
+  const auto error = validate(plc);
+  expect_error(error, PlcError::kCoordinateOutOfRange, 100, {0, 0});
+  EXPECT_EQ(error->message.rfind("hole 0 of face 0 (line 100) (0.5, 1e-51, 0) has a coordinate", 0),
+            0u)
+      << error->message;
+}
+
 TEST(Validate3d, IndexOutOfRange) {
   const Plc3 plc = make_plc3(unit_square(), {{{0, 1, 2, 3}}, {{0, 1, 9}}});
   expect_error(validate(plc), PlcError::kIndexOutOfRange, 101, {1, 9});
@@ -360,9 +409,9 @@ TEST(Validate3d, FaceNotPlanarReportsTheWorstPoint) {
 }
 
 TEST(Validate3d, FaceNotPlanarByOneUlp) {
-  // The fourth corner is off the plane by the smallest step a double can take.
-  const double z = std::nextafter(0.0, 1.0);
-  const Plc3 plc = make_plc3({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, z}}, {{{0, 1, 2, 3}}});
+  // The fourth corner is off the plane z = 1 by the smallest step a double can take there.
+  const double z = std::nextafter(1.0, 2.0);
+  const Plc3 plc = make_plc3({{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, z}}, {{{0, 1, 2, 3}}});
   // Exact validation (tolerance 0) sees it; the default tolerance (1e-8) accepts it
   // (tests/planar_test.cpp).
   const auto error = validate(plc, ValidateOptions{0});
@@ -592,10 +641,11 @@ TEST(Validate3dValid, NearDegenerateInputIsDecidedExactly) {
   EXPECT_EQ(banded->kind, PlcError::kPointInFace) << banded->message;
 }
 
-TEST(Validate3dValid, SegmentsMissingByTheSmallestDoubleDoNotCross) {
-  // Two free segments in parallel planes z = 0 and z = 4.9e-324 whose projections cross.
-  const double z = std::nextafter(0.0, 1.0);
-  const Plc3 plc = make_plc3(with(unit_square(), {{5, 5, 0}, {6, 6, 0}, {5, 6, z}, {6, 5, z}}),
+TEST(Validate3dValid, SegmentsMissingByOneUlpDoNotCross) {
+  // Two free segments in parallel planes z = 1 and z = 1 + 2.2e-16 (the next double)
+  // whose projections cross.
+  const double z = std::nextafter(1.0, 2.0);
+  const Plc3 plc = make_plc3(with(unit_square(), {{5, 5, 1}, {6, 6, 1}, {5, 6, z}, {6, 5, z}}),
                              {{{0, 1, 2, 3}}}, {{4, 5}, {6, 7}});
   EXPECT_FALSE(validate(plc).has_value());
 }

@@ -29,6 +29,7 @@ enum class PlcError {
   kTrailingData,         ///< records left over after the declared counts
   // Geometry shared by 2D and 3D.
   kNonFiniteCoordinate,  ///< NaN or infinity
+  kCoordinateOutOfRange, ///< a non-zero coordinate too large or too small for the arithmetic (1e-50 to 1e50)
   kDuplicatePoint,       ///< two input points at the same place
   kIndexOutOfRange,      ///< a record refers to a point id that does not exist
   kRepeatedId,           ///< two records carry the same id

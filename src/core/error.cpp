@@ -14,6 +14,7 @@ const char* error_kind_name(PlcError kind) {
     case PlcError::kUnsupportedFormat: return "unsupported-format";
     case PlcError::kTrailingData: return "trailing-data";
     case PlcError::kNonFiniteCoordinate: return "non-finite-coordinate";
+    case PlcError::kCoordinateOutOfRange: return "coordinate-out-of-range";
     case PlcError::kDuplicatePoint: return "duplicate-point";
     case PlcError::kIndexOutOfRange: return "index-out-of-range";
     case PlcError::kRepeatedId: return "repeated-id";

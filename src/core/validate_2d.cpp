@@ -29,6 +29,16 @@ std::optional<Error> validate(const Plc2& plc) {
                       "point " + std::to_string(user_id(plc, p)) +
                           " has a non-finite coordinate " + point_text(q) + ".");
   }
+  for (std::uint32_t p = 0; p < plc.points.size(); ++p) {
+    const Point2& q = plc.points[p];
+    for (double v : {q.x, q.y}) {
+      if (validate_detail::coordinate_in_range(v)) continue;
+      return make_error(plc, PlcError::kCoordinateOutOfRange, line_at(plc.point_lines, p),
+                        {user_id(plc, p)},
+                        "point " + std::to_string(user_id(plc, p)) + " " + point_text(q) +
+                            " has a" + validate_detail::out_of_range_text(v));
+    }
+  }
   const std::size_t n = plc.points.size();
   for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
     const Segment& seg = plc.segments[s];

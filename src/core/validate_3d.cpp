@@ -186,6 +186,35 @@ class Validator3 {
                               " has a non-finite coordinate " + point_text(holes[h]) + ".");
       }
     }
+    return check_range();
+  }
+
+  // Every coordinate zero or of a magnitude the arithmetic carries (validate_common.h).
+  std::optional<Error> check_range() {
+    using validate_detail::coordinate_in_range;
+    using validate_detail::out_of_range_text;
+    for (std::uint32_t p = 0; p < plc_.points.size(); ++p) {
+      const Point3& q = plc_.points[p];
+      for (double v : {q.x, q.y, q.z}) {
+        if (coordinate_in_range(v)) continue;
+        return make_error(plc_, PlcError::kCoordinateOutOfRange, line_at(plc_.point_lines, p),
+                          {user_id(plc_, p)},
+                          "point " + id_text(plc_, p) + " " + point_text(q) + " has a" +
+                              out_of_range_text(v));
+      }
+    }
+    for (std::uint32_t f = 0; f < plc_.faces.size(); ++f) {
+      const auto& holes = plc_.faces[f].holes;
+      for (std::uint32_t h = 0; h < holes.size(); ++h) {
+        for (double v : {holes[h].x, holes[h].y, holes[h].z}) {
+          if (coordinate_in_range(v)) continue;
+          return make_error(plc_, PlcError::kCoordinateOutOfRange, plc_.faces[f].line,
+                            {user_id(plc_, f), user_id(plc_, h)},
+                            "hole " + id_text(plc_, h) + " of " + face_text(plc_, f) + " " +
+                                point_text(holes[h]) + " has a" + out_of_range_text(v));
+        }
+      }
+    }
     return std::nullopt;
   }
 

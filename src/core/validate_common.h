@@ -48,6 +48,27 @@ inline std::string point_text(const Point3& p) {
   return "(" + number_text(p.x) + ", " + number_text(p.y) + ", " + number_text(p.z) + ")";
 }
 
+/// The magnitudes a non-zero input coordinate may have (docs/ALGORITHMS.md §5, item 7):
+/// inside them, coordinate differences, their squares and the fourth powers that
+/// circumcentres and face frames are built from stay normal doubles, so no distance or
+/// estimate overflows to infinity or underflows to zero.
+inline constexpr double kSmallestCoordinate = 1e-50;
+inline constexpr double kLargestCoordinate = 1e50;
+
+/// Is v zero or of a magnitude from kSmallestCoordinate to kLargestCoordinate? (v finite.)
+inline bool coordinate_in_range(double v) {
+  const double a = v < 0 ? -v : v;
+  return a == 0 || (a >= kSmallestCoordinate && a <= kLargestCoordinate);
+}
+
+/// The sentence's end for a coordinate outside that range, after "point 3 has ...".
+inline std::string out_of_range_text(double v) {
+  return std::string(" coordinate ") + number_text(v) + ", " +
+         ((v < 0 ? -v : v) > kLargestCoordinate ? "too large" : "too small") +
+         " for double precision arithmetic (non-zero coordinates must have magnitudes "
+         "from 1e-50 to 1e50; scale the input).";
+}
+
 /// Line of record i, or 0 when the PLC was built in memory.
 inline std::size_t line_at(const std::vector<std::size_t>& lines, std::size_t i) {
   return i < lines.size() ? lines[i] : 0;

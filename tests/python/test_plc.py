@@ -182,6 +182,7 @@ ARRAY_ERRORS = [
     # (points, segments, kind, message)
     ([[0, 0], [1, 0], [0, 0]], None, "duplicate-point", "points 0 and 2"),
     ([[0, 0], [float("nan"), 0]], None, "non-finite-coordinate", "point 1"),
+    ([[0, 0], [1e300, 0]], None, "coordinate-out-of-range", "point 1 (1e+300, 0) has a coordinate 1e+300, too large"),
     ([[0, 0], [1, 0]], [[0, 2]], "index-out-of-range", "segment 0 refers to point 2, but points are numbered 0 to 1"),
     ([[0, 0], [1, 0]], [[0, -1]], "index-out-of-range", "segment 0 refers to point -1, but points are numbered 0 to 1"),
     ([[0, 0], [1, 0]], [[1, 1]], "zero-length-segment", "segment 0"),
