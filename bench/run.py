@@ -694,7 +694,7 @@ def redone_sentence(redone):
             "their first measurement had shared the machine with another job of ours.")
 
 
-def report(rows, args, profile_text, started, before_name=None, before_subject=""):
+def report(rows, args, profile_text, heap_text, started, before_name=None, before_subject=""):
     lines = []
     add = lines.append
     have_before = any("before" in r for r in rows)
@@ -969,6 +969,10 @@ def report(rows, args, profile_text, started, before_name=None, before_subject="
     add("")
     add(profile_text)
     add("")
+    add("## Where memory goes")
+    add("")
+    add(heap_text)
+    add("")
     add("## Measured by hand")
     add("")
     add("- [Step 2b safety test: before and after](bench/step2b-safety-test.md) (2026-12-15): "
@@ -1038,17 +1042,18 @@ when the tables change.
   machine's perf gives no hardware cache counters to confirm it.) Processing a class of
   equal lengths in spatial order would keep the work local, but the proofs use strict
   longest-first order, so we have not changed it.
-- *Memory.* *(By hand: valgrind's massif on `segments2d-100000`, peak heap 305 MB, at
-  the end of the run while the result is built.)* CGAL's triangulation 136 MB (45%, what
-  the floor holds too); delfs's per-vertex records 51 MB (point, kind, segment and handle:
-  32 bytes a vertex, the point a copy of CGAL's); the result built from the mesh while the
-  mesh still exists (vertices, triangles, subsegments) 64 MB; the subsegment chains 29 MB;
-  the input 14 MB. After this run the records were cut to 8 bytes a vertex (README,
-  "Performance"; about 1.6 on this input). Below 1.5 needs the result not to coexist with
-  the mesh (written out as it is exported), which is an API change we have not made. In
-  3D delfs keeps, besides the floor's tetrahedralization, one constrained triangulation
-  per face and per-vertex caches (neighbour lists, off-face bounds): small on the soups,
-  large where most vertices are inside faces.
+- *Memory.* The heap profiles ("Where memory goes") split each peak by what holds it. In
+  2D the peak is at the end of the run, where the result (vertices, triangles,
+  subsegments) is built while the mesh, the floor's triangulation, still exists: the
+  points and the triangles can only be read from it, so the two coexist, and below 1.5
+  needs the result written out as it is exported (a writer instead of a returned result),
+  an API change we have not made. In 3D `estimate_3d` frees the mesh while it builds the
+  result (only the vertex list is made while the whole mesh exists), a vertex's record is
+  24 bytes and a face triangle's flags 4 (README, "Performance"). What is left beside the
+  floor's tetrahedralization is mostly the face meshes: Algorithm 4 refines each face in a
+  constrained triangulation of its own (Step 2b's triangles, their flags, the safety
+  rule's walks), which the floor does not have; they are large where most vertices are
+  inside faces (the wheels, the CAD parts) and small on the triangle soups.
 - *Output-size measure.* docs/ALGORITHMS.md §9: Step 2a splits every subsegment into
   fourths after Step 1b has brought each within sqrt(2) fs_1, so every subsegment that
   Step 2b does not split again sits at a quarter of its fs_1 bound or less (the median
@@ -1152,6 +1157,108 @@ def profile(case_path, opts, data_name="perf.data", record=True, groups=PROFILE_
     out.append("| ---: | --- |")
     for c, s, sym in sorted(entries, key=lambda e: -e[1])[:10]:
         out.append(f"| {s:.1f}% | `{sym[:110]}` |")
+    return "\n".join(out)
+
+
+# Where the peak heap goes, by what holds it: heaptrack's peak consumers (each allocation
+# site with the call stacks that reached it), each stack put in the first group whose
+# pattern one of its frames matches.
+HEAP_GROUPS_3D = [
+    ("3D Delaunay tetrahedralization (CGAL; the floor holds one too)", r"Triangulation_data_structure_3|Triangulation_3|Delaunay_triangulation_3"),
+    ("face meshes (one constrained Delaunay triangulation per face, CGAL)", r"Triangulation_data_structure_2|Constrained_triangulation_2|FaceMesh::"),
+    ("the result (vertices, face triangles, subsegments)", r"export_|release_into|face_triangles|subsegments\(\)"),
+    ("vertex records (Mesh3d::Record, 24 bytes a vertex)", r"Mesh3d::Record"),
+    ("face handles (a vertex's handle in each face mesh it is in)", r"Mesh3d::insert_in_face|Mesh3d::insert_on_segment|Mesh3d::Mesh3d"),
+    ("input (reading, validation, the PLC)", r"read_plc|read_tetgen|parse_|read_off|read_stl|validate|load_|build_topology"),
+]
+HEAP_GROUPS_2D = [
+    ("2D Delaunay triangulation (CGAL; the floor holds one too)", r"Triangulation_data_structure_2|Triangulation_2|Delaunay_triangulation_2"),
+    ("the result (vertices, triangles, subsegments)", r"export_result"),
+    ("vertex records and subsegment chains (grown at each split)", r"SegmentChains|Mesh2d::"),
+    ("input (reading, validation, the PLC)", r"read_plc|read_triangle|parse_triangle|validate|load_"),
+]
+
+
+def heap_size(text):
+    """heaptrack's sizes ("86.05M", "711.81K", "49B") in bytes (its K is 1000)."""
+    m = re.match(r"([\d.]+)([KMGT]?)B?$", text)
+    return float(m.group(1)) * {"": 1, "K": 1e3, "M": 1e6, "G": 1e9, "T": 1e12}[m.group(2)]
+
+
+def heap_frame_name(line):
+    """A stack frame's function name, without template or function arguments."""
+    frame = strip_templates(line.strip()).replace("(anonymous namespace)", "anon")
+    return frame.split("(", 1)[0]
+
+
+def heap_group(groups, head, frames):
+    """The first group matched by the allocating function or, failing that, by the
+    innermost caller that matches one."""
+    for text in [head] + frames:
+        for name, pattern in groups:
+            if re.search(pattern, text):
+                return name
+    return None
+
+
+def heap_profile(case_path, opts, data_name, record, groups):
+    if not shutil.which("heaptrack") or not shutil.which("heaptrack_print"):
+        return "heaptrack is not installed (Debian's heaptrack): no heap profile in this run."
+    data = os.path.join(WORK, data_name)
+    try:
+        if record or not os.path.exists(data + ".zst"):
+            subprocess.run(["heaptrack", "-o", data, BENCH, "estimate", case_path, *opts], check=True,
+                           capture_output=True, text=True)
+        text = subprocess.run(["heaptrack_print", "-f", data + ".zst", "--print-peaks", "1",
+                               "--print-allocators", "0", "--print-temporary", "0", "--print-leaks", "0",
+                               "--peak-limit", "200"], check=True, capture_output=True, text=True).stdout
+    except (subprocess.CalledProcessError, OSError) as e:
+        return f"heaptrack failed here ({e}); no heap profile in this run."
+    peak = re.search(r"peak heap memory consumption: (\S+)", text)
+    if not peak:
+        return "heaptrack printed no peak; no heap profile in this run."
+    total = heap_size(peak.group(1))
+    shares = {name: 0.0 for name, _ in groups}
+    other = 0.0
+    # A top-level block: "SIZE peak memory consumed over N calls from", the allocating
+    # function, then stacks "SIZE consumed over N calls from:" with their frames, and
+    # "and SIZE from N other places" for the rest.
+    blocks = re.split(r"\n(?=\S+ peak memory consumed over)", text)
+    for block in blocks:
+        if " peak memory consumed over " not in block:
+            continue
+        stacks = re.split(r"\n(?=\S+ consumed over \d+ calls from:)", block)
+        # The allocating function and its callers are matched by their names, innermost
+        # first; a vector's own functions with their arguments (its element type is only
+        # there).
+        head = strip_templates(stacks[0].split("\n", 1)[1]).split("\n")[0]
+        if not re.match(r"(void )?std::vector", head):
+            head = heap_frame_name(head)
+        for stack in stacks[1:]:
+            size = heap_size(stack.split(" ", 1)[0])
+            frames = [heap_frame_name(l) for l in stack.split("\n")[1:]
+                      if l.startswith("    ") and not l.strip().startswith("in ")]
+            name = heap_group(groups, head, frames)
+            if name is None:
+                other += size
+            else:
+                shares[name] += size
+        rest = re.search(r"and (\S+) from \d+ other places", block)
+        if rest:
+            name = heap_group(groups, head, [])
+            if name is None:
+                other += heap_size(rest.group(1))
+            else:
+                shares[name] += heap_size(rest.group(1))
+    counted = sum(shares.values()) + other
+    out = [f"`heaptrack delfs-bench estimate {os.path.relpath(case_path, ROOT)} {' '.join(opts)}`".replace(" `", "`"),
+           f"then `heaptrack_print --print-peaks`: peak heap {total / 1e6:,.1f} MB; the share of "
+           "it held by each part at the peak (heaptrack's peak consumers, each call stack counted "
+           "in the first part it reaches).",
+           "", "| part | share of the peak heap |", "| --- | ---: |"]
+    for name, _ in groups:
+        out.append(f"| {name} | {100 * shares[name] / total:.1f}% |")
+    out.append(f"| other (scratch, caches, queues) | {100 * max(other + total - counted, 0) / total:.1f}% |")
     return "\n".join(out)
 
 
@@ -1317,10 +1424,21 @@ def main():
                       profile(input_path(largest2["spec"]), largest2["opts"], "perf-2d.data", record,
                               PROFILE_GROUPS_2D)]
         profile_text = "\n".join(parts)
+    if args.no_profile:
+        heap_text = "No heap profile in this run (--no-profile)."
+    else:
+        heap_parts = [f"**{most_faces['label']}** (the most vertices inside faces):", "",
+                      heap_profile(input_path(most_faces["spec"]), most_faces["opts"], "heap-faces",
+                                   record, HEAP_GROUPS_3D)]
+        if two_cases:
+            heap_parts += ["", f"**{largest2['label']}** (the 2D goals' input):", "",
+                           heap_profile(input_path(largest2["spec"]), largest2["opts"], "heap-2d",
+                                        record, HEAP_GROUPS_2D)]
+        heap_text = "\n".join(heap_parts)
     with open(args.svg, "w") as f:
         f.write(scaling_svg([r for r in rows if complete(r)]))
     with open(args.out, "w") as f:
-        f.write(report(rows, args, profile_text, started, before_name, before_subject))
+        f.write(report(rows, args, profile_text, heap_text, started, before_name, before_subject))
     log(f"[bench] wrote {os.path.relpath(args.out, ROOT)} and {os.path.relpath(args.svg, ROOT)} "
         f"in {time.perf_counter() - wall_start:.0f} s")
 

@@ -15,9 +15,10 @@ pkgs=(build-essential cmake ninja-build libcgal-dev libgmp-dev libmpfr-dev libbo
 if ! command -v npm >/dev/null; then pkgs+=(npm); fi
 # --fuzz adds clang and its runtime (libFuzzer, sanitizers) for `make fuzz`.
 if [ "${1:-}" = "--fuzz" ]; then pkgs+=(clang libclang-rt-14-dev); fi
-# --bench adds perf, for the profile section of BENCHMARKS.md (`make bench`), and scipy
+# --bench adds perf and heaptrack, for the time and memory profiles of BENCHMARKS.md
+# (`make bench`), and scipy
 # for bench/face_vertices.py (how far face vertices lie from the subsegments).
-if [ "${1:-}" = "--bench" ]; then pkgs+=(linux-perf python3-scipy); fi
+if [ "${1:-}" = "--bench" ]; then pkgs+=(linux-perf heaptrack python3-scipy); fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -21,8 +21,10 @@
 #include "delfs/estimate_2d.h"
 #include "delfs/io.h"
 #include "delfs/oracle.h"
+#include "delfs/refinement_2d.h"
 #include "delfs/validate.h"
 #include "random_plc.h"
+#include "same_result.h"
 #include "refine2d/mesh_2d.h"
 #include "refine2d/rules.h"
 
@@ -308,6 +310,41 @@ INSTANTIATE_TEST_SUITE_P(Families, RandomPlc,
 
 // A fan of segments 1 degree apart: Algorithm 1 would refine without end near the apex;
 // Algorithm 3 terminates with the bounds.
+// estimate_2d frees the mesh while it builds the result (Refinement2d::finish_and_release,
+// Mesh2d::release_into); the result must be finish()'s, field for field, for both
+// algorithms, complete or stopped by a budget.
+TEST(Refinement2d, FinishAndReleaseGivesFinishsResult) {
+  std::size_t compared = 0;
+  for (Family2d family : {Family2d::kFan, Family2d::kRandomSegments, Family2d::kRectilinear}) {
+    for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+      const Plc2 plc = testing::random_plc_2d(family, seed);
+      for (std::size_t budget : {std::size_t{0}, std::size_t{300}}) {
+        for (Algorithm2d algorithm : {Algorithm2d::kLfs, Algorithm2d::kRuppert}) {
+          Estimate2dOptions options;
+          options.algorithm = algorithm;
+          options.force = true;  // Algorithm 1 on acute input: a budget ends it if need be
+          options.max_vertices = budget > 0 ? budget : 200'000;
+          auto kept = Refinement2d::start(plc, options), released = Refinement2d::start(plc, options);
+          ASSERT_TRUE(kept.ok() && released.ok());
+          const Estimate2dResult a = kept->finish();
+          const Estimate2dResult b = released->finish_and_release();
+          SCOPED_TRACE(plc.source + " budget " + std::to_string(budget));
+          testing::expect_same_result(a, b);
+          EXPECT_GT(b.vertices.size(), plc.points.size());  // refined: something to free
+          EXPECT_EQ(a.triangles, b.triangles);
+          EXPECT_TRUE(released->finished());
+          EXPECT_FALSE(released->run_next_step());
+          const Estimate2dResult after = released->snapshot();
+          EXPECT_TRUE(after.vertices.empty());
+          EXPECT_EQ(after.steps.size(), b.steps.size());
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 36u);
+}
+
 TEST(Algorithm3, OneDegreeFanTerminatesWithBounds) {
   Plc2 plc;
   plc.source = "fan-1-degree";

@@ -16,6 +16,7 @@
 
 #include "core/predicates.h"
 #include "core/vec3.h"
+#include "delfs/algorithm4.h"
 #include "delfs/check.h"
 #include "delfs/estimate_3d.h"
 #include "delfs/examples.h"
@@ -23,6 +24,7 @@
 #include "delfs/oracle.h"
 #include "delfs/validate.h"
 #include "random_plc_3d.h"
+#include "same_result.h"
 #include "refine3d/mesh_3d.h"
 #include "refine3d/steps.h"
 
@@ -708,6 +710,50 @@ TEST(Algorithm4, DeterministicAndBudgeted) {
   EXPECT_EQ(r->stopped_in_step, "2a");
   EXPECT_EQ(r->vertices.size(), options.max_vertices);
   EXPECT_NE(r->stop_message.find("Step 2a"), std::string::npos);
+}
+
+// estimate_3d frees the mesh while it builds the result (Algorithm4::finish_and_release,
+// Mesh3d::release_into); the result must be finish()'s, field for field, complete or
+// stopped by a budget, with the tetrahedra too.
+TEST(Algorithm4, FinishAndReleaseGivesFinishsResult) {
+  std::vector<Plc3> plcs;
+  plcs.push_back(*paper_example("wheel"));
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    plcs.push_back(testing::random_plc_3d(Family3d::kHoles, seed));
+    plcs.push_back(testing::random_plc_3d(Family3d::kFreeSegments, seed));
+  }
+  std::size_t compared = 0;
+  for (const Plc3& plc : plcs) {
+    for (std::size_t budget : {std::size_t{0}, std::size_t{400}}) {
+      Estimate3dOptions options;
+      options.keep_tetrahedra = true;
+      if (budget > 0) options.max_vertices = budget;
+      auto kept = Algorithm4::start(plc, options), released = Algorithm4::start(plc, options);
+      ASSERT_TRUE(kept.ok() && released.ok());
+      const Estimate3dResult a = kept->finish();
+      const Estimate3dResult b = released->finish_and_release();
+      SCOPED_TRACE(plc.source + " budget " + std::to_string(budget));
+      testing::expect_same_result(a, b);
+      EXPECT_GT(b.face_triangles.size(), 0u);
+      ASSERT_EQ(a.face_triangles.size(), b.face_triangles.size());
+      for (std::size_t i = 0; i < a.face_triangles.size(); ++i) {
+        ASSERT_EQ(a.face_triangles[i].v, b.face_triangles[i].v);
+        ASSERT_EQ(a.face_triangles[i].face, b.face_triangles[i].face);
+      }
+      EXPECT_EQ(a.tetrahedra, b.tetrahedra);
+      EXPECT_FALSE(b.tetrahedra.empty());
+      EXPECT_EQ(a.unsafe_triangles, b.unsafe_triangles);
+      // Afterwards: finished, and the snapshot keeps the steps and the status only.
+      EXPECT_TRUE(released->finished());
+      EXPECT_FALSE(released->run_next_step());
+      const Estimate3dResult after = released->snapshot(true);
+      EXPECT_TRUE(after.vertices.empty());
+      EXPECT_EQ(after.steps.size(), b.steps.size());
+      EXPECT_EQ(after.status, b.status);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 14u);
 }
 
 // Faces whose rounded projection into their plane loses what is apart in space (an

@@ -47,6 +47,10 @@ class Refinement2d {
   Estimate2dResult snapshot() const;
   /// Runs the remaining steps and returns the result (as estimate_2d does).
   Estimate2dResult finish();
+  /// As finish(), but the mesh is freed while the result is built, so that the two are
+  /// held together only in part (estimate_2d does this). Afterwards the run is finished
+  /// and snapshot() holds only the steps and the status.
+  Estimate2dResult finish_and_release();
 
  private:
   struct Impl;

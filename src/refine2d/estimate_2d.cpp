@@ -237,10 +237,21 @@ Estimate2dResult Refinement2d::finish() {
   return snapshot();
 }
 
+Estimate2dResult Refinement2d::finish_and_release() {
+  while (run_next_step()) {
+  }
+  Estimate2dResult out = impl_->result;
+  if (impl_->mesh != nullptr) {
+    impl_->mesh->release_into(out);
+    impl_->mesh.reset();
+  }
+  return out;
+}
+
 Result<Estimate2dResult> estimate_2d(const Plc2& plc, const Estimate2dOptions& options) {
   Result<Refinement2d> run = Refinement2d::start(plc, options);
   if (!run) return run.error();
-  return run->finish();
+  return run->finish_and_release();
 }
 
 }  // namespace delfs

@@ -2,6 +2,7 @@
 #include "refine2d/mesh_2d.h"
 
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "core/assert.h"
@@ -9,7 +10,7 @@
 namespace delfs::refine2d {
 
 Mesh2d::Mesh2d(const Plc2& plc)
-    : plc_(plc), chains_(plc.segments, plc.points.size()) {
+    : plc_(plc), chains_(std::in_place, plc.segments, plc.points.size()) {
   handles_.reserve(plc.points.size() + 2 * plc.segments.size());
   handles_.resize(plc.points.size());
   std::vector<std::pair<CPoint2, VertexIndex>> batch;
@@ -38,30 +39,39 @@ VertexIndex Mesh2d::split(const Sub& s) {
   const VertexHandle h = dt_.insert(m, lt, face, li);
   h->info() = index;
   handles_.push_back(h);
-  chains_.split(s, index);
+  chains_->split(s, index);
   return index;
 }
 
-void Mesh2d::export_result(Estimate2dResult& out) const {
+void Mesh2d::export_vertices(Estimate2dResult& out) const {
   out.vertices.clear();
   out.vertices.reserve(handles_.size());
   for (VertexIndex v = 0; v < handles_.size(); ++v) {
     const CPoint2& p = point(v);
     out.vertices.push_back(MeshVertex2{Point2{p.x(), p.y()}, kind(v), feature(v)});
   }
+}
+
+void Mesh2d::export_triangles(Estimate2dResult& out) const {
   out.triangles.clear();
   out.triangles.reserve(dt_.number_of_faces());
   for (auto f = dt_.finite_faces_begin(); f != dt_.finite_faces_end(); ++f) {
     out.triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
   }
+}
+
+void Mesh2d::export_subsegments(Estimate2dResult& out) const {
   out.subsegments.clear();
   // One subsegment per segment, and one more per vertex inside a segment.
   out.subsegments.reserve(plc_.segments.size() + handles_.size() - plc_.points.size());
   for (std::uint32_t s = 0; s < plc_.segments.size(); ++s) {
-    chains_.for_each_sub_of(SegmentId{s}, [&](const Sub& sub) {
+    chains_->for_each_sub_of(SegmentId{s}, [&](const Sub& sub) {
       out.subsegments.push_back(Subsegment2{sub.a, sub.b, sub.segment});
     });
   }
+}
+
+void Mesh2d::export_nearest(Estimate2dResult& out) const {
   // N(q0): the nearest neighbour of a point is always one of its Delaunay neighbours.
   out.input_points = plc_.points.size();
   out.nearest_distance.assign(plc_.points.size(), std::numeric_limits<double>::infinity());
@@ -79,6 +89,27 @@ void Mesh2d::export_result(Estimate2dResult& out) const {
     out.nearest_distance[q] = std::sqrt(best);
     out.nearest[q] = arg;
   }
+}
+
+void Mesh2d::export_result(Estimate2dResult& out) const {
+  export_vertices(out);
+  export_triangles(out);
+  export_subsegments(out);
+  export_nearest(out);
+}
+
+void Mesh2d::release_into(Estimate2dResult& out) {
+  // The chains (12 bytes a vertex and a list per input point) and the handles (8) go
+  // before the triangles (24 bytes a vertex) are made: the peak is the mesh with the
+  // vertices and subsegments, or the triangulation with the whole result, not the mesh
+  // with the whole result.
+  export_nearest(out);
+  export_subsegments(out);
+  export_vertices(out);
+  chains_.reset();
+  std::vector<VertexHandle>().swap(handles_);
+  export_triangles(out);
+  dt_.clear();
 }
 
 }  // namespace delfs::refine2d

@@ -12,6 +12,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/predicates.h"
@@ -45,11 +46,11 @@ class Mesh2d {
     return is_input_point(v) ? VertexKind::kInputPoint : VertexKind::kSegmentInterior;
   }
   /// PointId value of an input point, SegmentId value of a segment-interior vertex.
-  std::uint32_t feature(VertexIndex v) const { return is_input_point(v) ? v : chains_.segment_of(v); }
+  std::uint32_t feature(VertexIndex v) const { return is_input_point(v) ? v : chains_->segment_of(v); }
   bool is_input_point(VertexIndex v) const { return v < plc_.points.size(); }
 
   /// Is `s` still a subsegment (its ends consecutive on its segment)?
-  bool alive(const Sub& s) const { return chains_.alive(s); }
+  bool alive(const Sub& s) const { return chains_->alive(s); }
   /// Is s an end segment (one of its ends an input point)?
   bool is_end(const Sub& s) const { return is_input_point(s.a) || is_input_point(s.b); }
 
@@ -67,16 +68,16 @@ class Mesh2d {
   /// input point, two for a segment-interior vertex).
   template <class F>
   void for_each_incident_sub(VertexIndex v, F&& f) const {
-    chains_.for_each_incident_sub(v, f);
+    chains_->for_each_incident_sub(v, f);
   }
 
   /// The input segments at input point q0.
   const std::vector<SegmentId>& plc_segments_at(VertexIndex q0) const {
-    return chains_.segments_at(q0);
+    return chains_->segments_at(q0);
   }
 
   /// The subsegment of segment `s` that has input point `q0` as an end.
-  Sub end_sub_at(VertexIndex q0, SegmentId s) const { return chains_.end_sub_at(q0, s); }
+  Sub end_sub_at(VertexIndex q0, SegmentId s) const { return chains_->end_sub_at(q0, s); }
 
   /// Inserts the midpoint of s (must be alive). Returns the new vertex, or kNoVertex when
   /// the rounded midpoint coincides with an existing vertex (precision exhausted).
@@ -84,6 +85,12 @@ class Mesh2d {
 
   /// The outputs of a run.
   void export_result(Estimate2dResult& out) const;
+  /// The same outputs, freeing each part of the mesh as soon as they no longer need it:
+  /// the subsegment chains and the vertex handles once the subsegments and the vertices
+  /// are out, then the triangulation after its triangles. At the peak the result and the
+  /// mesh are held together only in part. The mesh is empty afterwards: only the
+  /// destructor may follow.
+  void release_into(Estimate2dResult& out);
 
  private:
   const Plc2& plc_;
@@ -92,7 +99,11 @@ class Mesh2d {
   // kind follows from the number and the segment is the chains' (8 bytes a vertex instead
   // of 32; README, "Performance").
   std::vector<VertexHandle> handles_;
-  SegmentChains chains_;
+  std::optional<SegmentChains> chains_;  // always there until release_into
+  void export_vertices(Estimate2dResult& out) const;
+  void export_triangles(Estimate2dResult& out) const;
+  void export_subsegments(Estimate2dResult& out) const;
+  void export_nearest(Estimate2dResult& out) const;  // also input_points
 };
 
 }  // namespace delfs::refine2d

@@ -125,10 +125,23 @@ Estimate3dResult Algorithm4::finish() {
   return out;
 }
 
+Estimate3dResult Algorithm4::finish_and_release() {
+  while (run_next_step()) {
+  }
+  Impl& r = *impl_;
+  Estimate3dResult out = r.result;
+  if (r.mesh != nullptr) {
+    r.ctx.reset();
+    r.mesh->release_into(out, r.options.keep_tetrahedra);
+    r.mesh.reset();
+  }
+  return out;
+}
+
 Result<Estimate3dResult> estimate_3d(const Plc3& plc, const Estimate3dOptions& options) {
   Result<Algorithm4> run = Algorithm4::start(plc, options);
   if (!run) return run.error();
-  return run->finish();
+  return run->finish_and_release();
 }
 
 }  // namespace delfs

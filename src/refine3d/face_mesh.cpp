@@ -252,7 +252,7 @@ void FaceMesh::changed(VertexHandle m) {
   auto t = cdt_.incident_faces(m), done = t;
   do {
     t->info().queued = false;
-    t->info().unsafe_at = kNoVertex;
+    t->info().set_unsafe_at(kNoVertex);
   } while (++t != done);
   walk_memo_.clear();
   if (slabs_made_) add_to_slabs(m->point());
@@ -382,6 +382,12 @@ FaceMesh::VertexHandle FaceMesh::insert_at(VertexIndex m, const CPoint2& c, cons
 
 bool FaceMesh::find_triangle(VertexHandle a, VertexHandle b, VertexHandle c, FaceHandle& t) const {
   return cdt_.is_face(a, b, c, t) && t->info().inside;
+}
+
+std::size_t FaceMesh::inside_triangle_count() const {
+  std::size_t n = 0;
+  for (auto t = cdt_.finite_faces_begin(); t != cdt_.finite_faces_end(); ++t) n += t->info().inside;
+  return n;
 }
 
 std::vector<std::array<VertexIndex, 3>> FaceMesh::inside_triangles() const {

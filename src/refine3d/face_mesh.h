@@ -27,20 +27,30 @@
 namespace delfs::refine3d {
 
 struct FaceTriangleInfo {
-  bool inside = false;  ///< the triangle lies inside the face
-  bool known = false;   ///< scratch for the local update after an insertion
+  // Four bytes, packed: a face mesh holds about two triangles per vertex, and these flags
+  // are a third of each CGAL triangle record's payload beside its six handles.
+  std::uint32_t inside : 1 = 0;  ///< the triangle lies inside the face
+  std::uint32_t known : 1 = 0;   ///< scratch for the local update after an insertion
   /// Step 2b: this triangle is in its queue. Every triangle an insertion makes or changes
   /// (CGAL reuses a flipped triangle's record) has the new vertex as a corner, and the
   /// insertion clears their flags (FaceMesh::changed), so a flag always speaks of the
   /// triangle the record holds now.
-  bool queued = false;
+  std::uint32_t queued : 1 = 0;
+
   /// Step 2b: the vertex q whose subsegment made this triangle's circumcentre unsafe when
   /// the safety rule last dropped it (step2b_triangle_safe's `witness`), or kNoVertex.
   /// While q is still in the circumcentre's conflict zone with such a subsegment, the
   /// rule's answer is still "unsafe", found without walking or searching the zone again.
-  /// Cleared with `queued`, for the same reason.
-  VertexIndex unsafe_at = kNoVertex;
+  /// Cleared with `queued`, for the same reason. It is only a shortcut: a vertex index of
+  /// 2^29 - 1 or more is not kept (the next test is then a full one).
+  VertexIndex unsafe_at() const { return witness_ == kNoWitness ? kNoVertex : witness_; }
+  void set_unsafe_at(VertexIndex q) { witness_ = q < kNoWitness ? q : kNoWitness; }
+
+ private:
+  static constexpr std::uint32_t kNoWitness = (1u << 29) - 1;
+  std::uint32_t witness_ : 29 = kNoWitness;
 };
+static_assert(sizeof(FaceTriangleInfo) == 4);
 
 using FmVb = CGAL::Triangulation_vertex_base_with_info_2<VertexIndex, Kernel>;
 using FmFb = CGAL::Constrained_triangulation_face_base_2<
@@ -145,6 +155,8 @@ class FaceMesh {
   /// All inside triangles as mesh vertex indices, counter-clockwise, each starting at its
   /// smallest index, sorted (deterministic).
   std::vector<std::array<VertexIndex, 3>> inside_triangles() const;
+  /// How many triangles inside_triangles() would list.
+  std::size_t inside_triangle_count() const;
 
  private:
   struct Sides {

@@ -21,6 +21,12 @@ bool strictly_between(const CPoint2& c, const CPoint2& a, const CPoint2& b) {
   return ca < cb ? (ca < cc && cc < cb) : (cb < cc && cc < ca);
 }
 
+/// Empties v and gives its memory back (clear() keeps the capacity).
+template <class Vector>
+void free_vector(Vector& v) {
+  Vector().swap(v);
+}
+
 }  // namespace
 
 void Mesh3d::neighbours(VertexIndex v, std::vector<VertexIndex>& out) const {
@@ -185,22 +191,23 @@ VertexIndex Mesh3d::insert_on_segment(const Sub& s, const CPoint3& p) {
   for (std::size_t k = 0; k < faces.size(); ++k) {
     const FaceId f = faces[k];
     FaceMesh::VertexHandle va, vb;
-    for (const auto& [g, h] : records_[s.a].faces) if (g == f) va = h;
-    for (const auto& [g, h] : records_[s.b].faces) if (g == f) vb = h;
+    for (const auto& [g, h] : face_handles(s.a)) if (g == f) va = h;
+    for (const auto& [g, h] : face_handles(s.b)) if (g == f) vb = h;
     DELFS_ASSERT(va != FaceMesh::VertexHandle() && vb != FaceMesh::VertexHandle());
     if (!strictly_between(faces_[f.value]->to_plane(p), va->point(), vb->point())) return kNoVertex;
     ends[k] = {va, vb};
   }
   const VertexIndex m = static_cast<VertexIndex>(records_.size());
   Record r;
-  r.p = p;
   r.kind = VertexKind3::kSegmentInterior;
   r.feature = s.segment.value;
   r.handle = insert_3d(p, where, m);
+  r.faces_first = static_cast<std::uint32_t>(face_handles_.size());
+  r.faces_count = static_cast<std::uint32_t>(faces.size());
   for (std::size_t k = 0; k < faces.size(); ++k) {
-    r.faces.emplace_back(faces[k], faces_[faces[k].value]->insert_on_constraint(m, p, ends[k].first, ends[k].second));
+    face_handles_.push_back(faces_[faces[k].value]->insert_on_constraint(m, p, ends[k].first, ends[k].second));
   }
-  records_.push_back(std::move(r));
+  records_.push_back(r);
   chains_.split(s, m);
   return m;
 }
@@ -210,12 +217,13 @@ VertexIndex Mesh3d::insert_in_face(FaceId f, const CPoint3& p, const Location3& 
   DELFS_ASSERT(where.type != Delaunay3::VERTEX);
   const VertexIndex m = static_cast<VertexIndex>(records_.size());
   Record r;
-  r.p = p;
   r.kind = VertexKind3::kFaceInterior;
   r.feature = f.value;
   r.handle = insert_3d(p, where, m);
-  r.faces.emplace_back(f, faces_[f.value]->insert_at(m, c, spot));
-  records_.push_back(std::move(r));
+  r.faces_first = static_cast<std::uint32_t>(face_handles_.size());
+  r.faces_count = 1;
+  face_handles_.push_back(faces_[f.value]->insert_at(m, c, spot));
+  records_.push_back(r);
   chains_.add_off_segment_vertex();
   return m;
 }
@@ -238,14 +246,15 @@ std::vector<FaceTriangle> Mesh3d::face_triangles() const {
   return out;
 }
 
-void Mesh3d::export_result(Estimate3dResult& out, bool tetrahedra) const {
+void Mesh3d::export_vertices(Estimate3dResult& out) const {
   out.vertices.clear();
   out.vertices.reserve(records_.size());
-  for (const Record& r : records_) {
-    out.vertices.push_back(MeshVertex3{from_cgal(r.p), r.kind, r.feature});
+  for (VertexIndex v = 0; v < records_.size(); ++v) {
+    out.vertices.push_back(MeshVertex3{from_cgal(point(v)), records_[v].kind, records_[v].feature});
   }
-  out.subsegments = subsegments();
-  out.face_triangles = face_triangles();
+}
+
+void Mesh3d::export_nearest(Estimate3dResult& out) const {
   out.input_points = plc_.points.size();
   // N(q0): the nearest neighbour of a point is always one of its Delaunay neighbours
   // (ties to the smallest index, as in 2D).
@@ -257,7 +266,7 @@ void Mesh3d::export_result(Estimate3dResult& out, bool tetrahedra) const {
     double best = std::numeric_limits<double>::infinity();
     VertexIndex arg = kNoVertex;
     for (VertexIndex p : nb) {
-      const double d2 = CGAL::squared_distance(records_[q].p, records_[p].p);
+      const double d2 = CGAL::squared_distance(point(q), point(p));
       if (d2 < best || (d2 == best && p < arg)) {
         best = d2;
         arg = p;
@@ -266,13 +275,61 @@ void Mesh3d::export_result(Estimate3dResult& out, bool tetrahedra) const {
     out.nearest_distance[q] = std::sqrt(best);
     out.nearest[q] = arg;
   }
+}
+
+void Mesh3d::export_tetrahedra(Estimate3dResult& out, bool tetrahedra) const {
   out.tetrahedra.clear();
-  if (tetrahedra) {
-    for (auto c = dt_.finite_cells_begin(); c != dt_.finite_cells_end(); ++c) {
-      out.tetrahedra.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
-                                c->vertex(3)->info()});
-    }
+  if (!tetrahedra) return;
+  out.tetrahedra.reserve(dt_.number_of_finite_cells());
+  for (auto c = dt_.finite_cells_begin(); c != dt_.finite_cells_end(); ++c) {
+    out.tetrahedra.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
+                              c->vertex(3)->info()});
   }
+}
+
+void Mesh3d::export_result(Estimate3dResult& out, bool tetrahedra) const {
+  export_vertices(out);
+  out.subsegments = subsegments();
+  out.face_triangles = face_triangles();
+  export_nearest(out);
+  export_tetrahedra(out, tetrahedra);
+}
+
+void Mesh3d::release_into(Estimate3dResult& out, bool tetrahedra) {
+  // What needs the tetrahedralization first (the vertices too: CGAL's vertices hold the
+  // points), then it goes, with everything that points into it; then the face meshes give
+  // their triangles and go. The peak is the mesh and the vertex list: the face meshes'
+  // memory, freed in small blocks, would not lower the process's footprint in time.
+  export_nearest(out);
+  export_tetrahedra(out, tetrahedra);
+  export_vertices(out);
+  release_scratch();
+  free_vector(records_);
+  dt_.clear();
+  out.subsegments = subsegments();
+  free_vector(face_handles_);
+  free_vector(input_point_faces_);
+  std::size_t triangles = 0;
+  for (const auto& face : faces_) triangles += face->inside_triangle_count();
+  out.face_triangles.clear();
+  out.face_triangles.reserve(triangles);
+  for (std::uint32_t f = 0; f < faces_.size(); ++f) {
+    for (const auto& t : faces_[f]->inside_triangles()) out.face_triangles.push_back(FaceTriangle{t, FaceId{f}});
+    faces_[f].reset();
+  }
+  free_vector(faces_);
+}
+
+void Mesh3d::release_scratch() {
+  free_vector(scratch_);
+  free_vector(neighbour_scratch_);
+  free_vector(cached_lists_);
+  free_vector(cached_vertices_);
+  conflict_kept_ = false;
+  free_vector(conflict_cells_);
+  free_vector(conflict_facets_);
+  free_vector(star_cells_);
+  free_vector(stamp_);
 }
 
 }  // namespace delfs::refine3d

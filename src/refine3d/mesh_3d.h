@@ -36,6 +36,42 @@ struct Location3 {
   int li = 0, lj = 0;
 };
 
+/// The face meshes a vertex is in, with its handle in each, as (FaceId, handle) pairs:
+/// the handles are the mesh's, the faces those of the vertex's point or segment (in the
+/// same order), or the one face it lies inside.
+class FaceHandles {
+ public:
+  FaceHandles(const FaceId* faces, FaceId face, const FaceMesh::VertexHandle* first, std::uint32_t count)
+      : faces_(faces), face_(face), first_(first), count_(count) {}
+  class Iterator {
+   public:
+    Iterator(const FaceId* face, FaceId single, const FaceMesh::VertexHandle* handle)
+        : face_(face), single_(single), handle_(handle) {}
+    std::pair<FaceId, FaceMesh::VertexHandle> operator*() const {
+      return {face_ != nullptr ? *face_ : single_, *handle_};
+    }
+    Iterator& operator++() {
+      if (face_ != nullptr) ++face_;
+      ++handle_;
+      return *this;
+    }
+    bool operator!=(const Iterator& other) const { return handle_ != other.handle_; }
+
+   private:
+    const FaceId* face_;
+    FaceId single_;
+    const FaceMesh::VertexHandle* handle_;
+  };
+  Iterator begin() const { return {faces_, face_, first_}; }
+  Iterator end() const { return {nullptr, face_, first_ + count_}; }
+
+ private:
+  const FaceId* faces_;  // one per handle, or null: every handle's face is face_
+  FaceId face_;
+  const FaceMesh::VertexHandle* first_;
+  std::uint32_t count_;
+};
+
 class Mesh3d {
  public:
   /// Step 0: the Delaunay tetrahedralization of the input points and, for every face, the
@@ -46,7 +82,8 @@ class Mesh3d {
   const SegmentChains& chains() const { return chains_; }
   std::size_t vertex_count() const { return records_.size(); }
   std::size_t input_point_count() const { return plc_.points.size(); }
-  const CPoint3& point(VertexIndex v) const { return records_[v].p; }
+  /// v's point, as CGAL's vertex holds it (the records keep no copy).
+  const CPoint3& point(VertexIndex v) const { return records_[v].handle->point(); }
   VertexKind3 kind(VertexIndex v) const { return records_[v].kind; }
   std::uint32_t feature(VertexIndex v) const { return records_[v].feature; }
   bool is_input_point(VertexIndex v) const { return records_[v].kind == VertexKind3::kInputPoint; }
@@ -72,8 +109,17 @@ class Mesh3d {
   /// Faces containing segment s.
   const std::vector<FaceId>& faces_of_segment(SegmentId s) const { return segment_faces_[s.value]; }
   /// The face meshes vertex v is in, with its handle in each.
-  const std::vector<std::pair<FaceId, FaceMesh::VertexHandle>>& face_handles(VertexIndex v) const {
-    return records_[v].faces;
+  FaceHandles face_handles(VertexIndex v) const {
+    const Record& r = records_[v];
+    const FaceMesh::VertexHandle* first = face_handles_.data() + r.faces_first;
+    switch (r.kind) {
+      case VertexKind3::kInputPoint:
+        return {input_point_faces_.data() + r.faces_first, FaceId{}, first, r.faces_count};
+      case VertexKind3::kSegmentInterior:
+        return {segment_faces_[r.feature].data(), FaceId{}, first, r.faces_count};
+      case VertexKind3::kFaceInterior: break;
+    }
+    return {nullptr, FaceId{r.feature}, first, 1};
   }
   const FaceMesh& face_mesh(FaceId f) const { return *faces_[f.value]; }
   std::size_t face_count() const { return faces_.size(); }
@@ -117,21 +163,37 @@ class Mesh3d {
 
   /// N(q0) for every input point, and the final lists.
   void export_result(Estimate3dResult& out, bool tetrahedra) const;
+  /// The same result, freeing each part of the mesh as soon as the result no longer needs
+  /// it (the tetrahedralization after N(q0) and the tetrahedra, the records after the
+  /// vertices, each face mesh after its triangles), so that the mesh and the result are
+  /// never held at once. The mesh is empty afterwards: only the destructor may follow.
+  void release_into(Estimate3dResult& out, bool tetrahedra);
   std::vector<Subsegment3> subsegments() const;
   std::vector<FaceTriangle> face_triangles() const;
 
  private:
+  void export_vertices(Estimate3dResult& out) const;
+  void export_nearest(Estimate3dResult& out) const;  // also input_points
+  void export_tetrahedra(Estimate3dResult& out, bool tetrahedra) const;
+  void release_scratch();
+  // 24 bytes a vertex: its point is CGAL's vertex's, and its handles in the face meshes
+  // are face_handles_[faces_first, faces_first + faces_count), contiguous because each
+  // vertex's are appended at once: one per face of its segment (in segment_faces_'s
+  // order), the one of the face it is inside, or, for an input point, one per face at the
+  // point (whose ids are input_point_faces_ at the same positions).
   struct Record {
-    CPoint3 p;
-    VertexKind3 kind = VertexKind3::kInputPoint;
-    std::uint32_t feature = 0;
     Delaunay3::Vertex_handle handle;
-    std::vector<std::pair<FaceId, FaceMesh::VertexHandle>> faces;
+    std::uint32_t feature = 0;
+    std::uint32_t faces_first = 0;
+    std::uint32_t faces_count = 0;
+    VertexKind3 kind = VertexKind3::kInputPoint;
   };
 
   const Plc3& plc_;
   Delaunay3 dt_;
   std::vector<Record> records_;
+  std::vector<FaceMesh::VertexHandle> face_handles_;
+  std::vector<FaceId> input_point_faces_;
   SegmentChains chains_;
   std::vector<std::unique_ptr<FaceMesh>> faces_;  // stable addresses: handles point in
   std::vector<std::vector<FaceId>> segment_faces_;

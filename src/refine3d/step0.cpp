@@ -19,17 +19,29 @@ Mesh3d::Mesh3d(const Plc3& plc)
   batch.reserve(plc.points.size());
   for (std::uint32_t i = 0; i < plc.points.size(); ++i) {
     Record r;
-    r.p = to_cgal(plc.points[i]);
     r.kind = VertexKind3::kInputPoint;
     r.feature = i;
-    records_.push_back(std::move(r));
-    batch.emplace_back(records_.back().p, i);
+    records_.push_back(r);
+    batch.emplace_back(to_cgal(plc.points[i]), i);
   }
   // Step 0: batch insertion with spatial sorting.
   dt_.insert(batch.begin(), batch.end());
   for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v) {
     records_[v->info()].handle = v;
   }
+  // Each input point's face handles are contiguous: counted first, then filled in face
+  // order.
+  std::uint32_t total = 0;
+  for (const Face3& face : plc.faces) {
+    for (PointId q : face.points) ++records_[q.value].faces_count;
+  }
+  for (Record& r : records_) {
+    r.faces_first = total;
+    total += r.faces_count;
+  }
+  face_handles_.resize(total);
+  input_point_faces_.resize(total);
+  std::vector<std::uint32_t> filled(plc.points.size(), 0);
   faces_.reserve(plc.faces.size());
   std::vector<FaceMesh::VertexHandle> handles;
   for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
@@ -39,13 +51,18 @@ Mesh3d::Mesh3d(const Plc3& plc)
       // and the run stops here with the Delaunay mesh of the input points.
       precision_problem_ = faces_.back()->problem();
       faces_.clear();
-      for (Record& r : records_) r.faces.clear();
+      for (Record& r : records_) r.faces_first = r.faces_count = 0;
+      face_handles_.clear();
+      input_point_faces_.clear();
       for (auto& list : segment_faces_) list.clear();
       return;
     }
     const Face3& face = plc.faces[f];
     for (std::size_t k = 0; k < face.points.size(); ++k) {
-      records_[face.points[k].value].faces.emplace_back(FaceId{f}, handles[k]);
+      const VertexIndex q = face.points[k].value;
+      const std::uint32_t at = records_[q].faces_first + filled[q]++;
+      face_handles_[at] = handles[k];
+      input_point_faces_[at] = FaceId{f};
     }
     for (SegmentId s : face.segments) segment_faces_[s.value].push_back(FaceId{f});
   }

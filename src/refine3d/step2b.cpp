@@ -277,16 +277,17 @@ class Step2bTriangles {
                                                       mesh_.point(k.v[2]));
     // Still unsafe for the reason it was last dropped: the same answer, found locally.
     FaceTriangleInfo& info = triangle_->info();
-    if (info.unsafe_at != kNoVertex && mesh_.witness_reuse() &&
-        step2b_still_unsafe_at(mesh_, FaceId{k.face}, c_, info.unsafe_at)) {
+    const VertexIndex last = info.unsafe_at();
+    if (last != kNoVertex && mesh_.witness_reuse() &&
+        step2b_still_unsafe_at(mesh_, FaceId{k.face}, c_, last)) {
       mesh_.count_witness_hit();
       return refine::Veto::kDrop;
     }
-    if (step2b_triangle_safe(mesh_, FaceId{k.face}, triangle_, c_, where_, plane_, spot_, q_.scratch,
-                             &info.unsafe_at)) {
-      return refine::Veto::kInsert;
-    }
-    return refine::Veto::kDrop;
+    VertexIndex witness = kNoVertex;
+    const bool safe = step2b_triangle_safe(mesh_, FaceId{k.face}, triangle_, c_, where_, plane_,
+                                           spot_, q_.scratch, &witness);
+    info.set_unsafe_at(witness);
+    return safe ? refine::Veto::kInsert : refine::Veto::kDrop;
   }
   void dropped(const Element&) { ++unsafe_; }
   VertexIndex insert(const Element& k) { return mesh_.insert_in_face(FaceId{k.face}, c_, where_, plane_, spot_); }
