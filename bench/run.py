@@ -995,13 +995,15 @@ def fmt_rate(x):
 # the code (it describes the algorithms, not one run). Sentences whose figures come from
 # an earlier run, not from the run that writes the report, are marked as such.
 READING = """**Reading the goals.** Figures in the tables are this run's. Sentences marked
-*(by hand)* quote measurements made outside `make bench` on 2026-12-15 (the command is
-named with them); no other sentence here quotes a figure, so that this text stays true
-when the tables change.
+*(by hand)* quote measurements made outside `make bench` on 2026-12-15 or on the date
+they give (the command is named with them); no other sentence here quotes a figure, so
+that this text stays true when the tables change.
 
 - *delfs / floor, 3D.* The ratio follows where the vertices are. A triangle soup's
   vertices are nearly all on segments, inserted by Steps 1b and 2a with one Delaunay
-  insertion and a few witness tests each: there the goal is met. The wheels', the small
+  insertion and a few witness tests each: there the ratio is lowest, near the goal's 3
+  (on which side of it depends on the machine: the floor's sorted insertion gains more
+  from a fast memory system than delfs's scattered one does). The wheels', the small
   real files' and the CAD parts' are mostly inside faces, inserted by Step 2b, and each of
   those costs, besides the floor's one insertion, an insertion into its face's
   constrained triangulation, the triangle test on every new face triangle (the Delaunay
@@ -1032,28 +1034,35 @@ when the tables change.
   it is several times one sorted insertion. The third profile below (the 2D goals'
   input) gives the split between the insertions, the full test of each subsegment
   leaving the queue, the re-tests at each new vertex's neighbours, validation and the
-  result (built while the mesh exists); the floor pays for none but the insertions, and
+  result; the floor pays for none but the insertions, and
   for those sorted and in one batch. The tests are the paper's rule (a witness of `fs_1`
   or `lfs` near the subsegment, one exact predicate per Delaunay neighbour looked at);
   we know no cheaper test of the same rule.
 - *Exponent, 2D.* Time per vertex grows with the size (the µs-per-vertex column): the
   longest-first order makes consecutive insertions land far apart in memory once the mesh
-  outgrows the caches, where the floor's spatial sort keeps them close. (Our reading; this
-  machine's perf gives no hardware cache counters to confirm it.) Processing a class of
-  equal lengths in spatial order would keep the work local, but the proofs use strict
-  longest-first order, so we have not changed it.
-- *Memory.* The heap profiles ("Where memory goes") split each peak by what holds it. In
-  2D the peak is at the end of the run, where the result (vertices, triangles,
-  subsegments) is built while the mesh, the floor's triangulation, still exists: the
-  points and the triangles can only be read from it, so the two coexist, and below 1.5
-  needs the result written out as it is exported (a writer instead of a returned result),
-  an API change we have not made. In 3D `estimate_3d` frees the mesh while it builds the
-  result (only the vertex list is made while the whole mesh exists), a vertex's record is
-  24 bytes and a face triangle's flags 4 (README, "Performance"). What is left beside the
-  floor's tetrahedralization is mostly the face meshes: Algorithm 4 refines each face in a
-  constrained triangulation of its own (Step 2b's triangles, their flags, the safety
-  rule's walks), which the floor does not have; they are large where most vertices are
-  inside faces (the wheels, the CAD parts) and small on the triangle soups.
+  outgrows the caches, where the floor's spatial sort keeps them close. *(By hand,
+  2026-12-20: `valgrind --tool=cachegrind --cache-sim=yes --I1=32768,8,64 --D1=32768,8,64
+  --LL=8388608,16,64` on `delfs-bench estimate` and `delfs-bench floor`, whole processes,
+  `segments2d-10000` and `segments2d-100000`, 94,553 and 941,012 final vertices; simulated
+  caches, so the counts do not depend on the machine's load. delfs: 8,803 and 9,574
+  instructions per vertex, 20.5 and 52.6 last-level data misses per vertex; the floor:
+  3,285 and 3,317 instructions, 5.1 and 6.9 misses.)* The work per vertex hardly grows;
+  the misses per vertex grow 2.6 times over a tenfold size where the floor's grow 1.35
+  times, and on a machine with a slower memory system the exponent is higher. Processing
+  a class of equal lengths in spatial order would keep the work local, but the proofs use
+  strict longest-first order, so we have not changed it.
+- *Memory.* The heap profiles ("Where memory goes") split each peak by what holds it;
+  heaptrack counts what was allocated, the tables the pages touched, so the two differ by
+  the unused ends of growing vectors. Both `estimate_2d` and `estimate_3d` free the mesh
+  while they build the result (README, "Performance"). In 2D the triangulation and the
+  whole result still meet for a moment, since the points and triangles can only be read
+  from it, but without the subsegment chains and the vertex handles. In 3D only the
+  vertex list is made beside the whole mesh; a vertex's record is 24 bytes and a face
+  triangle's flags 4. What is left beside the floor's tetrahedralization is mostly the face
+  meshes: Algorithm 4 refines each face in a constrained triangulation of its own (Step
+  2b's triangles, their flags, the safety rule's walks), which the floor does not have.
+  They are large where most vertices are inside faces (the wheels, the CAD parts) and
+  small on the triangle soups; where the goal is missed, they are the reason.
 - *Output-size measure.* docs/ALGORITHMS.md §9: Step 2a splits every subsegment into
   fourths after Step 1b has brought each within sqrt(2) fs_1, so every subsegment that
   Step 2b does not split again sits at a quarter of its fs_1 bound or less (the median
@@ -1173,7 +1182,7 @@ HEAP_GROUPS_3D = [
 ]
 HEAP_GROUPS_2D = [
     ("2D Delaunay triangulation (CGAL; the floor holds one too)", r"Triangulation_data_structure_2|Triangulation_2|Delaunay_triangulation_2"),
-    ("the result (vertices, triangles, subsegments)", r"export_result"),
+    ("the result (vertices, triangles, subsegments)", r"export_|release_into"),
     ("vertex records and subsegment chains (grown at each split)", r"SegmentChains|Mesh2d::"),
     ("input (reading, validation, the PLC)", r"read_plc|read_triangle|parse_triangle|validate|load_"),
 ]
