@@ -59,8 +59,8 @@ class Algorithm4 {
   /// Runs the remaining steps and returns the result (as estimate_3d does). The object is
   /// finished afterwards; snapshot() still works.
   Estimate3dResult finish();
-  /// As finish(), but the mesh is freed while the result is built, so that the two are
-  /// never held at once (the peak memory is the mesh's alone; estimate_3d does this).
+  /// As finish(), but the mesh is freed while the result is built, so that only the
+  /// vertex list is ever held beside the whole mesh (estimate_3d does this).
   /// Afterwards the object is finished and snapshot() holds only the steps and the status.
   Estimate3dResult finish_and_release();
 

@@ -238,11 +238,20 @@ std::vector<Subsegment3> Mesh3d::subsegments() const {
   return out;
 }
 
+std::size_t Mesh3d::face_triangle_count() const {
+  std::size_t count = 0;
+  for (const auto& face : faces_) count += face->inside_triangle_count();
+  return count;
+}
+
+void Mesh3d::append_face_triangles(FaceId f, std::vector<FaceTriangle>& out) const {
+  for (const auto& t : faces_[f.value]->inside_triangles()) out.push_back(FaceTriangle{t, f});
+}
+
 std::vector<FaceTriangle> Mesh3d::face_triangles() const {
   std::vector<FaceTriangle> out;
-  for (std::uint32_t f = 0; f < faces_.size(); ++f) {
-    for (const auto& t : faces_[f]->inside_triangles()) out.push_back(FaceTriangle{t, FaceId{f}});
-  }
+  out.reserve(face_triangle_count());
+  for (std::uint32_t f = 0; f < faces_.size(); ++f) append_face_triangles(FaceId{f}, out);
   return out;
 }
 
@@ -298,8 +307,8 @@ void Mesh3d::export_result(Estimate3dResult& out, bool tetrahedra) const {
 void Mesh3d::release_into(Estimate3dResult& out, bool tetrahedra) {
   // What needs the tetrahedralization first (the vertices too: CGAL's vertices hold the
   // points), then it goes, with everything that points into it; then the face meshes give
-  // their triangles and go. The peak is the mesh and the vertex list: the face meshes'
-  // memory, freed in small blocks, would not lower the process's footprint in time.
+  // their triangles and go. The peak is the mesh and the vertex list: freeing the face
+  // meshes first would not help, as their small blocks stay in the allocator's heap.
   export_nearest(out);
   export_tetrahedra(out, tetrahedra);
   export_vertices(out);
@@ -309,12 +318,10 @@ void Mesh3d::release_into(Estimate3dResult& out, bool tetrahedra) {
   out.subsegments = subsegments();
   free_vector(face_handles_);
   free_vector(input_point_faces_);
-  std::size_t triangles = 0;
-  for (const auto& face : faces_) triangles += face->inside_triangle_count();
   out.face_triangles.clear();
-  out.face_triangles.reserve(triangles);
+  out.face_triangles.reserve(face_triangle_count());
   for (std::uint32_t f = 0; f < faces_.size(); ++f) {
-    for (const auto& t : faces_[f]->inside_triangles()) out.face_triangles.push_back(FaceTriangle{t, FaceId{f}});
+    append_face_triangles(FaceId{f}, out.face_triangles);
     faces_[f].reset();
   }
   free_vector(faces_);

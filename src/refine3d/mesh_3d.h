@@ -165,8 +165,9 @@ class Mesh3d {
   void export_result(Estimate3dResult& out, bool tetrahedra) const;
   /// The same result, freeing each part of the mesh as soon as the result no longer needs
   /// it (the tetrahedralization after N(q0) and the tetrahedra, the records after the
-  /// vertices, each face mesh after its triangles), so that the mesh and the result are
-  /// never held at once. The mesh is empty afterwards: only the destructor may follow.
+  /// vertices, each face mesh after its triangles), so that only the vertex list is ever
+  /// held beside the whole mesh. The mesh is empty afterwards: only the destructor may
+  /// follow.
   void release_into(Estimate3dResult& out, bool tetrahedra);
   std::vector<Subsegment3> subsegments() const;
   std::vector<FaceTriangle> face_triangles() const;
@@ -176,6 +177,8 @@ class Mesh3d {
   void export_nearest(Estimate3dResult& out) const;  // also input_points
   void export_tetrahedra(Estimate3dResult& out, bool tetrahedra) const;
   void release_scratch();
+  std::size_t face_triangle_count() const;
+  void append_face_triangles(FaceId f, std::vector<FaceTriangle>& out) const;
   // 24 bytes a vertex: its point is CGAL's vertex's, and its handles in the face meshes
   // are face_handles_[faces_first, faces_first + faces_count), contiguous because each
   // vertex's are appended at once: one per face of its segment (in segment_faces_'s
