@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ struct Estimate2dOptions {
   std::size_t max_vertices = 20'000'000;  ///< total vertices, input points included
   double time_limit_seconds = 0;          ///< 0: none
   std::function<void(const Progress&)> progress;  ///< called about every 1024 insertions
+  /// When set and it becomes true (a Ctrl-C handler, another thread), the run stops at
+  /// its next budget check, within a second, with status kCancelled and a partial result.
+  /// Not owned; must outlive the run.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 enum class VertexKind : std::uint8_t { kInputPoint, kSegmentInterior };

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ struct Estimate3dOptions {
   /// Also export the final Delaunay tetrahedra.
   bool keep_tetrahedra = false;
   std::function<void(const Progress&)> progress;
+  /// As Estimate2dOptions::cancel: set to true, the run stops within a second (kCancelled).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 enum class VertexKind3 : std::uint8_t { kInputPoint, kSegmentInterior, kFaceInterior };

@@ -16,6 +16,7 @@ enum class RunStatus {
   kVertexBudget,     ///< --max-vertices reached; the result is partial
   kTimeBudget,       ///< --time-limit reached; the result is partial
   kPrecisionLimit,   ///< a midpoint rounded onto an existing vertex (features near 1e-16 relative)
+  kCancelled,        ///< the caller's cancel flag was set (Ctrl-C); the result is partial
 };
 const char* run_status_name(RunStatus status);
 

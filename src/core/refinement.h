@@ -25,6 +25,7 @@
 ///   std::size_t vertex_count() const;
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdio>
@@ -50,11 +51,12 @@ enum class Veto {
 class RunControl {
  public:
   RunControl(std::size_t max_vertices, double time_limit_seconds,
-             std::function<void(const Progress&)> progress, RunStatus& status,
-             std::string& stop_message, std::string& stopped_in_step)
+             std::function<void(const Progress&)> progress, const std::atomic<bool>* cancel,
+             RunStatus& status, std::string& stop_message, std::string& stopped_in_step)
       : max_vertices_(max_vertices),
         time_limit_(time_limit_seconds),
         progress_(std::move(progress)),
+        cancel_(cancel),
         status_(status),
         stop_message_(stop_message),
         stopped_in_step_(stopped_in_step) {}
@@ -114,6 +116,11 @@ class RunControl {
     return std::chrono::duration<double>(Clock::now() - t).count();
   }
   bool time_up(std::size_t vertices) {
+    if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) {
+      stop(RunStatus::kCancelled, "cancelled in " + phrase_ + " with " + std::to_string(vertices) +
+                                      " vertices");
+      return true;
+    }
     if (time_limit_ <= 0 || since(run_start_) <= time_limit_) return false;
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g s", time_limit_);  // as the user wrote it
@@ -130,6 +137,7 @@ class RunControl {
   std::size_t max_vertices_;
   double time_limit_;
   std::function<void(const Progress&)> progress_;
+  const std::atomic<bool>* cancel_;
   RunStatus& status_;
   std::string& stop_message_;
   std::string& stopped_in_step_;

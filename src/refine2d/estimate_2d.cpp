@@ -26,6 +26,7 @@ const char* run_status_name(RunStatus status) {
     case RunStatus::kVertexBudget: return "vertex-budget";
     case RunStatus::kTimeBudget: return "time-budget";
     case RunStatus::kPrecisionLimit: return "precision-limit";
+    case RunStatus::kCancelled: return "cancelled";
   }
   return "unknown";
 }
@@ -215,7 +216,7 @@ bool Refinement2d::run_next_step() {
   }
   const auto t1 = Clock::now();
   refine::RunControl run(r.options.max_vertices, r.options.time_limit_seconds, r.options.progress,
-                         r.result.status, r.result.stop_message, r.result.stopped_in_step);
+                         r.options.cancel, r.result.status, r.result.stop_message, r.result.stopped_in_step);
   run.begin("refine", "the refinement step");
   SubsegmentLevel2d level(*r.mesh, *rule);
   level.scan();

@@ -25,7 +25,8 @@ class StepContext {
       : mesh(mesh),
         options(options),
         result(result),
-        run(options.max_vertices, options.time_limit_seconds, options.progress, result.status,
+        run(options.max_vertices, options.time_limit_seconds, options.progress, options.cancel,
+            result.status,
             result.stop_message, result.stopped_in_step) {}
 
   Mesh3d& mesh;
