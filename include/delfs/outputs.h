@@ -32,6 +32,18 @@ struct OutputOptions {
   std::size_t picture_faces = 64;
 };
 
+/// What an output file is, so that a front can count or list files without matching names.
+enum class OutputKind {
+  kMesh,            ///< NAME.1.node, .1.ele, .1.edge, .1.face
+  kJson,            ///< NAME.lfs.json
+  kVtu,             ///< NAME.vtu
+  kPicture,         ///< NAME.svg (2D), NAME.overview.svg (3D)
+  kStepPicture,     ///< NAME.step-S.svg: all faces after one step (3D)
+  kFacePicture,     ///< NAME.face-F.step-S.svg (3D)
+  kSnapshot,        ///< NAME.step-S.node/.edge/.face (3D --snapshots)
+  kSizing,          ///< mesher files: .1.mtr, .1.smesh, .1.poly, .1.area, .pos, .geo
+};
+
 /// One output file: its name is DIR/NAME + suffix (e.g. ".1.node").
 struct OutputFile {
   std::string suffix;

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// \file run_plan.h
+/// One run, one path (delfs::io): a `RunPlan` says what to read, how to refine and what to
+/// write; `execute` carries it out and returns a `RunManifest` of what it did and wrote.
+/// `delfs estimate`, Python's `delfs.estimate` / `Result.write` and `delfs-bench estimate`
+/// are thin fronts on it, so the three cannot drift apart: the same plan gives the same
+/// files, byte for byte.
+///
+///     delfs::RunPlan plan;
+///     plan.input = "part.stl";
+///     plan.read.merge_coplanar = true;
+///     delfs::Result<delfs::RunManifest> m = delfs::execute(plan);
+///     if (!m) { std::fprintf(stderr, "%s\n", delfs::format_error(m.error()).c_str()); ... }
+///     for (const delfs::WrittenOutput& f : m->files) std::printf("%s\n", f.path.c_str());
+///
+/// Every output file is streamed to a temporary name in the output folder and renamed
+/// into place when complete (outputs.h): a run killed at any moment leaves either the
+/// previous complete file or the new complete one under each name, never a truncated one.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "delfs/error.h"
+#include "delfs/estimate_2d.h"
+#include "delfs/estimate_3d.h"
+#include "delfs/io.h"
+#include "delfs/load.h"
+#include "delfs/outputs.h"
+#include "delfs/plc.h"
+#include "delfs/report.h"
+#include "delfs/run.h"
+#include "delfs/validate.h"
+
+namespace delfs {
+
+/// What a run reads, how it refines and what it writes. The defaults are the command
+/// line's defaults (`delfs estimate --help` prints them from here).
+struct RunPlan {
+  /// The input file (2D Triangle .poly/.node; 3D TetGen .poly/.smesh, OFF, STL), read with
+  /// `read`. Ignored when `plc2` or `plc3` is set.
+  std::string input;
+  /// Or a PLC already in memory: valid (validate() returned nothing; 3D: topology built).
+  /// Not owned; it must outlive execute(). At most one of the two.
+  const Plc2* plc2 = nullptr;
+  const Plc3* plc3 = nullptr;
+  /// NAME of the output files for a PLC in memory (a file's NAME is its stem).
+  std::string name = "plc";
+
+  ReadOptions read;
+  // Refinement.
+  Algorithm2d algorithm = Algorithm2d::kLfs;  ///< 2D: Algorithm 3 (lfs) or 1 (ruppert)
+  bool force = false;                         ///< 2D: Algorithm 1 on acute input anyway
+  Step2aSplit step2a = Step2aSplit::kFourths; ///< 3D
+  std::size_t max_vertices = 20'000'000;      ///< vertex budget (exit 3 when reached)
+  double time_limit_seconds = 0;              ///< refinement time budget; 0: none
+
+  /// Write the output files (false: estimate only; the manifest lists no files).
+  bool write = true;
+  /// The output folder; empty: beside the input (as Triangle does), "." for a PLC in memory.
+  std::string out_dir;
+  OutputOptions outputs;
+  /// Record the seconds of each phase in NAME.lfs.json (they differ run to run).
+  bool timings = false;
+  /// The command line recorded in NAME.lfs.json's "options" (fronts set it).
+  std::string command_line;
+  /// How many thin spots the manifest's summary holds (0: none, and no oracle is built).
+  std::size_t summary_spots = 5;
+  /// Keep the result in the manifest (Python). Otherwise the mesh and the result are freed
+  /// part by part as the files are written.
+  bool keep_result = false;
+};
+
+/// What execute() is told while it runs. Both optional.
+struct RunHooks {
+  /// Progress of the refinement (about every 1024 insertions) and of writing.
+  std::function<void(const Progress&)> progress;
+  /// When it becomes true the run stops within a second, as a budget does: the partial
+  /// result is written (atomically) and marked "cancelled" (RunStatus::kCancelled).
+  const std::atomic<bool>* cancel = nullptr;
+  /// Called once the input is read, before refinement, with what the reader accepted and
+  /// did (so that a front can print warnings before a long run).
+  std::function<void(const std::vector<InputWarning>&, const std::string& source)> warnings;
+};
+
+/// One file execute() wrote.
+struct WrittenOutput {
+  std::string path;
+  OutputKind kind = OutputKind::kMesh;
+};
+
+/// What a run did and wrote.
+struct RunManifest {
+  int dimension = 2;
+  std::string input;      ///< the plan's input (or NAME for a PLC in memory)
+  std::string base;       ///< DIR/NAME every output path starts with
+  std::vector<InputWarning> warnings;
+  std::string source;     ///< the file the warnings are about
+  RunStatus status = RunStatus::kComplete;
+  std::string stop_message;
+  std::string stopped_in_step;
+  // The input and the result, counted.
+  std::size_t input_points = 0, segments = 0, faces = 0;
+  std::size_t vertices = 0, subsegments = 0;
+  double smallest_estimate = 0, largest_estimate = 0;  ///< N(q0) over the input points
+  std::vector<StepRecord> steps;
+  Planarity planarity;               ///< 3D
+  std::vector<ThinSpot> thin_spots;  ///< the plan's summary_spots thinnest
+  int first_id = 0;                  ///< the input's numbering base
+  double seconds_read = 0, seconds_validate = 0, seconds_refine = 0, seconds_write = 0;
+  /// Every file written, in order, NAME.lfs.json last.
+  std::vector<WrittenOutput> files;
+  /// Not empty when an output could not be written (one sentence; exit code 4): the files
+  /// before it are listed in `files`, the one that failed was removed.
+  std::string write_error;
+  /// With keep_result: the PLC as read and the result (the one of its dimension).
+  std::optional<Plc2> plc2;
+  std::optional<Plc3> plc3;
+  std::optional<Estimate2dResult> result_2d;
+  std::optional<Estimate3dResult> result_3d;
+
+  /// The count of files of one kind (per-face pictures, say).
+  std::size_t count(OutputKind kind) const;
+};
+
+/// Reads (or takes) the input, refines it and writes the outputs the plan asks for.
+/// Errors: every reader and validation error, and the estimate's (kNoPoints,
+/// kAcuteInputAngle). A budget or a cancel is not an error: the manifest's status says.
+Result<RunManifest> execute(const RunPlan& plan, const RunHooks& hooks = {});
+
+/// The outputs of a result already made (Python's Result.write): writes plan.outputs into
+/// plan.out_dir as execute() would have, and fills `manifest.files` / `write_error`.
+/// `manifest` carries the run's figures (status, seconds) recorded in NAME.lfs.json.
+void write_outputs(const RunPlan& plan, const Plc2& plc, const Estimate2dResult& result,
+                   RunManifest& manifest);
+void write_outputs(const RunPlan& plan, const Plc3& plc, const Estimate3dResult& result,
+                   RunManifest& manifest);
+
+/// The plan as recorded in NAME.lfs.json ("plan"): read options, refinement options and
+/// outputs, as JSON text; `plan_from_json` reads it back (`delfs report` reads the input
+/// again exactly as the run did).
+std::string plan_json(const RunPlan& plan);
+Result<RunPlan> plan_from_json(const std::string& json_text, const std::string& source);
+
+}  // namespace delfs
