@@ -86,6 +86,7 @@ add_library(delfs_io STATIC
   src/io/plot.cpp
   src/io/load.cpp
   src/io/outputs.cpp
+  src/io/run_plan.cpp
 )
 # The generated delfs/version.h (build tree; installed beside the other headers). The core
 # does not use it, which keeps the core's compile lines, and so the compiler cache, as they were.
@@ -107,6 +108,7 @@ target_link_libraries(delfs PRIVATE delfs_io delfs_core fmt::fmt nlohmann_json::
 
 if(DELFS_BUILD_BENCH)
   add_executable(delfs-bench bench/delfs_bench.cpp)
+  target_include_directories(delfs-bench PRIVATE src)
   target_link_libraries(delfs-bench PRIVATE delfs_io delfs_core CGAL::CGAL fmt::fmt
                         nlohmann_json::nlohmann_json)
 endif()
@@ -173,6 +175,9 @@ if(DELFS_BUILD_TESTS)
   add_dependencies(cli_test delfs)
   delfs_test(outputs_test tests/outputs_test.cpp)
   add_dependencies(outputs_test delfs)
+  delfs_test(run_plan_test tests/run_plan_test.cpp)
+  delfs_test(stop_test tests/stop_test.cpp)
+  add_dependencies(stop_test delfs)
   delfs_test(report_test tests/report_test.cpp)
   add_dependencies(report_test delfs)
   delfs_test(robustness_test tests/robustness_test.cpp)

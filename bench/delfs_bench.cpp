@@ -54,6 +54,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/clock.h"
 #include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
 #include "delfs/check.h"
@@ -62,19 +63,16 @@
 #include "delfs/load.h"
 #include "delfs/oracle.h"
 #include "delfs/plc.h"
+#include "delfs/run_plan.h"
 #include "delfs/validate.h"
 #include "delfs/write.h"
 
 namespace {
 
 using namespace delfs;
-using Clock = std::chrono::steady_clock;
 using Json = nlohmann::ordered_json;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 long peak_rss_kib() {
   rusage u{};
@@ -246,32 +244,31 @@ int run_generate(const std::vector<std::string>& args) {
 
 // --- estimate -------------------------------------------------------------------------
 
+/// A subcommand's options: the run plan's (run_plan.h: --merge-coplanar, --step2a,
+/// --algorithm, --time-limit, --max-vertices, ... spelt as the command line spells them)
+/// and the bench's own.
 struct Options {
-  std::string input;
-  std::string algorithm = "lfs";
-  std::string step2a = "fourths";
+  RunPlan plan;
   std::string dump;
-  bool merge_coplanar = false;
   double budget = 60;
-  double time_limit = 0;        ///< seconds; 0: none
-  std::size_t max_vertices = 0;  ///< 0: the library's default
   double measure_budget = 120;  ///< seconds the measure's check may take
   OracleIndex index = OracleIndex::kNone;
 };
 
 bool parse_options(const std::vector<std::string>& args, Options& o) {
   if (args.empty()) return false;
-  o.input = args[0];
+  o.plan.input = args[0];
+  // The in-process estimate: no files, no summary; the result is kept for the figures,
+  // with nothing the outputs would need (no snapshots, no tetrahedra).
+  o.plan.write = false;
+  o.plan.keep_result = true;
+  o.plan.summary_spots = 0;
+  o.plan.outputs.svg = false;
+  o.plan.outputs.vtu = false;
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool has_value = i + 1 < args.size();
-    if (a == "--merge-coplanar") {
-      o.merge_coplanar = true;
-    } else if (a == "--algorithm" && has_value) {
-      o.algorithm = args[++i];
-    } else if (a == "--step2a" && has_value) {
-      o.step2a = args[++i];
-    } else if (a == "--dump" && has_value) {
+    if (a == "--dump" && has_value) {
       o.dump = args[++i];
     } else if (a == "--index" && has_value) {
       const std::string v = args[++i];
@@ -279,12 +276,20 @@ bool parse_options(const std::vector<std::string>& args, Options& o) {
       o.index = v == "bvh" ? OracleIndex::kBvh : OracleIndex::kNone;
     } else if (a == "--budget" && has_value) {
       o.budget = std::stod(args[++i]);
-    } else if (a == "--time-limit" && has_value) {
-      o.time_limit = std::stod(args[++i]);
-    } else if (a == "--max-vertices" && has_value) {
-      o.max_vertices = std::stoull(args[++i]);
     } else if (a == "--measure-budget" && has_value) {
       o.measure_budget = std::stod(args[++i]);
+    } else if (a.rfind("--", 0) == 0) {
+      std::string name = a.substr(2);
+      std::replace(name.begin(), name.end(), '-', '_');
+      const PlanOption* option = find_plan_option(name);
+      if (option == nullptr) return false;
+      const bool flag = std::holds_alternative<bool& (*)(RunPlan&)>(option->field);
+      if (!flag && !has_value) return false;
+      const std::string err = set_plan_option(o.plan, name, flag ? "true" : args[++i]);
+      if (!err.empty()) {
+        std::fprintf(stderr, "delfs-bench: %s\n", err.c_str());
+        return false;
+      }
     } else {
       return false;
     }
@@ -306,36 +311,18 @@ bool write_dump(const std::string& path, std::uint32_t dim, const std::vector<do
 
 /// The input through the front door (load.h), as the command line reads it; *seconds_read
 /// is the whole load: reading, merging and validation.
+template <class Load>
+auto timed_load(Load load, const Options& o, double* seconds_read) {
+  const auto t = Clock::now();
+  auto plc = load(o.plan.input, o.plan.read, nullptr);
+  *seconds_read = seconds_since(t);
+  return plc;
+}
 Result<Plc3> read_valid_3d(const Options& o, double* seconds_read) {
-  const auto t = Clock::now();
-  ReadOptions read;
-  read.merge_coplanar = o.merge_coplanar;
-  Result<Plc3> plc = load_plc3(o.input, read);
-  *seconds_read = seconds_since(t);
-  return plc;
+  return timed_load(load_plc3, o, seconds_read);
 }
-
 Result<Plc2> read_valid_2d(const Options& o, double* seconds_read) {
-  const auto t = Clock::now();
-  Result<Plc2> plc = load_plc2(o.input);
-  *seconds_read = seconds_since(t);
-  return plc;
-}
-
-Estimate3dOptions options_3d(const Options& o) {
-  Estimate3dOptions options;
-  options.step2a = o.step2a == "halves" ? Step2aSplit::kHalves : Step2aSplit::kFourths;
-  options.time_limit_seconds = o.time_limit;
-  if (o.max_vertices > 0) options.max_vertices = o.max_vertices;
-  return options;
-}
-
-/// Algorithm 4 with the options `o` asks for; *seconds is the estimate's time alone.
-Result<Estimate3dResult> timed_estimate_3d(const Plc3& plc, const Options& o, double* seconds) {
-  const auto t = Clock::now();
-  Result<Estimate3dResult> r = estimate_3d(plc, options_3d(o));
-  *seconds = seconds_since(t);
-  return r;
+  return timed_load(load_plc2, o, seconds_read);
 }
 
 /// The final vertices by label (docs/ALGORITHMS.md §2): input points, vertices inside
@@ -359,73 +346,62 @@ VertexSplit split_by_kind(const Estimate3dResult& r) {
 int run_estimate(const std::vector<std::string>& args) {
   Options o;
   if (!parse_options(args, o)) return usage();
-  Result<InputDimension> dim = detect_dimension(o.input);
-  if (!dim) return fail(format_error(dim.error()));
-  Json j{{"input", o.input}};
-  double seconds_read = 0;
+  // The run plan's own path (run_plan.h), as `delfs estimate` runs it, without the files.
+  Result<RunManifest> m = execute(o.plan);
+  if (!m) return fail(format_error(m.error()));
+  Json j{{"input", o.plan.input}};
   std::vector<double> xyz;
   std::uint32_t d = 0;
-  if (*dim == InputDimension::k3) {
-    Result<Plc3> plc = read_valid_3d(o, &seconds_read);
-    if (!plc) return fail(format_error(plc.error()));
-    double seconds = 0;
-    Result<Estimate3dResult> r = timed_estimate_3d(*plc, o, &seconds);
-    if (!r) return fail(format_error(r.error()));
-    Json steps = Json::object();
-    for (const StepSnapshot& s : r->steps) {
+  Json steps = Json::object();
+  if (m->dimension == 3) {
+    const Plc3& plc = *m->plc3;
+    const Estimate3dResult& r = *m->result_3d;
+    for (const StepSnapshot& s : r.steps) {
       steps[s.step] = {{"vertices", s.vertices}, {"seconds", s.seconds}, {"inserted", s.inserted}};
     }
-    const VertexSplit split = split_by_kind(*r);
+    const VertexSplit split = split_by_kind(r);
     j["dimension"] = 3;
     j["algorithm"] = "4";
-    j["points"] = plc->points.size();
-    j["segments"] = plc->segments.size();
-    j["faces"] = plc->faces.size();
-    j["vertices"] = r->vertices.size();
+    j["points"] = plc.points.size();
+    j["segments"] = plc.segments.size();
+    j["faces"] = plc.faces.size();
+    j["vertices"] = r.vertices.size();
     j["input_points"] = split.input_points;
     j["on_segments"] = split.on_segments;
     j["on_faces"] = split.on_faces;
-    j["subsegments"] = r->subsegments.size();
-    j["status"] = run_status_name(r->status);
-    j["stopped_in_step"] = r->stopped_in_step;
-    j["seconds_read"] = seconds_read;
-    j["seconds"] = seconds;
+    j["subsegments"] = r.subsegments.size();
+    j["status"] = run_status_name(r.status);
+    j["stopped_in_step"] = r.stopped_in_step;
+    j["seconds_read"] = m->seconds_read + m->seconds_validate;
+    j["seconds"] = m->seconds_refine;
     j["steps"] = steps;
     // Step 2b's throughput: the vertices it inserted over the seconds it ran (a stopped
     // run's partial Step 2b included).
-    for (const StepSnapshot& s : r->steps) {
+    for (const StepSnapshot& s : r.steps) {
       if (s.step != "2b") continue;
       j["step2b_inserted"] = s.inserted;
       j["step2b_seconds"] = s.seconds;
       if (s.seconds > 0) j["step2b_rate"] = static_cast<double>(s.inserted) / s.seconds;
     }
-    j["unsafe_triangles"] = r->unsafe_triangles;
-    j["closed"] = plc_encloses_volume(*plc);
+    j["unsafe_triangles"] = r.unsafe_triangles;
+    j["closed"] = plc_encloses_volume(plc);
     d = 3;
-    for (const MeshVertex3& v : r->vertices) xyz.insert(xyz.end(), {v.p.x, v.p.y, v.p.z});
+    for (const MeshVertex3& v : r.vertices) xyz.insert(xyz.end(), {v.p.x, v.p.y, v.p.z});
   } else {
-    Result<Plc2> plc = read_valid_2d(o, &seconds_read);
-    if (!plc) return fail(format_error(plc.error()));
-    Estimate2dOptions options;
-    options.algorithm = o.algorithm == "ruppert" ? Algorithm2d::kRuppert : Algorithm2d::kLfs;
-    options.time_limit_seconds = o.time_limit;
-    if (o.max_vertices > 0) options.max_vertices = o.max_vertices;
-    const auto t = Clock::now();
-    Result<Estimate2dResult> r = estimate_2d(*plc, options);
-    const double seconds = seconds_since(t);
-    if (!r) return fail(format_error(r.error()));
+    const Plc2& plc = *m->plc2;
+    const Estimate2dResult& r = *m->result_2d;
     j["dimension"] = 2;
-    j["algorithm"] = o.algorithm == "ruppert" ? "1" : "3";
-    j["points"] = plc->points.size();
-    j["segments"] = plc->segments.size();
-    j["vertices"] = r->vertices.size();
-    j["status"] = run_status_name(r->status);
-    j["seconds_read"] = seconds_read;
-    j["seconds"] = seconds;
-    j["steps"] = {{"triangulate", step_seconds(r->steps, "0")},
-                  {"refine", step_seconds(r->steps, "refine")}};
+    j["algorithm"] = o.plan.algorithm == Algorithm2d::kRuppert ? "1" : "3";
+    j["points"] = plc.points.size();
+    j["segments"] = plc.segments.size();
+    j["vertices"] = r.vertices.size();
+    j["status"] = run_status_name(r.status);
+    j["seconds_read"] = m->seconds_read + m->seconds_validate;
+    j["seconds"] = m->seconds_refine;
+    j["steps"] = {{"triangulate", step_seconds(r.steps, "0")},
+                  {"refine", step_seconds(r.steps, "refine")}};
     d = 2;
-    for (const MeshVertex2& v : r->vertices) xyz.insert(xyz.end(), {v.p.x, v.p.y});
+    for (const MeshVertex2& v : r.vertices) xyz.insert(xyz.end(), {v.p.x, v.p.y});
   }
   if (!o.dump.empty() && !write_dump(o.dump, d, xyz)) return fail("cannot write " + o.dump);
   j["peak_rss_kib"] = peak_rss_kib();
@@ -506,7 +482,7 @@ Json time_queries(std::size_t n, double budget, Query query) {
 int run_oracle(const std::vector<std::string>& args) {
   Options o;
   if (!parse_options(args, o)) return usage();
-  Result<InputDimension> dim = detect_dimension(o.input);
+  Result<InputDimension> dim = detect_dimension(o.plan.input);
   if (!dim) return fail(format_error(dim.error()));
   double seconds_read = 0;
   Json j;
@@ -535,7 +511,7 @@ int run_oracle(const std::vector<std::string>& args) {
     j["seconds_build"] = build;
   }
   j["index"] = o.index == OracleIndex::kBvh ? "bvh" : "none";
-  j["input"] = o.input;
+  j["input"] = o.plan.input;
   j["peak_rss_kib"] = peak_rss_kib();
   std::printf("%s\n", j.dump().c_str());
   return 0;
@@ -553,17 +529,16 @@ int run_oracle(const std::vector<std::string>& args) {
 int run_measure(const std::vector<std::string>& args) {
   Options o;
   if (!parse_options(args, o)) return usage();
-  Result<InputDimension> dim = detect_dimension(o.input);
+  Result<InputDimension> dim = detect_dimension(o.plan.input);
   if (!dim) return fail(format_error(dim.error()));
   if (*dim != InputDimension::k3) return fail("measure is for 3D inputs");
-  double seconds_read = 0;
-  Result<Plc3> plc = read_valid_3d(o, &seconds_read);
-  if (!plc) return fail(format_error(plc.error()));
-  double seconds_estimate = 0;
-  Result<Estimate3dResult> r = timed_estimate_3d(*plc, o, &seconds_estimate);
-  if (!r) return fail(format_error(r.error()));
+  Result<RunManifest> m = execute(o.plan);
+  if (!m) return fail(format_error(m.error()));
+  const Plc3* plc = &*m->plc3;
+  const Estimate3dResult* r = &*m->result_3d;
+  const double seconds_estimate = m->seconds_refine;
   const VertexSplit split = split_by_kind(*r);
-  Json j{{"input", o.input},
+  Json j{{"input", o.plan.input},
          {"points", plc->points.size()},
          {"segments", plc->segments.size()},
          {"faces", plc->faces.size()},
@@ -658,7 +633,7 @@ int run_conforming(const std::vector<std::string>& args) {
   const double seconds_cdt = seconds_since(t);
   CGAL::make_conforming_Delaunay_2(cdt);
   const double seconds = seconds_since(t);
-  Json j{{"input", o.input},
+  Json j{{"input", o.plan.input},
          {"what", "CGAL make_conforming_Delaunay_2"},
          {"seconds_cdt", seconds_cdt},
          {"seconds", seconds},

@@ -7,6 +7,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/clock.h"
 #include "delfs/check.h"
 #include "delfs/error.h"
 #include "delfs/estimate_2d.h"
@@ -24,6 +28,7 @@
 #include "delfs/outputs.h"
 #include "delfs/sizing.h"
 #include "delfs/report.h"
+#include "delfs/run_plan.h"
 #include "delfs/version.h"
 #include "delfs/write.h"
 
@@ -38,10 +43,6 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitBudget = 3;
 constexpr int kExitWrite = 4;
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 int fail(const Error& e) {
   std::fprintf(stderr, "delfs: error: %s\n", format_error(e).c_str());
@@ -95,68 +96,6 @@ class ProgressPrinter {
   std::size_t last_vertices_ = 0;
 };
 
-struct EstimateArgs {
-  std::string input;
-  std::string out_dir;
-  std::string algorithm = "lfs";
-  bool force = false;
-  std::size_t max_vertices = 20'000'000;
-  double time_limit = 0;
-  bool quiet = false;
-  bool silent = false;  // check -q: not even warnings
-  bool strict = false;  // refuse what Triangle and TetGen accept with a warning
-  bool no_svg = false;
-  // NAME.vtu and mesher sizing files
-  bool no_vtu = false;
-  bool tets = false;
-  std::string sizing;  // "", "tetgen" or "gmsh"
-  double gradation = kDefaultGradation;
-  bool timings = false;  // seconds in NAME.lfs.json (off: outputs byte-identical run to run)
-  // 3D
-  std::string step2a = "fourths";
-  bool snapshots = false;
-  bool merge_coplanar = false;
-  double weld_tolerance = 0;
-  double planarity_tolerance = kDefaultPlanarityTolerance;
-  std::size_t picture_faces = 64;
-
-  ReadOptions read_options() const {
-    ReadOptions read;
-    read.merge_coplanar = merge_coplanar;
-    read.stl_weld_tolerance = weld_tolerance;
-    read.planarity_tolerance = planarity_tolerance;
-    read.strict = strict;
-    return read;
-  }
-  OutputOptions output_options() const {
-    OutputOptions out;
-    out.svg = !no_svg;
-    out.vtu = !no_vtu;
-    out.tets = tets;
-    out.snapshots = snapshots;
-    out.sizing = sizing;
-    out.gradation = gradation;
-    out.picture_faces = picture_faces;
-    return out;
-  }
-};
-
-bool same_point(const Point2& p, const Point2& q) { return p.x == q.x && p.y == q.y; }
-bool same_point(const Point3& p, const Point3& q) { return p.x == q.x && p.y == q.y && p.z == q.z; }
-
-/// Writes every file (creating the folder, outputs.h); returns an exit code (0 when all
-/// went well).
-int write_outputs(const std::string& base, const std::vector<OutputFile>& outs,
-                  std::vector<std::string>& written) {
-  WrittenFiles result = write_output_files(base, outs);
-  written = std::move(result.paths);
-  if (!result.error.empty()) {
-    std::fprintf(stderr, "delfs: error: %s\n", result.error.c_str());
-    return kExitWrite;
-  }
-  return kExitOk;
-}
-
 int report_partial(const std::string& message) {
   std::fprintf(stderr, "delfs: stopped: %s; the partial result was written and is marked "
                "partial in the JSON.\n", message.c_str());
@@ -166,146 +105,146 @@ int report_partial(const std::string& message) {
 /// Thin spots shown after every estimate (the full list: `delfs report`).
 constexpr std::size_t kSummarySpots = 5;
 
-void print_thin_summary(const std::vector<ThinSpot>& spots, int dimension, int first_id,
-                        const std::string& json_path) {
-  if (spots.empty()) return;
-  std::printf("  thinnest spots (delfs report %s for more):\n%s", json_path.c_str(),
-              thin_spots_table(spots, dimension, first_id).c_str());
+bool same_point(const Point2& p, const Point2& q) { return p.x == q.x && p.y == q.y; }
+bool same_point(const Point3& p, const Point3& q) { return p.x == q.x && p.y == q.y && p.z == q.z; }
+
+/// Ctrl-C and SIGTERM: the first asks the run to stop (the run ends within a second, as a
+/// budget stops it, and its partial result is written and marked "cancelled"); a second
+/// one quits at once, removing the temporary files of outputs being written.
+std::atomic<bool> g_cancel{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_stop_signal(int sig) {
+  if (g_cancel.load()) {
+    remove_temporary_outputs();
+    _exit(128 + sig);
+  }
+  g_signal = sig;
+  g_cancel.store(true);
 }
 
-int run_estimate_2d(const EstimateArgs& args, const std::string& command_line) {
-  RunInfo info;
-  info.input = args.input;
-  info.command_line = command_line;
-  info.timings = args.timings;
-  info.read = args.read_options();
-  LoadTimes times;
-  Result<Plc2> plc = load_plc2(args.input, info.read, &times);
-  if (!plc) return fail(plc.error());
-  info.seconds_read = times.seconds_read;
-  info.seconds_validate = times.seconds_validate;
-  print_warnings(plc->warnings, plc->source);
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
-  Estimate2dOptions options;
-  options.algorithm = args.algorithm == "ruppert" ? Algorithm2d::kRuppert : Algorithm2d::kLfs;
-  options.force = args.force;
-  options.max_vertices = args.max_vertices;
-  options.time_limit_seconds = args.time_limit;
-  ProgressPrinter progress(args.quiet);
-  options.progress = [&](const Progress& p) { progress(p); };
-  if (options.algorithm == Algorithm2d::kRuppert && args.force && !args.quiet) {
-    const SmallestAngle a = smallest_input_angle(*plc);
-    if (a.degrees < 90) {
-      std::fprintf(stderr,
-                   "delfs: warning: the input has a %.3g degree angle at point %u; Algorithm 1 "
-                   "is not guaranteed to terminate on acute input (--force).\n",
-                   a.degrees, a.apex.value + plc->first_id);
-    }
-  }
-  Result<Estimate2dResult> r = estimate_2d(*plc, options);
-  progress.finish();
-  if (!r) return fail(r.error());
+/// The options of `delfs estimate` that are not the plan's: where the input is, where the
+/// outputs go, what is printed.
+struct EstimateArgs {
+  RunPlan plan;
+  bool quiet = false;
+};
 
-  const std::string base = output_base(args.input, args.out_dir);
-  const std::vector<OutputFile> outs = run_outputs_2d(*plc, *r, args.output_options(), info);
-  std::vector<std::string> written;
-  if (const int code = write_outputs(base, outs, written)) return code;
-  if (!args.quiet) {
-    double lo = r->nearest_distance.empty() ? 0 : r->nearest_distance[0], hi = lo;
-    for (double e : r->nearest_distance) {
-      lo = std::min(lo, e);
-      hi = std::max(hi, e);
-    }
+void print_summary(const RunManifest& m, const RunPlan& plan) {
+  if (m.dimension == 2) {
     std::printf("%s: %zu input points, %zu segments; %s: %zu vertices (%zu inserted), %.3f s\n",
-                args.input.c_str(), plc->points.size(), plc->segments.size(),
-                options.algorithm == Algorithm2d::kLfs ? "Algorithm 3" : "Algorithm 1",
-                r->vertices.size(), r->vertices.size() - r->input_points,
-                total_seconds(r->steps));
-    std::printf("  lfs estimate N(q0): smallest %.6g, largest %.6g\n", lo, hi);
-    for (const std::string& w : written) std::printf("  wrote %s\n", w.c_str());
-    print_thin_summary(find_thin_spots_2d(*plc, r->nearest_distance, kSummarySpots), 2, plc->first_id,
-                       base + ".lfs.json");
-  }
-  if (r->status != RunStatus::kComplete) return report_partial(r->stop_message);
-  return kExitOk;
-}
-
-
-int run_estimate_3d(const EstimateArgs& args, const std::string& command_line) {
-  RunInfo info;
-  info.input = args.input;
-  info.command_line = command_line;
-  info.timings = args.timings;
-  info.read = args.read_options();
-  LoadTimes times;
-  Result<Plc3> plc = load_plc3(args.input, info.read, &times);
-  if (!plc) return fail(plc.error());
-  print_warnings(plc->warnings, plc->source);
-  info.seconds_read = times.seconds_read;
-  info.seconds_validate = times.seconds_validate;
-  const Planarity planar = planarity(*plc);
-
-  Estimate3dOptions options;
-  options.step2a = args.step2a == "halves" ? Step2aSplit::kHalves : Step2aSplit::kFourths;
-  options.max_vertices = args.max_vertices;
-  options.time_limit_seconds = args.time_limit;
-  const OutputOptions outputs = args.output_options();
-  const bool pictures = writes_face_pictures(*plc, outputs);
-  request_output_data(*plc, outputs, options);
-  ProgressPrinter progress(args.quiet);
-  options.progress = [&](const Progress& p) { progress(p); };
-  Result<Estimate3dResult> r = estimate_3d(*plc, options);
-  progress.finish();
-  if (!r) return fail(r.error());
-
-  const std::string base = output_base(args.input, args.out_dir);
-  const std::vector<OutputFile> outs = run_outputs_3d(*plc, *r, outputs, info);
-  std::vector<std::string> written;
-  if (const int code = write_outputs(base, outs, written)) return code;
-
-  if (!args.quiet) {
-    const double refine = total_seconds(r->steps);
+                m.input.c_str(), m.input_points, m.segments,
+                plan.algorithm == Algorithm2d::kLfs ? "Algorithm 3" : "Algorithm 1", m.vertices,
+                m.vertices - m.input_points, m.seconds_refine);
+    std::printf("  lfs estimate N(q0): smallest %.6g, largest %.6g\n", m.smallest_estimate,
+                m.largest_estimate);
+    for (const WrittenOutput& w : m.files) std::printf("  wrote %s\n", w.path.c_str());
+  } else {
     std::printf("%s: %zu input points, %zu segments, %zu faces; Algorithm 4 (Step 2a in %s): "
                 "%zu vertices, %zu subsegments, %.3f s\n",
-                args.input.c_str(), plc->points.size(), plc->segments.size(), plc->faces.size(),
-                args.step2a.c_str(), r->vertices.size(), r->subsegments.size(), refine);
+                m.input.c_str(), m.input_points, m.segments, m.faces,
+                plan.step2a == Step2aSplit::kHalves ? "halves" : "fourths", m.vertices,
+                m.subsegments, m.seconds_refine);
+    const Planarity& planar = m.planarity;
     if (planar.faces_off_plane > 0) {
       std::printf("  %zu face(s) planar only up to rounding (tolerance %g): worst relative "
                   "deviation %.2g, face %lld (point %lld); the bounds hold up to it (README, "
                   "\"Faces that are planar up to rounding\")\n",
-                  planar.faces_off_plane, args.planarity_tolerance, planar.worst_deviation,
+                  planar.faces_off_plane, plan.read.planarity_tolerance, planar.worst_deviation,
                   static_cast<long long>(planar.face), static_cast<long long>(planar.point));
     }
     std::printf("  vertices after each step:");
-    for (const StepSnapshot& s : r->steps) std::printf(" %s: %zu", s.step.c_str(), s.vertices);
+    for (const StepRecord& s : m.steps) std::printf(" %s: %zu", s.step.c_str(), s.vertices);
     std::printf("\n");
-    std::size_t pictures_written = 0;
-    for (const std::string& w : written) {
-      if (w.size() > 4 && w.compare(w.size() - 4, 4, ".svg") == 0 && w.find(".face-") != std::string::npos) {
-        ++pictures_written;
-        continue;
-      }
-      std::printf("  wrote %s\n", w.c_str());
+    for (const WrittenOutput& w : m.files) {
+      if (w.kind != OutputKind::kFacePicture) std::printf("  wrote %s\n", w.path.c_str());
     }
-    if (pictures_written > 0) {
-      std::printf("  wrote %zu per-face pictures %s.face-F.step-S.svg\n", pictures_written,
-                  base.c_str());
-    } else if (!args.no_svg && !pictures) {
+    if (const std::size_t pictures = m.count(OutputKind::kFacePicture); pictures > 0) {
+      std::printf("  wrote %zu per-face pictures %s.face-F.step-S.svg\n", pictures, m.base.c_str());
+    } else if (plan.outputs.svg && m.faces > plan.outputs.picture_faces) {
       std::printf("  (per-face pictures are written for inputs of at most %zu faces: "
-                  "--picture-faces)\n", args.picture_faces);
+                  "--picture-faces)\n", plan.outputs.picture_faces);
     }
-    print_thin_summary(find_thin_spots_3d(*plc, thin_items_3d(*r), kSummarySpots), 3,
-                       plc->first_id, base + ".lfs.json");
   }
-  if (r->status != RunStatus::kComplete) return report_partial(r->stop_message);
+  if (!m.thin_spots.empty()) {
+    std::printf("  thinnest spots (delfs report %s.lfs.json for more):\n%s", m.base.c_str(),
+                thin_spots_table(m.thin_spots, m.dimension, m.first_id).c_str());
+  }
+}
+
+int run_estimate(EstimateArgs& args, const std::string& command_line) {
+  RunPlan& plan = args.plan;
+  plan.command_line = command_line;
+  plan.summary_spots = args.quiet ? 0 : kSummarySpots;
+  ProgressPrinter progress(args.quiet);
+  RunHooks hooks;
+  hooks.progress = [&](const Progress& p) { progress(p); };
+  hooks.cancel = &g_cancel;
+  hooks.warnings = print_warnings;
+  if (!args.quiet) {
+    hooks.notice = [](const std::string& s) { std::fprintf(stderr, "delfs: warning: %s\n", s.c_str()); };
+  }
+  install_stop_handlers();
+  Result<RunManifest> m = execute(plan, hooks);
+  progress.finish();
+  if (!m) return fail(m.error());
+  if (!m->write_error.empty()) {
+    std::fprintf(stderr, "delfs: error: %s\n", m->write_error.c_str());
+    return kExitWrite;
+  }
+  if (!args.quiet) print_summary(*m, plan);
+  if (m->status == RunStatus::kCancelled) {
+    std::fprintf(stderr, "delfs: stopped: %s; the partial result was written and is marked "
+                 "cancelled in the JSON.\n", m->stop_message.c_str());
+    return 128 + (g_signal != 0 ? static_cast<int>(g_signal) : SIGINT);
+  }
+  if (m->status != RunStatus::kComplete) return report_partial(m->stop_message);
   return kExitOk;
 }
 
-int run_estimate(const EstimateArgs& args, const std::string& command_line) {
-  Result<InputDimension> dim = detect_dimension(args.input);
-  if (!dim) return fail(dim.error());
-  if (*dim == InputDimension::k3) return run_estimate_3d(args, command_line);
-  return run_estimate_2d(args, command_line);
+/// Declares `delfs estimate`'s plan options from the plan's table (run_plan.h), so that the
+/// command line, Python and the JSON record name and default them alike. `groups`: which
+/// ones (check takes the reading options only).
+void add_plan_options(CLI::App& app, RunPlan& plan, std::initializer_list<PlanOption::Group> groups) {
+  for (const PlanOption& o : plan_options()) {
+    if (std::find(groups.begin(), groups.end(), o.group) == groups.end()) continue;
+    std::string flag = "--" + std::string(o.name);
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    std::visit(
+        [&](auto&& field) {
+          using F = std::decay_t<decltype(field)>;
+          if constexpr (std::is_same_v<F, PlanOption::Choice>) {
+            std::vector<std::string> choices;
+            for (const std::string& c : o.choices) {
+              if (!c.empty()) choices.push_back(c);
+            }
+            app.add_option_function<std::string>(
+                   flag, [&plan, set = field.set](const std::string& v) { set(plan, v); }, o.help)
+                ->check(CLI::IsMember(choices));
+          } else if constexpr (std::is_same_v<F, bool& (*)(RunPlan&)>) {
+            if (o.cli_negated != nullptr) {
+              std::string negated = "--no-" + flag.substr(2);
+              app.add_flag_function(
+                  negated, [&plan, field](std::int64_t) { field(plan) = false; }, o.cli_negated);
+            } else {
+              app.add_flag(flag, field(plan), o.help);
+            }
+          } else {
+            CLI::Option* opt = app.add_option(flag, field(plan), o.help)->capture_default_str();
+            if (o.check == PlanOption::Check::kPositive) opt->check(CLI::PositiveNumber);
+            if (o.check == PlanOption::Check::kNonNegative) opt->check(CLI::NonNegativeNumber);
+          }
+        },
+        o.field);
+  }
 }
 
 /// One row of check's table. `part` marks one half of Theorem 4's two-sided minimum: shown
@@ -352,10 +291,8 @@ int write_ratio_plot(const std::string& path, const std::string& svg, bool quiet
   return kExitOk;
 }
 
-int run_check_2d(const std::string& input, const std::string& node_path, bool quiet,
-                 bool strict, const std::string& plot) {
-  ReadOptions read;
-  read.strict = strict;
+int run_check_2d(const std::string& input, const std::string& node_path, const ReadOptions& read,
+                 bool quiet, const std::string& plot) {
   Result<Plc2> plc = load_plc2(input, read);
   if (!plc) return fail(plc.error());
   if (!quiet) print_warnings(plc->warnings, plc->source);
@@ -376,11 +313,11 @@ int run_check_2d(const std::string& input, const std::string& node_path, bool qu
   return report.all_hold() ? kExitOk : kExitCheckFailed;
 }
 
-int run_check_3d(const std::string& input, const std::string& node_path, const EstimateArgs& args,
+int run_check_3d(const std::string& input, const std::string& node_path, const ReadOptions& read,
                  bool quiet, const std::string& plot) {
-  Result<Plc3> plc = load_plc3(input, args.read_options());
+  Result<Plc3> plc = load_plc3(input, read);
   if (!plc) return fail(plc.error());
-  if (!args.silent) print_warnings(plc->warnings, plc->source);
+  if (!quiet) print_warnings(plc->warnings, plc->source);
   Read3Options exact;  // the result is delfs's own file: read it exactly as written
   exact.strict = true;
   Result<Plc3> out = read_plc3(node_path, exact);
@@ -408,12 +345,12 @@ int run_check_3d(const std::string& input, const std::string& node_path, const E
   return report.all_hold() ? kExitOk : kExitCheckFailed;
 }
 
-int run_check(const std::string& input, const std::string& node_path, const EstimateArgs& args,
+int run_check(const std::string& input, const std::string& node_path, const ReadOptions& read,
               bool quiet, const std::string& plot) {
   Result<InputDimension> dim = detect_dimension(input);
   if (!dim) return fail(dim.error());
-  if (*dim == InputDimension::k3) return run_check_3d(input, node_path, args, quiet, plot);
-  return run_check_2d(input, node_path, quiet, args.strict, plot);
+  if (*dim == InputDimension::k3) return run_check_3d(input, node_path, read, quiet, plot);
+  return run_check_2d(input, node_path, read, quiet, plot);
 }
 
 /// NAME.report.json beside NAME.lfs.json (or RESULT.report.json for another name).
@@ -466,12 +403,14 @@ int run_example(const std::string& name, const std::string& out_dir, bool quiet)
       return kExitBadInput;
     }
     const fs::path dir = out_dir.empty() ? fs::path(".") : fs::path(out_dir);
-    std::vector<std::string> written;
-    if (const int code =
-            write_outputs((dir / n).string(), {{".poly", tetgen_poly_text(*plc, n)}}, written)) {
-      return code;
+    const std::string path = (dir / n).string() + ".poly";
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (const std::string err = write_text_file(path, tetgen_poly_text(*plc, n)); !err.empty()) {
+      std::fprintf(stderr, "delfs: error: %s\n", err.c_str());
+      return kExitWrite;
     }
-    if (!quiet) std::printf("wrote %s\n", written.front().c_str());
+    if (!quiet) std::printf("wrote %s\n", path.c_str());
   }
   return kExitOk;
 }
@@ -487,62 +426,12 @@ int main(int argc, char** argv) {
   EstimateArgs est;
   auto* estimate = app.add_subcommand(
       "estimate", "Estimate lfs of a PLC (2D: Algorithm 1 or 3; 3D: Algorithm 4).");
-  estimate->add_option("input", est.input,
+  estimate->add_option("input", est.plan.input,
                        "input PLC: 2D Triangle .poly/.node; 3D TetGen .poly/.smesh, OFF, STL")
       ->required();
-  estimate->add_option("-o,--output", est.out_dir, "output folder (default: beside the input)");
-  estimate->add_option("--algorithm", est.algorithm,
-                       "lfs: Algorithm 3, any input angles (default); ruppert: Algorithm 1, "
-                       "non-acute input only")
-      ->check(CLI::IsMember({"lfs", "ruppert"}));
-  estimate->add_flag("--force", est.force,
-                     "run Algorithm 1 on acute input anyway (termination not guaranteed)");
-  estimate->add_option("--max-vertices", est.max_vertices,
-                       "stop (exit 3, partial result) at this many vertices")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  estimate->add_option("--time-limit", est.time_limit,
-                       "stop (exit 3, partial result) after this many seconds of refinement")
-      ->check(CLI::NonNegativeNumber);
-  estimate->add_flag("--no-svg", est.no_svg, "do not write the SVG pictures");
-  estimate->add_flag("--no-vtu", est.no_vtu, "do not write NAME.vtu (ParaView, meshio)");
-  estimate->add_flag("--tets", est.tets, "3D: NAME.vtu also holds the Delaunay tetrahedra");
-  estimate->add_option("--sizing", est.sizing,
-                       "also write a sizing field for a mesher: tetgen (NAME.1.mtr with the "
-                       "refined PLC, 3D: NAME.1.smesh; 2D: NAME.1.poly and NAME.1.area for "
-                       "Triangle) or gmsh (NAME.geo, NAME.pos)")
-      ->check(CLI::IsMember({"tetgen", "gmsh"}));
-  estimate->add_option("--gradation", est.gradation,
-                       "gradation g of the sizing function (its slope along the mesh)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  estimate->add_flag("--timings", est.timings,
-                     "write the seconds of each phase into NAME.lfs.json (they differ from run "
-                     "to run; without them the outputs are byte-identical)");
-  estimate->add_option("--step2a", est.step2a,
-                       "3D: Step 2a splits subsegments into fourths (the paper's proof, default) "
-                       "or halves (about half the output)")
-      ->check(CLI::IsMember({"fourths", "halves"}));
-  estimate->add_flag("--snapshots", est.snapshots,
-                     "3D: also write NAME.step-S.node/.edge/.face after every step");
-  estimate->add_flag("--merge-coplanar", est.merge_coplanar,
-                     "3D: merge adjacent coplanar faces (OFF, STL) into one face (coplanar "
-                     "within --planarity-tolerance)");
-  estimate->add_option("--planarity-tolerance", est.planarity_tolerance,
-                       "3D: accept faces whose points are within this distance of their plane, "
-                       "relative to the face's size (0: exactly planar only; default: TetGen's "
-                       "-T default)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  estimate->add_option("--weld-tolerance", est.weld_tolerance,
-                       "STL: weld vertices closer than this (model units; default 0: exact)")
-      ->check(CLI::NonNegativeNumber);
-  estimate->add_option("--picture-faces", est.picture_faces,
-                       "3D: per-face pictures only for inputs with at most this many faces")
-      ->capture_default_str();
-  estimate->add_flag("--strict", est.strict,
-                     "refuse what Triangle and TetGen accept with a warning (duplicate points, "
-                     "marker flags other than 0/1, facets of free segments, ...)");
+  estimate->add_option("-o,--output", est.plan.out_dir, "output folder (default: beside the input)");
+  add_plan_options(*estimate, est.plan,
+                   {PlanOption::Group::kRefine, PlanOption::Group::kOutput, PlanOption::Group::kRead});
   estimate->add_flag("-q,--quiet", est.quiet, "no progress and no summary (warnings are still "
                      "printed)");
 
@@ -554,16 +443,8 @@ int main(int argc, char** argv) {
   check->add_option("output", check_node, "the result's .node file (input points first)")
       ->required();
   check->add_flag("-q,--quiet", check_quiet, "print nothing; the exit code says");
-  EstimateArgs check_args;
-  check->add_flag("--merge-coplanar", check_args.merge_coplanar,
-                  "3D: merge coplanar faces as estimate did");
-  check->add_option("--weld-tolerance", check_args.weld_tolerance, "STL: as for estimate")
-      ->check(CLI::NonNegativeNumber);
-  check->add_option("--planarity-tolerance", check_args.planarity_tolerance,
-                    "3D: as for estimate")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  check->add_flag("--strict", check_args.strict, "read the input as estimate --strict did");
+  RunPlan check_plan;
+  add_plan_options(*check, check_plan, {PlanOption::Group::kRead});
   std::string check_plot;
   check->add_option("--plot", check_plot,
                     "write an SVG plot of estimate/reference for every item against the bounds");
@@ -604,8 +485,7 @@ int main(int argc, char** argv) {
   std::string command_line;
   for (int i = 1; i < argc; ++i) command_line += (i > 1 ? " " : "") + std::string(argv[i]);
   if (*estimate) return run_estimate(est, command_line);
-  check_args.silent = check_quiet;
-  if (*check) return run_check(check_input, check_node, check_args, check_quiet, check_plot);
+  if (*check) return run_check(check_input, check_node, check_plan.read, check_quiet, check_plot);
   if (*report) return run_report(report_json, report_top, report_out, report_quiet);
   if (*example) return run_example(example_name, example_dir, example_quiet);
   return kExitBadInput;

@@ -48,6 +48,7 @@ enum class OutputKind {
 struct OutputFile {
   std::string suffix;
   std::string content;
+  OutputKind kind = OutputKind::kMesh;
 };
 
 /// 3D: true when the run writes per-face pictures (svg on and few enough faces).
@@ -76,10 +77,16 @@ std::string output_base(const std::string& input, const std::string& out_dir);
 /// saying why (the files after the failing one are not written).
 struct WrittenFiles {
   std::vector<std::string> paths;
+  std::vector<OutputKind> kinds;  ///< each path's kind
   std::string error;  ///< empty when every file was written
 };
 
+/// Removes the temporary files of outputs being written right now. Async-signal-safe: a
+/// Ctrl-C handler calls it before _exit.
+void remove_temporary_outputs();
+
 /// Writes every file to `base` + suffix, creating base's folder first.
-WrittenFiles write_output_files(const std::string& base, const std::vector<OutputFile>& files);
+WrittenFiles write_output_files(const std::string& base, const std::vector<OutputFile>& files,
+                                unsigned threads = 1);
 
 }  // namespace delfs

@@ -23,6 +23,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "delfs/error.h"
@@ -70,10 +71,50 @@ struct RunPlan {
   std::string command_line;
   /// How many thin spots the manifest's summary holds (0: none, and no oracle is built).
   std::size_t summary_spots = 5;
+  /// Output files written at a time (they are independent; the bytes and the manifest's
+  /// order do not depend on it).
+  unsigned write_threads = 1;
   /// Keep the result in the manifest (Python). Otherwise the mesh and the result are freed
   /// part by part as the files are written.
   bool keep_result = false;
 };
+
+/// One option of the plan as the fronts spell it: the command line declares `--NAME`
+/// (with '-' for '_') from this table and Python takes the keyword NAME, so that no option
+/// list, help text or default is written twice. Defaults are RunPlan{}'s.
+struct PlanOption {
+  enum class Group { kRead, kRefine, kOutput };
+  enum class Check { kNone, kPositive, kNonNegative };
+  /// The field: a reference into a plan, by type; a choice is read and set as text.
+  struct Choice {
+    std::string (*get)(const RunPlan&);
+    void (*set)(RunPlan&, const std::string&);
+  };
+  using Field = std::variant<bool& (*)(RunPlan&), std::size_t& (*)(RunPlan&),
+                             double& (*)(RunPlan&), Choice>;
+  const char* name;     ///< Python's keyword ("max_vertices"); the command line's --max-vertices
+  const char* help;     ///< one line, for --help and Python's docstring
+  Group group;
+  int dimension;        ///< 0: both; 2 or 3: only that dimension's runs use it
+  Field field;
+  std::vector<std::string> choices = {};  ///< the values a Choice takes ("" allowed when listed)
+  Check check = Check::kNone;
+  /// Not null: the command line spells this flag `--no-NAME`, which turns it off (svg,
+  /// vtu), with this help.
+  const char* cli_negated = nullptr;
+};
+
+/// Every option of `delfs estimate`, in --help's order.
+const std::vector<PlanOption>& plan_options();
+/// The option named `name` (Python's spelling), or nullptr.
+const PlanOption* find_plan_option(const std::string& name);
+/// A choice option's value checked against its choices: "" when `value` is one of them,
+/// else one sentence ("algorithm must be one of lfs, ruppert, not 'x'.").
+std::string check_choice(const PlanOption& option, const std::string& value);
+
+/// Sets option `name` (Python's spelling) of `plan` from text, as a command line gives it
+/// ("true"/"false" or "" for a flag). "" on success, else one sentence saying what is wrong.
+std::string set_plan_option(RunPlan& plan, const std::string& name, const std::string& value);
 
 /// What execute() is told while it runs. Both optional.
 struct RunHooks {
@@ -85,6 +126,8 @@ struct RunHooks {
   /// Called once the input is read, before refinement, with what the reader accepted and
   /// did (so that a front can print warnings before a long run).
   std::function<void(const std::vector<InputWarning>&, const std::string& source)> warnings;
+  /// A one-sentence notice about the run itself (Algorithm 1 forced on acute input).
+  std::function<void(const std::string&)> notice;
 };
 
 /// One file execute() wrote.

@@ -32,6 +32,8 @@ struct RunInfo {
   /// command line leaves them out unless asked (`--timings`): its outputs are then
   /// byte-identical for the same input and options.
   bool timings = true;
+  /// The run plan (run_plan.h, plan_json), recorded as NAME.lfs.json's "plan" when set.
+  std::string plan_json;
 };
 
 /// NAME.1.node: "<n> 2 0 1", then "id x y marker" for every final vertex. The marker is

@@ -12,6 +12,7 @@
 #include "delfs/io.h"
 #include "delfs/load.h"
 #include "delfs/report.h"
+#include "delfs/run_plan.h"
 #include "delfs/version.h"
 
 namespace delfs {
@@ -66,6 +67,12 @@ ReadOptions read_options_from_command_line(const std::string& command_line) {
 /// written before that record existed, the saved command line. A field missing from the
 /// record keeps its default; one of the wrong type is an error.
 Result<ReadOptions> recorded_read_options(const json& j, const std::string& json_path) {
+  // The run plan (run_plan.h) when the file has one: the whole plan, read back exactly.
+  if (const auto plan = j.find("plan"); plan != j.end()) {
+    Result<RunPlan> p = plan_from_json(plan->dump(), json_path);
+    if (!p) return p.error();
+    return p->read;
+  }
   const auto record = j.find("read");
   if (record == j.end()) return read_options_from_command_line(j.value("options", std::string()));
   const Error bad = json_error(json_path,
@@ -108,6 +115,18 @@ std::string locate_input(const std::string& recorded, const std::string& json_pa
   return recorded;
 }
 
+/// DIR/NAME of a result: NAME.lfs.json without ".lfs.json" (any other name without its
+/// extension).
+std::string result_base(const std::string& json_path) {
+  const std::string suffix = ".lfs.json";
+  if (json_path.size() > suffix.size() &&
+      json_path.compare(json_path.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return json_path.substr(0, json_path.size() - suffix.size());
+  }
+  const std::filesystem::path p(json_path);
+  return (p.parent_path() / p.stem()).string();
+}
+
 /// Reads an unsigned id field; false when it is missing or not a non-negative integer.
 bool read_id(const json& record, const char* key, std::int64_t& out) {
   const auto it = record.find(key);
@@ -143,47 +162,38 @@ Result<ThinReport> report_3d(ThinReport report, const json& j, std::size_t top,
   Result<Plc3> plc = load_plc3(report.input, read);
   if (!plc) return plc.error();
   const std::int64_t base = plc->first_id;
-  const std::int64_t input_points = static_cast<std::int64_t>(plc->points.size());
+  // The subsegments' ends are vertices of NAME.1.node, written beside NAME.lfs.json with
+  // 17 significant digits: read exactly as written, they are the run's own coordinates.
+  const std::string node_path = result_base(report.json_path) + ".1.node";
+  Read3Options exact;
+  exact.strict = true;
+  Result<Plc3> nodes = read_plc3(node_path, exact);
+  if (!nodes) {
+    return json_error(report.json_path,
+                      fmt::format("needs the result's vertices in {}, written beside it by delfs "
+                                  "estimate, and cannot read them: {}",
+                                  node_path, nodes.error().message));
+  }
+  const std::int64_t vertex_count = static_cast<std::int64_t>(nodes->points.size());
+  if (nodes->first_id != base) {
+    return json_error(report.json_path,
+                      fmt::format("numbers from {} but {} from {}; give the files of one run.", base,
+                                  node_path, nodes->first_id));
+  }
   std::vector<ThinItem3> items;
-  // Subsegments come segment by segment, each along its segment from the first end, so
-  // the inserted ends are at the running sum of lengths. Ends that are input points take
-  // the input's exact coordinates.
-  std::int64_t current = -1;
-  Point3 start, end;
-  double along = 0, total = 1;
-  auto place = [&](std::int64_t vertex, double at) {
-    if (vertex - base >= 0 && vertex - base < input_points) return plc->points[vertex - base];
-    const double t = at / total;
-    return Point3{start.x + t * (end.x - start.x), start.y + t * (end.y - start.y),
-                  start.z + t * (end.z - start.z)};
-  };
   for (const json& e : j.at("subsegments")) {
     std::int64_t segment = 0, a = 0, b = 0;
-    const auto length = e.find("length");
     if (!read_id(e, "segment", segment) || !read_id(e, "a", a) || !read_id(e, "b", b) ||
-        length == e.end() || !length->is_number() || segment - base < 0 ||
-        segment - base >= static_cast<std::int64_t>(plc->segments.size())) {
+        segment - base < 0 || segment - base >= static_cast<std::int64_t>(plc->segments.size()) ||
+        a - base < 0 || a - base >= vertex_count || b - base < 0 || b - base >= vertex_count) {
       return json_error(report.json_path,
-                        fmt::format("a subsegment record does not name a segment of {} with "
-                                    "ends and a length.",
-                                    report.input));
-    }
-    const Segment& s = plc->segments[segment - base];
-    if (segment != current) {
-      current = segment;
-      along = 0;
-      // The walk starts at whichever end of the input segment the first subsegment names.
-      const bool reversed = a - base == s.b.value;
-      start = plc->points[reversed ? s.b.value : s.a.value];
-      end = plc->points[reversed ? s.a.value : s.b.value];
-      total = std::sqrt((end.x - start.x) * (end.x - start.x) +
-                        (end.y - start.y) * (end.y - start.y) +
-                        (end.z - start.z) * (end.z - start.z));
+                        fmt::format("a subsegment record does not name a segment of {} and two "
+                                    "vertices of {}.",
+                                    report.input, node_path));
     }
     ThinItem3 item;
-    item.a = place(a, along);
-    along += length->get<double>();
-    item.b = place(b, along);
+    item.a = nodes->points[a - base];
+    item.b = nodes->points[b - base];
     item.segment = SegmentId{static_cast<std::uint32_t>(segment - base)};
     item.end_segment = e.value("end_segment", false);
     items.push_back(item);

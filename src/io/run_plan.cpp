@@ -1,0 +1,418 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// One run, one path (run_plan.h): the plan's options table, execute() and the plan's JSON
+// record. The command line, Python and delfs-bench only fill a RunPlan and print or return
+// the manifest; what is read, refined, kept and written is decided here once.
+#include "delfs/run_plan.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <type_traits>
+#include <utility>
+
+#include "core/clock.h"
+#include "read_record.h"
+
+namespace delfs {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using Group = PlanOption::Group;
+using Check = PlanOption::Check;
+
+const char* algorithm_name(Algorithm2d a) { return a == Algorithm2d::kRuppert ? "ruppert" : "lfs"; }
+const char* step2a_name(Step2aSplit s) { return s == Step2aSplit::kHalves ? "halves" : "fourths"; }
+
+// The table. Each entry's field is a captureless lambda returning a reference into a plan.
+std::vector<PlanOption> make_plan_options() {
+  using Choice = PlanOption::Choice;
+  std::vector<PlanOption> o;
+  // Refinement.
+  o.push_back({"algorithm",
+               "2D: lfs, Algorithm 3, any input angles (default); ruppert: Algorithm 1, "
+               "non-acute input only",
+               Group::kRefine, 2,
+               Choice{[](const RunPlan& p) { return std::string(algorithm_name(p.algorithm)); },
+                      [](RunPlan& p, const std::string& v) {
+                        p.algorithm = v == "ruppert" ? Algorithm2d::kRuppert : Algorithm2d::kLfs;
+                      }},
+               {"lfs", "ruppert"}});
+  o.push_back({"force", "2D: run Algorithm 1 on acute input anyway (termination not guaranteed)",
+               Group::kRefine, 2, [](RunPlan& p) -> bool& { return p.force; }});
+  o.push_back({"step2a",
+               "3D: Step 2a splits subsegments into fourths (the paper's proof, default) or "
+               "halves (about half the output)",
+               Group::kRefine, 3,
+               Choice{[](const RunPlan& p) { return std::string(step2a_name(p.step2a)); },
+                      [](RunPlan& p, const std::string& v) {
+                        p.step2a = v == "halves" ? Step2aSplit::kHalves : Step2aSplit::kFourths;
+                      }},
+               {"fourths", "halves"}});
+  o.push_back({"max_vertices", "stop (exit 3, partial result) at this many vertices",
+               Group::kRefine, 0, [](RunPlan& p) -> std::size_t& { return p.max_vertices; }, {},
+               Check::kPositive});
+  o.push_back({"time_limit", "stop (exit 3, partial result) after this many seconds of refinement",
+               Group::kRefine, 0, [](RunPlan& p) -> double& { return p.time_limit_seconds; }, {},
+               Check::kNonNegative});
+  // Reading.
+  o.push_back({"merge_coplanar",
+               "3D: merge adjacent coplanar faces (OFF, STL) into one face (coplanar within "
+               "--planarity-tolerance)",
+               Group::kRead, 3, [](RunPlan& p) -> bool& { return p.read.merge_coplanar; }});
+  o.push_back({"planarity_tolerance",
+               "3D: accept faces whose points are within this distance of their plane, relative "
+               "to the face's size (0: exactly planar only; default: TetGen's -T default)",
+               Group::kRead, 3, [](RunPlan& p) -> double& { return p.read.planarity_tolerance; },
+               {}, Check::kNonNegative});
+  o.push_back({"weld_tolerance", "STL: weld vertices closer than this (model units; 0: exact)",
+               Group::kRead, 3, [](RunPlan& p) -> double& { return p.read.stl_weld_tolerance; },
+               {}, Check::kNonNegative});
+  o.push_back({"strict",
+               "refuse what Triangle and TetGen accept with a warning (duplicate points, marker "
+               "flags other than 0/1, facets of free segments, ...)",
+               Group::kRead, 0, [](RunPlan& p) -> bool& { return p.read.strict; }});
+  o.push_back({"max_records", "refuse files declaring more records than this (a budget)",
+               Group::kRead, 0, [](RunPlan& p) -> std::size_t& { return p.read.limits.max_records; },
+               {}, Check::kPositive});
+  // Outputs.
+  o.push_back({"svg", "write the SVG pictures", Group::kOutput, 0,
+               [](RunPlan& p) -> bool& { return p.outputs.svg; }, {}, Check::kNone,
+               "do not write the SVG pictures"});
+  o.push_back({"vtu", "write NAME.vtu (ParaView, meshio)", Group::kOutput, 0,
+               [](RunPlan& p) -> bool& { return p.outputs.vtu; }, {}, Check::kNone,
+               "do not write NAME.vtu (ParaView, meshio)"});
+  o.push_back({"tets", "3D: NAME.vtu also holds the Delaunay tetrahedra", Group::kOutput, 3,
+               [](RunPlan& p) -> bool& { return p.outputs.tets; }});
+  o.push_back({"sizing",
+               "also write a sizing field for a mesher: tetgen (NAME.1.mtr with the refined PLC, "
+               "3D: NAME.1.smesh; 2D: NAME.1.poly and NAME.1.area for Triangle) or gmsh "
+               "(NAME.geo, NAME.pos)",
+               Group::kOutput, 0,
+               Choice{[](const RunPlan& p) { return p.outputs.sizing; },
+                      [](RunPlan& p, const std::string& v) { p.outputs.sizing = v; }},
+               {"", "tetgen", "gmsh"}});
+  o.push_back({"gradation", "gradation g of the sizing function (its slope along the mesh)",
+               Group::kOutput, 0, [](RunPlan& p) -> double& { return p.outputs.gradation; }, {},
+               Check::kPositive});
+  o.push_back({"snapshots", "3D: also write NAME.step-S.node/.edge/.face after every step",
+               Group::kOutput, 3, [](RunPlan& p) -> bool& { return p.outputs.snapshots; }});
+  o.push_back({"picture_faces", "3D: per-face pictures only for inputs with at most this many faces",
+               Group::kOutput, 3, [](RunPlan& p) -> std::size_t& { return p.outputs.picture_faces; }});
+  o.push_back({"timings",
+               "write the seconds of each phase into NAME.lfs.json (they differ from run to run; "
+               "without them the outputs are byte-identical)",
+               Group::kOutput, 0, [](RunPlan& p) -> bool& { return p.timings; }});
+  return o;
+}
+
+/// A field's value as JSON, read from a plan (the table's references are to non-const
+/// plans; reading through a copy keeps `plan` const).
+Json field_json(const PlanOption& option, const RunPlan& plan) {
+  RunPlan copy = plan;
+  return std::visit(
+      [&](auto&& f) -> Json {
+        using F = std::decay_t<decltype(f)>;
+        if constexpr (std::is_same_v<F, PlanOption::Choice>) {
+          return f.get(plan);
+        } else {
+          return f(copy);
+        }
+      },
+      option.field);
+}
+
+/// Sets a field from JSON; false when the value has the wrong type or fails its check.
+bool set_field_json(const PlanOption& option, RunPlan& plan, const Json& v) {
+  return std::visit(
+      [&](auto&& f) -> bool {
+        using F = std::decay_t<decltype(f)>;
+        if constexpr (std::is_same_v<F, PlanOption::Choice>) {
+          if (!v.is_string() || !check_choice(option, v.get<std::string>()).empty()) return false;
+          f.set(plan, v.get<std::string>());
+        } else if constexpr (std::is_same_v<F, bool& (*)(RunPlan&)>) {
+          if (!v.is_boolean()) return false;
+          f(plan) = v.get<bool>();
+        } else if constexpr (std::is_same_v<F, std::size_t& (*)(RunPlan&)>) {
+          if (!v.is_number_unsigned()) return false;
+          if (option.check == Check::kPositive && v.get<std::size_t>() == 0) return false;
+          f(plan) = v.get<std::size_t>();
+        } else {
+          if (!v.is_number() || !std::isfinite(v.get<double>())) return false;
+          const double x = v.get<double>();
+          if ((option.check == Check::kPositive && x <= 0) ||
+              (option.check == Check::kNonNegative && x < 0)) {
+            return false;
+          }
+          f(plan) = x;
+        }
+        return true;
+      },
+      option.field);
+}
+
+void add_warnings(RunManifest& m, const std::vector<InputWarning>& warnings,
+                  const std::string& source, const RunHooks& hooks) {
+  m.warnings = warnings;
+  m.source = source;
+  if (hooks.warnings) hooks.warnings(warnings, source);
+}
+
+template <class R>
+void count_result(RunManifest& m, const R& r) {
+  m.status = r.status;
+  m.stop_message = r.stop_message;
+  m.stopped_in_step = r.stopped_in_step;
+  m.vertices = r.vertices.size();
+  m.subsegments = r.subsegments.size();
+  m.seconds_refine = 0;
+  m.steps.clear();
+  for (const auto& s : r.steps) {
+    m.steps.push_back(static_cast<const StepRecord&>(s));
+    m.seconds_refine += s.seconds;
+  }
+  if (!r.nearest_distance.empty()) {
+    const auto [lo, hi] = std::minmax_element(r.nearest_distance.begin(), r.nearest_distance.end());
+    m.smallest_estimate = *lo;
+    m.largest_estimate = *hi;
+  }
+}
+
+RunInfo run_info(const RunPlan& plan, const RunManifest& m) {
+  RunInfo info;
+  info.input = m.input;
+  info.command_line = plan.command_line;
+  info.read = plan.read;
+  info.seconds_read = m.seconds_read;
+  info.seconds_validate = m.seconds_validate;
+  info.timings = plan.timings;
+  info.plan_json = plan_json(plan);
+  return info;
+}
+
+/// DIR/NAME: beside the input file, or NAME in the output folder for a PLC in memory.
+std::string base_of(const RunPlan& plan) {
+  const bool in_memory = plan.plc2 != nullptr || plan.plc3 != nullptr;
+  if (in_memory) return output_base(plan.name + ".plc", plan.out_dir.empty() ? "." : plan.out_dir);
+  return output_base(plan.input, plan.out_dir);
+}
+
+void write_files(const RunPlan& plan, std::vector<OutputFile> files, RunManifest& m) {
+  const auto t = Clock::now();
+  WrittenFiles written = write_output_files(m.base, files, plan.write_threads);
+  m.files.clear();
+  for (std::size_t i = 0; i < written.paths.size(); ++i) {
+    m.files.push_back({written.paths[i], written.kinds[i]});
+  }
+  m.write_error = written.error;
+  m.seconds_write = seconds_since(t);
+}
+
+Result<RunManifest> execute_2d(const RunPlan& plan, const RunHooks& hooks) {
+  RunManifest m;
+  m.dimension = 2;
+  std::optional<Plc2> loaded;
+  const Plc2* plc = plan.plc2;
+  if (plc == nullptr) {
+    LoadTimes times;
+    Result<Plc2> r = load_plc2(plan.input, plan.read, &times);
+    if (!r) return r.error();
+    loaded = std::move(*r);
+    plc = &*loaded;
+    m.seconds_read = times.seconds_read;
+    m.seconds_validate = times.seconds_validate;
+    m.input = plan.input;
+  } else {
+    m.input = plan.name;
+  }
+  add_warnings(m, plc->warnings, plc->source, hooks);
+  m.input_points = plc->points.size();
+  m.segments = plc->segments.size();
+  m.first_id = plc->first_id;
+
+  Estimate2dOptions options;
+  options.algorithm = plan.algorithm;
+  options.force = plan.force;
+  options.max_vertices = plan.max_vertices;
+  options.time_limit_seconds = plan.time_limit_seconds;
+  options.progress = hooks.progress;
+  options.cancel = hooks.cancel;
+  if (options.algorithm == Algorithm2d::kRuppert && options.force && hooks.notice) {
+    const SmallestAngle a = smallest_input_angle(*plc);
+    if (a.degrees < 90) {
+      hooks.notice(fmt::format("the input has a {:.3g} degree angle at point {}; Algorithm 1 is "
+                               "not guaranteed to terminate on acute input (--force).",
+                               a.degrees, a.apex.value + plc->first_id));
+    }
+  }
+  Result<Estimate2dResult> r = estimate_2d(*plc, options);
+  if (!r) return r.error();
+  count_result(m, *r);
+  m.base = base_of(plan);
+  if (plan.summary_spots > 0) {
+    m.thin_spots = find_thin_spots_2d(*plc, r->nearest_distance, plan.summary_spots);
+  }
+  if (plan.write) write_outputs(plan, *plc, *r, m);
+  if (plan.keep_result) {
+    m.plc2 = loaded ? std::move(*loaded) : *plc;
+    m.result_2d = std::move(*r);
+  }
+  return m;
+}
+
+Result<RunManifest> execute_3d(const RunPlan& plan, const RunHooks& hooks) {
+  RunManifest m;
+  m.dimension = 3;
+  std::optional<Plc3> loaded;
+  const Plc3* plc = plan.plc3;
+  if (plc == nullptr) {
+    LoadTimes times;
+    Result<Plc3> r = load_plc3(plan.input, plan.read, &times);
+    if (!r) return r.error();
+    loaded = std::move(*r);
+    plc = &*loaded;
+    m.seconds_read = times.seconds_read;
+    m.seconds_validate = times.seconds_validate;
+    m.input = plan.input;
+  } else {
+    m.input = plan.name;
+  }
+  add_warnings(m, plc->warnings, plc->source, hooks);
+  m.input_points = plc->points.size();
+  m.segments = plc->segments.size();
+  m.faces = plc->faces.size();
+  m.first_id = plc->first_id;
+  m.planarity = planarity(*plc);
+
+  Estimate3dOptions options;
+  options.step2a = plan.step2a;
+  options.max_vertices = plan.max_vertices;
+  options.time_limit_seconds = plan.time_limit_seconds;
+  options.progress = hooks.progress;
+  options.cancel = hooks.cancel;
+  // What Algorithm 4 keeps follows from the outputs asked for (a result kept for Python is
+  // written later with the plan's outputs).
+  if (plan.write || plan.keep_result) request_output_data(*plc, plan.outputs, options);
+  Result<Estimate3dResult> r = estimate_3d(*plc, options);
+  if (!r) return r.error();
+  count_result(m, *r);
+  m.base = base_of(plan);
+  if (plan.summary_spots > 0) {
+    m.thin_spots = find_thin_spots_3d(*plc, thin_items_3d(*r), plan.summary_spots);
+  }
+  if (plan.write) write_outputs(plan, *plc, *r, m);
+  if (plan.keep_result) {
+    m.plc3 = loaded ? std::move(*loaded) : *plc;
+    m.result_3d = std::move(*r);
+  }
+  return m;
+}
+
+}  // namespace
+
+const std::vector<PlanOption>& plan_options() {
+  static const std::vector<PlanOption> options = make_plan_options();
+  return options;
+}
+
+const PlanOption* find_plan_option(const std::string& name) {
+  for (const PlanOption& o : plan_options()) {
+    if (name == o.name) return &o;
+  }
+  return nullptr;
+}
+
+std::string check_choice(const PlanOption& option, const std::string& value) {
+  if (std::find(option.choices.begin(), option.choices.end(), value) != option.choices.end()) {
+    return "";
+  }
+  std::string list;
+  for (const std::string& c : option.choices) {
+    if (c.empty()) continue;
+    list += (list.empty() ? "" : ", ") + c;
+  }
+  return fmt::format("{} must be one of {}, not '{}'.", option.name, list, value);
+}
+
+std::string set_plan_option(RunPlan& plan, const std::string& name, const std::string& value) {
+  const PlanOption* o = find_plan_option(name);
+  if (o == nullptr) return fmt::format("there is no option {}.", name);
+  Json v;
+  if (std::holds_alternative<bool& (*)(RunPlan&)>(o->field)) {
+    if (value != "" && value != "true" && value != "false") {
+      return fmt::format("{} is a flag: true or false, not '{}'.", name, value);
+    }
+    v = value != "false";
+  } else if (std::holds_alternative<PlanOption::Choice>(o->field)) {
+    if (std::string err = check_choice(*o, value); !err.empty()) return err;
+    v = value;
+  } else {
+    const Json parsed = Json::parse(value, nullptr, false);
+    if (parsed.is_discarded() || !parsed.is_number()) {
+      return fmt::format("{} takes a number, not '{}'.", name, value);
+    }
+    v = parsed;
+  }
+  if (!set_field_json(*o, plan, v)) return fmt::format("{} cannot be '{}'.", name, value);
+  return "";
+}
+
+std::size_t RunManifest::count(OutputKind kind) const {
+  return static_cast<std::size_t>(
+      std::count_if(files.begin(), files.end(), [&](const WrittenOutput& f) { return f.kind == kind; }));
+}
+
+Result<RunManifest> execute(const RunPlan& plan, const RunHooks& hooks) {
+  if (plan.plc2 != nullptr && plan.plc3 != nullptr) {
+    return Error{PlcError::kUnsupportedFormat, plan.name, 0, {},
+                 "the run plan names both a 2D and a 3D PLC; give one."};
+  }
+  if (plan.plc2 != nullptr) return execute_2d(plan, hooks);
+  if (plan.plc3 != nullptr) return execute_3d(plan, hooks);
+  Result<InputDimension> dim = detect_dimension(plan.input);
+  if (!dim) return dim.error();
+  return *dim == InputDimension::k3 ? execute_3d(plan, hooks) : execute_2d(plan, hooks);
+}
+
+void write_outputs(const RunPlan& plan, const Plc2& plc, const Estimate2dResult& result,
+                   RunManifest& manifest) {
+  if (manifest.base.empty()) manifest.base = base_of(plan);
+  write_files(
+      plan, run_outputs_2d(plc, result, plan.outputs, run_info(plan, manifest)), manifest);
+}
+
+void write_outputs(const RunPlan& plan, const Plc3& plc, const Estimate3dResult& result,
+                   RunManifest& manifest) {
+  if (manifest.base.empty()) manifest.base = base_of(plan);
+  write_files(
+      plan, run_outputs_3d(plc, result, plan.outputs, run_info(plan, manifest)), manifest);
+}
+
+std::string plan_json(const RunPlan& plan) {
+  Json j;
+  for (const PlanOption& o : plan_options()) j[o.name] = field_json(o, plan);
+  return j.dump();
+}
+
+Result<RunPlan> plan_from_json(const std::string& json_text, const std::string& source) {
+  const Json j = Json::parse(json_text, nullptr, false);
+  const auto bad = [&](const std::string& what) {
+    return Error{PlcError::kSyntax, source, 0, {},
+                 fmt::format("has a \"plan\" record {}; give the NAME.lfs.json that delfs "
+                             "estimate wrote.",
+                             what)};
+  };
+  if (j.is_discarded() || !j.is_object()) return bad("that is not a JSON object");
+  RunPlan plan;
+  for (const auto& [key, value] : j.items()) {
+    const PlanOption* o = find_plan_option(key);
+    if (o == nullptr) continue;  // an option of a newer delfs: its default
+    if (!set_field_json(*o, plan, value)) {
+      return bad(fmt::format("whose \"{}\" is not a valid value", key));
+    }
+  }
+  return plan;
+}
+
+}  // namespace delfs
