@@ -230,16 +230,10 @@ if(DELFS_BUILD_TESTS)
 endif()
 
 # --- Python bindings (python/, tests/python/; README "Using delfs from Python") ---
-# For Debian's /usr/bin/python3 with Debian's pybind11. ON by default when both are found;
-# the sanitize preset turns it OFF (an ASan-instrumented extension cannot load into an
-# uninstrumented interpreter).
-set(DELFS_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH "Python the bindings are built for")
-set(Python_EXECUTABLE "${DELFS_PYTHON_EXECUTABLE}")
-set(PYBIND11_FINDPYTHON ON)
-find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
-if(Python_FOUND)
-  find_package(pybind11 2.6 CONFIG QUIET)
-endif()
+# python/ is a CMake project of its own (it also builds against an installed delfs). ON by
+# default when the interpreter and pybind11 are found; the sanitize preset turns it OFF (an
+# ASan-instrumented extension cannot load into an uninstrumented interpreter).
+include(python/find_python.cmake)
 if(Python_FOUND AND pybind11_FOUND)
   set(delfs_python_default ON)
 else()
@@ -248,24 +242,10 @@ endif()
 option(DELFS_BUILD_PYTHON "Build the Python module delfs (pybind11)" ${delfs_python_default})
 
 if(DELFS_BUILD_PYTHON)
-  if(NOT (Python_FOUND AND pybind11_FOUND))
-    message(FATAL_ERROR "DELFS_BUILD_PYTHON needs ${DELFS_PYTHON_EXECUTABLE} and pybind11 "
-                        "(scripts/install-deps.sh installs pybind11-dev and python3-pybind11).")
-  endif()
-  # The extension is a shared object, so the static libraries it links must be PIC.
+  # The extension is a shared object, so the static libraries it links must be PIC (the
+  # installed ones too: python/ built against them needs it).
   set_target_properties(delfs_core delfs_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  # NO_EXTRAS: no link-time optimisation (the libraries are not built for it) and no strip.
-  pybind11_add_module(delfs_python MODULE NO_EXTRAS python/delfs_module.cpp)
-  set_target_properties(delfs_python PROPERTIES
-    OUTPUT_NAME delfs
-    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/python")
-  target_include_directories(delfs_python PRIVATE src)
-  target_link_libraries(delfs_python PRIVATE delfs_io delfs_core fmt::fmt)
-  # Debian's interpreter looks in PREFIX/lib/python3.X/dist-packages (/usr/local by default).
-  set(DELFS_PYTHON_INSTALL_DIR
-      "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
-      CACHE STRING "Where cmake --install puts the module, relative to the prefix")
-  install(TARGETS delfs_python LIBRARY DESTINATION "${DELFS_PYTHON_INSTALL_DIR}")
+  add_subdirectory(python)
 
   if(DELFS_BUILD_TESTS)
     # pytest files under tests/python, one CTest test each (ctest -j2 runs them side by
@@ -278,7 +258,7 @@ if(DELFS_BUILD_PYTHON)
         "PYTHONDONTWRITEBYTECODE=1")
     # The tests marked needs_data (they read the real input files, DELFS_DATA_DIR as for
     # the C++ tests) are a CTest test of their own per file, with the label needs-data.
-    foreach(file plc estimate examples triangle)
+    foreach(file plc estimate examples triangle steps cancel)
       add_test(NAME python.${file}
                COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                        -m "not needs_data" "${CMAKE_SOURCE_DIR}/tests/python/test_${file}.py"
@@ -299,5 +279,22 @@ if(DELFS_BUILD_PYTHON)
     set_tests_properties(python.install_triangle_wasm PROPERTIES FIXTURES_SETUP triangle_wasm TIMEOUT 300)
     set_tests_properties(python.triangle python.triangle.real_files PROPERTIES
                          FIXTURES_REQUIRED triangle_wasm)
+    # The module built on its own against this build installed into a temporary prefix
+    # (tests/python/run_package_test.cmake), as package_consumer does for C++.
+    if(DELFS_INSTALL AND DELFS_TEST_PACKAGE)
+      add_test(NAME python.package
+               COMMAND "${CMAKE_COMMAND}"
+                       "-DDELFS_BUILD_DIR=${PROJECT_BINARY_DIR}"
+                       "-DDELFS_PYTHON_SOURCE=${PROJECT_SOURCE_DIR}/python"
+                       "-DDELFS_CHECK_SCRIPT=${PROJECT_SOURCE_DIR}/tests/python/package_check.py"
+                       "-DDELFS_WORK_DIR=${PROJECT_BINARY_DIR}/python-package-test"
+                       "-DDELFS_GENERATOR=${CMAKE_GENERATOR}"
+                       "-DDELFS_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+                       "-DDELFS_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                       "-DDELFS_PYTHON_EXECUTABLE=${DELFS_PYTHON_EXECUTABLE}"
+                       "-DDELFS_VERSION=${PROJECT_VERSION}"
+                       -P "${PROJECT_SOURCE_DIR}/tests/python/run_package_test.cmake")
+      set_tests_properties(python.package PROPERTIES TIMEOUT 900)
+    endif()
   endif()
 endif()

@@ -7,11 +7,18 @@ is the delfs executable (default build/release/delfs); DELFS_DATA_DIR the real i
 DELFS_NODE_DIR where scripts/install-triangle-wasm.sh installs Triangle (default
 build/release/node).
 """
+import functools
+import io
 import os
 import pathlib
+import re
 import subprocess
+import threading
 
+import numpy as np
 import pytest
+
+import delfs
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[2]
 DATA_DIR = pathlib.Path(os.environ.get("DELFS_DATA_DIR") or SOURCE_DIR.parent / "shared" / "data")
@@ -47,3 +54,41 @@ def run_cli(*args, check=True):
     if check:
         assert p.returncode == 0, p.stderr
     return p
+
+
+def fine_plc(points=4000, height=1e-6):
+    """A 2D PLC whose estimate inserts about 9 vertices per point (4000 points: some 35,000
+    vertices, under a second here): `points` points `height` above a segment of length 1."""
+    xs = np.linspace(0.001, 0.999, points)
+    return delfs.Plc2(np.vstack([[[0, 0], [1, 0]], np.c_[xs, np.full(len(xs), height)]]), [[0, 1]])
+
+
+def other_threads_run_during(run):
+    """Calls run(progress) and checks that another Python thread ran while it did, that is
+    that the run released the GIL; returns what run returned.
+
+    A second Python thread writes bars ("|") into a buffer while the run reports progress
+    into the same buffer through print, which is C code: a progress call runs no Python
+    bytecode, so it gives no other thread a chance to run. Had the run kept the GIL between
+    its progress calls, no bar could come between the first progress line and the last; with
+    the GIL released, the other thread writes bars all along. (Checked by building the module
+    without its gil_scoped_release: the test then fails.)"""
+    buf = io.StringIO()
+    done = threading.Event()
+
+    def bars():
+        while not done.is_set():
+            buf.write("|")
+
+    helper = threading.Thread(target=bars)
+    helper.start()
+    try:
+        out = run(functools.partial(print, file=buf))
+    finally:
+        done.set()
+        helper.join()
+    lines = list(re.finditer(r"[a-z0-9]+ \d+ \d+ \S+\n", buf.getvalue()))
+    assert len(lines) >= 3, "the run was too short to see progress"
+    between = buf.getvalue()[lines[0].end():lines[-1].start()]
+    assert between.count("|") > 0, "no other thread ran during the run: the GIL was held"
+    return out

@@ -2,20 +2,16 @@
 """delfs.estimate from Python: the arrays against the theorem bounds, delfs.check and the
 command line's files (identical numbers for the same input and options); write() against
 the command line's files; to_meshio() through a .vtu file; budgets; progress; the GIL."""
-import functools
-import io
 import json
 import math
 import pathlib
-import re
-import threading
 
 import meshio
 import numpy as np
 import pytest
 
 import delfs
-from conftest import DATA_DIR, SOURCE_DIR, run_cli
+from conftest import DATA_DIR, SOURCE_DIR, fine_plc, other_threads_run_during, run_cli
 
 COMB = SOURCE_DIR / "examples" / "2d" / "comb.poly"
 THREE_SQUARES = SOURCE_DIR / "examples" / "3d" / "three-squares.poly"
@@ -292,14 +288,6 @@ def test_bad_options_are_usage_errors(comb):
         delfs.check(other, delfs.estimate(plc))
 
 
-def fine_plc():
-    """A 2D PLC whose estimate inserts some 35,000 vertices (under a second here): 4000
-    points 1e-6 above a segment of length 1."""
-    xs = np.linspace(0.001, 0.999, 4000)
-    points = np.vstack([[[0, 0], [1, 0]], np.c_[xs, np.full(len(xs), 1e-6)]])
-    return delfs.Plc2(points, [[0, 1]])
-
-
 def test_progress_is_reported_during_a_long_run():
     calls = []
     r = delfs.estimate(fine_plc(), progress=lambda *a: calls.append(a))
@@ -320,32 +308,9 @@ def test_an_exception_in_progress_is_raised_after_the_run():
 
 
 def test_the_gil_is_released_during_estimate():
-    # A second Python thread writes bars ("|") into a buffer while the estimate reports progress
-    # into the same buffer through print, which is C code: a progress call runs no Python
-    # bytecode, so it gives no other thread a chance to run. Had the estimate kept the GIL
-    # between its progress calls, no bar could come between the first progress line and
-    # the last; with the GIL released, the other thread writes bars all along. (Checked
-    # by building the module without its gil_scoped_release: this test then fails.)
     plc = fine_plc()
-    buf = io.StringIO()
-    done = threading.Event()
-
-    def dots():
-        while not done.is_set():
-            buf.write("|")
-
-    helper = threading.Thread(target=dots)
-    helper.start()
-    try:
-        r = delfs.estimate(plc, progress=functools.partial(print, file=buf))
-    finally:
-        done.set()
-        helper.join()
+    r = other_threads_run_during(lambda progress: delfs.estimate(plc, progress=progress))
     assert r.status == "complete"
-    lines = list(re.finditer(r"[a-z0-9]+ \d+ \d+ \S+\n", buf.getvalue()))
-    assert len(lines) >= 3, "the run was too short to see progress"
-    between = buf.getvalue()[lines[0].end():lines[-1].start()]
-    assert between.count("|") > 0, "no other thread ran during the estimate: the GIL was held"
 
 
 @pytest.mark.needs_data

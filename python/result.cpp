@@ -1,0 +1,233 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// delfs.Result (result.h): a result's arrays and its meshio.Mesh.
+#include "result.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cmath>
+#include <cstdint>
+
+#include "bindings.h"
+#include "convert.h"
+#include "delfs/sizing.h"
+#include "run.h"
+
+namespace delfs::python {
+
+void PyResult::set(Estimate2dResult&& r) {
+  spacing = local_spacing_2d(r);
+  sizing = sizing_2d(r, options.gradation);
+  r2 = std::make_shared<const Estimate2dResult>(std::move(r));
+}
+
+void PyResult::set(Estimate3dResult&& r) {
+  spacing = local_spacing_3d(r);
+  sizing = sizing_3d(r, options.gradation);
+  r3 = std::make_shared<const Estimate3dResult>(std::move(r));
+}
+
+namespace {
+
+py::array_t<double> vertices_of(const PyResult& r) {
+  if (r.dimension == 2) {
+    const auto& v = r.r2->vertices;
+    return points_array<2>(v.size(), [&](std::size_t i) { return v[i].p; });
+  }
+  const auto& v = r.r3->vertices;
+  return points_array<3>(v.size(), [&](std::size_t i) { return v[i].p; });
+}
+
+std::vector<std::uint8_t> kinds_of(const PyResult& r) {
+  std::vector<std::uint8_t> k;
+  if (r.dimension == 2) {
+    for (const auto& v : r.r2->vertices) k.push_back(static_cast<std::uint8_t>(v.kind));
+  } else {
+    for (const auto& v : r.r3->vertices) k.push_back(static_cast<std::uint8_t>(v.kind));
+  }
+  return k;
+}
+
+std::vector<std::uint32_t> features_of(const PyResult& r) {
+  std::vector<std::uint32_t> f;
+  if (r.dimension == 2) {
+    for (const auto& v : r.r2->vertices) f.push_back(v.feature);
+  } else {
+    for (const auto& v : r.r3->vertices) f.push_back(v.feature);
+  }
+  return f;
+}
+
+py::array_t<std::uint32_t> face_triangles_of(const PyResult& r) {
+  if (r.dimension == 2) return no_cells(3);
+  const auto& t = r.r3->face_triangles;
+  return array_2d<std::uint32_t>(t.size(), 3, [&](std::size_t i, std::size_t j) { return t[i].v[j]; });
+}
+py::array_t<std::uint32_t> face_triangle_faces_of(const PyResult& r) {
+  std::vector<std::uint32_t> f;
+  if (r.dimension == 3) {
+    for (const FaceTriangle& t : r.r3->face_triangles) f.push_back(t.face.value);
+  }
+  return array_1d(f);
+}
+
+py::list steps_of(const PyResult& r) {
+  py::list steps;
+  auto add = [&](const StepRecord& s) { steps.append(py::make_tuple(s.step, s.vertices, s.seconds)); };
+  if (r.dimension == 2) {
+    for (const StepRecord& s : r.r2->steps) add(s);
+  } else {
+    for (const StepSnapshot& s : r.r3->steps) add(s);
+  }
+  return steps;
+}
+
+/// A meshio.Mesh with the points, cells, point data and cell data of NAME.vtu (vtu.cpp).
+py::object to_meshio(const PyResult& r, bool tets) {
+  py::module_ meshio = py::module_::import("meshio");
+  const int first = r.first_id();
+  const std::size_t n = r.vertex_count();
+  // meshio's points are 3D: a 2D result's z is 0.
+  auto coordinate_of = [&](std::uint32_t v, std::size_t axis) -> double {
+    if (r.dimension == 2) return axis < 2 ? coordinate(r.r2->vertices[v].p, axis) : 0.0;
+    return coordinate(r.r3->vertices[v].p, axis);
+  };
+  py::array_t<double> points = array_2d<double>(n, 3, [&](std::size_t i, std::size_t j) {
+    return coordinate_of(static_cast<std::uint32_t>(i), j);
+  });
+  std::vector<std::int32_t> kind;
+  std::vector<std::int64_t> id;
+  for (std::uint8_t k : kinds_of(r)) kind.push_back(k);
+  for (std::uint32_t f : features_of(r)) id.push_back(static_cast<std::int64_t>(f) + first);
+  std::vector<double> sizing = r.sizing;
+  sizing.resize(n, 0);
+  py::dict point_data;
+  point_data["estimate"] = array_1d(r.spacing);
+  point_data["sizing"] = array_1d(sizing);
+  point_data["feature_kind"] = array_1d(kind);
+  point_data["feature_id"] = array_1d(id);
+
+  auto line_data = [&](const auto& subsegments, std::vector<double>& length, std::vector<std::int64_t>& segment) {
+    for (const auto& s : subsegments) {
+      double sum = 0;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double d = coordinate_of(s.a, k) - coordinate_of(s.b, k);
+        sum += d * d;
+      }
+      length.push_back(std::sqrt(sum));
+      segment.push_back(static_cast<std::int64_t>(s.segment.value) + first);
+    }
+  };
+  // Every cell block carries every cell data array: zeros and -1 where it does not apply.
+  py::list cells, lengths, segment_ids, face_ids;
+  auto add_block = [&](const char* type, py::object block, std::size_t count) {
+    cells.append(py::make_tuple(type, block));
+    lengths.append(array_1d(std::vector<double>(count, 0.0)));
+    segment_ids.append(array_1d(std::vector<std::int64_t>(count, -1)));
+    if (r.dimension == 3) face_ids.append(array_1d(std::vector<std::int64_t>(count, -1)));
+  };
+  auto add_lines = [&](const auto& subsegments) {
+    std::vector<double> len;
+    std::vector<std::int64_t> seg;
+    line_data(subsegments, len, seg);
+    cells.append(py::make_tuple("line", subsegment_ends(subsegments)));
+    lengths.append(array_1d(len));
+    segment_ids.append(array_1d(seg));
+    if (r.dimension == 3) face_ids.append(array_1d(std::vector<std::int64_t>(subsegments.size(), -1)));
+  };
+  if (r.dimension == 2) {
+    add_block("triangle", cells_array(r.r2->triangles), r.r2->triangles.size());
+    add_lines(r.r2->subsegments);
+  } else {
+    const Estimate3dResult& e = *r.r3;
+    add_block("triangle", face_triangles_of(r), e.face_triangles.size());
+    std::vector<std::int64_t> faces;
+    for (const FaceTriangle& f : e.face_triangles) faces.push_back(static_cast<std::int64_t>(f.face.value) + first);
+    face_ids[0] = array_1d(faces);
+    add_lines(e.subsegments);
+    if (tets) add_block("tetra", cells_array(e.tetrahedra), e.tetrahedra.size());
+  }
+  py::dict cell_data;
+  cell_data["subsegment_length"] = lengths;
+  cell_data["segment_id"] = segment_ids;
+  if (r.dimension == 3) cell_data["face_id"] = face_ids;
+  return meshio.attr("Mesh")(points, cells, py::arg("point_data") = point_data,
+                             py::arg("cell_data") = cell_data);
+}
+
+}  // namespace
+
+void bind_result(py::module_& m) {
+  const OutputOptions& out = defaults().outputs;
+  py::class_<PyResult>(m, "Result",
+                       "The outcome of delfs.estimate, or of a step run's finish() or snapshot() "
+                       "(arrays are copies).")
+      .def_property_readonly("dimension", [](const PyResult& r) { return r.dimension; })
+      .def_property_readonly("plc", [](const PyResult& r) -> py::object {
+        if (r.dimension == 2) return py::cast(PyPlc2{r.plc2, {}});
+        return py::cast(PyPlc3{r.plc3, {}, r.merge_coplanar, r.weld_tolerance});
+      })
+      .def_property_readonly("status", [](const PyResult& r) { return std::string(run_status_name(r.status())); })
+      .def_property_readonly("partial", [](const PyResult& r) {
+        return r.unfinished || r.status() != RunStatus::kComplete;
+      })
+      .def_property_readonly("stop_message", [](const PyResult& r) {
+        return r.dimension == 2 ? r.r2->stop_message : r.r3->stop_message;
+      })
+      .def_property_readonly("stopped_in_step", [](const PyResult& r) {
+        return r.dimension == 2 ? r.r2->stopped_in_step : r.r3->stopped_in_step;
+      })
+      .def_property_readonly("algorithm", [](const PyResult& r) {
+        return r.dimension == 2 ? std::string(algorithm_name(r.options.algorithm))
+                                : std::string("algorithm4-") + step2a_name(r.options.step2a);
+      })
+      .def_property_readonly("gradation", [](const PyResult& r) { return r.options.gradation; })
+      .def_property_readonly("input_points", [](const PyResult& r) {
+        return r.dimension == 2 ? r.r2->input_points : r.r3->input_points;
+      })
+      .def_property_readonly("vertices", &vertices_of)
+      .def_property_readonly("kinds", [](const PyResult& r) { return array_1d(kinds_of(r)); })
+      .def_property_readonly("features", [](const PyResult& r) { return array_1d(features_of(r)); })
+      .def_property_readonly("subsegments", [](const PyResult& r) {
+        return r.dimension == 2 ? subsegment_ends(r.r2->subsegments) : subsegment_ends(r.r3->subsegments);
+      })
+      .def_property_readonly("subsegment_segments", [](const PyResult& r) {
+        return r.dimension == 2 ? subsegment_segments(r.r2->subsegments) : subsegment_segments(r.r3->subsegments);
+      })
+      .def_property_readonly("face_triangles", &face_triangles_of)
+      .def_property_readonly("face_triangle_faces", &face_triangle_faces_of)
+      .def_property_readonly("triangles", [](const PyResult& r) {
+        return r.dimension == 2 ? cells_array(r.r2->triangles) : no_cells(3);
+      })
+      .def_property_readonly("tetrahedra", [](const PyResult& r) {
+        return r.dimension == 3 ? cells_array(r.r3->tetrahedra) : no_cells(4);
+      })
+      .def_property_readonly("estimates", [](const PyResult& r) {
+        return array_1d(r.dimension == 2 ? r.r2->nearest_distance : r.r3->nearest_distance);
+      })
+      .def_property_readonly("nearest", [](const PyResult& r) {
+        return array_1d(r.dimension == 2 ? r.r2->nearest : r.r3->nearest);
+      })
+      .def_property_readonly("spacing", [](const PyResult& r) { return array_1d(r.spacing); })
+      .def_property_readonly("sizing", [](const PyResult& r) { return array_1d(r.sizing); })
+      .def_property_readonly("steps", &steps_of)
+      .def_property_readonly("unsafe_triangles", [](const PyResult& r) {
+        return r.dimension == 3 ? r.r3->unsafe_triangles : std::size_t{0};
+      })
+      .def("to_meshio", &to_meshio, py::arg("tets") = out.tets,
+           "A meshio.Mesh with the points, cells and data of NAME.vtu (tets: add the tetrahedra).")
+      .def("write", &write_result, py::arg("folder"), py::kw_only(), py::arg("name") = py::none(),
+           py::arg("svg") = out.svg, py::arg("vtu") = out.vtu, py::arg("tets") = out.tets,
+           py::arg("sizing") = out.sizing.empty() ? py::object(py::none()) : py::object(py::str(out.sizing)),
+           py::arg("snapshots") = out.snapshots, py::arg("picture_faces") = out.picture_faces,
+           py::arg("timings") = defaults().timings,
+           "Write the files `delfs estimate` writes for the same options into folder; returns "
+           "their paths.")
+      .def("__repr__", [](const PyResult& r) {
+        return "<delfs.Result " + std::to_string(r.dimension) + "D " + run_status_name(r.status()) + ": " +
+               std::to_string(r.vertex_count()) + " vertices>";
+      });
+}
+
+}  // namespace delfs::python
