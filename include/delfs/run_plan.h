@@ -116,6 +116,11 @@ std::string check_choice(const PlanOption& option, const std::string& value);
 /// ("true"/"false" or "" for a flag). "" on success, else one sentence saying what is wrong.
 std::string set_plan_option(RunPlan& plan, const std::string& name, const std::string& value);
 
+/// The `delfs estimate` command line that runs `plan` (for a front other than the command
+/// line, recorded in NAME.lfs.json's "options"): the input, -o DIR when set, and every
+/// option that differs from its default, from the table.
+std::string plan_command_line(const RunPlan& plan);
+
 /// What execute() is told while it runs. Both optional.
 struct RunHooks {
   /// Progress of the refinement (about every 1024 insertions) and of writing.

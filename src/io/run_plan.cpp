@@ -358,6 +358,28 @@ std::string set_plan_option(RunPlan& plan, const std::string& name, const std::s
   return "";
 }
 
+std::string plan_command_line(const RunPlan& plan) {
+  const bool in_memory = plan.plc2 != nullptr || plan.plc3 != nullptr;
+  std::string line = "estimate " + (in_memory ? plan.name : plan.input);
+  if (!plan.out_dir.empty()) line += " -o " + plan.out_dir;
+  const RunPlan defaults;
+  for (const PlanOption& o : plan_options()) {
+    const Json value = field_json(o, plan);
+    if (value == field_json(o, defaults)) continue;
+    std::string flag = o.name;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    if (value.is_boolean()) {
+      // A flag on by default is turned off by --no-NAME; one off by default is --NAME.
+      line += value.get<bool>() ? " --" + flag : " --no-" + flag;
+    } else if (value.is_string()) {
+      line += " --" + flag + " " + value.get<std::string>();
+    } else {
+      line += " --" + flag + " " + value.dump();
+    }
+  }
+  return line;
+}
+
 std::size_t RunManifest::count(OutputKind kind) const {
   return static_cast<std::size_t>(
       std::count_if(files.begin(), files.end(), [&](const WrittenOutput& f) { return f.kind == kind; }));
