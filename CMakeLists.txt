@@ -301,3 +301,13 @@ if(DELFS_BUILD_PYTHON)
                          FIXTURES_REQUIRED triangle_wasm)
   endif()
 endif()
+
+# --- the benchmark driver's tests (bench/delfsbench, tests/bench) ---
+# Pure Python on hand-made data (no binary, no input file), a few seconds: one CTest test
+# for the folder, so that pytest starts once.
+if(DELFS_BUILD_TESTS AND EXISTS "${DELFS_PYTHON_EXECUTABLE}")
+  add_test(NAME bench.driver
+           COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_SOURCE_DIR}/tests/bench"
+           WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(bench.driver PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
+endif()
