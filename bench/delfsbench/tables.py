@@ -63,7 +63,8 @@ def users_path_table(rows, have_before, goal_cells):
     header = ["input", "in-process s (read + estimate)", "whole command s", "whole / in-process",
               "in-process peak MiB", "whole command peak MiB", "whole / in-process", "MB written"]
     if have_before:
-        header += ["before: whole command s", "whole / in-process", "before: peak MiB", "whole / in-process"]
+        header += ["before: whole command s", "before: whole / in-process", "before: whole command peak MiB",
+                   "before: whole / in-process"]
     cells = []
     for r in rows:
         users = users_path(r)

@@ -28,6 +28,8 @@ def test_users_path_table_with_before(row):
                  users_path=dict(users, seconds=8.0))
     r = row("x", "cad", 1000, seconds=1.0, seconds_read=1.0, peak_kib=1024, users_path=users, before=before)
     lines = tables.users_path_table([r], True, ("goal", "-", "-"))
+    assert lines[0].endswith("| before: whole command s | before: whole / in-process "
+                             "| before: whole command peak MiB | before: whole / in-process |")
     assert lines[2] == "| x | 2.00 | 2.00 | 1.00 | 1.0 | 1.0 | 1.00 | 0.0 | 8.00 | 2.00 | 1.0 | 1.00 |"
     assert len(lines[1].split("|")) == len(lines[2].split("|")) == len(lines[3].split("|"))
 
