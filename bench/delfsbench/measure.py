@@ -3,7 +3,8 @@
 
 The delfs figures come from `delfs-bench estimate` with each binary, interleaved (before,
 after, before, after, ...); beside each, the command users run, `delfs estimate INPUT -o
-DIR --quiet` with the same options (the users' path). Then the floor, the output-size
+DIR` with the same options (the users' path: its default outputs and its summary, thin
+spots included; the summary goes to the driver's capture file). Then the floor, the output-size
 measure (3D), the brute-force oracle and the peers, with after's binaries only."""
 
 import os
@@ -46,7 +47,7 @@ def failure(e, what):
 def users_command(case, path, cli, out_dir, config):
     """The command users run on this input, with the row's options, and its timeout."""
     opts, timeout = limit_options(case, cli, config)
-    return [cli.path, "estimate", path, "-o", out_dir, "--quiet", *case["opts"], *opts], timeout
+    return [cli.path, "estimate", path, "-o", out_dir, *case["opts"], *opts], timeout
 
 
 def run_users_path(case, path, cli, config):

@@ -54,7 +54,7 @@ def test_limits_apply_to_cad_parts_as_far_as_a_binary_knows_them(config):
 def test_the_users_command_has_the_row_s_options(config):
     cli = Knows("after", "/b/delfs", ["--time-limit", "--max-vertices"])
     cmd, timeout = users_command({"cad": True, "opts": ["--merge-coplanar"]}, "in.off", cli, "/tmp/o", config)
-    assert cmd == ["/b/delfs", "estimate", "in.off", "-o", "/tmp/o", "--quiet", "--merge-coplanar",
+    assert cmd == ["/b/delfs", "estimate", "in.off", "-o", "/tmp/o", "--merge-coplanar",
                    "--time-limit", "20.0", "--max-vertices", "1000"]
     assert timeout == 150.0
 
