@@ -86,6 +86,7 @@ add_library(delfs_io STATIC
   src/io/plot.cpp
   src/io/load.cpp
   src/io/outputs.cpp
+  src/io/output_stream.cpp
 )
 # The generated delfs/version.h (build tree; installed beside the other headers). The core
 # does not use it, which keeps the core's compile lines, and so the compiler cache, as they were.

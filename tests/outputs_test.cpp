@@ -1,10 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The sizing function against the oracle's lfs, and the output files for other tools
-// checked with the real programs: meshio reads every .vtu, Debian's tetgen and gmsh mesh
-// our sizing files and the meshes they make are graded.
+// checked with the real programs: meshio reads every .vtu (the binary one as the ASCII
+// one), Debian's tetgen and gmsh mesh our sizing files and the meshes they make are
+// graded. And how the files are written (outputs.h): atomically, whatever stops the
+// write, in order with one thread or two.
 #include <gtest/gtest.h>
 
 #include "test_data.h"
+
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +19,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,7 +30,10 @@
 #include "delfs/estimate_3d.h"
 #include "delfs/examples.h"
 #include "delfs/io.h"
+#include "delfs/load.h"
 #include "delfs/oracle.h"
+#include "delfs/output_stream.h"
+#include "delfs/outputs.h"
 #include "delfs/sizing.h"
 #include "delfs/validate.h"
 
@@ -694,5 +706,276 @@ TEST(TriangleFiles, AreByteIdenticalRunToRunOnRealFiles) {
       EXPECT_FALSE(first.empty()) << name << ext;
       EXPECT_EQ(first, read_text(dir / "second" / name / (name + ext))) << name << ext;
     }
+  }
+}
+
+// --- writing the files: atomically, in order, one or two at a time ---
+
+namespace {
+
+std::vector<std::string> folder_listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+void spit(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+OutputFile text_file(const std::string& suffix, const std::string& text,
+                     OutputKind kind = OutputKind::kMesh) {
+  return {suffix, kind, [text](OutputStream& out) { out.write(text); }};
+}
+
+/// Runs `child` in a forked process: what it returns comes back through a pipe, with the
+/// child's exit status (the child exits 0 after returning, or as it decides).
+struct ChildResult {
+  std::string output;
+  int status = -1;
+};
+ChildResult in_child(const std::function<std::string()>& child) {
+  int fds[2];
+  EXPECT_EQ(::pipe(fds), 0);
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    const std::string out = child();
+    if (::write(fds[1], out.data(), out.size()) < 0) ::_exit(2);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  ChildResult result;
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;) result.output.append(buffer, n);
+  ::close(fds[0]);
+  ::waitpid(pid, &result.status, 0);
+  return result;
+}
+
+void on_interrupt(int) {
+  remove_temporary_outputs();
+  ::_exit(130);
+}
+
+}  // namespace
+
+// A file size limit (RLIMIT_FSIZE, SIGXFSZ ignored: write(2) fails with EFBIG) stops the
+// write of a large file midway, as a full disk would: the old file stays, whole, and no
+// temporary is left; the files before it are written, those after it are not.
+TEST(AtomicFiles, AFailedWriteLeavesTheOldFileAndNoTemporary) {
+  const fs::path dir = temp_dir("atomic_limit");
+  const std::string base = (dir / "part").string();
+  spit(base + ".vtu", "the old file\n");
+  const ChildResult c = in_child([&] {
+    const rlimit limit{64 * 1024, 64 * 1024};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    ::signal(SIGXFSZ, SIG_IGN);
+    const WrittenFiles w = write_output_files(
+        base, {text_file(".1.node", "small\n"), text_file(".vtu", std::string(1 << 20, 'x'), OutputKind::kVtu),
+               text_file(".1.face", "after\n"), text_file(".lfs.json", "{}\n", OutputKind::kJson)});
+    return w.error + "|" + std::to_string(w.paths.size());
+  });
+  EXPECT_TRUE(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0);
+  EXPECT_EQ(c.output, "cannot write " + base + ".vtu: File too large.|1");
+  EXPECT_EQ(read_text(base + ".vtu"), "the old file\n");
+  EXPECT_EQ(read_text(base + ".1.node"), "small\n");
+  EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"part.1.node", "part.vtu"}));
+}
+
+// Ctrl-C while a file is being written: the handler removes the temporaries and exits; the
+// folder holds the complete files written before and the old file under the name being
+// written.
+TEST(AtomicFiles, ACtrlCHandlerLeavesOnlyCompleteFiles) {
+  const fs::path dir = temp_dir("atomic_interrupt");
+  const std::string base = (dir / "part").string();
+  spit(base + ".vtu", "the old file\n");
+  const ChildResult c = in_child([&] {
+    ::signal(SIGINT, on_interrupt);
+    const OutputFile interrupted{".vtu", OutputKind::kVtu, [](OutputStream& out) {
+                                   out.write(std::string(200'000, 'x'));
+                                   out.flush();
+                                   ::raise(SIGINT);
+                                   out.write("never");
+                                 }};
+    write_output_files(base, {text_file(".1.node", "node\n"), interrupted,
+                              text_file(".lfs.json", "{}\n", OutputKind::kJson)});
+    return std::string("not interrupted");
+  });
+  EXPECT_TRUE(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 130) << c.status;
+  EXPECT_EQ(c.output, "");
+  EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"part.1.node", "part.vtu"}));
+  EXPECT_EQ(read_text(base + ".vtu"), "the old file\n");
+}
+
+TEST(AtomicFiles, RemoveTemporaryOutputsUnlinksEveryOpenTemporary) {
+  const fs::path dir = temp_dir("atomic_remove");
+  AtomicFileStream a((dir / "a.txt").string());
+  AtomicFileStream b((dir / "b.txt").string());
+  a.write("partial");
+  a.flush();
+  ASSERT_FALSE(a.failed()) << a.error();
+  ASSERT_FALSE(a.temporary_path().empty());
+  // Hidden, in the same folder (so that the rename stays on one file system), unique.
+  const fs::path temporary = a.temporary_path();
+  EXPECT_EQ(temporary.parent_path(), dir);
+  EXPECT_EQ(temporary.filename().string().rfind(".a.txt.tmp-" + std::to_string(::getpid()) + "-", 0), 0u);
+  EXPECT_NE(a.temporary_path(), b.temporary_path());
+  EXPECT_EQ(folder_listing(dir).size(), 2u);
+  remove_temporary_outputs();
+  EXPECT_TRUE(folder_listing(dir).empty());
+  // The stream whose temporary was removed cannot finish its file.
+  EXPECT_EQ(a.commit().rfind("cannot write " + (dir / "a.txt").string() + ": ", 0), 0u);
+  EXPECT_FALSE(fs::exists(dir / "a.txt"));
+  b.abandon();
+  EXPECT_TRUE(folder_listing(dir).empty());
+}
+
+TEST(AtomicFiles, CommitReplacesTheFileWholeAndAbandonKeepsTheOldOne) {
+  const fs::path dir = temp_dir("atomic_commit");
+  const std::string path = (dir / "x.txt").string();
+  spit(path, "old");
+  {
+    AtomicFileStream out(path);
+    out.write("new, not committed");
+  }  // destroyed without commit
+  EXPECT_EQ(read_text(path), "old");
+  EXPECT_EQ(write_text_file(path, "new"), "");
+  EXPECT_EQ(read_text(path), "new");
+  EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"x.txt"}));
+  // Through a symbolic link: the file it points to is replaced, the link stays.
+  fs::create_symlink("x.txt", dir / "link.txt");
+  EXPECT_EQ(write_text_file((dir / "link.txt").string(), "via link"), "");
+  EXPECT_TRUE(fs::is_symlink(dir / "link.txt"));
+  EXPECT_EQ(read_text(path), "via link");
+  // Not a regular file: written in place.
+  EXPECT_EQ(write_text_file("/dev/null", "nothing"), "");
+  EXPECT_EQ(write_text_file((dir / "missing" / "y.txt").string(), "y"),
+            "cannot write " + (dir / "missing" / "y.txt").string() + ": No such file or directory.");
+}
+
+TEST(AtomicFiles, AFullDeviceIsOneSentenceNamingTheFile) {
+  // /dev/full is not a regular file, so it is written in place; its write fails as a full
+  // disk does.
+  EXPECT_EQ(write_text_file("/dev/full", std::string(100'000, 'x')),
+            "cannot write /dev/full: No space left on device.");
+}
+
+TEST(WriteOutputFiles, AWriterThatThrowsStopsTheRunAndNamesItsFile) {
+  const fs::path dir = temp_dir("throwing_writer");
+  const std::string base = (dir / "part").string();
+  const OutputFile throwing{".svg", OutputKind::kPicture, [](OutputStream& out) {
+                              out.write("<svg");
+                              throw std::runtime_error("out of memory");
+                            }};
+  for (const std::size_t threads : {1u, 2u}) {
+    const WrittenFiles w = write_output_files(
+        base, {text_file(".1.node", "node\n"), throwing, text_file(".lfs.json", "{}\n", OutputKind::kJson)},
+        threads);
+    EXPECT_EQ(w.error, "cannot write " + base + ".svg: out of memory.");
+    EXPECT_EQ(w.paths, (std::vector<std::string>{base + ".1.node"}));
+    EXPECT_EQ(w.kinds, (std::vector<OutputKind>{OutputKind::kMesh}));
+    EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"part.1.node"}));
+  }
+}
+
+// The files are independent: two threads write the same bytes as one, and the result
+// lists them in the same order, NAME.lfs.json last.
+TEST(WriteOutputFiles, TwoThreadsWriteTheSameFilesAsOneInTheSameOrder) {
+  const Result<Plc3> plc = load_plc3(std::string(DELFS_SOURCE_DIR) + "/examples/3d/three-squares.poly");
+  ASSERT_TRUE(plc.ok());
+  OutputOptions outputs;
+  outputs.snapshots = true;
+  outputs.sizing = "gmsh";
+  outputs.tets = true;
+  Estimate3dOptions options;
+  request_output_data(*plc, outputs, options);
+  const Result<Estimate3dResult> r = estimate_3d(*plc, options);
+  ASSERT_TRUE(r.ok());
+  RunInfo info;
+  info.timings = false;
+  const std::vector<OutputFile> files = run_outputs_3d(*plc, *r, outputs, info);
+  const fs::path dir = temp_dir("threads");
+  const WrittenFiles one = write_output_files((dir / "one" / "ts").string(), files, 1);
+  const WrittenFiles two = write_output_files((dir / "two" / "ts").string(), files, 2);
+  ASSERT_EQ(one.error, "");
+  ASSERT_EQ(two.error, "");
+  ASSERT_EQ(one.paths.size(), files.size());
+  ASSERT_EQ(two.paths.size(), files.size());
+  EXPECT_EQ(one.kinds, two.kinds);
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    EXPECT_EQ(one.paths[i], (dir / "one" / "ts").string() + files[i].suffix);
+    EXPECT_EQ(two.paths[i], (dir / "two" / "ts").string() + files[i].suffix);
+    EXPECT_EQ(one.kinds[i], files[i].kind);
+    const std::string bytes = read_text(one.paths[i]);
+    EXPECT_FALSE(bytes.empty()) << files[i].suffix;
+    EXPECT_TRUE(bytes == read_text(two.paths[i])) << files[i].suffix;
+  }
+  EXPECT_EQ(files.back().suffix, ".lfs.json");
+  EXPECT_EQ(one.kinds.back(), OutputKind::kJson);
+  EXPECT_GT(files.size(), 20u);  // mesh, sizing, per-step and per-face files
+  // The files are the writers' bytes; NAME.vtu is binary by default.
+  EXPECT_EQ(read_text(dir / "one" / "ts.1.node"), node_file_3d(*plc, *r));
+  const std::vector<double> h = sizing_3d(*r, outputs.gradation);
+  EXPECT_TRUE(read_text(dir / "one" / "ts.vtu") == vtu_3d(*plc, *r, h, true, VtuFormat::kBinary));
+  EXPECT_EQ(read_text(dir / "one" / "ts.lfs.json"), lfs_json_3d(*plc, *r, info));
+  EXPECT_EQ(folder_listing(dir / "one").size(), files.size());  // no temporaries left
+}
+
+// meshio (Debian's python3-meshio) reads the binary NAME.vtu to exactly what it reads from
+// the ASCII one: points, cell blocks, point data and cell data, doubles bit for bit.
+TEST(Vtu, MeshioReadsTheBinaryFileAsTheAsciiOne) {
+  const fs::path dir = temp_dir("vtu_binary");
+  const fs::path script = dir / "same.py";
+  spit(script,
+       "import sys, meshio\n"
+       "a, b = meshio.read(sys.argv[1]), meshio.read(sys.argv[2])\n"
+       "def same(x, y): return x.dtype == y.dtype and x.shape == y.shape and x.tobytes() == y.tobytes()\n"
+       "ok = same(a.points, b.points) and len(a.cells) == len(b.cells)\n"
+       "ok = ok and all(p.type == q.type and same(p.data, q.data) for p, q in zip(a.cells, b.cells))\n"
+       "ok = ok and sorted(a.point_data) == sorted(b.point_data) and sorted(a.cell_data) == sorted(b.cell_data)\n"
+       "ok = ok and all(same(a.point_data[k], b.point_data[k]) for k in a.point_data)\n"
+       "ok = ok and all(len(a.cell_data[k]) == len(b.cell_data[k]) and\n"
+       "                all(same(x, y) for x, y in zip(a.cell_data[k], b.cell_data[k])) for k in a.cell_data)\n"
+       "print('same' if ok else 'different', len(a.points), sum(len(c.data) for c in a.cells))\n");
+  auto compare = [&](const std::vector<OutputFile>& ascii_files, const std::vector<OutputFile>& binary_files,
+                     const std::string& name) {
+    auto vtu_of = [](const std::vector<OutputFile>& files) {
+      return *std::find_if(files.begin(), files.end(), [](const OutputFile& f) { return f.suffix == ".vtu"; });
+    };
+    ASSERT_EQ(write_output_files((dir / "ascii" / name).string(), {vtu_of(ascii_files)}).error, "");
+    ASSERT_EQ(write_output_files((dir / "binary" / name).string(), {vtu_of(binary_files)}).error, "");
+    const fs::path out = dir / (name + ".txt");
+    ASSERT_EQ(std::system(("/usr/bin/python3 " + script.string() + " " + (dir / "ascii" / (name + ".vtu")).string() +
+                           " " + (dir / "binary" / (name + ".vtu")).string() + " > " + out.string())
+                              .c_str()),
+              0)
+        << name;
+    const std::string said = read_text(out);
+    EXPECT_EQ(said.rfind("same ", 0), 0u) << name << ": " << said;
+    EXPECT_EQ(said.find(" 0 "), std::string::npos) << name << ": " << said;  // not empty
+  };
+  OutputOptions ascii, binary;
+  ascii.vtu_format = VtuFormat::kAscii;
+  ascii.svg = binary.svg = false;
+  EXPECT_EQ(binary.vtu_format, VtuFormat::kBinary);  // the default
+  const Result<Plc2> comb = load_plc2(std::string(DELFS_SOURCE_DIR) + "/examples/2d/comb.poly");
+  ASSERT_TRUE(comb.ok());
+  const Result<Estimate2dResult> r2 = estimate_2d(*comb);
+  ASSERT_TRUE(r2.ok());
+  compare(run_outputs_2d(*comb, *r2, ascii, {}), run_outputs_2d(*comb, *r2, binary, {}), "comb");
+  const Result<Plc3> squares = load_plc3(std::string(DELFS_SOURCE_DIR) + "/examples/3d/three-squares.poly");
+  ASSERT_TRUE(squares.ok());
+  for (const bool tets : {false, true}) {
+    ascii.tets = binary.tets = tets;
+    Estimate3dOptions options;
+    request_output_data(*squares, ascii, options);
+    const Result<Estimate3dResult> r3 = estimate_3d(*squares, options);
+    ASSERT_TRUE(r3.ok());
+    compare(run_outputs_3d(*squares, *r3, ascii, {}), run_outputs_3d(*squares, *r3, binary, {}),
+            tets ? "three-squares-tets" : "three-squares");
   }
 }

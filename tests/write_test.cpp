@@ -1,10 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The 3D writers: TetGen-style .node/.edge/.face text, NAME.lfs.json and the SVG pictures,
-// on a small hand-made result (so every line is known) and on a real Algorithm 4 run.
+// on a small hand-made result (so every line is known) and on a real Algorithm 4 run. And
+// the streaming writers (output_stream.h): every one writes its string form's bytes, the
+// streamed NAME.lfs.json is nlohmann's dump of itself, the binary NAME.vtu holds the ASCII
+// one's arrays bit for bit.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -12,8 +20,12 @@
 #include <utility>
 #include <vector>
 
+#include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
+#include "delfs/load.h"
+#include "delfs/output_stream.h"
 #include "delfs/plc.h"
+#include "delfs/sizing.h"
 #include "delfs/write.h"
 
 namespace delfs {
@@ -408,7 +420,8 @@ TEST(Svg3d, OverviewOfAHugeMeshDrawsOnlySegmentsAndPoints) {
 TEST(Write3d, OutputIsDeterministic) {
   const Plc3 plc = two_face_plc(1);
   const Estimate3dResult r = two_face_result();
-  const RunInfo info{"in.poly", "", 0, 0, 0};
+  RunInfo info;
+  info.input = "in.poly";
   EXPECT_EQ(node_file_3d(plc, r), node_file_3d(plc, r));
   EXPECT_EQ(edge_file_3d(plc, r.subsegments), edge_file_3d(plc, r.subsegments));
   EXPECT_EQ(face_file_3d(plc, r.face_triangles), face_file_3d(plc, r.face_triangles));
@@ -479,6 +492,370 @@ TEST(Write3d, EveryOutputOfARealRunAgreesWithTheResult) {
   expect_svg_document(overview);
   EXPECT_EQ(count_of(overview, "<circle"), 8u);
   EXPECT_EQ(count_of(overview, "Z\" fill=\"#"), r.face_triangles.size());
+}
+
+// --- streaming writers ---
+
+const std::string kSource = DELFS_SOURCE_DIR;
+
+/// A sink that keeps every piece it is handed, and can fail after `fail_after` bytes.
+class RecordingStream final : public OutputStream {
+ public:
+  explicit RecordingStream(std::size_t fail_after = SIZE_MAX) : fail_after_(fail_after) {}
+  std::string bytes;
+  std::vector<std::size_t> pieces;
+
+ protected:
+  void consume(std::string_view piece) override {
+    if (bytes.size() + piece.size() > fail_after_) {
+      fail("No space left on device");
+      return;
+    }
+    bytes.append(piece);
+    pieces.push_back(piece.size());
+  }
+
+ private:
+  std::size_t fail_after_;
+};
+
+std::string streamed(const std::function<void(OutputStream&)>& write) {
+  RecordingStream out;
+  write(out);
+  out.flush();
+  EXPECT_FALSE(out.failed());
+  return out.bytes;
+}
+
+TEST(OutputStream, PassesLargePiecesOnWholeAndSmallOnesBuffered) {
+  RecordingStream out;
+  out.write("ab");
+  out.write("cd");
+  EXPECT_TRUE(out.pieces.empty());  // buffered
+  const std::string big(1 << 20, 'x');
+  out.write(big);
+  ASSERT_EQ(out.pieces.size(), 2u);  // the buffer, then the big piece itself
+  EXPECT_EQ(out.pieces[0], 4u);
+  EXPECT_EQ(out.pieces[1], big.size());
+  out.write("e");
+  out.flush();
+  EXPECT_EQ(out.bytes, "abcd" + big + "e");
+}
+
+TEST(OutputStream, AFailedSinkKeepsTheFirstReasonAndDropsLaterBytes) {
+  RecordingStream out(10);
+  out.write(std::string(1 << 17, 'x'));
+  EXPECT_TRUE(out.failed());
+  EXPECT_EQ(out.error(), "No space left on device");
+  out.write("more");
+  out.flush();
+  EXPECT_TRUE(out.bytes.empty());
+}
+
+TEST(OutputStream, StringStreamHoldsEverythingWritten) {
+  StringOutputStream out;
+  out.write("one ");
+  out.write(std::string(100000, 'y'));
+  EXPECT_EQ(out.str().size(), 100004u);
+  const std::string taken = out.take();
+  EXPECT_EQ(taken.substr(0, 4), "one ");
+  EXPECT_TRUE(out.str().empty());
+}
+
+struct Run2d {
+  Plc2 plc;
+  Estimate2dResult r;
+};
+Run2d comb_run() {
+  Result<Plc2> plc = load_plc2(kSource + "/examples/2d/comb.poly");
+  EXPECT_TRUE(plc.ok());
+  Result<Estimate2dResult> r = estimate_2d(*plc);
+  EXPECT_TRUE(r.ok());
+  return {*plc, *r};
+}
+
+struct Run3d {
+  Plc3 plc;
+  Estimate3dResult r;
+};
+Run3d three_squares_run() {
+  Result<Plc3> plc = load_plc3(kSource + "/examples/3d/three-squares.poly");
+  EXPECT_TRUE(plc.ok());
+  Estimate3dOptions options;
+  options.keep_snapshots = true;
+  options.keep_tetrahedra = true;
+  Result<Estimate3dResult> r = estimate_3d(*plc, options);
+  EXPECT_TRUE(r.ok());
+  return {*plc, *r};
+}
+
+TEST(Stream, Every2dWriterStreamsItsStringFormsBytes) {
+  const Run2d run = comb_run();
+  const Plc2& plc = run.plc;
+  const Estimate2dResult& r = run.r;
+  const std::vector<double> h = sizing_2d(r);
+  RunInfo info;
+  info.input = "comb.poly";
+  info.timings = false;
+  const std::vector<std::pair<std::string, std::function<void(OutputStream&)>>> writers = {
+      {node_file_2d(plc, r), [&](OutputStream& o) { write_node_file_2d(o, plc, r); }},
+      {ele_file_2d(plc, r), [&](OutputStream& o) { write_ele_file_2d(o, plc, r); }},
+      {edge_file_2d(plc, r), [&](OutputStream& o) { write_edge_file_2d(o, plc, r); }},
+      {lfs_json_2d(plc, r, info), [&](OutputStream& o) { write_lfs_json_2d(o, plc, r, info); }},
+      {svg_2d(plc, r), [&](OutputStream& o) { write_svg_2d(o, plc, r); }},
+      {vtu_2d(plc, r, h), [&](OutputStream& o) { write_vtu_2d(o, plc, r, h, VtuFormat::kAscii); }},
+      {vtu_2d(plc, r, h, VtuFormat::kBinary),
+       [&](OutputStream& o) { write_vtu_2d(o, plc, r, h, VtuFormat::kBinary); }},
+      {triangle_poly_2d(plc, r), [&](OutputStream& o) { write_triangle_poly_2d(o, plc, r); }},
+      {tetgen_mtr_2d(r, h), [&](OutputStream& o) { write_tetgen_mtr_2d(o, r, h); }},
+      {triangle_area_2d(plc, r, h), [&](OutputStream& o) { write_triangle_area_2d(o, plc, r, h); }},
+      {gmsh_pos_2d(r, h), [&](OutputStream& o) { write_gmsh_pos_2d(o, r, h); }},
+      {gmsh_geo_2d(plc, r, h, 0.5), [&](OutputStream& o) { write_gmsh_geo_2d(o, plc, r, h, 0.5); }},
+  };
+  for (std::size_t k = 0; k < writers.size(); ++k) {
+    EXPECT_FALSE(writers[k].first.empty()) << k;
+    EXPECT_EQ(streamed(writers[k].second), writers[k].first) << k;
+  }
+  // The .poly's vertex section is NAME.1.node's text.
+  EXPECT_EQ(triangle_poly_2d(plc, r).find(node_file_2d(plc, r)), writers[7].first.find("\n") + 1);
+}
+
+TEST(Stream, Every3dWriterStreamsItsStringFormsBytes) {
+  const Run3d run = three_squares_run();
+  const Plc3& plc = run.plc;
+  const Estimate3dResult& r = run.r;
+  const Plc3 small_plc = two_face_plc(1);
+  const Estimate3dResult small = two_face_result();  // no tetrahedra
+  const std::vector<double> h = sizing_3d(r);
+  RunInfo info;
+  info.timings = false;
+  ASSERT_FALSE(r.steps.empty());
+  ASSERT_FALSE(r.tetrahedra.empty());
+  const StepSnapshot& step = r.steps.front();
+  const std::vector<std::pair<std::string, std::function<void(OutputStream&)>>> writers = {
+      {node_file_3d(plc, r), [&](OutputStream& o) { write_node_file_3d(o, plc, r); }},
+      {node_file_3d(plc, r, step.vertices),
+       [&](OutputStream& o) { write_node_file_3d(o, plc, r, step.vertices); }},
+      {edge_file_3d(plc, r.subsegments), [&](OutputStream& o) { write_edge_file_3d(o, plc, r.subsegments); }},
+      {face_file_3d(plc, r.face_triangles),
+       [&](OutputStream& o) { write_face_file_3d(o, plc, r.face_triangles); }},
+      {lfs_json_3d(plc, r, info), [&](OutputStream& o) { write_lfs_json_3d(o, plc, r, info); }},
+      {lfs_json_3d(small_plc, small, info),
+       [&](OutputStream& o) { write_lfs_json_3d(o, small_plc, small, info); }},
+      {svg_face_3d(plc, r, step, FaceId{1}),
+       [&](OutputStream& o) { write_svg_face_3d(o, plc, r, step, FaceId{1}); }},
+      {svg_faces_page_3d(plc, r, step), [&](OutputStream& o) { write_svg_faces_page_3d(o, plc, r, step); }},
+      {svg_overview_3d(plc, r), [&](OutputStream& o) { write_svg_overview_3d(o, plc, r); }},
+      {vtu_3d(plc, r, h), [&](OutputStream& o) { write_vtu_3d(o, plc, r, h, true, VtuFormat::kAscii); }},
+      {vtu_3d(plc, r, h, false),
+       [&](OutputStream& o) { write_vtu_3d(o, plc, r, h, false, VtuFormat::kAscii); }},
+      {vtu_3d(plc, r, h, true, VtuFormat::kBinary),
+       [&](OutputStream& o) { write_vtu_3d(o, plc, r, h, true, VtuFormat::kBinary); }},
+      {vtu_3d(small_plc, small, {}, true, VtuFormat::kBinary),
+       [&](OutputStream& o) { write_vtu_3d(o, small_plc, small, {}, true, VtuFormat::kBinary); }},
+      {tetgen_smesh_3d(plc, r), [&](OutputStream& o) { write_tetgen_smesh_3d(o, plc, r); }},
+      {tetgen_mtr_3d(plc, r, h, 0.5), [&](OutputStream& o) { write_tetgen_mtr_3d(o, plc, r, h, 0.5); }},
+      {gmsh_pos_3d(r, h), [&](OutputStream& o) { write_gmsh_pos_3d(o, r, h); }},
+      {gmsh_geo_3d(plc, r, h, 0.5), [&](OutputStream& o) { write_gmsh_geo_3d(o, plc, r, h, 0.5); }},
+  };
+  for (std::size_t k = 0; k < writers.size(); ++k) {
+    EXPECT_FALSE(writers[k].first.empty()) << k;
+    EXPECT_EQ(streamed(writers[k].second), writers[k].first) << k;
+  }
+}
+
+// The streamed JSON is, byte for byte, what nlohmann's dump(1) makes of the whole document.
+void expect_own_dump(const std::string& text) {
+  const auto j = nlohmann::ordered_json::parse(text);
+  EXPECT_EQ(j.dump(1) + "\n", text);
+}
+
+TEST(Stream, LfsJsonIsNlohmannsDumpOfTheWholeDocument) {
+  const Run2d run2 = comb_run();
+  const Run3d run3 = three_squares_run();
+  for (const bool timings : {false, true}) {
+    RunInfo info;
+    info.input = "in \"quoted\" \xc3\xa9.poly";
+    info.command_line = "estimate x\ny";
+    info.timings = timings;
+    expect_own_dump(lfs_json_2d(run2.plc, run2.r, info));
+    expect_own_dump(lfs_json_3d(run3.plc, run3.r, info));
+    expect_own_dump(lfs_json_3d(two_face_plc(0), two_face_result(), info));
+  }
+  Estimate3dResult empty;
+  expect_own_dump(lfs_json_3d(two_face_plc(0), empty, {}));  // empty arrays: []
+}
+
+TEST(Stream, LfsJsonHoldsThePlanRightAfterTheOptions) {
+  const Run2d run = comb_run();
+  RunInfo info;
+  info.timings = false;
+  const std::string without = lfs_json_2d(run.plc, run.r, info);
+  EXPECT_EQ(nlohmann::ordered_json::parse(without).count("plan"), 0u);
+  info.plan_json = R"({"input": "comb.poly", "read": {"strict": false}, "outputs": [1, 2.5]})";
+  const std::string with = lfs_json_2d(run.plc, run.r, info);
+  expect_own_dump(with);
+  const auto j = nlohmann::ordered_json::parse(with);
+  std::vector<std::string> keys;
+  for (const auto& item : j.items()) keys.push_back(item.key());
+  const auto options = std::find(keys.begin(), keys.end(), "options");
+  ASSERT_NE(options, keys.end());
+  EXPECT_EQ(*(options + 1), "plan");
+  EXPECT_EQ(j["plan"], nlohmann::ordered_json::parse(info.plan_json));
+  EXPECT_NE(with.find("\n \"plan\": {\n  \"input\": \"comb.poly\",\n  \"read\": {\n   \"strict\": false\n  },"),
+            std::string::npos);
+  // Without the plan the file is the same but for it.
+  auto less = j;
+  less.erase("plan");
+  EXPECT_EQ(less.dump(1) + "\n", without);
+  const Run3d run3 = three_squares_run();
+  const auto j3 = nlohmann::ordered_json::parse(lfs_json_3d(run3.plc, run3.r, info));
+  EXPECT_EQ(j3["plan"]["outputs"][1], 2.5);
+  info.plan_json = "not json";
+  EXPECT_EQ(nlohmann::ordered_json::parse(lfs_json_2d(run.plc, run.r, info))["plan"], "not json");
+}
+
+/// The DataArrays of a .vtu, ASCII or binary (appended raw, UInt64 headers), in file order:
+/// their attributes but the format and offset, and their values as bytes (each value in
+/// the array's own type), so that two files compare bit for bit.
+struct VtuArray {
+  std::string attributes;
+  std::string type;
+  std::string bytes;
+};
+
+std::string attribute(const std::string& element, const std::string& name) {
+  const std::size_t at = element.find(" " + name + "=\"");
+  if (at == std::string::npos) return "";
+  const std::size_t begin = at + name.size() + 3;
+  return element.substr(begin, element.find('"', begin) - begin);
+}
+
+std::size_t type_size(const std::string& type) {
+  return type == "UInt8" ? 1 : type == "Int32" ? 4 : 8;
+}
+
+template <class T>
+void append_value(std::string& bytes, T x) {
+  bytes.append(reinterpret_cast<const char*>(&x), sizeof(T));
+}
+
+std::vector<VtuArray> vtu_arrays(const std::string& file, std::string& xml_without_arrays) {
+  std::vector<VtuArray> out;
+  const std::size_t appended = file.find("<AppendedData encoding=\"raw\">");
+  const std::size_t data = appended == std::string::npos ? 0 : file.find('_', appended) + 1;
+  const std::string head = file.substr(0, appended);
+  xml_without_arrays.clear();
+  std::size_t from = 0;
+  for (std::size_t at = head.find("<DataArray"); at != std::string::npos;
+       at = head.find("<DataArray", at + 1)) {
+    const std::size_t close = head.find('>', at);
+    const std::string element = head.substr(at, close - at);
+    VtuArray a;
+    a.type = attribute(element, "type");
+    a.attributes = a.type + "|" + attribute(element, "Name") + "|" +
+                   attribute(element, "NumberOfComponents");
+    xml_without_arrays += head.substr(from, at - from) + "<DataArray " + a.attributes + ">";
+    if (attribute(element, "format") == "appended") {
+      EXPECT_NE(appended, std::string::npos);
+      const std::size_t offset = data + std::stoull(attribute(element, "offset"));
+      std::uint64_t size = 0;
+      std::memcpy(&size, file.data() + offset, sizeof(size));
+      EXPECT_EQ(size % type_size(a.type), 0u);
+      a.bytes = file.substr(offset + sizeof(size), size);
+      from = close + 1;
+    } else {
+      EXPECT_EQ(attribute(element, "format"), "ascii");
+      const std::size_t end = head.find("</DataArray>", close);
+      std::istringstream values(head.substr(close + 1, end - close - 1));
+      for (std::string v; values >> v;) {
+        if (a.type == "Float64") {
+          append_value(a.bytes, std::strtod(v.c_str(), nullptr));
+        } else if (a.type == "Int64") {
+          append_value(a.bytes, static_cast<std::int64_t>(std::stoll(v)));
+        } else if (a.type == "Int32") {
+          append_value(a.bytes, static_cast<std::int32_t>(std::stol(v)));
+        } else {
+          append_value(a.bytes, static_cast<std::uint8_t>(std::stoul(v)));
+        }
+      }
+      from = end + std::string("</DataArray>").size();
+    }
+    out.push_back(a);
+  }
+  // The XML after the last array: the binary file's appended data left out.
+  std::string tail = head.substr(from);
+  if (appended != std::string::npos) {
+    while (tail.ends_with(' ')) tail.pop_back();
+    tail += file.substr(file.rfind("</VTKFile>"));
+  }
+  xml_without_arrays += tail;
+  return out;
+}
+
+void expect_same_arrays(const std::string& ascii, const std::string& binary) {
+  std::string ascii_xml, binary_xml;
+  const std::vector<VtuArray> a = vtu_arrays(ascii, ascii_xml);
+  const std::vector<VtuArray> b = vtu_arrays(binary, binary_xml);
+  EXPECT_EQ(ascii_xml, binary_xml);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].attributes, b[k].attributes);
+    EXPECT_EQ(a[k].bytes.size(), b[k].bytes.size()) << a[k].attributes;
+    EXPECT_TRUE(a[k].bytes == b[k].bytes) << a[k].attributes;
+  }
+  EXPECT_TRUE(binary.ends_with("\n  </AppendedData>\n</VTKFile>\n"));
+}
+
+TEST(Vtu, BinaryFileHoldsTheAsciiFilesArraysBitForBit) {
+  const Run2d run2 = comb_run();
+  const std::vector<double> h2 = sizing_2d(run2.r);
+  expect_same_arrays(vtu_2d(run2.plc, run2.r, h2), vtu_2d(run2.plc, run2.r, h2, VtuFormat::kBinary));
+  const Run3d run3 = three_squares_run();
+  const std::vector<double> h3 = sizing_3d(run3.r);
+  for (const bool tets : {false, true}) {
+    const std::string ascii = vtu_3d(run3.plc, run3.r, h3, tets);
+    const std::string binary = vtu_3d(run3.plc, run3.r, h3, tets, VtuFormat::kBinary);
+    expect_same_arrays(ascii, binary);
+  }
+  expect_same_arrays(vtu_3d(two_face_plc(0), two_face_result(), {}),
+                     vtu_3d(two_face_plc(0), two_face_result(), {}, true, VtuFormat::kBinary));
+}
+
+TEST(Vtu, DataHoldsOneValuePerPointAndPerCell) {
+  const Run3d run = three_squares_run();
+  const Estimate3dResult& r = run.r;
+  const VtuData d = vtu_data_3d(run.plc, r, sizing_3d(r), true);
+  ASSERT_EQ(d.points.size(), r.vertices.size());
+  EXPECT_EQ(d.estimate.size(), r.vertices.size());
+  EXPECT_EQ(d.sizing.size(), r.vertices.size());
+  EXPECT_EQ(d.feature_kind.size(), r.vertices.size());
+  EXPECT_EQ(d.feature_id.size(), r.vertices.size());
+  ASSERT_EQ(d.blocks.size(), 3u);
+  EXPECT_EQ(d.blocks[0].type, VtkCellType::kTriangle);
+  EXPECT_EQ(d.blocks[0].size(), r.face_triangles.size());
+  EXPECT_EQ(d.blocks[1].type, VtkCellType::kLine);
+  EXPECT_EQ(d.blocks[1].size(), r.subsegments.size());
+  EXPECT_EQ(d.blocks[2].type, VtkCellType::kTetra);
+  EXPECT_EQ(d.blocks[2].size(), r.tetrahedra.size());
+  const std::size_t cells = r.face_triangles.size() + r.subsegments.size() + r.tetrahedra.size();
+  EXPECT_EQ(d.cell_count(), cells);
+  EXPECT_TRUE(d.has_face_id);
+  EXPECT_EQ(d.subsegment_length.size(), cells);
+  EXPECT_EQ(d.segment_id.size(), cells);
+  EXPECT_EQ(d.face_id.size(), cells);
+  // A subsegment's cell: its length and segment, no face; a triangle's: its face only.
+  const std::size_t first_line = r.face_triangles.size();
+  EXPECT_GT(d.subsegment_length[first_line], 0);
+  EXPECT_EQ(d.segment_id[first_line], r.subsegments[0].segment.value + run.plc.first_id);
+  EXPECT_EQ(d.face_id[first_line], -1);
+  EXPECT_EQ(d.face_id[0], r.face_triangles[0].face.value + run.plc.first_id);
+  EXPECT_EQ(d.segment_id[0], -1);
+  EXPECT_EQ(d.segment_id.back(), -1);  // a tetrahedron
+  const VtuData d2 = vtu_data_2d(comb_run().plc, comb_run().r, {});
+  EXPECT_FALSE(d2.has_face_id);
+  EXPECT_TRUE(d2.face_id.empty());
+  EXPECT_EQ(d2.sizing, std::vector<double>(d2.points.size(), 0.0));  // missing sizes are 0
 }
 
 }  // namespace

@@ -4,9 +4,20 @@
 /// follow from which options, their names (suffixes after DIR/NAME) and their contents
 /// (write.h), and writing them into a folder. A program of its own gets the same files as
 /// the command line for the same options, byte for byte.
+///
+/// Every file is written atomically (AtomicFileStream, output_stream.h): streamed to a
+/// hidden temporary in the output folder (DIR/.NAME.SUFFIX.tmp-PID-N) and renamed onto
+/// DIR/NAME.SUFFIX only once complete and closed without error. So each output name holds
+/// either its previous complete file or the new complete one, never a truncated one: when
+/// the disk fills up, a file size limit or an I/O error stops the write (the temporary is
+/// removed, the old file stays and one sentence names the file and the reason), and when
+/// the process is killed (rename(2) is atomic on POSIX). A Ctrl-C handler that calls
+/// remove_temporary_outputs() before _exit leaves no temporary behind either. Files are
+/// not fsync'ed: the promise is about a killed process or a full disk, not a power cut.
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +36,9 @@ struct OutputOptions {
   bool vtu = true;            ///< NAME.vtu
   bool tets = false;          ///< 3D: NAME.vtu also holds the Delaunay tetrahedra
   bool snapshots = false;     ///< 3D: NAME.step-S.node/.edge/.face after every step
+  /// NAME.vtu's encoding: binary by default (ParaView and meshio read it, and it is
+  /// written several times faster), or ASCII text.
+  VtuFormat vtu_format = VtuFormat::kBinary;
   std::string sizing;         ///< "" (none), "tetgen" or "gmsh": a sizing field for a mesher
   double gradation = kDefaultGradation;  ///< g of the sizing function (sizing.h)
   /// 3D: per-face pictures (NAME.step-S.svg, NAME.face-F.step-S.svg) only for inputs of at
@@ -44,10 +58,15 @@ enum class OutputKind {
   kSizing,          ///< mesher files: .1.mtr, .1.smesh, .1.poly, .1.area, .pos, .geo
 };
 
-/// One output file: its name is DIR/NAME + suffix (e.g. ".1.node").
+/// One output file, not yet formatted: its name is DIR/NAME + suffix (e.g. ".1.node"), and
+/// write(out) streams its bytes into `out` (write_output_files calls it). The writers of
+/// run_outputs_2d / run_outputs_3d refer to the PLC and the result they were made from:
+/// both must outlive every call of write. Each write may be called from another thread
+/// than the caller's, and two files' writes at the same time (they share nothing mutable).
 struct OutputFile {
   std::string suffix;
-  std::string content;
+  OutputKind kind = OutputKind::kMesh;
+  std::function<void(OutputStream&)> write;
 };
 
 /// 3D: true when the run writes per-face pictures (svg on and few enough faces).
@@ -59,12 +78,15 @@ bool writes_face_pictures(const Plc3& plc, const OutputOptions& outputs);
 void request_output_data(const Plc3& plc, const OutputOptions& outputs,
                          Estimate3dOptions& options);
 
-/// Every file of a 2D run, in the order the command line writes them, NAME.lfs.json last.
-/// `info` is recorded in the JSON (its seconds_write is measured here).
+/// Every file of a 2D run, in the order the command line writes them, NAME.lfs.json last;
+/// nothing is formatted until the files are written. `info` (copied) is recorded in the
+/// JSON, its seconds_write measured from the start of the first file's write to the
+/// JSON's. `plc` and `r` must outlive the files' writes (OutputFile).
 std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& r,
                                        const OutputOptions& outputs, const RunInfo& info);
-/// Every file of a 3D run. Per-step files need r.steps' snapshots and NAME.vtu and the
-/// sizing files r.tetrahedra: run estimate_3d with options from request_output_data.
+/// Every file of a 3D run, as run_outputs_2d. Per-step files need r.steps' snapshots and
+/// NAME.vtu and the sizing files r.tetrahedra: run estimate_3d with options from
+/// request_output_data.
 std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& r,
                                        const OutputOptions& outputs, const RunInfo& info);
 
@@ -72,14 +94,37 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
 /// `out_dir`, or when that is empty the input's folder (as Triangle does), or ".".
 std::string output_base(const std::string& input, const std::string& out_dir);
 
-/// What writing the files did: the paths written, in order, and on failure one sentence
-/// saying why (the files after the failing one are not written).
+/// What writing the files did: the paths written and their kinds, in the order of the
+/// files, and on failure one sentence naming the file and saying why.
 struct WrittenFiles {
   std::vector<std::string> paths;
+  std::vector<OutputKind> kinds;  ///< kinds[i] is the kind of paths[i]
   std::string error;  ///< empty when every file was written
 };
 
-/// Writes every file to `base` + suffix, creating base's folder first.
-WrittenFiles write_output_files(const std::string& base, const std::vector<OutputFile>& files);
+/// Writes `write`'s bytes to `path` atomically (see the top of this header). Returns the
+/// empty string, or one sentence naming the file and the reason; an exception thrown by
+/// `write` is caught and becomes that sentence.
+std::string write_output_file(const std::string& path,
+                              const std::function<void(OutputStream&)>& write);
+
+/// Writes every file to `base` + suffix atomically (write_output_file), creating base's
+/// folder first, in the order of `files`, except that the files of kind kJson are written
+/// after all others are done (NAME.lfs.json records the others' seconds). With `threads`
+/// greater than 1, that many files are written at a time (the files are independent); the
+/// bytes and the order of the result are the same for any count. On a failure no further
+/// file is started and `error` names the first failing file (in the files' order); with
+/// one thread the files after it are not written, with more a file after it that was
+/// being written at the same time may have been, and is then listed.
+WrittenFiles write_output_files(const std::string& base, const std::vector<OutputFile>& files,
+                                std::size_t threads = 1);
+
+/// Async-signal-safe: removes (unlink(2)) every temporary file that an AtomicFileStream of
+/// this process has open at this moment, so that a signal handler (Ctrl-C) can clean up
+/// before _exit: the output folder then holds only complete files. Allocates nothing and
+/// takes no lock; room for 64 temporaries open at once (a stream beyond them still works,
+/// but its temporary is not removed here) with paths of up to 4095 bytes. A stream whose
+/// temporary was removed fails when committed.
+void remove_temporary_outputs() noexcept;
 
 }  // namespace delfs

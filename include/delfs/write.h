@@ -4,8 +4,14 @@
 /// in Triangle's showme, meshio and anything else that reads them; numbering uses the
 /// input's base (0 or 1), so input point i of the input is vertex i of the output.
 /// Coordinates are written with 17 significant digits: they read back bit for bit.
+///
+/// Every writer comes in two forms that write the same bytes: `write_X(OutputStream&, ...)`
+/// streams the file into a sink (output_stream.h: a file written atomically, say) without
+/// holding it in memory, and `X(...)` returns it as a string.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -13,6 +19,7 @@
 #include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
 #include "delfs/load.h"
+#include "delfs/output_stream.h"
 #include "delfs/plc.h"
 #include "delfs/validate.h"
 
@@ -32,108 +39,199 @@ struct RunInfo {
   /// command line leaves them out unless asked (`--timings`): its outputs are then
   /// byte-identical for the same input and options.
   bool timings = true;
+  /// The run's plan (run_plan.h) as JSON text: when not empty, NAME.lfs.json holds it as
+  /// its "plan" object, right after "options" (text that is not JSON becomes a string).
+  std::string plan_json;
 };
 
 /// NAME.1.node: "<n> 2 0 1", then "id x y marker" for every final vertex. The marker is
 /// the input point's marker (when the input had markers), and an inserted vertex carries
 /// its segment's marker, as Triangle does.
+void write_node_file_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r);
 std::string node_file_2d(const Plc2& plc, const Estimate2dResult& r);
 /// NAME.1.ele: "<t> 3 0", then "id a b c" (counter-clockwise).
+void write_ele_file_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r);
 std::string ele_file_2d(const Plc2& plc, const Estimate2dResult& r);
 /// NAME.1.edge: "<e> 1", then "id a b marker" with marker = the input segment's id.
+void write_edge_file_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r);
 std::string edge_file_2d(const Plc2& plc, const Estimate2dResult& r);
 /// NAME.lfs.json: per input point its coordinates, N(q0) and nearest vertex; run figures.
+void write_lfs_json_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
+                       const RunInfo& info);
 std::string lfs_json_2d(const Plc2& plc, const Estimate2dResult& r, const RunInfo& info);
 /// NAME.svg: the final mesh as in the paper's figures (input points black, inserted points
 /// white, input segments bold, Delaunay edges thin).
+void write_svg_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r);
 std::string svg_2d(const Plc2& plc, const Estimate2dResult& r);
 
 // --- 3D (Algorithm 4) ---
 /// NAME.1.node: "<n> 3 0 1", then "id x y z marker" for every vertex in [0, count) (count 0:
 /// all vertices). The marker says where the vertex lives: 0 an input point, 1 inside an
 /// input segment, 2 inside an input face (the JSON names which one).
+void write_node_file_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
+                        std::size_t count = 0);
 std::string node_file_3d(const Plc3& plc, const Estimate3dResult& r, std::size_t count = 0);
 /// NAME.1.edge: "<e> 1", then "id a b marker", marker = input segment id (file numbering).
+void write_edge_file_3d(OutputStream& out, const Plc3& plc,
+                        const std::vector<Subsegment3>& subsegments);
 std::string edge_file_3d(const Plc3& plc, const std::vector<Subsegment3>& subsegments);
 /// NAME.1.face: "<t> 1", then "id a b c marker", marker = input face id (file numbering),
 /// TetGen's .face format.
+void write_face_file_3d(OutputStream& out, const Plc3& plc,
+                        const std::vector<FaceTriangle>& triangles);
 std::string face_file_3d(const Plc3& plc, const std::vector<FaceTriangle>& triangles);
 /// NAME.lfs.json for a 3D run: for every subsegment its ends, length, input segment and
 /// whether it is an end segment; for every input point N(q0); the vertex count and
 /// seconds after each step; the options; status (partial or not).
+void write_lfs_json_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
+                       const RunInfo& info);
 std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInfo& info);
 /// One face's triangulation after one step, as in the paper's Figures 23-29: the face in
 /// its own plane, input points black, inserted points white, segments bold.
+void write_svg_face_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
+                       const StepSnapshot& step, FaceId face);
 std::string svg_face_3d(const Plc3& plc, const Estimate3dResult& r, const StepSnapshot& step,
                         FaceId face);
 /// All faces of one step on one page (a grid of the per-face pictures, labelled).
+void write_svg_faces_page_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
+                             const StepSnapshot& step);
 std::string svg_faces_page_3d(const Plc3& plc, const Estimate3dResult& r,
                               const StepSnapshot& step);
 /// A 3D overview: an oblique projection of the final face triangulations and
 /// subsegments, hidden-line free (painter's order), input points black.
+void write_svg_overview_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r);
 std::string svg_overview_3d(const Plc3& plc, const Estimate3dResult& r);
 
 // --- `delfs check --plot` ---
 /// The ratio N(q0)/lfs(q0) of every input point against lfs(q0), log axes, with the bounds
 /// 1/2 and sqrt(2) as dashed lines; one marker (class "item") per point, red (class
 /// "item fail") where a bound fails.
+void write_ratio_plot_svg_2d(OutputStream& out, const CheckReport2d& report);
 std::string ratio_plot_svg_2d(const CheckReport2d& report);
 /// Two panels: |s|/fs_1(s) against fs_1(s) (bounds 1/16, sqrt(2)) and |s|/lfs(s) against
 /// lfs(s) (bounds 1/4, 5/3), one marker per subsegment in each; red where Theorem 5's bound
 /// of that panel fails or both of Theorem 4's lower bounds fail.
+void write_ratio_plot_svg_3d(OutputStream& out, const CheckReport3d& report);
 std::string ratio_plot_svg_3d(const CheckReport3d& report);
 
 // --- ParaView / meshio and mesher sizing files (src/io/vtu.cpp, src/io/sizing_files.cpp) ---
-/// NAME.vtu: VTK XML UnstructuredGrid, ASCII. Points: every final vertex (z = 0 in 2D).
-/// Point data: "estimate" = the local spacing s(v) of sizing.h (N(q0) at a 2D input
-/// point), "sizing" = `sizing` (h(v)), "feature_kind" (0 input point, 1 inside a segment,
-/// 2 inside a face), "feature_id" (that feature's id, file numbering). Cells: the Delaunay
-/// triangles then the subsegments (VTK_LINE). Cell data: "subsegment_length" (0 for
-/// triangles), "segment_id" (file numbering; -1 for triangles).
-std::string vtu_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing);
-/// NAME.vtu, 3D: cells are the face triangles (cell data "face_id"), the subsegments
-/// ("segment_id", "subsegment_length") and, with `with_tetrahedra`, r.tetrahedra
-/// (VTK_TETRA); ids not applying to a cell are -1, the length 0.
+/// NAME.vtu's encoding. Both hold the same arrays, with the same names, types and order,
+/// and read back to the same values bit for bit (doubles included).
+enum class VtuFormat {
+  kAscii,   ///< every value as text ({:.17g} for doubles), one DataArray after the other
+  /// The arrays' bytes after the XML (<AppendedData encoding="raw">, header_type UInt64,
+  /// little-endian): no number is formatted, so it is written several times faster.
+  kBinary,
+};
+
+/// VTK cell type numbers (vtkCellType.h) of the cells NAME.vtu holds.
+enum class VtkCellType : std::uint8_t { kLine = 3, kTriangle = 5, kTetra = 10 };
+
+/// Cells of one type, in the order NAME.vtu lists them.
+struct VtuCellBlock {
+  VtkCellType type = VtkCellType::kTriangle;
+  std::size_t corners = 3;                  ///< vertices per cell: 2, 3 or 4
+  std::vector<std::uint32_t> connectivity;  ///< `corners` indices into points per cell (0-based)
+  std::size_t size() const { return corners == 0 ? 0 : connectivity.size() / corners; }
+};
+
+/// Everything NAME.vtu holds, as arrays (write_vtu writes them; Python's to_meshio builds
+/// its fields from them). Points: every final vertex (z = 0 in 2D), indices as in
+/// NAME.1.node less the input's base. Point data, one value per point: "estimate" = the
+/// local spacing s(v) of sizing.h (N(q0) at a 2D input point), "sizing" = h(v),
+/// "feature_kind" (0 input point, 1 inside a segment, 2 inside a face), "feature_id" (that
+/// feature's id, file numbering). Cells: `blocks` in order (a block may be empty). Cell data,
+/// one value per cell over the blocks in order: "subsegment_length" (0 where not a
+/// subsegment), "segment_id" (file numbering; -1 where not a subsegment), and in 3D
+/// "face_id" (-1 where not a face triangle).
+struct VtuData {
+  std::vector<Point3> points;
+  std::vector<double> estimate, sizing;
+  std::vector<std::int32_t> feature_kind;
+  std::vector<std::int64_t> feature_id;
+  std::vector<VtuCellBlock> blocks;
+  std::vector<double> subsegment_length;
+  std::vector<std::int64_t> segment_id;
+  bool has_face_id = false;  ///< 3D: the file has a "face_id" array (face_id below)
+  std::vector<std::int64_t> face_id;
+  std::size_t cell_count() const;
+};
+
+/// The arrays of a 2D NAME.vtu: cells are the Delaunay triangles, then the subsegments
+/// (VTK_LINE). `sizing` is h(v) (sizing.h); missing values are 0.
+VtuData vtu_data_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing);
+/// The arrays of a 3D NAME.vtu: cells are the face triangles (cell data "face_id"), the
+/// subsegments ("segment_id", "subsegment_length") and, with `with_tetrahedra`,
+/// r.tetrahedra (VTK_TETRA).
+VtuData vtu_data_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector<double>& sizing,
+                    bool with_tetrahedra = true);
+/// NAME.vtu: VTK XML UnstructuredGrid of `data`, which ParaView and meshio read.
+void write_vtu(OutputStream& out, const VtuData& data, VtuFormat format);
+/// NAME.vtu of a 2D or 3D run (vtu_data_2d / vtu_data_3d, then write_vtu).
+void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
+                  const std::vector<double>& sizing, VtuFormat format);
+void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
+                  const std::vector<double>& sizing, bool with_tetrahedra, VtuFormat format);
+std::string vtu_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing,
+                   VtuFormat format = VtuFormat::kAscii);
 std::string vtu_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector<double>& sizing,
-                   bool with_tetrahedra = true);
+                   bool with_tetrahedra = true, VtuFormat format = VtuFormat::kAscii);
 /// True when the input has a face and every input segment borders two faces or more; the
 /// TetGen and gmsh files of other inputs add an enclosing box (README, "Sizing function").
 bool plc_encloses_volume(const Plc3& plc);
 /// NAME.1.smesh for TetGen: nodes = every final vertex (then the 8 box corners when the
 /// input is not closed), facets = the final face triangles (marker = face id, file
 /// numbering), the subsegments of free segments, and the box sides (marker -1).
+void write_tetgen_smesh_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r);
 std::string tetgen_smesh_3d(const Plc3& plc, const Estimate3dResult& r);
 /// NAME.1.mtr for TetGen (-m): "<n> 1" then the size at every node of the .smesh.
+void write_tetgen_mtr_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
+                         const std::vector<double>& sizing, double gradation);
 std::string tetgen_mtr_3d(const Plc3& plc, const Estimate3dResult& r,
                           const std::vector<double>& sizing, double gradation);
 /// NAME.1.poly (2D), Triangle's format: the refined PLC. Vertices = every final vertex, as
 /// in NAME.1.node (same text: "<n> 2 0 1", "id x y marker"); segments = the subsegments,
 /// "id a b marker" with marker = the input segment's id (file numbering, as NAME.1.edge);
 /// then the input's holes ("id x y") and regions ("id x y attribute max_area").
+void write_triangle_poly_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r);
 std::string triangle_poly_2d(const Plc2& plc, const Estimate2dResult& r);
 /// NAME.1.mtr (2D), TetGen's .mtr format: "<n> 1" then sizing[v] (h(v), model units) at
 /// every vertex, in the order of NAME.1.node. Precondition: sizing has one value per vertex.
+void write_tetgen_mtr_2d(OutputStream& out, const Estimate2dResult& r,
+                         const std::vector<double>& sizing);
 std::string tetgen_mtr_2d(const Estimate2dResult& r, const std::vector<double>& sizing);
 /// NAME.1.area for `triangle -ra`: "<t>" then "id max_area" for every triangle of
 /// NAME.1.ele (same ids), max_area = (sqrt(3)/4) h^2 with h the smallest sizing at its
 /// three corners: the area of an equilateral triangle of side h (an area, squared units).
+void write_triangle_area_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
+                            const std::vector<double>& sizing);
 std::string triangle_area_2d(const Plc2& plc, const Estimate2dResult& r,
                              const std::vector<double>& sizing);
 /// NAME.pos for `gmsh -bgm`: the sizing on the final Delaunay triangles (ST, z = 0).
+void write_gmsh_pos_2d(OutputStream& out, const Estimate2dResult& r,
+                       const std::vector<double>& sizing);
 std::string gmsh_pos_2d(const Estimate2dResult& r, const std::vector<double>& sizing);
 /// NAME.pos for `gmsh -bgm`: the sizing on r.tetrahedra (SS; keep_tetrahedra).
+void write_gmsh_pos_3d(OutputStream& out, const Estimate3dResult& r,
+                       const std::vector<double>& sizing);
 std::string gmsh_pos_3d(const Estimate3dResult& r, const std::vector<double>& sizing);
 /// NAME.geo (2D): a rectangle around the input with every input point and segment
 /// embedded; point sizes from `sizing` (box corners: its g-Lipschitz extension).
+void write_gmsh_geo_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
+                       const std::vector<double>& sizing, double gradation);
 std::string gmsh_geo_2d(const Plc2& plc, const Estimate2dResult& r,
                         const std::vector<double>& sizing, double gradation);
 /// NAME.geo (3D): points, lines (input segments), curve loops and plane surfaces (faces),
 /// and the volume they close, or, for an input that does not close a volume, a box
 /// volume with the faces, free segments and free points embedded in it.
+void write_gmsh_geo_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
+                       const std::vector<double>& sizing, double gradation);
 std::string gmsh_geo_3d(const Plc3& plc, const Estimate3dResult& r,
                         const std::vector<double>& sizing, double gradation);
 
-/// Writes `content` to `path`; on failure returns a sentence saying why.
+/// Writes `content` to `path` atomically (AtomicFileStream: the old file, if any, stays
+/// until the new one is complete); on failure returns one sentence naming the file and
+/// the reason.
 std::string write_text_file(const std::string& path, const std::string& content);
 
 }  // namespace delfs

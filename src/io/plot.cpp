@@ -11,7 +11,7 @@
 
 #include "delfs/check.h"
 #include "delfs/write.h"
-#include "svg_common.h"
+#include "io/svg_common.h"
 
 namespace delfs {
 namespace {
@@ -65,7 +65,7 @@ std::string tick_label(int decade) {
   return fmt::format("1e{}", decade);
 }
 
-std::string draw_panel(const Panel& panel, double left_edge) {
+void draw_panel(TextStream& out, const Panel& panel, double left_edge) {
   std::vector<double> xs, ys;
   for (const PlotItem& it : panel.items) {
     xs.push_back(it.reference);
@@ -81,63 +81,61 @@ std::string draw_panel(const Panel& panel, double left_edge) {
   auto px = [&](double lx) { return x0 + (lx - x_lo) / (x_hi - x_lo) * plot_w; };
   auto py = [&](double ly) { return y0 + (y_hi - ly) / (y_hi - y_lo) * plot_h; };
 
-  std::string out;
-  out += fmt::format("<g class=\"panel\" font-family=\"sans-serif\" font-size=\"12\">\n");
-  out += fmt::format("<text x=\"{:.1f}\" y=\"24\" font-size=\"14\">{}</text>\n", x0,
-                     svg_escape(panel.title));
-  out += fmt::format("<rect class=\"frame\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" "
-                     "height=\"{:.2f}\" fill=\"none\" stroke=\"black\"/>\n",
-                     x0, y0, plot_w, plot_h);
+  out.format("<g class=\"panel\" font-family=\"sans-serif\" font-size=\"12\">\n");
+  out.format("<text x=\"{:.1f}\" y=\"24\" font-size=\"14\">{}</text>\n", x0,
+             svg_escape(panel.title));
+  out.format("<rect class=\"frame\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" "
+             "height=\"{:.2f}\" fill=\"none\" stroke=\"black\"/>\n",
+             x0, y0, plot_w, plot_h);
   // Decade grid lines and labels on both axes.
   std::string grid;
   for (int d = static_cast<int>(std::ceil(x_lo)); d <= static_cast<int>(std::floor(x_hi)); ++d) {
     svg_append_line(grid, px(d), y0, px(d), y0 + plot_h);
-    out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n", px(d),
-                       y0 + plot_h + 16, tick_label(d));
+    out.format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n", px(d),
+               y0 + plot_h + 16, tick_label(d));
   }
   for (int d = static_cast<int>(std::ceil(y_lo)); d <= static_cast<int>(std::floor(y_hi)); ++d) {
     svg_append_line(grid, x0, py(d), x0 + plot_w, py(d));
-    out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\">{}</text>\n", x0 - 6,
-                       py(d) + 4, tick_label(d));
+    out.format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\">{}</text>\n", x0 - 6,
+               py(d) + 4, tick_label(d));
   }
   if (!grid.empty()) {
-    out += fmt::format("<path class=\"grid\" d=\"{}\" stroke=\"#dddddd\" fill=\"none\"/>\n", grid);
+    out.format("<path class=\"grid\" d=\"{}\" stroke=\"#dddddd\" fill=\"none\"/>\n", grid);
   }
-  out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n",
-                     x0 + plot_w / 2, y0 + plot_h + 38, svg_escape(panel.x_label));
-  out += fmt::format("<text transform=\"translate({:.2f} {:.2f}) rotate(-90)\" "
-                     "text-anchor=\"middle\">{}</text>\n",
-                     left_edge + 18, y0 + plot_h / 2, svg_escape(panel.y_label));
+  out.format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n",
+             x0 + plot_w / 2, y0 + plot_h + 38, svg_escape(panel.x_label));
+  out.format("<text transform=\"translate({:.2f} {:.2f}) rotate(-90)\" "
+             "text-anchor=\"middle\">{}</text>\n",
+             left_edge + 18, y0 + plot_h / 2, svg_escape(panel.y_label));
   for (const PlotBound& b : panel.bounds) {
     const double y = py(std::log10(b.value));
-    out += fmt::format("<line class=\"bound\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" "
-                       "y2=\"{:.2f}\" stroke=\"#444444\" stroke-dasharray=\"6 3\"/>\n",
-                       x0, y, x0 + plot_w, y);
-    out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\">{}</text>\n",
-                       x0 + plot_w - 4, y - 4, svg_escape(b.label));
+    out.format("<line class=\"bound\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" "
+               "y2=\"{:.2f}\" stroke=\"#444444\" stroke-dasharray=\"6 3\"/>\n",
+               x0, y, x0 + plot_w, y);
+    out.format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\">{}</text>\n",
+               x0 + plot_w - 4, y - 4, svg_escape(b.label));
   }
   // Passing items first, failing ones on top so that a red marker is never hidden.
   const double r = std::clamp(svg_dot_radius(panel.items.size(), plot_w), 1.0, 3.0);
   for (const bool failing : {false, true}) {
     for (const PlotItem& it : panel.items) {
       if (it.fails != failing) continue;
-      out += fmt::format("<circle class=\"item{}\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" "
-                         "fill=\"{}\"/>\n",
-                         failing ? " fail" : "", px(clamp_log(it.reference, x_lo, x_hi)),
-                         py(clamp_log(it.ratio, y_lo, y_hi)), r, failing ? "red" : "#1f5fa8");
+      out.format("<circle class=\"item{}\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" "
+                 "fill=\"{}\"/>\n",
+                 failing ? " fail" : "", px(clamp_log(it.reference, x_lo, x_hi)),
+                 py(clamp_log(it.ratio, y_lo, y_hi)), r, failing ? "red" : "#1f5fa8");
     }
   }
   out += "</g>\n";
-  return out;
 }
 
-std::string draw(const std::vector<Panel>& panels) {
-  std::string out = svg_open(kPanelWidth * static_cast<double>(panels.size()), kPanelHeight);
+void draw(OutputStream& stream, const std::vector<Panel>& panels) {
+  TextStream out(stream);
+  svg_open(out, kPanelWidth * static_cast<double>(panels.size()), kPanelHeight);
   for (std::size_t k = 0; k < panels.size(); ++k) {
-    out += draw_panel(panels[k], kPanelWidth * static_cast<double>(k));
+    draw_panel(out, panels[k], kPanelWidth * static_cast<double>(k));
   }
   out += "</svg>\n";
-  return out;
 }
 
 bool outside(double ratio, double lower, double upper) {
@@ -146,7 +144,7 @@ bool outside(double ratio, double lower, double upper) {
 
 }  // namespace
 
-std::string ratio_plot_svg_2d(const CheckReport2d& report) {
+void write_ratio_plot_svg_2d(OutputStream& out, const CheckReport2d& report) {
   Panel panel;
   panel.title = "N(q0) / lfs(q0) per input point (Theorems 1-3)";
   panel.x_label = "lfs(q0)";
@@ -159,10 +157,10 @@ std::string ratio_plot_svg_2d(const CheckReport2d& report) {
   }
   std::sort(panel.items.begin(), panel.items.end(),
             [](const PlotItem& p, const PlotItem& q) { return p.reference < q.reference; });
-  return draw({panel});
+  draw(out, {panel});
 }
 
-std::string ratio_plot_svg_3d(const CheckReport3d& report) {
+void write_ratio_plot_svg_3d(OutputStream& out, const CheckReport3d& report) {
   Panel by_fs1, by_lfs;
   by_fs1.title = "|s| / fs_1(s) per subsegment (Theorems 4, 5)";
   by_fs1.x_label = "fs_1(s)";
@@ -184,7 +182,14 @@ std::string ratio_plot_svg_3d(const CheckReport3d& report) {
     std::sort(p->items.begin(), p->items.end(),
               [](const PlotItem& a, const PlotItem& b) { return a.reference < b.reference; });
   }
-  return draw({by_fs1, by_lfs});
+  draw(out, {by_fs1, by_lfs});
+}
+
+std::string ratio_plot_svg_2d(const CheckReport2d& report) {
+  return collect_text([&](OutputStream& out) { write_ratio_plot_svg_2d(out, report); });
+}
+std::string ratio_plot_svg_3d(const CheckReport3d& report) {
+  return collect_text([&](OutputStream& out) { write_ratio_plot_svg_3d(out, report); });
 }
 
 }  // namespace delfs

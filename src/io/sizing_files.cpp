@@ -19,12 +19,11 @@
 #include "core/vec3.h"
 #include "delfs/sizing.h"
 #include "delfs/write.h"
+#include "io/text_stream.h"
 
 namespace delfs {
 
 namespace {
-
-std::string real(double x) { return fmt::format("{:.17g}", x); }
 
 struct Box {
   Point3 lo, hi;
@@ -115,190 +114,194 @@ bool plc_encloses_volume(const Plc3& plc) {
   return std::all_of(faces_at.begin(), faces_at.end(), [](int k) { return k >= 2; });
 }
 
-std::string tetgen_smesh_3d(const Plc3& plc, const Estimate3dResult& r) {
+void write_tetgen_smesh_3d(OutputStream& stream, const Plc3& plc, const Estimate3dResult& r) {
   const bool boxed = !plc_encloses_volume(plc);
   const std::vector<bool> free = free_segments(plc);
   std::size_t free_pieces = 0;
   for (const Subsegment3& s : r.subsegments) free_pieces += free[s.segment.value] ? 1 : 0;
   const std::size_t n = r.vertices.size() + (boxed ? 8 : 0);
   const int base = plc.first_id;
-  std::string out = fmt::format(
+  TextStream out(stream);
+  out.format(
       "# delfs: the refined PLC; facets = the final face triangles (marker = face id){}\n",
       boxed ? ", free subsegments, and an enclosing box (marker -1: the input does not close a "
               "volume)"
             : " and free subsegments");
-  out += fmt::format("{} 3 0 0\n", n);
+  out.format("{} 3 0 0\n", n);
   for (std::size_t i = 0; i < r.vertices.size(); ++i) {
     const Point3& p = r.vertices[i].p;
-    out += fmt::format("{} {} {} {}\n", i + base, real(p.x), real(p.y), real(p.z));
+    out.format("{} {} {} {}\n", i + base, real(p.x), real(p.y), real(p.z));
   }
   if (boxed) {
     const auto c = corners(box_3d(plc));
     for (int k = 0; k < 8; ++k) {
-      out += fmt::format("{} {} {} {}\n", r.vertices.size() + k + base, real(c[k].x),
-                         real(c[k].y), real(c[k].z));
+      out.format("{} {} {} {}\n", r.vertices.size() + k + base, real(c[k].x),
+                 real(c[k].y), real(c[k].z));
     }
   }
-  out += fmt::format("{} 1\n", r.face_triangles.size() + free_pieces + (boxed ? 6 : 0));
+  out.format("{} 1\n", r.face_triangles.size() + free_pieces + (boxed ? 6 : 0));
   for (const FaceTriangle& t : r.face_triangles) {
-    out += fmt::format("3 {} {} {} {}\n", t.v[0] + base, t.v[1] + base, t.v[2] + base,
-                       t.face.value + base);
+    out.format("3 {} {} {} {}\n", t.v[0] + base, t.v[1] + base, t.v[2] + base,
+               t.face.value + base);
   }
   for (const Subsegment3& s : r.subsegments) {
-    if (free[s.segment.value]) out += fmt::format("2 {} {} 0\n", s.a + base, s.b + base);
+    if (free[s.segment.value]) out.format("2 {} {} 0\n", s.a + base, s.b + base);
   }
   if (boxed) {
     for (const auto& side : kBoxSides) {
       out += "4";
-      for (int k : side) out += fmt::format(" {}", r.vertices.size() + k + base);
+      for (int k : side) out.format(" {}", r.vertices.size() + k + base);
       out += " -1\n";
     }
   }
   out += "0\n0\n";
-  return out;
 }
 
-std::string tetgen_mtr_3d(const Plc3& plc, const Estimate3dResult& r,
-                          const std::vector<double>& sizing, double gradation) {
+void write_tetgen_mtr_3d(OutputStream& stream, const Plc3& plc, const Estimate3dResult& r,
+                         const std::vector<double>& sizing, double gradation) {
   const bool boxed = !plc_encloses_volume(plc);
-  std::string out = fmt::format("{} 1\n", r.vertices.size() + (boxed ? 8 : 0));
-  for (std::size_t i = 0; i < r.vertices.size(); ++i) out += real(sizing[i]) + "\n";
+  TextStream out(stream);
+  out.format("{} 1\n", r.vertices.size() + (boxed ? 8 : 0));
+  for (std::size_t i = 0; i < r.vertices.size(); ++i) out.format("{}\n", real(sizing[i]));
   if (boxed) {
     const std::vector<Point3> points = vertex_points(r);
     for (const Point3& c : corners(box_3d(plc))) {
-      out += real(sizing_at(points, sizing, gradation, c)) + "\n";
+      out.format("{}\n", real(sizing_at(points, sizing, gradation, c)));
     }
   }
-  return out;
 }
 
-std::string triangle_poly_2d(const Plc2& plc, const Estimate2dResult& r) {
+void write_triangle_poly_2d(OutputStream& stream, const Plc2& plc, const Estimate2dResult& r) {
   const int base = plc.first_id;
-  std::string out =
+  TextStream out(stream);
+  out +=
       "# delfs: the refined PLC; segments = the subsegments (marker = input segment id); the "
       "input's holes and regions\n";
   // A .poly's vertex section is a .node file in Triangle's format: writing NAME.1.node's
   // text here keeps the numbering, coordinates and markers of the two files identical, as
   // `triangle -r`, which takes the vertices from the .poly and the triangles from
   // NAME.1.ele, needs.
-  out += node_file_2d(plc, r);
-  out += fmt::format("{} 1\n", r.subsegments.size());
+  write_node_file_2d(out.stream(), plc, r);
+  out.format("{} 1\n", r.subsegments.size());
   for (std::size_t i = 0; i < r.subsegments.size(); ++i) {
     const Subsegment2& s = r.subsegments[i];
-    out += fmt::format("{} {} {} {}\n", i + base, s.a + base, s.b + base, s.segment.value + base);
+    out.format("{} {} {} {}\n", i + base, s.a + base, s.b + base, s.segment.value + base);
   }
-  out += fmt::format("{}\n", plc.holes.size());
+  out.format("{}\n", plc.holes.size());
   for (std::size_t i = 0; i < plc.holes.size(); ++i) {
-    out += fmt::format("{} {} {}\n", i + base, real(plc.holes[i].x), real(plc.holes[i].y));
+    out.format("{} {} {}\n", i + base, real(plc.holes[i].x), real(plc.holes[i].y));
   }
-  out += fmt::format("{}\n", plc.regions.size());
+  out.format("{}\n", plc.regions.size());
   for (std::size_t i = 0; i < plc.regions.size(); ++i) {
     const Region2& g = plc.regions[i];
-    out += fmt::format("{} {} {} {} {}\n", i + base, real(g.p.x), real(g.p.y), real(g.attribute),
-                       real(g.max_area));
+    out.format("{} {} {} {} {}\n", i + base, real(g.p.x), real(g.p.y), real(g.attribute),
+               real(g.max_area));
   }
-  return out;
 }
 
-std::string tetgen_mtr_2d(const Estimate2dResult& r, const std::vector<double>& sizing) {
-  std::string out = fmt::format("{} 1\n", r.vertices.size());
-  for (std::size_t i = 0; i < r.vertices.size(); ++i) out += real(sizing[i]) + "\n";
-  return out;
+void write_tetgen_mtr_2d(OutputStream& stream, const Estimate2dResult& r,
+                         const std::vector<double>& sizing) {
+  TextStream out(stream);
+  out.format("{} 1\n", r.vertices.size());
+  for (std::size_t i = 0; i < r.vertices.size(); ++i) out.format("{}\n", real(sizing[i]));
 }
 
-std::string triangle_area_2d(const Plc2& plc, const Estimate2dResult& r,
-                             const std::vector<double>& sizing) {
+void write_triangle_area_2d(OutputStream& stream, const Plc2& plc, const Estimate2dResult& r,
+                            const std::vector<double>& sizing) {
   // Triangle's -a bounds a triangle's area, not its edges: the bound is the area of the
   // equilateral triangle of side h, with h the smallest of the three corners' sizes so that
   // the bound is safe wherever h varies across the triangle.
   const double equilateral = std::sqrt(3.0) / 4;
-  std::string out = fmt::format("{}\n", r.triangles.size());
+  TextStream out(stream);
+  out.format("{}\n", r.triangles.size());
   for (std::size_t i = 0; i < r.triangles.size(); ++i) {
     const auto& t = r.triangles[i];
     const double h = std::min({sizing[t[0]], sizing[t[1]], sizing[t[2]]});
-    out += fmt::format("{} {}\n", i + plc.first_id, real(equilateral * h * h));
+    out.format("{} {}\n", i + plc.first_id, real(equilateral * h * h));
   }
-  return out;
 }
 
-std::string gmsh_pos_2d(const Estimate2dResult& r, const std::vector<double>& sizing) {
-  std::string out = "// delfs: the sizing function on the final Delaunay triangles\n";
+void write_gmsh_pos_2d(OutputStream& stream, const Estimate2dResult& r,
+                       const std::vector<double>& sizing) {
+  TextStream out(stream);
+  out += "// delfs: the sizing function on the final Delaunay triangles\n";
   out += "View \"sizing\" {\n";
   for (const auto& t : r.triangles) {
     const Point2 &a = r.vertices[t[0]].p, &b = r.vertices[t[1]].p, &c = r.vertices[t[2]].p;
-    out += fmt::format("ST({},{},0,{},{},0,{},{},0){{{},{},{}}};\n", real(a.x), real(a.y),
-                       real(b.x), real(b.y), real(c.x), real(c.y), real(sizing[t[0]]),
-                       real(sizing[t[1]]), real(sizing[t[2]]));
+    out.format("ST({},{},0,{},{},0,{},{},0){{{},{},{}}};\n", real(a.x), real(a.y),
+               real(b.x), real(b.y), real(c.x), real(c.y), real(sizing[t[0]]),
+               real(sizing[t[1]]), real(sizing[t[2]]));
   }
   out += "};\n";
-  return out;
 }
 
-std::string gmsh_pos_3d(const Estimate3dResult& r, const std::vector<double>& sizing) {
-  std::string out = "// delfs: the sizing function on the final Delaunay tetrahedra\n";
+void write_gmsh_pos_3d(OutputStream& stream, const Estimate3dResult& r,
+                       const std::vector<double>& sizing) {
+  TextStream out(stream);
+  out += "// delfs: the sizing function on the final Delaunay tetrahedra\n";
   out += "View \"sizing\" {\n";
   for (const auto& t : r.tetrahedra) {
     out += "SS(";
     for (int i = 0; i < 4; ++i) {
       const Point3& p = r.vertices[t[i]].p;
-      out += fmt::format("{}{},{},{}", i ? "," : "", real(p.x), real(p.y), real(p.z));
+      out.format("{}{},{},{}", i ? "," : "", real(p.x), real(p.y), real(p.z));
     }
-    out += fmt::format("){{{},{},{},{}}};\n", real(sizing[t[0]]), real(sizing[t[1]]),
-                       real(sizing[t[2]]), real(sizing[t[3]]));
+    out.format("){{{},{},{},{}}};\n", real(sizing[t[0]]), real(sizing[t[1]]),
+               real(sizing[t[2]]), real(sizing[t[3]]));
   }
   out += "};\n";
-  return out;
 }
 
-std::string gmsh_geo_2d(const Plc2& plc, const Estimate2dResult& r,
-                        const std::vector<double>& sizing, double gradation) {
+void write_gmsh_geo_2d(OutputStream& stream, const Plc2& plc, const Estimate2dResult& r,
+                       const std::vector<double>& sizing, double gradation) {
   // The domain is a rectangle around the input with every input point and segment
   // embedded: a Triangle .poly need not bound a region, and this meshes any PLC.
   const std::size_t n = plc.points.size();
-  std::string out = "// delfs: the input's points and segments, embedded in an enclosing rectangle\n";
+  TextStream out(stream);
+  out += "// delfs: the input's points and segments, embedded in an enclosing rectangle\n";
   for (std::size_t i = 0; i < n; ++i) {
-    out += fmt::format("Point({}) = {{{}, {}, 0, {}}};\n", i + 1, real(plc.points[i].x),
-                       real(plc.points[i].y), real(sizing[i]));
+    out.format("Point({}) = {{{}, {}, 0, {}}};\n", i + 1, real(plc.points[i].x),
+               real(plc.points[i].y), real(sizing[i]));
   }
   const Box b = enlarged_box(plc.points, 0, 0);
   const std::vector<Point3> points = vertex_points(r);
   const Point3 rect[4] = {{b.lo.x, b.lo.y, 0}, {b.hi.x, b.lo.y, 0}, {b.hi.x, b.hi.y, 0},
                           {b.lo.x, b.hi.y, 0}};
   for (int k = 0; k < 4; ++k) {
-    out += fmt::format("Point({}) = {{{}, {}, 0, {}}};\n", n + k + 1, real(rect[k].x),
-                       real(rect[k].y), real(sizing_at(points, sizing, gradation, rect[k])));
+    out.format("Point({}) = {{{}, {}, 0, {}}};\n", n + k + 1, real(rect[k].x),
+               real(rect[k].y), real(sizing_at(points, sizing, gradation, rect[k])));
   }
   for (std::size_t s = 0; s < plc.segments.size(); ++s) {
-    out += fmt::format("Line({}) = {{{}, {}}};\n", s + 1, plc.segments[s].a.value + 1,
-                       plc.segments[s].b.value + 1);
+    out.format("Line({}) = {{{}, {}}};\n", s + 1, plc.segments[s].a.value + 1,
+               plc.segments[s].b.value + 1);
   }
   const std::size_t m = plc.segments.size();
   for (int k = 0; k < 4; ++k) {
-    out += fmt::format("Line({}) = {{{}, {}}};\n", m + k + 1, n + k + 1, n + (k + 1) % 4 + 1);
+    out.format("Line({}) = {{{}, {}}};\n", m + k + 1, n + k + 1, n + (k + 1) % 4 + 1);
   }
-  out += fmt::format("Curve Loop(1) = {{{}, {}, {}, {}}};\nPlane Surface(1) = {{1}};\n", m + 1,
-                     m + 2, m + 3, m + 4);
-  if (m > 0) out += fmt::format("Curve{{1:{}}} In Surface{{1}};\n", m);
-  out += fmt::format("Point{{1:{}}} In Surface{{1}};\n", n);
-  return out;
+  out.format("Curve Loop(1) = {{{}, {}, {}, {}}};\nPlane Surface(1) = {{1}};\n", m + 1,
+             m + 2, m + 3, m + 4);
+  if (m > 0) out.format("Curve{{1:{}}} In Surface{{1}};\n", m);
+  out.format("Point{{1:{}}} In Surface{{1}};\n", n);
 }
 
-std::string gmsh_geo_3d(const Plc3& plc, const Estimate3dResult& r,
-                        const std::vector<double>& sizing, double gradation) {
+void write_gmsh_geo_3d(OutputStream& stream, const Plc3& plc, const Estimate3dResult& r,
+                       const std::vector<double>& sizing, double gradation) {
   const bool boxed = !plc_encloses_volume(plc);
   const std::size_t n = plc.points.size();
-  std::string out = boxed ? "// delfs: the input's faces, segments and points, embedded in an "
+  TextStream out(stream);
+  out += boxed ? "// delfs: the input's faces, segments and points, embedded in an "
                             "enclosing box (they do not close a volume)\n"
                           : "// delfs: the input's faces bound the volume\n";
   for (std::size_t i = 0; i < n; ++i) {
     const Point3& p = plc.points[i];
-    out += fmt::format("Point({}) = {{{}, {}, {}, {}}};\n", i + 1, real(p.x), real(p.y),
-                       real(p.z), real(sizing[i]));
+    out.format("Point({}) = {{{}, {}, {}, {}}};\n", i + 1, real(p.x), real(p.y),
+               real(p.z), real(sizing[i]));
   }
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> segment_of;
   for (std::size_t s = 0; s < plc.segments.size(); ++s) {
     const Segment& seg = plc.segments[s];
-    out += fmt::format("Line({}) = {{{}, {}}};\n", s + 1, seg.a.value + 1, seg.b.value + 1);
+    out.format("Line({}) = {{{}, {}}};\n", s + 1, seg.a.value + 1, seg.b.value + 1);
     segment_of[{seg.a.value, seg.b.value}] = s + 1;
   }
   // Gmsh's line ids are signed by direction along a curve loop.
@@ -339,16 +342,16 @@ std::string gmsh_geo_3d(const Plc3& plc, const Estimate3dResult& r,
         }
         continue;
       }
-      out += fmt::format("Curve Loop({}) = {{", ++loop_id);
+      out.format("Curve Loop({}) = {{", ++loop_id);
       for (std::size_t i = 0; i < c.size(); ++i) {
-        out += fmt::format("{}{}", i ? ", " : "", signed_line(c[i], c[(i + 1) % c.size()]));
+        out.format("{}{}", i ? ", " : "", signed_line(c[i], c[(i + 1) % c.size()]));
       }
       out += "};\n";
       surface_loops.push_back(loop_id);
     }
-    out += fmt::format("Plane Surface({}) = {{", f + 1);
+    out.format("Plane Surface({}) = {{", f + 1);
     for (std::size_t j = 0; j < surface_loops.size(); ++j) {
-      out += fmt::format("{}{}", j ? ", " : "", surface_loops[j]);
+      out.format("{}{}", j ? ", " : "", surface_loops[j]);
     }
     out += "};\n";
     for (const Polygon3& poly : face.polygons) {
@@ -377,16 +380,16 @@ std::string gmsh_geo_3d(const Plc3& plc, const Estimate3dResult& r,
     if (!on_face[i] && !on_segment) volume_embeds += fmt::format("Point{{{}}} In Volume{{1}};\n", i + 1);
   }
   if (!boxed) {
-    out += fmt::format("Surface Loop(1) = {{1:{}}};\nVolume(1) = {{1}};\n", faces);
+    out.format("Surface Loop(1) = {{1:{}}};\nVolume(1) = {{1}};\n", faces);
     out += volume_embeds;
-    return out;
+    return;
   }
   const auto c = corners(box_3d(plc));
   const std::vector<Point3> points = vertex_points(r);
   const std::size_t p0 = n + 1, l0 = plc.segments.size() + 1;
   for (int k = 0; k < 8; ++k) {
-    out += fmt::format("Point({}) = {{{}, {}, {}, {}}};\n", p0 + k, real(c[k].x), real(c[k].y),
-                       real(c[k].z), real(sizing_at(points, sizing, gradation, c[k])));
+    out.format("Point({}) = {{{}, {}, {}, {}}};\n", p0 + k, real(c[k].x), real(c[k].y),
+               real(c[k].z), real(sizing_at(points, sizing, gradation, c[k])));
   }
   // The twelve box edges, and each side as a loop of them.
   std::map<std::pair<int, int>, std::size_t> edge_id;
@@ -401,7 +404,7 @@ std::string gmsh_geo_3d(const Plc3& plc, const Estimate3dResult& r,
         id = -static_cast<long long>(it->second);
       } else {
         edge_id[{a, b}] = next_line;
-        out += fmt::format("Line({}) = {{{}, {}}};\n", next_line, p0 + a, p0 + b);
+        out.format("Line({}) = {{{}, {}}};\n", next_line, p0 + a, p0 + b);
         id = static_cast<long long>(next_line++);
       }
       loop += fmt::format("{}{}", i ? ", " : "", id);
@@ -410,10 +413,44 @@ std::string gmsh_geo_3d(const Plc3& plc, const Estimate3dResult& r,
                               loop_id + s + 1, loop, faces + s + 1, loop_id + s + 1);
   }
   out += loops_text;
-  out += fmt::format("Surface Loop(1) = {{{}:{}}};\nVolume(1) = {{1}};\n", faces + 1, faces + 6);
-  if (faces > 0) out += fmt::format("Surface{{1:{}}} In Volume{{1}};\n", faces);
+  out.format("Surface Loop(1) = {{{}:{}}};\nVolume(1) = {{1}};\n", faces + 1, faces + 6);
+  if (faces > 0) out.format("Surface{{1:{}}} In Volume{{1}};\n", faces);
   out += volume_embeds;
-  return out;
+}
+
+std::string tetgen_smesh_3d(const Plc3& plc, const Estimate3dResult& r) {
+  return collect_text([&](OutputStream& out) { write_tetgen_smesh_3d(out, plc, r); });
+}
+std::string tetgen_mtr_3d(const Plc3& plc, const Estimate3dResult& r,
+                          const std::vector<double>& sizing, double gradation) {
+  return collect_text(
+      [&](OutputStream& out) { write_tetgen_mtr_3d(out, plc, r, sizing, gradation); });
+}
+std::string triangle_poly_2d(const Plc2& plc, const Estimate2dResult& r) {
+  return collect_text([&](OutputStream& out) { write_triangle_poly_2d(out, plc, r); });
+}
+std::string tetgen_mtr_2d(const Estimate2dResult& r, const std::vector<double>& sizing) {
+  return collect_text([&](OutputStream& out) { write_tetgen_mtr_2d(out, r, sizing); });
+}
+std::string triangle_area_2d(const Plc2& plc, const Estimate2dResult& r,
+                             const std::vector<double>& sizing) {
+  return collect_text([&](OutputStream& out) { write_triangle_area_2d(out, plc, r, sizing); });
+}
+std::string gmsh_pos_2d(const Estimate2dResult& r, const std::vector<double>& sizing) {
+  return collect_text([&](OutputStream& out) { write_gmsh_pos_2d(out, r, sizing); });
+}
+std::string gmsh_pos_3d(const Estimate3dResult& r, const std::vector<double>& sizing) {
+  return collect_text([&](OutputStream& out) { write_gmsh_pos_3d(out, r, sizing); });
+}
+std::string gmsh_geo_2d(const Plc2& plc, const Estimate2dResult& r,
+                        const std::vector<double>& sizing, double gradation) {
+  return collect_text(
+      [&](OutputStream& out) { write_gmsh_geo_2d(out, plc, r, sizing, gradation); });
+}
+std::string gmsh_geo_3d(const Plc3& plc, const Estimate3dResult& r,
+                        const std::vector<double>& sizing, double gradation) {
+  return collect_text(
+      [&](OutputStream& out) { write_gmsh_geo_3d(out, plc, r, sizing, gradation); });
 }
 
 }  // namespace delfs

@@ -14,7 +14,7 @@
 
 namespace delfs {
 
-std::string svg_2d(const Plc2& plc, const Estimate2dResult& r) {
+void write_svg_2d(OutputStream& stream, const Plc2& plc, const Estimate2dResult& r) {
   double min_x = std::numeric_limits<double>::infinity(), min_y = min_x;
   double max_x = -min_x, max_y = -min_x;
   for (const MeshVertex2& v : r.vertices) {
@@ -30,10 +30,11 @@ std::string svg_2d(const Plc2& plc, const Estimate2dResult& r) {
   const double height = 2 * margin + (max_y - min_y) * view.scale;
   const double radius = svg_dot_radius(r.vertices.size(), size);
 
-  std::string out = svg_open(width, height);
-  out += fmt::format("<!-- delfs: {} vertices ({} input, {} inserted), {} triangles -->\n",
-                     r.vertices.size(), r.input_points, r.vertices.size() - r.input_points,
-                     r.triangles.size());
+  TextStream out(stream);
+  svg_open(out, width, height);
+  out.format("<!-- delfs: {} vertices ({} input, {} inserted), {} triangles -->\n",
+             r.vertices.size(), r.input_points, r.vertices.size() - r.input_points,
+             r.triangles.size());
   // Each Delaunay edge once.
   std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
   for (const auto& t : r.triangles) {
@@ -65,7 +66,10 @@ std::string svg_2d(const Plc2& plc, const Estimate2dResult& r) {
     svg_append_dot(out, view.x(p.x), view.y(p.y), radius, true);
   }
   out += "</g>\n</svg>\n";
-  return out;
+}
+
+std::string svg_2d(const Plc2& plc, const Estimate2dResult& r) {
+  return collect_text([&](OutputStream& out) { write_svg_2d(out, plc, r); });
 }
 
 }  // namespace delfs

@@ -170,7 +170,7 @@ double face_height(const FacePicture& pic) {
 
 /// Draws `pic` into the cell whose top-left corner is (left, top) and which is kFaceWidth
 /// wide and `height` tall: the label on the first line, the face centred below it.
-void append_face(std::string& out, const FacePicture& pic, double left, double top,
+void append_face(TextStream& out, const FacePicture& pic, double left, double top,
                  double height) {
   const double scale = face_scale(pic);
   const double drawn_width = (pic.max_x - pic.min_x) * scale;
@@ -179,7 +179,7 @@ void append_face(std::string& out, const FacePicture& pic, double left, double t
   const SvgView view{pic.min_x, pic.max_y, scale,
                      left + kMargin + (kFaceWidth - 2 * kMargin - drawn_width) / 2,
                      top + kLabelHeight + kMargin + (area_height - drawn_height) / 2};
-  out += fmt::format(
+  out.format(
       "<text x=\"{:.1f}\" y=\"{:.1f}\" font-family=\"sans-serif\" font-size=\"13\">{}</text>\n",
       left + kMargin, top + kLabelHeight - 5, pic.title);
   out += "<g stroke=\"#888\" stroke-width=\"0.5\" fill=\"none\">\n<path d=\"";
@@ -209,21 +209,20 @@ void append_face(std::string& out, const FacePicture& pic, double left, double t
 
 }  // namespace
 
-std::string svg_face_3d(const Plc3& plc, const Estimate3dResult& r, const StepSnapshot& step,
-                        FaceId face) {
+void write_svg_face_3d(OutputStream& stream, const Plc3& plc, const Estimate3dResult& r,
+                       const StepSnapshot& step, FaceId face) {
   const FacePicture pic = face_picture(plc, r, step, face);
   const double height = face_height(pic);
-  std::string out = svg_open(kFaceWidth, height);
-  out += fmt::format("<!-- delfs: face {} after step {}; {} of the {} mesh vertices -->\n",
-                     face.value + plc.first_id, svg_escape(step.step), pic.at.size(),
-                     step.vertices);
+  TextStream out(stream);
+  svg_open(out, kFaceWidth, height);
+  out.format("<!-- delfs: face {} after step {}; {} of the {} mesh vertices -->\n",
+             face.value + plc.first_id, svg_escape(step.step), pic.at.size(), step.vertices);
   append_face(out, pic, 0, 0, height);
   out += "</svg>\n";
-  return out;
 }
 
-std::string svg_faces_page_3d(const Plc3& plc, const Estimate3dResult& r,
-                              const StepSnapshot& step) {
+void write_svg_faces_page_3d(OutputStream& stream, const Plc3& plc, const Estimate3dResult& r,
+                             const StepSnapshot& step) {
   const std::size_t faces = plc.faces.size();
   const std::size_t columns = std::max<std::size_t>(
       1, static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(faces)))));
@@ -233,10 +232,11 @@ std::string svg_faces_page_3d(const Plc3& plc, const Estimate3dResult& r,
   const double header = kLabelHeight + kMargin;
   const double width = static_cast<double>(columns) * kFaceWidth;
   const double height = header + static_cast<double>(rows) * cell_height;
-  std::string out = svg_open(width, height);
-  out += fmt::format("<!-- delfs: {} faces after step {}, {} mesh vertices -->\n", faces,
-                     svg_escape(step.step), step.vertices);
-  out += fmt::format(
+  TextStream out(stream);
+  svg_open(out, width, height);
+  out.format("<!-- delfs: {} faces after step {}, {} mesh vertices -->\n", faces,
+             svg_escape(step.step), step.vertices);
+  out.format(
       "<text x=\"{:.1f}\" y=\"{:.1f}\" font-family=\"sans-serif\" font-size=\"15\">after step {}: "
       "{} vertices</text>\n",
       kMargin, kLabelHeight, svg_escape(step.step), step.vertices);
@@ -246,10 +246,9 @@ std::string svg_faces_page_3d(const Plc3& plc, const Estimate3dResult& r,
                 header + static_cast<double>(f / columns) * cell_height, cell_height);
   }
   out += "</svg>\n";
-  return out;
 }
 
-std::string svg_overview_3d(const Plc3& plc, const Estimate3dResult& r) {
+void write_svg_overview_3d(OutputStream& stream, const Plc3& plc, const Estimate3dResult& r) {
   // Oblique view: turn 30 degrees about z, then look down 25 degrees. In view space X is
   // to the right, Y up and D away from the viewer.
   const double turn = 30 * std::numbers::pi / 180, tilt = 25 * std::numbers::pi / 180;
@@ -276,15 +275,16 @@ std::string svg_overview_3d(const Plc3& plc, const Estimate3dResult& r) {
   const double width = 2 * kOverviewMargin + (max_x - min_x) * to_px.scale;
   const double height = 2 * kOverviewMargin + (max_y - min_y) * to_px.scale;
 
-  std::string out = svg_open(width, height);
-  out += fmt::format(
+  TextStream out(stream);
+  svg_open(out, width, height);
+  out.format(
       "<!-- delfs: {} input faces; {} vertices ({} input), {} face triangles, {} subsegments; "
       "oblique view (30 degrees about z, 25 degrees down) -->\n",
       plc.faces.size(), r.vertices.size(), r.input_points, r.face_triangles.size(),
       r.subsegments.size());
   const bool draw_triangles = r.face_triangles.size() <= kOverviewTriangleLimit;
   if (!draw_triangles) {
-    out += fmt::format(
+    out.format(
         "<!-- delfs: more than {} face triangles: only the subsegments and input points are "
         "drawn -->\n",
         kOverviewTriangleLimit);
@@ -348,23 +348,34 @@ std::string svg_overview_3d(const Plc3& plc, const Estimate3dResult& r) {
       const Point3 normal = normalized(cross(sub(view[v[1]], view[v[0]]), sub(view[v[2]], view[v[0]])));
       const double level = std::round(std::abs(dot(normal, light)) * 16) / 16;
       const int grey = static_cast<int>(std::lround(175 + 70 * level));
-      out += fmt::format("<path d=\"M{:.2f} {:.2f}L{:.2f} {:.2f}L{:.2f} {:.2f}Z\" "
-                         "fill=\"#{:02x}{:02x}{:02x}\"/>\n",
-                         to_px.x(view[v[0]].x), to_px.y(view[v[0]].y), to_px.x(view[v[1]].x),
-                         to_px.y(view[v[1]].y), to_px.x(view[v[2]].x), to_px.y(view[v[2]].y),
-                         grey, grey, grey);
+      out.format("<path d=\"M{:.2f} {:.2f}L{:.2f} {:.2f}L{:.2f} {:.2f}Z\" "
+                 "fill=\"#{:02x}{:02x}{:02x}\"/>\n",
+                 to_px.x(view[v[0]].x), to_px.y(view[v[0]].y), to_px.x(view[v[1]].x),
+                 to_px.y(view[v[1]].y), to_px.x(view[v[2]].x), to_px.y(view[v[2]].y), grey, grey,
+                 grey);
     } else if (item.kind == kSubsegment) {
       const Subsegment3& s = r.subsegments[item.index];
-      std::string d;
-      svg_append_line(d, to_px.x(view[s.a].x), to_px.y(view[s.a].y), to_px.x(view[s.b].x),
+      out += "<path d=\"";
+      svg_append_line(out, to_px.x(view[s.a].x), to_px.y(view[s.a].y), to_px.x(view[s.b].x),
                       to_px.y(view[s.b].y));
-      out += fmt::format("<path d=\"{}\" stroke=\"black\" stroke-width=\"1.5\"/>\n", d);
+      out += "\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
     } else {
       svg_append_dot(out, to_px.x(view[item.index].x), to_px.y(view[item.index].y), radius, true);
     }
   }
   out += "</g>\n</svg>\n";
-  return out;
+}
+
+std::string svg_face_3d(const Plc3& plc, const Estimate3dResult& r, const StepSnapshot& step,
+                        FaceId face) {
+  return collect_text([&](OutputStream& out) { write_svg_face_3d(out, plc, r, step, face); });
+}
+std::string svg_faces_page_3d(const Plc3& plc, const Estimate3dResult& r,
+                              const StepSnapshot& step) {
+  return collect_text([&](OutputStream& out) { write_svg_faces_page_3d(out, plc, r, step); });
+}
+std::string svg_overview_3d(const Plc3& plc, const Estimate3dResult& r) {
+  return collect_text([&](OutputStream& out) { write_svg_overview_3d(out, plc, r); });
 }
 
 }  // namespace delfs

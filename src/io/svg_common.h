@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <string>
 
+#include "io/text_stream.h"
+
 namespace delfs {
 
 /// Maps drawing coordinates (y up) into a box of the picture (SVG pixels, y down): the
@@ -29,21 +31,23 @@ inline double svg_dot_radius(std::size_t vertices, double size) {
 }
 
 /// The opening <svg> element of a width x height picture, with a white background.
-inline std::string svg_open(double width, double height) {
-  return fmt::format(
+inline void svg_open(TextStream& out, double width, double height) {
+  out.format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.1f}\" height=\"{:.1f}\" "
       "viewBox=\"0 0 {:.1f} {:.1f}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
       width, height, width, height);
 }
 
-/// Appends a line from (x0, y0) to (x1, y1), pixel coordinates, to a path's "d" data.
-inline void svg_append_line(std::string& d, double x0, double y0, double x1, double y1) {
-  d += fmt::format("M{:.2f} {:.2f}L{:.2f} {:.2f}", x0, y0, x1, y1);
+/// Appends a line from (x0, y0) to (x1, y1), pixel coordinates, to a path's "d" data
+/// (a TextStream or a std::string).
+template <class Out>
+void svg_append_line(Out& d, double x0, double y0, double x1, double y1) {
+  format_into(d, "M{:.2f} {:.2f}L{:.2f} {:.2f}", x0, y0, x1, y1);
 }
 
 /// Appends a vertex dot; the stroke comes from the enclosing group.
-inline void svg_append_dot(std::string& out, double x, double y, double radius, bool input_point) {
-  out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"{}\"/>\n", x, y,
+inline void svg_append_dot(TextStream& out, double x, double y, double radius, bool input_point) {
+  out.format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"{}\"/>\n", x, y,
                      radius, input_point ? "black" : "white");
 }
 

@@ -10,6 +10,8 @@
 
 #include "delfs/version.h"
 #include "delfs/write.h"
+#include "io/json_stream.h"
+#include "io/text_stream.h"
 #include "read_record.h"
 
 namespace delfs {
@@ -33,59 +35,65 @@ const char* step2a_name(Step2aSplit split) {
 
 }  // namespace
 
-std::string node_file_3d(const Plc3& plc, const Estimate3dResult& r, std::size_t count) {
+void write_node_file_3d(OutputStream& stream, const Plc3& plc, const Estimate3dResult& r,
+                        std::size_t count) {
   const std::size_t n = count == 0 ? r.vertices.size() : std::min(count, r.vertices.size());
-  std::string out = fmt::format("# delfs: {} vertices, input points first ({}), then inserted\n",
-                                n, std::min(r.input_points, n));
-  out += fmt::format("{} 3 0 1\n", n);
+  TextStream out(stream);
+  out.format("# delfs: {} vertices, input points first ({}), then inserted\n", n,
+             std::min(r.input_points, n));
+  out.format("{} 3 0 1\n", n);
   for (std::size_t i = 0; i < n; ++i) {
     const MeshVertex3& v = r.vertices[i];
-    out += fmt::format("{} {:.17g} {:.17g} {:.17g} {}\n", i + plc.first_id, v.p.x, v.p.y, v.p.z,
-                       vertex_marker(v));
+    out.format("{} {:.17g} {:.17g} {:.17g} {}\n", i + plc.first_id, v.p.x, v.p.y, v.p.z,
+               vertex_marker(v));
   }
-  return out;
 }
 
-std::string edge_file_3d(const Plc3& plc, const std::vector<Subsegment3>& subsegments) {
-  std::string out = fmt::format("{} 1\n", subsegments.size());
+void write_edge_file_3d(OutputStream& stream, const Plc3& plc,
+                        const std::vector<Subsegment3>& subsegments) {
+  TextStream out(stream);
+  out.format("{} 1\n", subsegments.size());
   for (std::size_t i = 0; i < subsegments.size(); ++i) {
     const Subsegment3& s = subsegments[i];
-    out += fmt::format("{} {} {} {}\n", i + plc.first_id, s.a + plc.first_id, s.b + plc.first_id,
-                       s.segment.value + plc.first_id);
+    out.format("{} {} {} {}\n", i + plc.first_id, s.a + plc.first_id, s.b + plc.first_id,
+               s.segment.value + plc.first_id);
   }
-  return out;
 }
 
-std::string face_file_3d(const Plc3& plc, const std::vector<FaceTriangle>& triangles) {
-  std::string out = fmt::format("{} 1\n", triangles.size());
+void write_face_file_3d(OutputStream& stream, const Plc3& plc,
+                        const std::vector<FaceTriangle>& triangles) {
+  TextStream out(stream);
+  out.format("{} 1\n", triangles.size());
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     const FaceTriangle& t = triangles[i];
-    out += fmt::format("{} {} {} {} {}\n", i + plc.first_id, t.v[0] + plc.first_id,
-                       t.v[1] + plc.first_id, t.v[2] + plc.first_id, t.face.value + plc.first_id);
+    out.format("{} {} {} {} {}\n", i + plc.first_id, t.v[0] + plc.first_id, t.v[1] + plc.first_id,
+               t.v[2] + plc.first_id, t.face.value + plc.first_id);
   }
-  return out;
 }
 
-std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInfo& info) {
+void write_lfs_json_3d(OutputStream& stream, const Plc3& plc, const Estimate3dResult& r,
+                       const RunInfo& info) {
   using nlohmann::ordered_json;
-  ordered_json j;
-  j["delfs"] = DELFS_VERSION_STRING;
-  j["input"] = info.input;
-  j["dimension"] = 3;
-  j["algorithm"] = "4";
-  j["status"] = run_status_name(r.status);
-  j["partial"] = r.status != RunStatus::kComplete;
-  if (!r.stop_message.empty()) j["stop_message"] = r.stop_message;
-  if (!r.stopped_in_step.empty()) j["stopped_in_step"] = r.stopped_in_step;
-  j["options"] = info.command_line;
-  j["read"] = read_options_record(info.read);
-  j["warnings"] = warnings_record(plc.warnings, plc.source);
-  j["estimate"] =
-      "|s| for every subsegment s of the final mesh; N(q0): distance from input point q0 to "
-      "its nearest neighbour in the final mesh";
-  j["bounds"] = {{"theorem", "Theorems 4 and 5"},
-                 {"lower", "min(fs_1(s)/16, lfs(s)/4) <= |s|"},
-                 {"upper", "|s| <= min(sqrt(2) fs_1(s), 5/3 lfs(s))"}};
+  TextStream out(stream);
+  JsonObjectStream j(out);
+  j.field("delfs", DELFS_VERSION_STRING);
+  j.field("input", info.input);
+  j.field("dimension", 3);
+  j.field("algorithm", "4");
+  j.field("status", run_status_name(r.status));
+  j.field("partial", r.status != RunStatus::kComplete);
+  if (!r.stop_message.empty()) j.field("stop_message", r.stop_message);
+  if (!r.stopped_in_step.empty()) j.field("stopped_in_step", r.stopped_in_step);
+  j.field("options", info.command_line);
+  if (!info.plan_json.empty()) j.field("plan", plan_record(info.plan_json));
+  j.field("read", read_options_record(info.read));
+  j.field("warnings", warnings_record(plc.warnings, plc.source));
+  j.field("estimate",
+          "|s| for every subsegment s of the final mesh; N(q0): distance from input point q0 to "
+          "its nearest neighbour in the final mesh");
+  j.field("bounds", {{"theorem", "Theorems 4 and 5"},
+                     {"lower", "min(fs_1(s)/16, lfs(s)/4) <= |s|"},
+                     {"upper", "|s| <= min(sqrt(2) fs_1(s), 5/3 lfs(s))"}});
   // Faces planar only up to rounding (README, "Faces that are planar up to rounding"):
   // the bounds hold for the faces' planes, so up to this deviation (times the face's size).
   const Planarity planar = planarity(plc);
@@ -94,33 +102,32 @@ std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInf
                                  {"worst_relative_deviation", planar.worst_deviation}};
   planarity_json["face"] = planar.face >= 0 ? ordered_json(planar.face) : ordered_json(nullptr);
   planarity_json["point"] = planar.point >= 0 ? ordered_json(planar.point) : ordered_json(nullptr);
-  j["planarity"] = std::move(planarity_json);
-  j["first_id"] = plc.first_id;
-  j["counts"] = {{"input_points", plc.points.size()},
-                 {"input_segments", plc.segments.size()},
-                 {"input_faces", plc.faces.size()},
-                 {"vertices", r.vertices.size()},
-                 {"inserted", r.vertices.size() - std::min(r.input_points, r.vertices.size())},
-                 {"subsegments", r.subsegments.size()},
-                 {"face_triangles", r.face_triangles.size()},
-                 {"unsafe_triangles", r.unsafe_triangles}};
+  j.field("planarity", planarity_json);
+  j.field("first_id", plc.first_id);
+  j.field("counts",
+          {{"input_points", plc.points.size()},
+           {"input_segments", plc.segments.size()},
+           {"input_faces", plc.faces.size()},
+           {"vertices", r.vertices.size()},
+           {"inserted", r.vertices.size() - std::min(r.input_points, r.vertices.size())},
+           {"subsegments", r.subsegments.size()},
+           {"face_triangles", r.face_triangles.size()},
+           {"unsafe_triangles", r.unsafe_triangles}});
   const double seconds_refine = total_seconds(r.steps);
   if (info.timings) {
-    j["seconds"] = {{"read", info.seconds_read},
-                    {"validate", info.seconds_validate},
-                    {"refine", seconds_refine}};
+    j.field("seconds", {{"read", info.seconds_read},
+                        {"validate", info.seconds_validate},
+                        {"refine", seconds_refine}});
   }
-  j["step2a"] = step2a_name(r.step2a);
-  ordered_json steps = ordered_json::array();
-  for (const StepSnapshot& step : r.steps) {
+  j.field("step2a", step2a_name(r.step2a));
+  j.array_field("steps", r.steps.size(), [&](std::size_t i) {
+    const StepSnapshot& step = r.steps[i];
     ordered_json s = {
         {"step", step.step}, {"vertices", step.vertices}, {"inserted", step.inserted}};
     if (info.timings) s["seconds"] = step.seconds;
-    steps.push_back(std::move(s));
-  }
-  j["steps"] = std::move(steps);
-  ordered_json points = ordered_json::array();
-  for (std::size_t i = 0; i < r.input_points && i < plc.points.size(); ++i) {
+    return s;
+  });
+  j.array_field("points", std::min(r.input_points, plc.points.size()), [&](std::size_t i) {
     ordered_json p;
     p["id"] = i + plc.first_id;
     p["x"] = plc.points[i].x;
@@ -132,11 +139,10 @@ std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInf
     } else {
       p["estimate"] = nullptr;
     }
-    points.push_back(std::move(p));
-  }
-  j["points"] = std::move(points);
-  ordered_json subsegments = ordered_json::array();
-  for (const Subsegment3& s : r.subsegments) {
+    return p;
+  });
+  j.array_field("subsegments", r.subsegments.size(), [&](std::size_t i) {
+    const Subsegment3& s = r.subsegments[i];
     const Point3& a = r.vertices[s.a].p;
     const Point3& b = r.vertices[s.b].p;
     const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
@@ -147,10 +153,23 @@ std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInf
     e["length"] = std::sqrt(dx * dx + dy * dy + dz * dz);
     // An end segment has an input point as an end (Section 5, Step 2a).
     e["end_segment"] = s.a < r.input_points || s.b < r.input_points;
-    subsegments.push_back(std::move(e));
-  }
-  j["subsegments"] = std::move(subsegments);
-  return j.dump(1) + "\n";
+    return e;
+  });
+  j.close();
+  out += '\n';
+}
+
+std::string node_file_3d(const Plc3& plc, const Estimate3dResult& r, std::size_t count) {
+  return collect_text([&](OutputStream& out) { write_node_file_3d(out, plc, r, count); });
+}
+std::string edge_file_3d(const Plc3& plc, const std::vector<Subsegment3>& subsegments) {
+  return collect_text([&](OutputStream& out) { write_edge_file_3d(out, plc, subsegments); });
+}
+std::string face_file_3d(const Plc3& plc, const std::vector<FaceTriangle>& triangles) {
+  return collect_text([&](OutputStream& out) { write_face_file_3d(out, plc, triangles); });
+}
+std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInfo& info) {
+  return collect_text([&](OutputStream& out) { write_lfs_json_3d(out, plc, r, info); });
 }
 
 }  // namespace delfs
