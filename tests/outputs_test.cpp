@@ -715,7 +715,9 @@ namespace {
 
 std::vector<std::string> folder_listing(const fs::path& dir) {
   std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    names.push_back(entry.path().filename().string());
+  }
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -775,7 +777,8 @@ TEST(AtomicFiles, AFailedWriteLeavesTheOldFileAndNoTemporary) {
     ::setrlimit(RLIMIT_FSIZE, &limit);
     ::signal(SIGXFSZ, SIG_IGN);
     const WrittenFiles w = write_output_files(
-        base, {text_file(".1.node", "small\n"), text_file(".vtu", std::string(1 << 20, 'x'), OutputKind::kVtu),
+        base, {text_file(".1.node", "small\n"),
+               text_file(".vtu", std::string(1 << 20, 'x'), OutputKind::kVtu),
                text_file(".1.face", "after\n"), text_file(".lfs.json", "{}\n", OutputKind::kJson)});
     return w.error + "|" + std::to_string(w.paths.size());
   });
@@ -822,7 +825,8 @@ TEST(AtomicFiles, RemoveTemporaryOutputsUnlinksEveryOpenTemporary) {
   // Hidden, in the same folder (so that the rename stays on one file system), unique.
   const fs::path temporary = a.temporary_path();
   EXPECT_EQ(temporary.parent_path(), dir);
-  EXPECT_EQ(temporary.filename().string().rfind(".a.txt.tmp-" + std::to_string(::getpid()) + "-", 0), 0u);
+  EXPECT_EQ(
+      temporary.filename().string().rfind(".a.txt.tmp-" + std::to_string(::getpid()) + "-", 0), 0u);
   EXPECT_NE(a.temporary_path(), b.temporary_path());
   EXPECT_EQ(folder_listing(dir).size(), 2u);
   remove_temporary_outputs();
@@ -843,9 +847,12 @@ TEST(AtomicFiles, CommitReplacesTheFileWholeAndAbandonKeepsTheOldOne) {
     out.write("new, not committed");
   }  // destroyed without commit
   EXPECT_EQ(read_text(path), "old");
+  fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write);
   EXPECT_EQ(write_text_file(path, "new"), "");
   EXPECT_EQ(read_text(path), "new");
   EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"x.txt"}));
+  // The new file has the old one's permissions.
+  EXPECT_EQ(fs::status(path).permissions(), fs::perms::owner_read | fs::perms::owner_write);
   // Through a symbolic link: the file it points to is replaced, the link stays.
   fs::create_symlink("x.txt", dir / "link.txt");
   EXPECT_EQ(write_text_file((dir / "link.txt").string(), "via link"), "");
@@ -853,8 +860,9 @@ TEST(AtomicFiles, CommitReplacesTheFileWholeAndAbandonKeepsTheOldOne) {
   EXPECT_EQ(read_text(path), "via link");
   // Not a regular file: written in place.
   EXPECT_EQ(write_text_file("/dev/null", "nothing"), "");
-  EXPECT_EQ(write_text_file((dir / "missing" / "y.txt").string(), "y"),
-            "cannot write " + (dir / "missing" / "y.txt").string() + ": No such file or directory.");
+  EXPECT_EQ(
+      write_text_file((dir / "missing" / "y.txt").string(), "y"),
+      "cannot write " + (dir / "missing" / "y.txt").string() + ": No such file or directory.");
 }
 
 TEST(AtomicFiles, AFullDeviceIsOneSentenceNamingTheFile) {
@@ -872,9 +880,10 @@ TEST(WriteOutputFiles, AWriterThatThrowsStopsTheRunAndNamesItsFile) {
                               throw std::runtime_error("out of memory");
                             }};
   for (const std::size_t threads : {1u, 2u}) {
-    const WrittenFiles w = write_output_files(
-        base, {text_file(".1.node", "node\n"), throwing, text_file(".lfs.json", "{}\n", OutputKind::kJson)},
-        threads);
+    const WrittenFiles w = write_output_files(base,
+                                              {text_file(".1.node", "node\n"), throwing,
+                                               text_file(".lfs.json", "{}\n", OutputKind::kJson)},
+                                              threads);
     EXPECT_EQ(w.error, "cannot write " + base + ".svg: out of memory.");
     EXPECT_EQ(w.paths, (std::vector<std::string>{base + ".1.node"}));
     EXPECT_EQ(w.kinds, (std::vector<OutputKind>{OutputKind::kMesh}));
@@ -885,7 +894,8 @@ TEST(WriteOutputFiles, AWriterThatThrowsStopsTheRunAndNamesItsFile) {
 // The files are independent: two threads write the same bytes as one, and the result
 // lists them in the same order, NAME.lfs.json last.
 TEST(WriteOutputFiles, TwoThreadsWriteTheSameFilesAsOneInTheSameOrder) {
-  const Result<Plc3> plc = load_plc3(std::string(DELFS_SOURCE_DIR) + "/examples/3d/three-squares.poly");
+  const Result<Plc3> plc =
+      load_plc3(std::string(DELFS_SOURCE_DIR) + "/examples/3d/three-squares.poly");
   ASSERT_TRUE(plc.ok());
   OutputOptions outputs;
   outputs.snapshots = true;
@@ -933,24 +943,31 @@ TEST(Vtu, MeshioReadsTheBinaryFileAsTheAsciiOne) {
   spit(script,
        "import sys, meshio\n"
        "a, b = meshio.read(sys.argv[1]), meshio.read(sys.argv[2])\n"
-       "def same(x, y): return x.dtype == y.dtype and x.shape == y.shape and x.tobytes() == y.tobytes()\n"
+       "def same(x, y): return x.dtype == y.dtype and x.shape == y.shape and x.tobytes() == "
+       "y.tobytes()\n"
        "ok = same(a.points, b.points) and len(a.cells) == len(b.cells)\n"
-       "ok = ok and all(p.type == q.type and same(p.data, q.data) for p, q in zip(a.cells, b.cells))\n"
-       "ok = ok and sorted(a.point_data) == sorted(b.point_data) and sorted(a.cell_data) == sorted(b.cell_data)\n"
+       "ok = ok and all(p.type == q.type and same(p.data, q.data) for p, q in zip(a.cells, "
+       "b.cells))\n"
+       "ok = ok and sorted(a.point_data) == sorted(b.point_data) and sorted(a.cell_data) == "
+       "sorted(b.cell_data)\n"
        "ok = ok and all(same(a.point_data[k], b.point_data[k]) for k in a.point_data)\n"
        "ok = ok and all(len(a.cell_data[k]) == len(b.cell_data[k]) and\n"
-       "                all(same(x, y) for x, y in zip(a.cell_data[k], b.cell_data[k])) for k in a.cell_data)\n"
+       "                all(same(x, y) for x, y in zip(a.cell_data[k], b.cell_data[k])) for k in "
+       "a.cell_data)\n"
        "print('same' if ok else 'different', len(a.points), sum(len(c.data) for c in a.cells))\n");
-  auto compare = [&](const std::vector<OutputFile>& ascii_files, const std::vector<OutputFile>& binary_files,
-                     const std::string& name) {
+  auto compare = [&](const std::vector<OutputFile>& ascii_files,
+                     const std::vector<OutputFile>& binary_files, const std::string& name) {
     auto vtu_of = [](const std::vector<OutputFile>& files) {
-      return *std::find_if(files.begin(), files.end(), [](const OutputFile& f) { return f.suffix == ".vtu"; });
+      return *std::find_if(files.begin(), files.end(),
+                           [](const OutputFile& f) { return f.suffix == ".vtu"; });
     };
     ASSERT_EQ(write_output_files((dir / "ascii" / name).string(), {vtu_of(ascii_files)}).error, "");
-    ASSERT_EQ(write_output_files((dir / "binary" / name).string(), {vtu_of(binary_files)}).error, "");
+    ASSERT_EQ(write_output_files((dir / "binary" / name).string(), {vtu_of(binary_files)}).error,
+              "");
     const fs::path out = dir / (name + ".txt");
-    ASSERT_EQ(std::system(("/usr/bin/python3 " + script.string() + " " + (dir / "ascii" / (name + ".vtu")).string() +
-                           " " + (dir / "binary" / (name + ".vtu")).string() + " > " + out.string())
+    ASSERT_EQ(std::system(("/usr/bin/python3 " + script.string() + " " +
+                           (dir / "ascii" / (name + ".vtu")).string() + " " +
+                           (dir / "binary" / (name + ".vtu")).string() + " > " + out.string())
                               .c_str()),
               0)
         << name;
@@ -967,7 +984,8 @@ TEST(Vtu, MeshioReadsTheBinaryFileAsTheAsciiOne) {
   const Result<Estimate2dResult> r2 = estimate_2d(*comb);
   ASSERT_TRUE(r2.ok());
   compare(run_outputs_2d(*comb, *r2, ascii, {}), run_outputs_2d(*comb, *r2, binary, {}), "comb");
-  const Result<Plc3> squares = load_plc3(std::string(DELFS_SOURCE_DIR) + "/examples/3d/three-squares.poly");
+  const Result<Plc3> squares =
+      load_plc3(std::string(DELFS_SOURCE_DIR) + "/examples/3d/three-squares.poly");
   ASSERT_TRUE(squares.ok());
   for (const bool tets : {false, true}) {
     ascii.tets = binary.tets = tets;

@@ -227,8 +227,9 @@ TEST(Outputs, LibraryCallWritesTheCommandLinesFiles) {
 }
 
 TEST(Outputs, UnwritableFolderIsOneSentence) {
-  const WrittenFiles w = write_output_files(
-      "/dev/null/sub/name", {{".txt", OutputKind::kMesh, [](OutputStream& out) { out.write("x"); }}});
+  const WrittenFiles w =
+      write_output_files("/dev/null/sub/name",
+                         {{".txt", OutputKind::kMesh, [](OutputStream& out) { out.write("x"); }}});
   EXPECT_TRUE(w.paths.empty());
   EXPECT_NE(w.error.find("cannot create output folder /dev/null/sub"), std::string::npos)
       << w.error;

@@ -636,7 +636,8 @@ TEST(Stream, Every3dWriterStreamsItsStringFormsBytes) {
       {node_file_3d(plc, r), [&](OutputStream& o) { write_node_file_3d(o, plc, r); }},
       {node_file_3d(plc, r, step.vertices),
        [&](OutputStream& o) { write_node_file_3d(o, plc, r, step.vertices); }},
-      {edge_file_3d(plc, r.subsegments), [&](OutputStream& o) { write_edge_file_3d(o, plc, r.subsegments); }},
+      {edge_file_3d(plc, r.subsegments),
+       [&](OutputStream& o) { write_edge_file_3d(o, plc, r.subsegments); }},
       {face_file_3d(plc, r.face_triangles),
        [&](OutputStream& o) { write_face_file_3d(o, plc, r.face_triangles); }},
       {lfs_json_3d(plc, r, info), [&](OutputStream& o) { write_lfs_json_3d(o, plc, r, info); }},
@@ -644,9 +645,11 @@ TEST(Stream, Every3dWriterStreamsItsStringFormsBytes) {
        [&](OutputStream& o) { write_lfs_json_3d(o, small_plc, small, info); }},
       {svg_face_3d(plc, r, step, FaceId{1}),
        [&](OutputStream& o) { write_svg_face_3d(o, plc, r, step, FaceId{1}); }},
-      {svg_faces_page_3d(plc, r, step), [&](OutputStream& o) { write_svg_faces_page_3d(o, plc, r, step); }},
+      {svg_faces_page_3d(plc, r, step),
+       [&](OutputStream& o) { write_svg_faces_page_3d(o, plc, r, step); }},
       {svg_overview_3d(plc, r), [&](OutputStream& o) { write_svg_overview_3d(o, plc, r); }},
-      {vtu_3d(plc, r, h), [&](OutputStream& o) { write_vtu_3d(o, plc, r, h, true, VtuFormat::kAscii); }},
+      {vtu_3d(plc, r, h),
+       [&](OutputStream& o) { write_vtu_3d(o, plc, r, h, true, VtuFormat::kAscii); }},
       {vtu_3d(plc, r, h, false),
        [&](OutputStream& o) { write_vtu_3d(o, plc, r, h, false, VtuFormat::kAscii); }},
       {vtu_3d(plc, r, h, true, VtuFormat::kBinary),
@@ -654,7 +657,8 @@ TEST(Stream, Every3dWriterStreamsItsStringFormsBytes) {
       {vtu_3d(small_plc, small, {}, true, VtuFormat::kBinary),
        [&](OutputStream& o) { write_vtu_3d(o, small_plc, small, {}, true, VtuFormat::kBinary); }},
       {tetgen_smesh_3d(plc, r), [&](OutputStream& o) { write_tetgen_smesh_3d(o, plc, r); }},
-      {tetgen_mtr_3d(plc, r, h, 0.5), [&](OutputStream& o) { write_tetgen_mtr_3d(o, plc, r, h, 0.5); }},
+      {tetgen_mtr_3d(plc, r, h, 0.5),
+       [&](OutputStream& o) { write_tetgen_mtr_3d(o, plc, r, h, 0.5); }},
       {gmsh_pos_3d(r, h), [&](OutputStream& o) { write_gmsh_pos_3d(o, r, h); }},
       {gmsh_geo_3d(plc, r, h, 0.5), [&](OutputStream& o) { write_gmsh_geo_3d(o, plc, r, h, 0.5); }},
   };
@@ -702,8 +706,10 @@ TEST(Stream, LfsJsonHoldsThePlanRightAfterTheOptions) {
   ASSERT_NE(options, keys.end());
   EXPECT_EQ(*(options + 1), "plan");
   EXPECT_EQ(j["plan"], nlohmann::ordered_json::parse(info.plan_json));
-  EXPECT_NE(with.find("\n \"plan\": {\n  \"input\": \"comb.poly\",\n  \"read\": {\n   \"strict\": false\n  },"),
-            std::string::npos);
+  EXPECT_NE(
+      with.find(
+          "\n \"plan\": {\n  \"input\": \"comb.poly\",\n  \"read\": {\n   \"strict\": false\n  },"),
+      std::string::npos);
   // Without the plan the file is the same but for it.
   auto less = j;
   less.erase("plan");
@@ -753,8 +759,8 @@ std::vector<VtuArray> vtu_arrays(const std::string& file, std::string& xml_witho
     const std::string element = head.substr(at, close - at);
     VtuArray a;
     a.type = attribute(element, "type");
-    a.attributes = a.type + "|" + attribute(element, "Name") + "|" +
-                   attribute(element, "NumberOfComponents");
+    a.attributes =
+        a.type + "|" + attribute(element, "Name") + "|" + attribute(element, "NumberOfComponents");
     xml_without_arrays += head.substr(from, at - from) + "<DataArray " + a.attributes + ">";
     if (attribute(element, "format") == "appended") {
       EXPECT_NE(appended, std::string::npos);
@@ -810,7 +816,8 @@ void expect_same_arrays(const std::string& ascii, const std::string& binary) {
 TEST(Vtu, BinaryFileHoldsTheAsciiFilesArraysBitForBit) {
   const Run2d run2 = comb_run();
   const std::vector<double> h2 = sizing_2d(run2.r);
-  expect_same_arrays(vtu_2d(run2.plc, run2.r, h2), vtu_2d(run2.plc, run2.r, h2, VtuFormat::kBinary));
+  expect_same_arrays(vtu_2d(run2.plc, run2.r, h2),
+                     vtu_2d(run2.plc, run2.r, h2, VtuFormat::kBinary));
   const Run3d run3 = three_squares_run();
   const std::vector<double> h3 = sizing_3d(run3.r);
   for (const bool tets : {false, true}) {

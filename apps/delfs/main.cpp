@@ -468,7 +468,8 @@ int run_example(const std::string& name, const std::string& out_dir, bool quiet)
     const fs::path dir = out_dir.empty() ? fs::path(".") : fs::path(out_dir);
     std::vector<std::string> written;
     const std::string poly = tetgen_poly_text(*plc, n);
-    const OutputFile file{".poly", OutputKind::kMesh, [&poly](OutputStream& out) { out.write(poly); }};
+    const OutputFile file{".poly", OutputKind::kMesh,
+                          [&poly](OutputStream& out) { out.write(poly); }};
     if (const int code = write_outputs((dir / n).string(), {file}, written)) {
       return code;
     }

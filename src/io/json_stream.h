@@ -8,9 +8,8 @@
 /// depth d is its own dump(1) with d spaces after every newline.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 
@@ -53,7 +52,8 @@ class JsonObjectStream {
     out_ += ": ";
   }
   void indented(const std::string& text, int depth) {
-    const std::string_view spaces = std::string_view("  ").substr(0, static_cast<std::size_t>(depth));
+    const std::string_view spaces =
+        std::string_view("  ").substr(0, static_cast<std::size_t>(depth));
     std::size_t from = 0;
     for (std::size_t nl = text.find('\n'); nl != std::string::npos; nl = text.find('\n', from)) {
       out_ += std::string_view(text).substr(from, nl + 1 - from);

@@ -123,7 +123,8 @@ AtomicFileStream::AtomicFileStream(std::string path)
     : path_(std::move(path)), target_(link_target(path_)) {
   const std::string& target = target_;
   struct stat st;
-  if (::stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+  const bool exists = ::stat(target.c_str(), &st) == 0;
+  if (exists && !S_ISREG(st.st_mode)) {
     // A device or a pipe: written in place (it cannot be replaced by a rename).
     fd_ = ::open(target.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd_ < 0) fail(reason(errno));
@@ -142,6 +143,10 @@ AtomicFileStream::AtomicFileStream(std::string path)
     fail(reason(errno));
     unregister_temporary(std::exchange(slot_, -1));
     temporary_.clear();
+  } else if (exists) {
+    // The new file replaces the old one with the old one's permissions, as writing in
+    // place kept them.
+    ::fchmod(fd_, st.st_mode & 07777);
   }
 }
 

@@ -53,11 +53,11 @@ class FileList {
   explicit FileList(std::function<std::vector<double>()> compute_sizing)
       : shared_(std::make_shared<SharedRun>(std::move(compute_sizing))) {}
   void add(std::string suffix, OutputKind kind, std::function<void(OutputStream&)> write) {
-    files_.push_back({std::move(suffix), kind,
-                      [shared = shared_, write = std::move(write)](OutputStream& out) {
-                        shared->started();
-                        write(out);
-                      }});
+    files_.push_back(
+        {std::move(suffix), kind, [shared = shared_, write = std::move(write)](OutputStream& out) {
+           shared->started();
+           write(out);
+         }});
   }
   /// A file that needs the sizing function: write(out, sizing).
   template <class Write>
@@ -101,9 +101,12 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
                                        const OutputOptions& outputs, const RunInfo& info) {
   const double g = outputs.gradation;
   FileList files([&r, g] { return sizing_2d(r, g); });
-  files.add(".1.node", OutputKind::kMesh, [&](OutputStream& out) { write_node_file_2d(out, plc, r); });
-  files.add(".1.ele", OutputKind::kMesh, [&](OutputStream& out) { write_ele_file_2d(out, plc, r); });
-  files.add(".1.edge", OutputKind::kMesh, [&](OutputStream& out) { write_edge_file_2d(out, plc, r); });
+  files.add(".1.node", OutputKind::kMesh,
+            [&](OutputStream& out) { write_node_file_2d(out, plc, r); });
+  files.add(".1.ele", OutputKind::kMesh,
+            [&](OutputStream& out) { write_ele_file_2d(out, plc, r); });
+  files.add(".1.edge", OutputKind::kMesh,
+            [&](OutputStream& out) { write_edge_file_2d(out, plc, r); });
   if (outputs.svg) {
     files.add(".svg", OutputKind::kPicture, [&](OutputStream& out) { write_svg_2d(out, plc, r); });
   }
@@ -140,7 +143,8 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
   const double g = outputs.gradation;
   const bool pictures = writes_face_pictures(plc, outputs);
   FileList files([&r, g] { return sizing_3d(r, g); });
-  files.add(".1.node", OutputKind::kMesh, [&](OutputStream& out) { write_node_file_3d(out, plc, r); });
+  files.add(".1.node", OutputKind::kMesh,
+            [&](OutputStream& out) { write_node_file_3d(out, plc, r); });
   files.add(".1.edge", OutputKind::kMesh,
             [&](OutputStream& out) { write_edge_file_3d(out, plc, r.subsegments); });
   files.add(".1.face", OutputKind::kMesh,
@@ -150,9 +154,10 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
               [&](OutputStream& out) { write_svg_overview_3d(out, plc, r); });
   }
   if (outputs.vtu) {
-    files.add_sized(".vtu", OutputKind::kVtu,
-                    [&plc, &r, tets = outputs.tets, format = outputs.vtu_format](
-                        OutputStream& out, const auto& h) { write_vtu_3d(out, plc, r, h, tets, format); });
+    files.add_sized(
+        ".vtu", OutputKind::kVtu,
+        [&plc, &r, tets = outputs.tets, format = outputs.vtu_format](
+            OutputStream& out, const auto& h) { write_vtu_3d(out, plc, r, h, tets, format); });
   }
   if (outputs.sizing == "tetgen") {
     files.add(".1.smesh", OutputKind::kSizing,
@@ -181,8 +186,8 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
       files.add(s + ".svg", OutputKind::kStepPicture,
                 [&](OutputStream& out) { write_svg_faces_page_3d(out, plc, r, step); });
       for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
-        files.add(".face-" + std::to_string(f + plc.first_id) + s + ".svg", OutputKind::kFacePicture,
-                  [&plc, &r, &step, f](OutputStream& out) {
+        files.add(".face-" + std::to_string(f + plc.first_id) + s + ".svg",
+                  OutputKind::kFacePicture, [&plc, &r, &step, f](OutputStream& out) {
                     write_svg_face_3d(out, plc, r, step, FaceId{f});
                   });
       }

@@ -5,6 +5,7 @@
 // ASCII and the binary file cannot differ in their arrays, names, types or order.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstring>
@@ -35,8 +36,8 @@ enum class Layout { kEightPerLine, kRows };
 
 /// One DataArray of the file.
 struct ArrayTag {
-  const char* name;          // nullptr: the points (no Name attribute)
-  int components;            // 0: no NumberOfComponents attribute
+  const char* name;  // nullptr: the points (no Name attribute)
+  int components;    // 0: no NumberOfComponents attribute
   Layout layout;
   std::size_t values;
 };
@@ -97,7 +98,10 @@ void visit_vtu(const VtuData& d, Visitor& v) {
   v.array(kInt64, {"offsets", 0, Layout::kEightPerLine, cells}, [&](auto&& put, auto&&) {
     std::int64_t offset = 0;
     for (const VtuCellBlock& b : d.blocks) {
-      for (std::size_t i = 0; i < b.size(); ++i) put(offset += static_cast<std::int64_t>(b.corners));
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        offset += static_cast<std::int64_t>(b.corners);
+        put(offset);
+      }
     }
   });
   v.array(kUInt8, {"types", 0, Layout::kEightPerLine, cells}, [&](auto&& put, auto&&) {
@@ -211,7 +215,9 @@ VtuData vtu_data_2d(const Plc2& plc, const Estimate2dResult& r, const std::vecto
   }
   VtuCellBlock triangles{VtkCellType::kTriangle, 3, {}};
   triangles.connectivity.reserve(3 * r.triangles.size());
-  for (const auto& t : r.triangles) triangles.connectivity.insert(triangles.connectivity.end(), t.begin(), t.end());
+  for (const auto& t : r.triangles) {
+    triangles.connectivity.insert(triangles.connectivity.end(), t.begin(), t.end());
+  }
   VtuCellBlock lines{VtkCellType::kLine, 2, {}};
   lines.connectivity.reserve(2 * r.subsegments.size());
   const std::size_t cells = r.triangles.size() + r.subsegments.size();

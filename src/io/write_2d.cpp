@@ -69,8 +69,9 @@ void write_lfs_json_2d(OutputStream& stream, const Plc2& plc, const Estimate2dRe
   if (!info.plan_json.empty()) j.field("plan", plan_record(info.plan_json));
   j.field("read", read_options_record(info.read));
   j.field("warnings", warnings_record(plc.warnings, plc.source));
-  j.field("estimate",
-          "N(q0): distance from input point q0 to its nearest neighbour in the final Delaunay mesh");
+  j.field(
+      "estimate",
+      "N(q0): distance from input point q0 to its nearest neighbour in the final Delaunay mesh");
   j.field("bounds",
           {{"theorem", r.algorithm == Algorithm2d::kLfs ? "Theorems 2 and 3" : "Theorem 1"},
            {"lower", "lfs(q0)/2 <= N(q0)"},

@@ -104,15 +104,14 @@ void write_lfs_json_3d(OutputStream& stream, const Plc3& plc, const Estimate3dRe
   planarity_json["point"] = planar.point >= 0 ? ordered_json(planar.point) : ordered_json(nullptr);
   j.field("planarity", planarity_json);
   j.field("first_id", plc.first_id);
-  j.field("counts",
-          {{"input_points", plc.points.size()},
-           {"input_segments", plc.segments.size()},
-           {"input_faces", plc.faces.size()},
-           {"vertices", r.vertices.size()},
-           {"inserted", r.vertices.size() - std::min(r.input_points, r.vertices.size())},
-           {"subsegments", r.subsegments.size()},
-           {"face_triangles", r.face_triangles.size()},
-           {"unsafe_triangles", r.unsafe_triangles}});
+  j.field("counts", {{"input_points", plc.points.size()},
+                     {"input_segments", plc.segments.size()},
+                     {"input_faces", plc.faces.size()},
+                     {"vertices", r.vertices.size()},
+                     {"inserted", r.vertices.size() - std::min(r.input_points, r.vertices.size())},
+                     {"subsegments", r.subsegments.size()},
+                     {"face_triangles", r.face_triangles.size()},
+                     {"unsafe_triangles", r.unsafe_triangles}});
   const double seconds_refine = total_seconds(r.steps);
   if (info.timings) {
     j.field("seconds", {{"read", info.seconds_read},
