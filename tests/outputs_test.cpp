@@ -984,6 +984,18 @@ TEST(Vtu, MeshioReadsTheBinaryFileAsTheAsciiOne) {
   const Result<Estimate2dResult> r2 = estimate_2d(*comb);
   ASSERT_TRUE(r2.ok());
   compare(run_outputs_2d(*comb, *r2, ascii, {}), run_outputs_2d(*comb, *r2, binary, {}), "comb");
+  // Three or four points and no segment: one or two triangles, sizes at which meshio 5 read
+  // a wrong array when the appended data was in the arrays' document order (vtu.cpp).
+  for (const std::size_t n : {3u, 4u}) {
+    Plc2 points;
+    points.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    points.points.resize(n);
+    const Result<Estimate2dResult> r = estimate_2d(points);
+    ASSERT_TRUE(r.ok());
+    ASSERT_EQ(r->triangles.size(), n - 2);
+    compare(run_outputs_2d(points, *r, ascii, {}), run_outputs_2d(points, *r, binary, {}),
+            "points-" + std::to_string(n));
+  }
   const Result<Plc3> squares =
       load_plc3(std::string(DELFS_SOURCE_DIR) + "/examples/3d/three-squares.poly");
   ASSERT_TRUE(squares.ok());

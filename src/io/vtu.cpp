@@ -10,6 +10,7 @@
 #include <bit>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "core/vec3.h"
 #include "delfs/sizing.h"
@@ -151,24 +152,43 @@ struct AsciiWriter {
   }
 };
 
+// The binary file's appended data holds the arrays in the reverse of their order in the
+// XML. VTK reads each array at its offset, in any order; meshio 5, which reads raw
+// appended data by re-encoding it, walks the data in order and looks up each array by
+// its offset, and an array already moved to its new offset can match the offset looked
+// for next (the "offsets" array of Triangle's spiral.node, say). In reverse order the
+// array looked for always comes before the moved ones in the document, and is found.
+
+/// The size in bytes of every array, in document order.
+struct BinarySizes {
+  std::vector<std::size_t> bytes;
+  void text(std::string_view) {}
+  template <class T, class ForValues>
+  void array(VtkType<T>, const ArrayTag& tag, ForValues&&) {
+    bytes.push_back(sizeof(std::uint64_t) + tag.values * sizeof(T));
+  }
+};
+
 /// Binary, first pass: the XML, each DataArray pointing at its bytes in the appended data
 /// (offset from the byte after the "_": an 8-byte size, then the values).
 struct BinaryHeaderWriter {
   TextStream& out;
-  std::size_t offset = 0;
+  std::vector<std::size_t> offsets;  // in document order
+  std::size_t index = 0;
   void text(std::string_view t) { out += t; }
   template <class T, class ForValues>
   void array(VtkType<T> type, const ArrayTag& tag, ForValues&&) {
     open_data_array(out, type.name, tag);
-    out.format(" format=\"appended\" offset=\"{}\"/>\n", offset);
-    offset += sizeof(std::uint64_t) + tag.values * sizeof(T);
+    out.format(" format=\"appended\" offset=\"{}\"/>\n", offsets[index++]);
   }
 };
 
-/// Binary, second pass: each array's byte count (UInt64) and values, little-endian, in
-/// pieces of 1 MiB.
+/// Binary, second pass: array number `target`'s byte count (UInt64) and values,
+/// little-endian, in pieces of 1 MiB.
 struct BinaryDataWriter {
   OutputStream& out;
+  std::size_t target = 0;
+  std::size_t index = 0;
   std::string chunk;
   void text(std::string_view) {}
   template <class T>
@@ -185,6 +205,7 @@ struct BinaryDataWriter {
   }
   template <class T, class ForValues>
   void array(VtkType<T>, const ArrayTag& tag, ForValues&& for_values) {
+    if (index++ != target) return;
     put(static_cast<std::uint64_t>(tag.values * sizeof(T)));
     for_values([&](T x) { put(x); }, [] {});
   }
@@ -299,12 +320,22 @@ void write_vtu(OutputStream& stream, const VtuData& data, VtuFormat format) {
     out += "</VTKFile>\n";
     return;
   }
-  BinaryHeaderWriter header{out};
+  BinarySizes sizes;
+  visit_vtu(data, sizes);
+  const std::size_t arrays = sizes.bytes.size();
+  BinaryHeaderWriter header{out, std::vector<std::size_t>(arrays)};
+  std::size_t offset = 0;
+  for (std::size_t k = arrays; k-- > 0;) {
+    header.offsets[k] = offset;
+    offset += sizes.bytes[k];
+  }
   visit_vtu(data, header);
   out += "  <AppendedData encoding=\"raw\">\n   _";
-  BinaryDataWriter bytes{out.stream(), {}};
-  visit_vtu(data, bytes);
-  bytes.flush();
+  for (std::size_t k = arrays; k-- > 0;) {
+    BinaryDataWriter bytes{out.stream(), k, 0, {}};
+    visit_vtu(data, bytes);
+    bytes.flush();
+  }
   out += "\n  </AppendedData>\n</VTKFile>\n";
 }
 
