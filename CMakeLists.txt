@@ -86,6 +86,7 @@ add_library(delfs_io STATIC
   src/io/plot.cpp
   src/io/load.cpp
   src/io/outputs.cpp
+  src/io/output_stream.cpp
   src/io/run_plan.cpp
 )
 # The generated delfs/version.h (build tree; installed beside the other headers). The core
