@@ -60,6 +60,7 @@ TEST(PlanOptions, NamesAreUniqueAndEveryOneRoundTripsThroughTheRecord) {
   ASSERT_EQ(set_plan_option(plan, "svg", "false"), "");
   ASSERT_EQ(set_plan_option(plan, "vtu", "false"), "");
   ASSERT_EQ(set_plan_option(plan, "tets", "true"), "");
+  ASSERT_EQ(set_plan_option(plan, "vtu_format", "ascii"), "");
   ASSERT_EQ(set_plan_option(plan, "sizing", "gmsh"), "");
   ASSERT_EQ(set_plan_option(plan, "gradation", "0.75"), "");
   ASSERT_EQ(set_plan_option(plan, "snapshots", "true"), "");
@@ -77,6 +78,7 @@ TEST(PlanOptions, NamesAreUniqueAndEveryOneRoundTripsThroughTheRecord) {
   EXPECT_TRUE(back->read.merge_coplanar);
   EXPECT_EQ(back->outputs.sizing, "gmsh");
   EXPECT_FALSE(back->outputs.svg);
+  EXPECT_EQ(back->outputs.vtu_format, VtuFormat::kAscii);
 }
 
 TEST(PlanOptions, BadValuesAreOneSentenceAndChangeNothing) {

@@ -138,6 +138,13 @@ struct EstimateArgs {
   bool quiet = false;
 };
 
+/// Says why the overall picture was not written when the result was too large for it.
+void print_picture_note(const RunManifest& m, const RunPlan& plan) {
+  if (!plan.outputs.svg || m.vertices <= plan.outputs.picture_vertices) return;
+  std::printf("  (the overall picture is written for results of at most %zu vertices: "
+              "--picture-vertices)\n", plan.outputs.picture_vertices);
+}
+
 void print_summary(const RunManifest& m, const RunPlan& plan) {
   if (m.dimension == 2) {
     std::printf("%s: %zu input points, %zu segments; %s: %zu vertices (%zu inserted), %.3f s\n",
@@ -147,6 +154,7 @@ void print_summary(const RunManifest& m, const RunPlan& plan) {
     std::printf("  lfs estimate N(q0): smallest %.6g, largest %.6g\n", m.smallest_estimate,
                 m.largest_estimate);
     for (const WrittenOutput& w : m.files) std::printf("  wrote %s\n", w.path.c_str());
+    print_picture_note(m, plan);
   } else {
     std::printf("%s: %zu input points, %zu segments, %zu faces; Algorithm 4 (Step 2a in %s): "
                 "%zu vertices, %zu subsegments, %.3f s\n",
@@ -167,6 +175,7 @@ void print_summary(const RunManifest& m, const RunPlan& plan) {
     for (const WrittenOutput& w : m.files) {
       if (w.kind != OutputKind::kFacePicture) std::printf("  wrote %s\n", w.path.c_str());
     }
+    print_picture_note(m, plan);
     if (const std::size_t pictures = m.count(OutputKind::kFacePicture); pictures > 0) {
       std::printf("  wrote %zu per-face pictures %s.face-F.step-S.svg\n", pictures, m.base.c_str());
     } else if (plan.outputs.svg && m.faces > plan.outputs.picture_faces) {

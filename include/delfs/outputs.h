@@ -44,6 +44,10 @@ struct OutputOptions {
   /// 3D: per-face pictures (NAME.step-S.svg, NAME.face-F.step-S.svg) only for inputs of at
   /// most this many faces.
   std::size_t picture_faces = 64;
+  /// NAME.svg (2D) and NAME.overview.svg (3D) only for results of at most this many
+  /// vertices: a picture of every edge of a larger mesh is tens of megabytes that no
+  /// viewer shows legibly, and writing it costs more than the rest of the outputs.
+  std::size_t picture_vertices = 50'000;
 };
 
 /// What an output file is, so that a front can count or list files without matching names.
@@ -68,6 +72,10 @@ struct OutputFile {
   OutputKind kind = OutputKind::kMesh;
   std::function<void(OutputStream&)> write;
 };
+
+/// True when the run writes its overall picture (NAME.svg, NAME.overview.svg): svg on and
+/// at most picture_vertices vertices.
+bool writes_overall_picture(std::size_t vertices, const OutputOptions& outputs);
 
 /// 3D: true when the run writes per-face pictures (svg on and few enough faces).
 bool writes_face_pictures(const Plc3& plc, const OutputOptions& outputs);

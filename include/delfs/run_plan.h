@@ -72,8 +72,8 @@ struct RunPlan {
   /// How many thin spots the manifest's summary holds (0: none, and no oracle is built).
   std::size_t summary_spots = 5;
   /// Output files written at a time (they are independent; the bytes and the manifest's
-  /// order do not depend on it).
-  unsigned write_threads = 1;
+  /// order do not depend on it). The summary's thin spots are found meanwhile.
+  unsigned write_threads = 2;
   /// Keep the result in the manifest (Python). Otherwise the mesh and the result are freed
   /// part by part as the files are written.
   bool keep_result = false;

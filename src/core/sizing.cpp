@@ -25,24 +25,52 @@ struct Graph {
   std::vector<std::uint32_t> adj;
 };
 
-Graph build_graph(std::size_t n, std::vector<std::pair<std::uint32_t, std::uint32_t>> edges) {
-  for (auto& e : edges) {
-    if (e.first > e.second) std::swap(e.first, e.second);
+/// The graph of the edges that `for_each_edge(f)` passes to f(a, b), each once however
+/// often it is passed (a tetrahedron's edge comes once per tetrahedron around it). It is
+/// called twice. Edges are bucketed by their smaller end (counting, not a sort of all of
+/// them), each small bucket sorted and made unique, then mirrored into compressed rows:
+/// half the memory and a fraction of the time of sorting every (a, b) pair.
+template <class ForEachEdge>
+Graph build_graph(std::size_t n, ForEachEdge&& for_each_edge) {
+  std::vector<std::size_t> first(n + 1, 0);
+  for_each_edge([&](std::uint32_t a, std::uint32_t b) {
+    if (a != b) ++first[std::min(a, b) + 1];
+  });
+  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+  std::vector<std::uint32_t> upper(first[n]);
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for_each_edge([&](std::uint32_t a, std::uint32_t b) {
+      if (a != b) upper[fill[std::min(a, b)]++] = std::max(a, b);
+    });
   }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  // Each bucket sorted and unique, compacted to the front of `upper`; degrees counted.
   Graph g;
   g.start.assign(n + 1, 0);
-  for (const auto& e : edges) {
-    ++g.start[e.first + 1];
-    ++g.start[e.second + 1];
+  std::size_t kept = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    const auto begin = upper.begin() + static_cast<std::ptrdiff_t>(first[v]);
+    const auto end = upper.begin() + static_cast<std::ptrdiff_t>(first[v + 1]);
+    std::sort(begin, end);
+    const auto last = std::unique(begin, end);
+    first[v] = kept;
+    for (auto it = begin; it != last; ++it) {
+      upper[kept++] = *it;
+      ++g.start[v + 1];
+      ++g.start[*it + 1];
+    }
   }
+  first[n] = kept;
+  upper.resize(kept);
+  upper.shrink_to_fit();
   for (std::size_t i = 0; i < n; ++i) g.start[i + 1] += g.start[i];
   g.adj.resize(g.start[n]);
   std::vector<std::size_t> fill(g.start.begin(), g.start.end() - 1);
-  for (const auto& e : edges) {
-    g.adj[fill[e.first]++] = e.second;
-    g.adj[fill[e.second]++] = e.first;
+  for (std::size_t v = 0; v < n; ++v) {
+    for (std::size_t k = first[v]; k < first[v + 1]; ++k) {
+      g.adj[fill[v]++] = upper[k];
+      g.adj[fill[upper[k]]++] = static_cast<std::uint32_t>(v);
+    }
   }
   return g;
 }
@@ -98,13 +126,12 @@ Setup setup_2d(const Estimate2dResult& r) {
   Setup s;
   s.points.reserve(r.vertices.size());
   for (const MeshVertex2& v : r.vertices) s.points.push_back(lift(v.p));
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-  edges.reserve(3 * r.triangles.size() + r.subsegments.size());
-  for (const auto& t : r.triangles) {
-    for (int i = 0; i < 3; ++i) edges.push_back({t[i], t[(i + 1) % 3]});
-  }
-  for (const Subsegment2& e : r.subsegments) edges.push_back({e.a, e.b});
-  s.graph = build_graph(r.vertices.size(), std::move(edges));
+  s.graph = build_graph(r.vertices.size(), [&](auto&& edge) {
+    for (const auto& t : r.triangles) {
+      for (int i = 0; i < 3; ++i) edge(t[i], t[(i + 1) % 3]);
+    }
+    for (const Subsegment2& e : r.subsegments) edge(e.a, e.b);
+  });
   return s;
 }
 
@@ -112,18 +139,17 @@ Setup setup_3d(const Estimate3dResult& r) {
   Setup s;
   s.points.reserve(r.vertices.size());
   for (const MeshVertex3& v : r.vertices) s.points.push_back(v.p);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-  edges.reserve(6 * r.tetrahedra.size() + 3 * r.face_triangles.size() + r.subsegments.size());
-  for (const auto& t : r.tetrahedra) {
-    for (int i = 0; i < 4; ++i) {
-      for (int j = i + 1; j < 4; ++j) edges.push_back({t[i], t[j]});
+  s.graph = build_graph(r.vertices.size(), [&](auto&& edge) {
+    for (const auto& t : r.tetrahedra) {
+      for (int i = 0; i < 4; ++i) {
+        for (int j = i + 1; j < 4; ++j) edge(t[i], t[j]);
+      }
     }
-  }
-  for (const FaceTriangle& t : r.face_triangles) {
-    for (int i = 0; i < 3; ++i) edges.push_back({t.v[i], t.v[(i + 1) % 3]});
-  }
-  for (const Subsegment3& e : r.subsegments) edges.push_back({e.a, e.b});
-  s.graph = build_graph(r.vertices.size(), std::move(edges));
+    for (const FaceTriangle& t : r.face_triangles) {
+      for (int i = 0; i < 3; ++i) edge(t.v[i], t.v[(i + 1) % 3]);
+    }
+    for (const Subsegment3& e : r.subsegments) edge(e.a, e.b);
+  });
   return s;
 }
 

@@ -86,6 +86,10 @@ class FileList {
 
 }  // namespace
 
+bool writes_overall_picture(std::size_t vertices, const OutputOptions& outputs) {
+  return outputs.svg && vertices <= outputs.picture_vertices;
+}
+
 bool writes_face_pictures(const Plc3& plc, const OutputOptions& outputs) {
   return outputs.svg && plc.faces.size() <= outputs.picture_faces;
 }
@@ -107,7 +111,7 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
             [&](OutputStream& out) { write_ele_file_2d(out, plc, r); });
   files.add(".1.edge", OutputKind::kMesh,
             [&](OutputStream& out) { write_edge_file_2d(out, plc, r); });
-  if (outputs.svg) {
+  if (writes_overall_picture(r.vertices.size(), outputs)) {
     files.add(".svg", OutputKind::kPicture, [&](OutputStream& out) { write_svg_2d(out, plc, r); });
   }
   if (outputs.vtu) {
@@ -149,7 +153,7 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
             [&](OutputStream& out) { write_edge_file_3d(out, plc, r.subsegments); });
   files.add(".1.face", OutputKind::kMesh,
             [&](OutputStream& out) { write_face_file_3d(out, plc, r.face_triangles); });
-  if (outputs.svg) {
+  if (writes_overall_picture(r.vertices.size(), outputs)) {
     files.add(".overview.svg", OutputKind::kPicture,
               [&](OutputStream& out) { write_svg_overview_3d(out, plc, r); });
   }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <type_traits>
 #include <utility>
@@ -83,6 +84,17 @@ std::vector<PlanOption> make_plan_options() {
   o.push_back({"vtu", "write NAME.vtu (ParaView, meshio)", Group::kOutput, 0,
                [](RunPlan& p) -> bool& { return p.outputs.vtu; }, {}, Check::kNone,
                "do not write NAME.vtu (ParaView, meshio)"});
+  o.push_back({"vtu_format",
+               "NAME.vtu's encoding: binary (appended raw data; ParaView and meshio read it) or "
+               "ascii (the text format of delfs 0.1's NAME.vtu)",
+               Group::kOutput, 0,
+               Choice{[](const RunPlan& p) {
+                        return std::string(p.outputs.vtu_format == VtuFormat::kAscii ? "ascii" : "binary");
+                      },
+                      [](RunPlan& p, const std::string& v) {
+                        p.outputs.vtu_format = v == "ascii" ? VtuFormat::kAscii : VtuFormat::kBinary;
+                      }},
+               {"binary", "ascii"}});
   o.push_back({"tets", "3D: NAME.vtu also holds the Delaunay tetrahedra", Group::kOutput, 3,
                [](RunPlan& p) -> bool& { return p.outputs.tets; }});
   o.push_back({"sizing",
@@ -100,6 +112,11 @@ std::vector<PlanOption> make_plan_options() {
                Group::kOutput, 3, [](RunPlan& p) -> bool& { return p.outputs.snapshots; }});
   o.push_back({"picture_faces", "3D: per-face pictures only for inputs with at most this many faces",
                Group::kOutput, 3, [](RunPlan& p) -> std::size_t& { return p.outputs.picture_faces; }});
+  o.push_back({"picture_vertices",
+               "the overall picture (NAME.svg, NAME.overview.svg) only for results with at most "
+               "this many vertices",
+               Group::kOutput, 0,
+               [](RunPlan& p) -> std::size_t& { return p.outputs.picture_vertices; }});
   o.push_back({"timings",
                "write the seconds of each phase into NAME.lfs.json (they differ from run to run; "
                "without them the outputs are byte-identical)",
@@ -250,10 +267,15 @@ Result<RunManifest> execute_2d(const RunPlan& plan, const RunHooks& hooks) {
   if (!r) return r.error();
   count_result(m, *r);
   m.base = base_of(plan);
+  // The summary's thin spots (an oracle query each) are found while the files are written.
+  std::future<std::vector<ThinSpot>> spots;
   if (plan.summary_spots > 0) {
-    m.thin_spots = find_thin_spots_2d(*plc, r->nearest_distance, plan.summary_spots);
+    spots = std::async(std::launch::async, [&] {
+      return find_thin_spots_2d(*plc, r->nearest_distance, plan.summary_spots);
+    });
   }
   if (plan.write) write_outputs(plan, *plc, *r, m);
+  if (spots.valid()) m.thin_spots = spots.get();
   if (plan.keep_result) {
     m.plc2 = loaded ? std::move(*loaded) : *plc;
     m.result_2d = std::move(*r);
@@ -298,10 +320,14 @@ Result<RunManifest> execute_3d(const RunPlan& plan, const RunHooks& hooks) {
   if (!r) return r.error();
   count_result(m, *r);
   m.base = base_of(plan);
+  std::future<std::vector<ThinSpot>> spots;
   if (plan.summary_spots > 0) {
-    m.thin_spots = find_thin_spots_3d(*plc, thin_items_3d(*r), plan.summary_spots);
+    spots = std::async(std::launch::async, [&] {
+      return find_thin_spots_3d(*plc, thin_items_3d(*r), plan.summary_spots);
+    });
   }
   if (plan.write) write_outputs(plan, *plc, *r, m);
+  if (spots.valid()) m.thin_spots = spots.get();
   if (plan.keep_result) {
     m.plc3 = loaded ? std::move(*loaded) : *plc;
     m.result_3d = std::move(*r);
