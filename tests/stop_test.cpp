@@ -144,7 +144,9 @@ TEST(NoDataLost, KilledAtAnyMomentEachFileIsTheOldOrTheNewOne) {
     ASSERT_TRUE(fresh.count(name)) << name;
     differ += bytes != fresh.at(name);
   }
-  ASSERT_GT(differ, old.size() / 2);  // a stop in Step 2b: the pictures before it agree
+  // The pictures of the steps before the budget stop agree; the result's files do not.
+  ASSERT_GT(differ, 4u);
+  ASSERT_NE(old.at("wheels.1.node"), fresh.at("wheels.1.node"));
 
   // Kill the new run over the old files at moments spread over its whole length, denser
   // near the end where the files are written.
