@@ -135,8 +135,8 @@ TEST(Report, NamesTheTwoSquaresOfAThinGap) {
   write(d / "gap.poly", gap_poly());
   const CliRun est = run_delfs("estimate " + (d / "gap.poly").string() + " --no-svg", d);
   ASSERT_EQ(est.code, 0) << est.err;
-  // The summary after estimate: a heading and five spots, each naming faces 7 or 8.
-  EXPECT_NE(est.out.find("thinnest spots"), std::string::npos) << est.out;
+  // The summary after estimate: a heading and the smallest estimates (report explains them).
+  EXPECT_NE(est.out.find("smallest estimates"), std::string::npos) << est.out;
   const CliRun r = run_delfs("report " + (d / "gap.lfs.json").string() + " --top 3 --json " +
                                  (d / "r.json").string(), d);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -247,21 +247,34 @@ TEST(Report, FoldsItemsCloserThanTheirEstimate) {
   EXPECT_EQ(find_thin_spots_2d(*plc, estimates, 2).size(), 2u);
 }
 
-TEST(Report, EstimateSummaryListsFiveSpotsAndQuietNone) {
+TEST(Report, EstimateSummaryListsTheSmallestEstimatesWithoutTheOracleAndQuietNone) {
   const fs::path d = fresh_dir("summary");
   write(d / "fan.poly", fan_poly());
   const CliRun r = run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg", d);
   ASSERT_EQ(r.code, 0);
-  const std::size_t at = r.out.find("thinnest spots");
+  const std::size_t at = r.out.find("smallest estimates");
   ASSERT_NE(at, std::string::npos) << r.out;
-  // A heading row, then one row per spot, the same spots as `report --top 5` finds.
+  // A heading row, then one row per spot: the spots smallest_estimates_2d folds from the
+  // estimates of the JSON, in its order, each naming its input point.
   const std::string table = r.out.substr(at);
-  ASSERT_EQ(run_delfs("report " + (d / "fan.lfs.json").string() + " -q --top 5", d).code, 0);
-  const std::size_t spots = json::parse(slurp(d / "fan.report.json")).at("spots").size();
-  ASSERT_GE(spots, 1u);
-  EXPECT_EQ(count(table, " and segment "), spots) << table;
-  EXPECT_NE(table.find("     " + std::to_string(spots) + "  "), std::string::npos) << table;
-  EXPECT_EQ(table.find("     " + std::to_string(spots + 1) + "  "), std::string::npos) << table;
+  Result<Plc2> plc = read_plc2((d / "fan.poly").string());
+  ASSERT_TRUE(plc.ok());
+  const json j = json::parse(slurp(d / "fan.lfs.json"));
+  std::vector<double> estimates(plc->points.size(), INFINITY);
+  for (const json& p : j.at("points")) {
+    estimates[p.at("id").get<std::size_t>() - plc->first_id] = p.at("estimate").get<double>();
+  }
+  const std::vector<ThinSpot> spots = smallest_estimates_2d(*plc, estimates, 5);
+  ASSERT_GE(spots.size(), 1u);
+  ASSERT_LE(spots.size(), 5u);
+  EXPECT_EQ(count(table, "(at point "), spots.size()) << table;
+  for (std::size_t k = 0; k < spots.size(); ++k) {
+    EXPECT_NE(table.find("(at point " + std::to_string(spots[k].item + plc->first_id)), std::string::npos)
+        << table;
+    EXPECT_TRUE(k == 0 || spots[k - 1].estimate <= spots[k].estimate);
+  }
+  // Folding by nearness only: the explained report has no more spots than these rows.
+  EXPECT_LE(find_thin_spots_2d(*plc, estimates, 5).size(), 5u);
   const CliRun q = run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg -q", d);
   EXPECT_EQ(q.code, 0);
   EXPECT_TRUE(q.out.empty()) << q.out;

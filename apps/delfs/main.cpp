@@ -184,8 +184,9 @@ void print_summary(const RunManifest& m, const RunPlan& plan) {
     }
   }
   if (!m.thin_spots.empty()) {
-    std::printf("  thinnest spots (delfs report %s.lfs.json for more):\n%s", m.base.c_str(),
-                thin_spots_table(m.thin_spots, m.dimension, m.first_id).c_str());
+    std::printf("  smallest estimates (delfs report %s.lfs.json names the features that make "
+                "them thin):\n%s",
+                m.base.c_str(), smallest_estimates_table(m.thin_spots, m.dimension, m.first_id).c_str());
   }
 }
 

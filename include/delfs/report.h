@@ -65,6 +65,14 @@ std::vector<ThinSpot> find_thin_spots_2d(const Plc2& plc, const std::vector<doub
 std::vector<ThinSpot> find_thin_spots_3d(const Plc3& plc, const std::vector<ThinItem3>& items,
                                          std::size_t top);
 
+/// The `top` smallest estimates of a result, folded by nearness as the thin spots are (an
+/// item closer to a smaller one than the larger of their estimates joins its spot; in 3D a
+/// spot also takes every other subsegment of its input segment), with no oracle query: no reason and no fs_1 is filled. `delfs estimate`'s summary prints
+/// these, at the cost of a sort; `delfs report` explains them by their input features.
+std::vector<ThinSpot> smallest_estimates_2d(const Plc2& plc, const std::vector<double>& estimates,
+                                            std::size_t top);
+std::vector<ThinSpot> smallest_estimates_3d(const Estimate3dResult& r, std::size_t top);
+
 /// The subsegments of a run in memory as report items.
 std::vector<ThinItem3> thin_items_3d(const Estimate3dResult& r);
 
@@ -91,11 +99,14 @@ struct ThinReport {
 /// (load_plc2/3, load.h) with the options of its "read" record (or, in files written before
 /// that record, the --merge-coplanar and --weld-tolerance of its saved command line), and
 /// finds the `top` thinnest
-/// spots. 3D subsegment ends are placed on their input segment from the lengths in the
-/// file (subsegments are listed along each segment from its first end), so only the JSON
-/// and the input are needed. Errors: the JSON is missing or malformed (kCannotOpen,
+/// spots. 3D subsegment ends are the vertices of NAME.1.node beside the JSON. Errors: the JSON is missing or malformed (kCannotOpen,
 /// kSyntax), or the input cannot be read, is invalid, or does not match the result.
 Result<ThinReport> thin_report_from_json(const std::string& json_path, std::size_t top);
+
+/// smallest_estimates_2d/3d as a table (rank, estimate, where, on which input point or
+/// segment), preceded by a heading line.
+std::string smallest_estimates_table(const std::vector<ThinSpot>& spots, int dimension,
+                                     int first_id);
 
 /// The spots as a table (one row per spot: rank, estimate, feature size, the pair of
 /// features, where), preceded by a heading line.

@@ -69,10 +69,11 @@ struct RunPlan {
   bool timings = false;
   /// The command line recorded in NAME.lfs.json's "options" (fronts set it).
   std::string command_line;
-  /// How many thin spots the manifest's summary holds (0: none, and no oracle is built).
+  /// How many of the smallest estimates the manifest's summary holds (0: none); found
+  /// without the oracle (report.h, smallest_estimates_2d/3d).
   std::size_t summary_spots = 5;
   /// Output files written at a time (they are independent; the bytes and the manifest's
-  /// order do not depend on it). The summary's thin spots are found meanwhile.
+  /// order do not depend on it).
   unsigned write_threads = 2;
   /// Keep the result in the manifest (Python). Otherwise the mesh and the result are freed
   /// part by part as the files are written.
@@ -157,7 +158,7 @@ struct RunManifest {
   double smallest_estimate = 0, largest_estimate = 0;  ///< N(q0) over the input points
   std::vector<StepRecord> steps;
   Planarity planarity;               ///< 3D
-  std::vector<ThinSpot> thin_spots;  ///< the plan's summary_spots thinnest
+  std::vector<ThinSpot> thin_spots;  ///< the plan's summary_spots smallest estimates
   int first_id = 0;                  ///< the input's numbering base
   double seconds_read = 0, seconds_validate = 0, seconds_refine = 0, seconds_write = 0;
   /// Every file written, in order, NAME.lfs.json last.

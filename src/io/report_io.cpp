@@ -224,6 +224,21 @@ std::string thin_spot_sentence(const ThinSpot& spot, int dimension, int first_id
                      coordinates(spot.reason.where, dimension), fs_1_note(spot, first_id));
 }
 
+std::string smallest_estimates_table(const std::vector<ThinSpot>& spots, int dimension,
+                                     int first_id) {
+  std::string out = fmt::format("  {:>4}  {:<12} {}\n", "rank", dimension == 2 ? "N(q0)" : "|s|", "near");
+  for (std::size_t k = 0; k < spots.size(); ++k) {
+    const ThinSpot& s = spots[k];
+    const std::string item =
+        dimension == 2 ? fmt::format("at point {}", s.item + first_id)
+                       : fmt::format("on segment {}", s.segment.value + first_id);
+    out += fmt::format("  {:>4}  {:<12.6g} {} ({}{})\n", k + 1, s.estimate,
+                       coordinates(s.location, dimension), item,
+                       s.merged > 0 ? fmt::format(", {} more nearby", s.merged) : "");
+  }
+  return out;
+}
+
 std::string thin_spots_table(const std::vector<ThinSpot>& spots, int dimension, int first_id) {
   std::string out = fmt::format("  {:>4}  {:<12} {:<12} {:<30} {}\n", "rank",
                                 dimension == 2 ? "N(q0)" : "|s|", "lfs", "input features", "near");

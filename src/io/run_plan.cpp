@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <nlohmann/json.hpp>
 #include <type_traits>
 #include <utility>
@@ -267,15 +266,11 @@ Result<RunManifest> execute_2d(const RunPlan& plan, const RunHooks& hooks) {
   if (!r) return r.error();
   count_result(m, *r);
   m.base = base_of(plan);
-  // The summary's thin spots (an oracle query each) are found while the files are written.
-  std::future<std::vector<ThinSpot>> spots;
+  // The summary's smallest estimates (a sort, no oracle: `delfs report` explains them).
   if (plan.summary_spots > 0) {
-    spots = std::async(std::launch::async, [&] {
-      return find_thin_spots_2d(*plc, r->nearest_distance, plan.summary_spots);
-    });
+    m.thin_spots = smallest_estimates_2d(*plc, r->nearest_distance, plan.summary_spots);
   }
   if (plan.write) write_outputs(plan, *plc, *r, m);
-  if (spots.valid()) m.thin_spots = spots.get();
   if (plan.keep_result) {
     m.plc2 = loaded ? std::move(*loaded) : *plc;
     m.result_2d = std::move(*r);
@@ -320,14 +315,8 @@ Result<RunManifest> execute_3d(const RunPlan& plan, const RunHooks& hooks) {
   if (!r) return r.error();
   count_result(m, *r);
   m.base = base_of(plan);
-  std::future<std::vector<ThinSpot>> spots;
-  if (plan.summary_spots > 0) {
-    spots = std::async(std::launch::async, [&] {
-      return find_thin_spots_3d(*plc, thin_items_3d(*r), plan.summary_spots);
-    });
-  }
+  if (plan.summary_spots > 0) m.thin_spots = smallest_estimates_3d(*r, plan.summary_spots);
   if (plan.write) write_outputs(plan, *plc, *r, m);
-  if (spots.valid()) m.thin_spots = spots.get();
   if (plan.keep_result) {
     m.plc3 = loaded ? std::move(*loaded) : *plc;
     m.result_3d = std::move(*r);

@@ -20,6 +20,9 @@ struct Candidate {
   std::size_t item = 0;
   Point3 location;
   double estimate = 0;
+  /// The summary (no oracle): items of one group (a 3D subsegment's input segment, + 1)
+  /// fold into one spot; 0: no group.
+  std::size_t group = 0;
 };
 
 /// The unordered pair of features, so that (A, B) and (B, A) fold together.
@@ -30,7 +33,8 @@ std::pair<FeatureRef, FeatureRef> unordered_pair(const OracleValue& v) {
 }
 
 /// The common loop of both dimensions. `explain` fills a spot's measure and reason from the
-/// oracle. Candidates are examined smallest estimate first; one that lies closer to an
+/// oracle and returns true, or does nothing and returns false (the summary's smallest
+/// estimates, found without the oracle: then only nearness folds). Candidates are examined smallest estimate first; one that lies closer to an
 /// examined candidate than the larger of their estimates belongs to the same thin spot
 /// (both estimates are within constant factors of lfs there, Theorems 1-5) and costs no
 /// query; one whose explaining pair was already reported is folded into that spot.
@@ -45,6 +49,7 @@ std::vector<ThinSpot> fold_candidates(std::vector<Candidate> candidates, std::si
   struct Examined {
     Point3 location;
     double estimate;
+    std::size_t group;
     std::size_t spot;  ///< index into spots
   };
   std::vector<Examined> examined;
@@ -53,7 +58,8 @@ std::vector<ThinSpot> fold_candidates(std::vector<Candidate> candidates, std::si
     if (spots.size() >= top || examined.size() >= budget) break;
     bool folded = false;
     for (const Examined& e : examined) {
-      if (distance(e.location, c.location) < std::max(e.estimate, c.estimate)) {
+      if ((c.group != 0 && c.group == e.group) ||
+          distance(e.location, c.location) < std::max(e.estimate, c.estimate)) {
         ++spots[e.spot].merged;
         folded = true;
         break;
@@ -64,13 +70,15 @@ std::vector<ThinSpot> fold_candidates(std::vector<Candidate> candidates, std::si
     spot.item = c.item;
     spot.location = c.location;
     spot.estimate = c.estimate;
-    explain(spot);
-    const auto pair = unordered_pair(spot.reason);
+    const bool explained = explain(spot);
     std::size_t index = spots.size();
-    for (std::size_t k = 0; k < spots.size(); ++k) {
-      if (unordered_pair(spots[k].reason) == pair) {
-        index = k;
-        break;
+    if (explained) {
+      const auto pair = unordered_pair(spot.reason);
+      for (std::size_t k = 0; k < spots.size(); ++k) {
+        if (unordered_pair(spots[k].reason) == pair) {
+          index = k;
+          break;
+        }
       }
     }
     if (index < spots.size()) {
@@ -78,7 +86,7 @@ std::vector<ThinSpot> fold_candidates(std::vector<Candidate> candidates, std::si
     } else {
       spots.push_back(spot);
     }
-    examined.push_back({c.location, c.estimate, index});
+    examined.push_back({c.location, c.estimate, c.group, index});
   }
   return spots;
 }
@@ -91,8 +99,10 @@ std::vector<ThinSpot> fold_candidates(std::vector<Candidate> candidates, std::si
 // on models of thousands of features).
 std::size_t thin_spot_query_budget(std::size_t top) { return 32 * top + 64; }
 
-std::vector<ThinSpot> find_thin_spots_2d(const Plc2& plc, const std::vector<double>& estimates,
-                                         std::size_t top) {
+namespace {
+
+/// The input points with a finite estimate, as candidates.
+std::vector<Candidate> point_candidates(const Plc2& plc, const std::vector<double>& estimates) {
   std::vector<Candidate> candidates;
   const std::size_t n = std::min(estimates.size(), plc.points.size());
   candidates.reserve(n);
@@ -100,12 +110,44 @@ std::vector<ThinSpot> find_thin_spots_2d(const Plc2& plc, const std::vector<doub
     if (!std::isfinite(estimates[i])) continue;
     candidates.push_back({i, Point3{plc.points[i].x, plc.points[i].y, 0}, estimates[i]});
   }
+  return candidates;
+}
+
+}  // namespace
+
+std::vector<ThinSpot> smallest_estimates_2d(const Plc2& plc, const std::vector<double>& estimates,
+                                            std::size_t top) {
+  return fold_candidates(point_candidates(plc, estimates), top, [](ThinSpot&) { return false; });
+}
+
+std::vector<ThinSpot> smallest_estimates_3d(const Estimate3dResult& r, std::size_t top) {
+  std::vector<Candidate> candidates;
+  candidates.reserve(r.subsegments.size());
+  for (std::size_t i = 0; i < r.subsegments.size(); ++i) {
+    const Point3& a = r.vertices[r.subsegments[i].a].p;
+    const Point3& b = r.vertices[r.subsegments[i].b].p;
+    candidates.push_back({i, Point3{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.z + b.z)},
+                          distance(a, b), r.subsegments[i].segment.value + std::size_t{1}});
+  }
+  std::vector<ThinSpot> spots =
+      fold_candidates(std::move(candidates), top, [](ThinSpot&) { return false; });
+  for (ThinSpot& s : spots) {
+    s.segment = r.subsegments[s.item].segment;
+    s.end_segment = r.subsegments[s.item].a < r.input_points || r.subsegments[s.item].b < r.input_points;
+  }
+  return spots;
+}
+
+std::vector<ThinSpot> find_thin_spots_2d(const Plc2& plc, const std::vector<double>& estimates,
+                                         std::size_t top) {
+  std::vector<Candidate> candidates = point_candidates(plc, estimates);
   if (candidates.empty() || top == 0) return {};
   const Oracle oracle(plc);
   return fold_candidates(std::move(candidates), top, [&](ThinSpot& spot) {
     // In 2D lfs = lfs_1 (no faces), so lfs at the point is the whole story (Theorems 1-3).
     spot.measure = ThinMeasure::kLfs;
     spot.reason = oracle.lfs_at_point(PointId{static_cast<std::uint32_t>(spot.item)});
+    return true;
   });
 }
 
@@ -131,6 +173,7 @@ std::vector<ThinSpot> find_thin_spots_3d(const Plc3& plc, const std::vector<Thin
     spot.reason = oracle.lfs(s.a, s.b);
     spot.fs_1 = oracle.fs_1(s.a, s.b, s.end_segment);
     spot.measure = spot.fs_1.value < spot.reason.value ? ThinMeasure::kFs1 : ThinMeasure::kLfs;
+    return true;
   });
 }
 
