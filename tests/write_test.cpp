@@ -562,10 +562,14 @@ TEST(OutputStream, StringStreamHoldsEverythingWritten) {
   EXPECT_TRUE(out.str().empty());
 }
 
-struct Run2d {
-  Plc2 plc;
-  Estimate2dResult r;
+template <class Plc, class Estimate>
+struct Run {
+  Plc plc;
+  Estimate r;
 };
+using Run2d = Run<Plc2, Estimate2dResult>;
+using Run3d = Run<Plc3, Estimate3dResult>;
+
 Run2d comb_run() {
   Result<Plc2> plc = load_plc2(kSource + "/examples/2d/comb.poly");
   EXPECT_TRUE(plc.ok());
@@ -574,10 +578,6 @@ Run2d comb_run() {
   return {*plc, *r};
 }
 
-struct Run3d {
-  Plc3 plc;
-  Estimate3dResult r;
-};
 Run3d three_squares_run() {
   Result<Plc3> plc = load_plc3(kSource + "/examples/3d/three-squares.poly");
   EXPECT_TRUE(plc.ok());

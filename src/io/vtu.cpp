@@ -221,19 +221,35 @@ std::size_t VtuData::cell_count() const {
   return n;
 }
 
-VtuData vtu_data_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing) {
+namespace {
+
+/// The points and point data of either dimension; point(v) and kind(v) give a vertex's
+/// position in 3D and its feature_kind.
+template <class Vertex, class PointOf, class KindOf>
+VtuData with_points(const std::vector<Vertex>& vertices, std::vector<double> estimate,
+                    const std::vector<double>& sizing, int first_id, PointOf point, KindOf kind) {
   VtuData d;
-  d.estimate = local_spacing_2d(r);
+  d.estimate = std::move(estimate);
   d.sizing = sizing;
-  d.sizing.resize(r.vertices.size(), 0);
-  d.points.reserve(r.vertices.size());
-  d.feature_kind.reserve(r.vertices.size());
-  d.feature_id.reserve(r.vertices.size());
-  for (const MeshVertex2& v : r.vertices) {
-    d.points.push_back({v.p.x, v.p.y, 0});
-    d.feature_kind.push_back(v.kind == VertexKind::kInputPoint ? 0 : 1);
-    d.feature_id.push_back(static_cast<std::int64_t>(v.feature) + plc.first_id);
+  d.sizing.resize(vertices.size(), 0);
+  d.points.reserve(vertices.size());
+  d.feature_kind.reserve(vertices.size());
+  d.feature_id.reserve(vertices.size());
+  for (const Vertex& v : vertices) {
+    d.points.push_back(point(v));
+    d.feature_kind.push_back(kind(v));
+    d.feature_id.push_back(static_cast<std::int64_t>(v.feature) + first_id);
   }
+  return d;
+}
+
+}  // namespace
+
+VtuData vtu_data_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing) {
+  VtuData d = with_points(
+      r.vertices, local_spacing_2d(r), sizing, plc.first_id,
+      [](const MeshVertex2& v) { return Point3{v.p.x, v.p.y, 0}; },
+      [](const MeshVertex2& v) { return v.kind == VertexKind::kInputPoint ? 0 : 1; });
   VtuCellBlock triangles{VtkCellType::kTriangle, 3, {}};
   triangles.connectivity.reserve(3 * r.triangles.size());
   for (const auto& t : r.triangles) {
@@ -259,21 +275,15 @@ VtuData vtu_data_2d(const Plc2& plc, const Estimate2dResult& r, const std::vecto
 
 VtuData vtu_data_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector<double>& sizing,
                     bool with_tetrahedra) {
-  VtuData d;
+  VtuData d = with_points(
+      r.vertices, local_spacing_3d(r), sizing, plc.first_id,
+      [](const MeshVertex3& v) { return v.p; },
+      [](const MeshVertex3& v) {
+        return v.kind == VertexKind3::kInputPoint        ? 0
+               : v.kind == VertexKind3::kSegmentInterior ? 1
+                                                         : 2;
+      });
   d.has_face_id = true;
-  d.estimate = local_spacing_3d(r);
-  d.sizing = sizing;
-  d.sizing.resize(r.vertices.size(), 0);
-  d.points.reserve(r.vertices.size());
-  d.feature_kind.reserve(r.vertices.size());
-  d.feature_id.reserve(r.vertices.size());
-  for (const MeshVertex3& v : r.vertices) {
-    d.points.push_back(v.p);
-    d.feature_kind.push_back(v.kind == VertexKind3::kInputPoint        ? 0
-                             : v.kind == VertexKind3::kSegmentInterior ? 1
-                                                                       : 2);
-    d.feature_id.push_back(static_cast<std::int64_t>(v.feature) + plc.first_id);
-  }
   const std::size_t tets = with_tetrahedra ? r.tetrahedra.size() : 0;
   const std::size_t cells = r.face_triangles.size() + r.subsegments.size() + tets;
   d.subsegment_length.reserve(cells);
