@@ -32,6 +32,7 @@ pybind11_add_module(delfs_python MODULE NO_EXTRAS
   module.cpp
   errors.cpp
   plc.cpp
+  options.cpp
   result.cpp
   run.cpp
   cancel.cpp

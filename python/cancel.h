@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// \file cancel.h
-/// Stopping a run from Python: the cancel flag the library polls
-/// (Estimate2dOptions::cancel, Estimate3dOptions::cancel; the run stops within a second
+/// Stopping a run from Python: the cancel flag the library polls (RunHooks::cancel,
+/// Estimate2dOptions::cancel, Estimate3dOptions::cancel; the run stops within a second
 /// with RunStatus::kCancelled and a partial result), set by Ctrl-C or by the progress
 /// callback.
 ///
@@ -56,8 +56,8 @@ class CancelControl {
   CancelControl(const CancelControl&) = delete;
   CancelControl& operator=(const CancelControl&) = delete;
 
-  /// Points the library's options (Estimate2dOptions or Estimate3dOptions) at the flag and
-  /// the callback.
+  /// Points the library's hooks or options (RunHooks, Estimate2dOptions or
+  /// Estimate3dOptions) at the flag and the callback.
   template <class Options>
   void connect(Options& options) {
     options.cancel = &cancel_;

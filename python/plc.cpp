@@ -17,6 +17,7 @@
 #include "delfs/run_plan.h"
 #include "delfs/validate.h"
 #include "errors.h"
+#include "options.h"
 
 namespace delfs::python {
 
@@ -54,7 +55,7 @@ PyPlc2 make_plc2(const Float2d& points, const std::optional<Int2d>& segments,
     for (py::ssize_t i = 0; i < h.shape(0); ++i) plc->holes.push_back({h(i, 0), h(i, 1)});
   }
   if (auto e = validate(*plc)) raise_input_error(*e);
-  return {plc, {}};
+  return {plc, {}, RunPlan{}.read};
 }
 
 /// One polygon from a sequence of point ids.
@@ -94,7 +95,7 @@ PyPlc3 make_plc3(const Float2d& points, const py::object& faces, const std::opti
   }
   build_topology(*plc);
   if (auto e = validate(*plc)) raise_input_error(*e);
-  return {plc, {}, false, 0};
+  return {plc, {}, RunPlan{}.read};
 }
 
 py::list faces_list(const Plc3& plc) {
@@ -118,34 +119,25 @@ std::string repr(const char* type, const Plc& plc, const std::string& rest) {
          " segments" + rest + ">";
 }
 
-}  // namespace
-
+/// Reads and validates through the library's front door (load.h), as `delfs estimate`
+/// does; a PyPlc2 or PyPlc3. Raises delfs.InputError.
 py::object read_plc(const std::string& path, const ReadOptions& options) {
   AnyPlc any = take(load_plc(path, options));
-  auto sentences = [](const auto& plc) {
-    std::vector<std::string> out;
-    for (const InputWarning& w : plc.warnings) out.push_back(format_warning(w, plc.source));
-    return out;
-  };
   if (Plc2* plc2 = std::get_if<Plc2>(&any)) {
-    auto plc = std::make_shared<Plc2>(std::move(*plc2));
-    return py::cast(PyPlc2{plc, sentences(*plc)});
+    auto plc = std::make_shared<const Plc2>(std::move(*plc2));
+    return py::cast(PyPlc2{plc, warning_sentences(plc->warnings, plc->source), options});
   }
-  auto plc = std::make_shared<Plc3>(std::move(std::get<Plc3>(any)));
-  return py::cast(PyPlc3{plc, sentences(*plc), options.merge_coplanar, options.stl_weld_tolerance});
+  auto plc = std::make_shared<const Plc3>(std::move(std::get<Plc3>(any)));
+  return py::cast(PyPlc3{plc, warning_sentences(plc->warnings, plc->source), options});
 }
 
-ReadOptions read_options(bool merge_coplanar, double weld_tolerance, std::size_t max_records,
-                         bool strict, double planarity_tolerance) {
-  if (!(weld_tolerance >= 0)) throw py::value_error("weld_tolerance must be >= 0");
-  if (!(planarity_tolerance >= 0)) throw py::value_error("planarity_tolerance must be >= 0");
-  ReadOptions read = RunPlan{}.read;
-  read.merge_coplanar = merge_coplanar;
-  read.stl_weld_tolerance = weld_tolerance;
-  read.limits.max_records = max_records;
-  read.strict = strict;
-  read.planarity_tolerance = planarity_tolerance;
-  return read;
+}  // namespace
+
+std::vector<std::string> warning_sentences(const std::vector<InputWarning>& warnings,
+                                           const std::string& source) {
+  std::vector<std::string> out;
+  for (const InputWarning& w : warnings) out.push_back(format_warning(w, source));
+  return out;
 }
 
 bool same_point(const Point2& p, const Point2& q) { return p.x == q.x && p.y == q.y; }
@@ -189,21 +181,23 @@ void bind_plc(py::module_& m) {
         return repr("Plc3", *p.plc, ", " + std::to_string(p.plc->faces.size()) + " faces");
       });
 
-  // The defaults are the command line's (RunPlan's read options).
-  const ReadOptions defaults = RunPlan{}.read;
+  // The reading options of the plan's table (options.h); the signature is in the doc.
+  const OptionFilter reading{{PlanOption::Group::kRead}, 0};
+  py::options signatures;
+  signatures.disable_function_signatures();
   m.def(
       "read",
-      [](const std::filesystem::path& path, bool merge_coplanar, double weld_tolerance,
-         std::size_t max_records, bool strict, double planarity_tolerance) {
-        return read_plc(path.string(), read_options(merge_coplanar, weld_tolerance, max_records,
-                                                    strict, planarity_tolerance));
+      [reading](const std::filesystem::path& path, const py::kwargs& options) {
+        RunPlan plan;
+        set_keyword_options(plan, options, "read()", reading);
+        return read_plc(path.string(), plan.read);
       },
-      py::arg("path"), py::kw_only(), py::arg("merge_coplanar") = defaults.merge_coplanar,
-      py::arg("weld_tolerance") = defaults.stl_weld_tolerance,
-      py::arg("max_records") = defaults.limits.max_records, py::arg("strict") = defaults.strict,
-      py::arg("planarity_tolerance") = defaults.planarity_tolerance,
-      "Read and validate a PLC file (2D Triangle .poly/.node; 3D TetGen .poly/.smesh, OFF, STL); "
-      "returns a Plc2 or Plc3, raises delfs.InputError.");
+      py::arg("path"),
+      keyword_doc("read(path, *", reading,
+                  "Read and validate a PLC file (2D Triangle .poly/.node; 3D TetGen .poly/.smesh, "
+                  "OFF, STL) as `delfs estimate` does; returns a Plc2 or Plc3, raises "
+                  "delfs.InputError.")
+          .c_str());
 }
 
 }  // namespace delfs::python

@@ -20,26 +20,23 @@ namespace py = pybind11;
 /// accepted as Triangle and TetGen do, and did: README, "What delfs accepts that Triangle
 /// and TetGen accept"); empty for PLCs built from arrays. Results and step runs share the
 /// PLC (the library references it), so it lives as long as the last of them.
+/// `read`: how the file was read (a run on the PLC records it in NAME.lfs.json); the
+/// defaults for a PLC built from arrays.
 struct PyPlc2 {
   std::shared_ptr<const Plc2> plc;
   std::vector<std::string> warnings;
+  ReadOptions read;
 };
 struct PyPlc3 {
   std::shared_ptr<const Plc3> plc;
   std::vector<std::string> warnings;
-  /// How the file was read (recorded in the command line of NAME.lfs.json).
-  bool merge_coplanar = false;
-  double weld_tolerance = 0;
+  ReadOptions read;
 };
 
-/// The read options of delfs.read and delfs.estimate (a path): the command line's
-/// (RunPlan's) with these set. ValueError for a negative tolerance.
-ReadOptions read_options(bool merge_coplanar, double weld_tolerance, std::size_t max_records,
-                         bool strict, double planarity_tolerance);
-
-/// Reads and validates through the library's front door (load.h), as `delfs estimate`
-/// does; a PyPlc2 or PyPlc3. Raises delfs.InputError.
-py::object read_plc(const std::string& path, const ReadOptions& options);
+/// The reader's warnings about a PLC as sentences ("FILE:LINE: ...", as the command line
+/// prints them).
+std::vector<std::string> warning_sentences(const std::vector<InputWarning>& warnings,
+                                           const std::string& source);
 
 bool same_point(const Point2& p, const Point2& q);
 bool same_point(const Point3& p, const Point3& q);

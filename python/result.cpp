@@ -12,19 +12,20 @@
 #include "bindings.h"
 #include "convert.h"
 #include "delfs/sizing.h"
+#include "options.h"
 #include "run.h"
 
 namespace delfs::python {
 
 void PyResult::set(Estimate2dResult&& r) {
   spacing = local_spacing_2d(r);
-  sizing = sizing_2d(r, options.gradation);
+  sizing = sizing_2d(r, plan.outputs.gradation);
   r2 = std::make_shared<const Estimate2dResult>(std::move(r));
 }
 
 void PyResult::set(Estimate3dResult&& r) {
   spacing = local_spacing_3d(r);
-  sizing = sizing_3d(r, options.gradation);
+  sizing = sizing_3d(r, plan.outputs.gradation);
   r3 = std::make_shared<const Estimate3dResult>(std::move(r));
 }
 
@@ -159,14 +160,14 @@ py::object to_meshio(const PyResult& r, bool tets) {
 }  // namespace
 
 void bind_result(py::module_& m) {
-  const OutputOptions& out = defaults().outputs;
-  py::class_<PyResult>(m, "Result",
-                       "The outcome of delfs.estimate, or of a step run's finish() or snapshot() "
-                       "(arrays are copies).")
-      .def_property_readonly("dimension", [](const PyResult& r) { return r.dimension; })
+  const OutputOptions out = RunPlan{}.outputs;
+  py::class_<PyResult> result(m, "Result",
+                              "The outcome of delfs.estimate, or of a step run's finish() or "
+                              "snapshot() (arrays are copies).");
+  result.def_property_readonly("dimension", [](const PyResult& r) { return r.dimension; })
       .def_property_readonly("plc", [](const PyResult& r) -> py::object {
-        if (r.dimension == 2) return py::cast(PyPlc2{r.plc2, {}});
-        return py::cast(PyPlc3{r.plc3, {}, r.merge_coplanar, r.weld_tolerance});
+        if (r.dimension == 2) return py::cast(PyPlc2{r.plc2, warning_sentences(r.plc2->warnings, r.plc2->source), r.plan.read});
+        return py::cast(PyPlc3{r.plc3, warning_sentences(r.plc3->warnings, r.plc3->source), r.plan.read});
       })
       .def_property_readonly("status", [](const PyResult& r) { return std::string(run_status_name(r.status())); })
       .def_property_readonly("partial", [](const PyResult& r) {
@@ -179,10 +180,13 @@ void bind_result(py::module_& m) {
         return r.dimension == 2 ? r.r2->stopped_in_step : r.r3->stopped_in_step;
       })
       .def_property_readonly("algorithm", [](const PyResult& r) {
-        return r.dimension == 2 ? std::string(algorithm_name(r.options.algorithm))
-                                : std::string("algorithm4-") + step2a_name(r.options.step2a);
+        const std::string name = r.dimension == 2 ? "algorithm" : "step2a";
+        const std::string value = py::str(option_value(*find_plan_option(name), r.plan));
+        return r.dimension == 2 ? value : "algorithm4-" + value;
       })
-      .def_property_readonly("gradation", [](const PyResult& r) { return r.options.gradation; })
+      .def_property_readonly("gradation", [](const PyResult& r) { return r.plan.outputs.gradation; })
+      .def_property_readonly("options", [](const PyResult& r) { return option_values(r.plan); },
+                             "The options of the run as delfs.estimate's keywords (a dict).")
       .def_property_readonly("input_points", [](const PyResult& r) {
         return r.dimension == 2 ? r.r2->input_points : r.r3->input_points;
       })
@@ -217,17 +221,19 @@ void bind_result(py::module_& m) {
       })
       .def("to_meshio", &to_meshio, py::arg("tets") = out.tets,
            "A meshio.Mesh with the points, cells and data of NAME.vtu (tets: add the tetrahedra).")
-      .def("write", &write_result, py::arg("folder"), py::kw_only(), py::arg("name") = py::none(),
-           py::arg("svg") = out.svg, py::arg("vtu") = out.vtu, py::arg("tets") = out.tets,
-           py::arg("sizing") = out.sizing.empty() ? py::object(py::none()) : py::object(py::str(out.sizing)),
-           py::arg("snapshots") = out.snapshots, py::arg("picture_faces") = out.picture_faces,
-           py::arg("timings") = defaults().timings,
-           "Write the files `delfs estimate` writes for the same options into folder; returns "
-           "their paths.")
       .def("__repr__", [](const PyResult& r) {
         return "<delfs.Result " + std::to_string(r.dimension) + "D " + run_status_name(r.status()) + ": " +
                std::to_string(r.vertex_count()) + " vertices>";
       });
+  // write's options are the table's outputs (options.h), its signature in the doc.
+  py::options signatures;
+  signatures.disable_function_signatures();
+  result.def("write", &write_result, py::arg("folder"), py::kw_only(), py::arg("name") = py::none(),
+           keyword_doc("write(self, folder, *, name=None", {{PlanOption::Group::kOutput}, 0},
+                       "Write the files `delfs estimate` writes for the same options into folder "
+                       "(NAME: name, or the input file's, or \"plc\"); returns their paths. The "
+                       "outputs are the estimate's unless given here.")
+               .c_str());
 }
 
 }  // namespace delfs::python

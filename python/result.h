@@ -13,7 +13,7 @@
 #include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
 #include "delfs/plc.h"
-#include "options.h"
+#include "delfs/run_plan.h"
 #include "plc.h"
 
 namespace delfs::python {
@@ -24,23 +24,25 @@ struct PyResult {
   int dimension = 2;
   std::shared_ptr<const Plc2> plc2;
   std::shared_ptr<const Plc3> plc3;
-  bool merge_coplanar = false;
-  double weld_tolerance = 0;
   std::shared_ptr<const Estimate2dResult> r2;
   std::shared_ptr<const Estimate3dResult> r3;
   std::vector<double> spacing, sizing;
-  RunOptions options;
+  /// How the result was computed and what write() writes by default: the run's plan, its
+  /// PLC pointers cleared (`input` is the PLC's file, "" for arrays; `name` its stem).
+  RunPlan plan;
+  /// The run's figures recorded in NAME.lfs.json (seconds of reading); no PLC, no result.
+  RunManifest run;
+  /// 3D: the result kept its per-step snapshots (request_output_data, outputs.h).
+  bool kept_snapshots = false;
   /// A snapshot of a step run not finished yet: partial whatever its status.
   bool unfinished = false;
 
   PyResult() = default;
-  PyResult(const PyPlc2& plc, const RunOptions& o) : dimension(2), plc2(plc.plc), options(o) {}
-  PyResult(const PyPlc3& plc, const RunOptions& o)
-      : dimension(3), plc3(plc.plc), merge_coplanar(plc.merge_coplanar),
-        weld_tolerance(plc.weld_tolerance), options(o) {}
+  PyResult(const PyPlc2& plc, const RunPlan& p) : dimension(2), plc2(plc.plc), plan(p) { run.dimension = 2; }
+  PyResult(const PyPlc3& plc, const RunPlan& p) : dimension(3), plc3(plc.plc), plan(p) { run.dimension = 3; }
 
-  /// Takes the library's result and derives the per-vertex spacing and sizing (sizing.h).
-  /// Needs no GIL: call it in the run's GIL-free stretch.
+  /// Takes the library's result and derives the per-vertex spacing and sizing (sizing.h)
+  /// with the plan's gradation. Needs no GIL: call it in the run's GIL-free stretch.
   void set(Estimate2dResult&& r);
   void set(Estimate3dResult&& r);
 

@@ -12,12 +12,14 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "bindings.h"
 #include "cancel.h"
 #include "delfs/algorithm4.h"
 #include "delfs/refinement_2d.h"
 #include "errors.h"
+#include "options.h"
 #include "run.h"
 
 namespace delfs::python {
@@ -53,8 +55,9 @@ template <class Run, class Plc>
 class StepRun {
  public:
   template <class Options>
-  StepRun(Plc plc, const RunOptions& options, Options library_options, py::object progress)
-      : plc_(std::move(plc)), options_(options), control_(std::make_unique<CancelControl>(std::move(progress))) {
+  StepRun(Plc plc, const RunPlan& plan, Options library_options, py::object progress)
+      : plc_(std::move(plc)), plan_(plan), control_(std::make_unique<CancelControl>(std::move(progress))) {
+    if constexpr (std::is_same_v<Options, Estimate3dOptions>) kept_snapshots_ = library_options.keep_snapshots;
     control_->connect(library_options);
     run_.emplace(take(Run::start(*plc_.plc, library_options)));
     refresh();
@@ -78,7 +81,7 @@ class StepRun {
   py::object snapshot(bool tetrahedra) {
     if (final_) return final_;
     BusyGuard busy(busy_);
-    PyResult out(plc_, options_);
+    PyResult out = result();
     out.unfinished = !finished_;
     {
       py::gil_scoped_release nogil;
@@ -92,7 +95,7 @@ class StepRun {
     BusyGuard busy(busy_);
     auto r = control_->run([&] { return run_->finish_and_release(); });
     refresh();
-    PyResult out(plc_, options_);
+    PyResult out = result();
     {
       auto value = take(std::move(r));
       py::gil_scoped_release nogil;
@@ -106,6 +109,12 @@ class StepRun {
  private:
   /// The run's state, kept for the properties, which must not read the run while a step
   /// changes it in another thread.
+  PyResult result() const {
+    PyResult out(plc_, plan_);
+    out.kept_snapshots = kept_snapshots_;
+    return out;
+  }
+
   void refresh() {
     next_ = run_->next_step();
     current_ = run_->current_step();
@@ -114,7 +123,8 @@ class StepRun {
   }
 
   Plc plc_;                                 // referenced by run_: declared before it
-  RunOptions options_;
+  RunPlan plan_;
+  bool kept_snapshots_ = false;
   std::unique_ptr<CancelControl> control_;  // pointed at by run_'s options
   std::optional<Run> run_;
   py::object final_;  // the Result of finish()
@@ -134,9 +144,11 @@ void bind_common(py::class_<Steps>& c, const char* name) {
   for (std::size_t i = 0; i < Run::kSteps.size(); ++i) steps[i] = py::str(Run::kSteps[i]);
   c.attr("steps") = steps;
   c.def("run_next_step", &Steps::run_next_step,
+        "run_next_step(self)\n--\n\n"
         "Run the next step to its end (or to a budget stop, Ctrl-C, progress returning False); "
         "False, doing nothing, when the run is over.")
       .def("finish", &Steps::finish,
+           "finish(self)\n--\n\n"
            "Run the remaining steps and return the Result (the same Result on later calls).")
       .def_property_readonly("plc", [](const Steps& s) { return s.plc(); })
       .def_property_readonly("next_step", &Steps::next_step,
@@ -153,33 +165,41 @@ void bind_common(py::class_<Steps>& c, const char* name) {
       });
 }
 
+/// A step run's plan: the PLC's, with the refinement and output options of `filter` given.
+template <class PyPlc>
+RunPlan step_plan(const PyPlc& plc, const py::object& progress, const py::kwargs& options,
+                  const char* function, const OptionFilter& filter) {
+  check_progress(progress);
+  RunPlan plan = plan_on(plc);
+  set_keyword_options(plan, options, function, filter);
+  return plan;
+}
+
 }  // namespace
 
 void bind_steps(py::module_& m) {
-  const RunPlan& d = defaults();
+  // The options are the plan's table (options.h): the refinement options and the outputs
+  // (a finished run's Result.write writes them; 3D: they decide what Algorithm 4 keeps).
+  const OptionFilter options_2d_run{{PlanOption::Group::kRefine, PlanOption::Group::kOutput}, 2};
+  const OptionFilter options_3d_run{{PlanOption::Group::kRefine, PlanOption::Group::kOutput}, 3};
+  py::options signatures;
+  signatures.disable_function_signatures();
   py::class_<Steps2> refinement(m, "Refinement2d",
                                 "Algorithm 3 (or 1) one step at a time: Step \"0\" (the Delaunay "
                                 "triangulation of the input points), then \"refine\".");
   refinement.def(
-      py::init([](const PyPlc2& plc, const std::string& algorithm, bool force, std::size_t max_vertices,
-                  double time_limit, double gradation, const py::object& progress) {
-        RunOptions o;
-        o.algorithm = parse_algorithm(algorithm);
-        o.force = force;
-        o.max_vertices = max_vertices;
-        o.time_limit = time_limit;
-        o.gradation = gradation;
-        check_run_options(o, progress);
-        return std::make_unique<Steps2>(plc, o, options_2d(o), progress);
+      py::init([options_2d_run](const PyPlc2& plc, const py::object& progress, const py::kwargs& options) {
+        const RunPlan plan = step_plan(plc, progress, options, "Refinement2d()", options_2d_run);
+        return std::make_unique<Steps2>(plc, plan, options_2d(plan), progress);
       }),
-      py::arg("plc"), py::kw_only(), py::arg("algorithm") = algorithm_name(d.algorithm),
-      py::arg("force") = d.force, py::arg("max_vertices") = d.max_vertices,
-      py::arg("time_limit") = d.time_limit_seconds, py::arg("gradation") = d.outputs.gradation,
-      py::arg("progress") = py::none(),
-      "Prepare a run (no step has run yet); the options are delfs.estimate's. Raises "
-      "delfs.InputError (no-points, acute-input-angle).");
+      py::arg("plc"), py::kw_only(), py::arg("progress") = py::none(),
+      keyword_doc("__init__(self, plc, *, progress=None", options_2d_run,
+                  "Prepare a run (no step has run yet); the options are delfs.estimate's. Raises "
+                  "delfs.InputError (no-points, acute-input-angle).")
+          .c_str());
   refinement.def(
       "snapshot", [](Steps2& s) { return s.snapshot(false); },
+      "snapshot(self)\n--\n\n"
       "The state now as a Result (no vertices before Step 0; partial until the run is over).");
   bind_common<Steps2, Refinement2d>(refinement, "Refinement2d");
 
@@ -187,24 +207,18 @@ void bind_steps(py::module_& m) {
                                 "Algorithm 4 one step at a time: Steps \"0\", \"1a\", \"1b\", \"2a\", "
                                 "\"2b\"; between steps the paper's intermediate lemmas hold.");
   algorithm4.def(
-      py::init([](const PyPlc3& plc, const std::string& step2a, std::size_t max_vertices, double time_limit,
-                  double gradation, std::optional<bool> snapshots, const py::object& progress) {
-        RunOptions o;
-        o.step2a = parse_step2a(step2a);
-        o.max_vertices = max_vertices;
-        o.time_limit = time_limit;
-        o.gradation = gradation;
-        check_run_options(o, progress);
-        Estimate3dOptions library = options_3d(plc, o, snapshots);
-        return std::make_unique<Steps3>(plc, o, std::move(library), progress);
+      py::init([options_3d_run](const PyPlc3& plc, const py::object& progress, const py::kwargs& options) {
+        const RunPlan plan = step_plan(plc, progress, options, "Algorithm4()", options_3d_run);
+        return std::make_unique<Steps3>(plc, plan, options_3d(plan, *plc.plc), progress);
       }),
-      py::arg("plc"), py::kw_only(), py::arg("step2a") = step2a_name(d.step2a),
-      py::arg("max_vertices") = d.max_vertices, py::arg("time_limit") = d.time_limit_seconds,
-      py::arg("gradation") = d.outputs.gradation, py::arg("snapshots") = py::none(),
-      py::arg("progress") = py::none(),
-      "Prepare a run (no step has run yet); the options are delfs.estimate's. Raises "
-      "delfs.InputError (no-points).");
+      py::arg("plc"), py::kw_only(), py::arg("progress") = py::none(),
+      keyword_doc("__init__(self, plc, *, progress=None", options_3d_run,
+                  "Prepare a run (no step has run yet); the options are delfs.estimate's (what "
+                  "Algorithm 4 keeps follows from the outputs, as there). Raises "
+                  "delfs.InputError (no-points).")
+          .c_str());
   algorithm4.def("snapshot", &Steps3::snapshot, py::arg("tetrahedra") = false,
+                 "snapshot(self, tetrahedra=False)\n--\n\n"
                  "The state now as a Result (no vertices before Step 0; partial until the run is "
                  "over). tetrahedra: also the Delaunay tetrahedra (and the full sizing graph).");
   bind_common<Steps3, Algorithm4>(algorithm4, "Algorithm4");

@@ -1,10 +1,15 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """delfs.estimate from Python: the arrays against the theorem bounds, delfs.check and the
 command line's files (identical numbers for the same input and options); write() against
-the command line's files; to_meshio() through a .vtu file; budgets; progress; the GIL."""
+the command line's files; to_meshio() through a .vtu file; budgets; progress; the GIL; the
+keywords, which are the run plan's options table (delfs.plan_options(), as the command
+line's options)."""
+import inspect
 import json
 import math
 import pathlib
+import re
+import shlex
 
 import meshio
 import numpy as np
@@ -321,3 +326,206 @@ def test_a_real_2d_file_matches_check(tmp_path):
     assert c["all_hold"]
     ratio = r.estimates / c["lfs"]
     assert 0.5 * (1 - SLACK) <= ratio.min() and ratio.max() <= SQRT2 * (1 + SLACK)
+
+
+# --- The keywords are the run plan's options (python/options.h) ---
+
+OPTIONS = {o["name"]: o for o in delfs.plan_options()}
+
+# A cube as OFF: twelve triangles, merged into six squares by merge_coplanar.
+CUBE_POINTS = [[x, y, z] for z in (0, 1) for y in (0, 1) for x in (0, 1)]
+CUBE_TRIANGLES = [[0, 1, 3], [0, 3, 2], [4, 5, 7], [4, 7, 6], [0, 1, 5], [0, 5, 4],
+                  [2, 3, 7], [2, 7, 6], [0, 2, 6], [0, 6, 4], [1, 3, 7], [1, 7, 5]]
+
+
+def write_cube_off(path):
+    lines = ["OFF", f"{len(CUBE_POINTS)} {len(CUBE_TRIANGLES)} 0"]
+    lines += [" ".join(str(c) for c in p) for p in CUBE_POINTS]
+    lines += ["3 " + " ".join(str(i) for i in t) for t in CUBE_TRIANGLES]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def cli_option_names():
+    """The plan options `delfs estimate --help` lists (--no-svg is svg's)."""
+    flags = re.findall(r"^\s+(?:-\w,)?--([a-z0-9-]+)", run_cli("estimate", "--help").stdout, re.M)
+    names = {f.removeprefix("no-").replace("-", "_") for f in flags}
+    return names - {"help", "output", "quiet"}
+
+
+def test_the_keywords_are_the_command_lines_options():
+    assert set(OPTIONS) == cli_option_names()
+    for o in OPTIONS.values():
+        assert o["group"] in ("read", "refine", "output") and o["dimension"] in (0, 2, 3)
+        assert o["help"]
+
+
+def test_the_docstrings_list_every_option_with_its_default_and_help():
+    doc = delfs.estimate.__doc__
+    params = inspect.signature(delfs.estimate).parameters
+    assert list(params)[:2] == ["plc_or_path", "progress"]
+    for name, o in OPTIONS.items():
+        assert f"  {name}={o['default']!r}\n      {o['help']}\n" in doc, name
+        assert params[name].default == o["default"] and params[name].kind == inspect.Parameter.KEYWORD_ONLY
+    outputs = {n for n, o in OPTIONS.items() if o["group"] == "output"}
+    assert set(inspect.signature(delfs.Result.write).parameters) == {"self", "folder", "name"} | outputs
+    reading = {n for n, o in OPTIONS.items() if o["group"] == "read"}
+    assert set(inspect.signature(delfs.read).parameters) == {"path"} | reading
+    for cls, dim in ((delfs.Refinement2d, 2), (delfs.Algorithm4, 3)):
+        takes = {n for n, o in OPTIONS.items() if o["group"] != "read" and o["dimension"] in (0, dim)}
+        assert set(inspect.signature(cls).parameters) == {"plc", "progress"} | takes
+    for name in outputs:
+        assert f"  {name}={OPTIONS[name]['default']!r}\n" in delfs.Result.write.__doc__
+
+
+def test_an_unknown_keyword_is_a_type_error_naming_it_and_the_options(comb):
+    plc, r = comb
+    with pytest.raises(TypeError, match="unexpected keyword argument 'max_vertex'") as caught:
+        delfs.estimate(plc, max_vertex=10)
+    assert ", ".join(OPTIONS) in str(caught.value)
+    with pytest.raises(TypeError, match=r"Result.write\(\) takes no option 'algorithm' \(how the "
+                                        r"refinement runs: an option of delfs.estimate\); its options are svg, "):
+        r.write("unused", algorithm="ruppert")
+    with pytest.raises(TypeError, match=r"read\(\) takes no option 'svg'"):
+        delfs.read(COMB, svg=False)
+    with pytest.raises(TypeError, match=r"Refinement2d\(\) takes no option 'step2a' \(3D input only\)"):
+        delfs.Refinement2d(plc, step2a="halves")
+
+
+@pytest.mark.parametrize("keyword,value,wanted", [
+    ("max_vertices", "100", "an int"), ("max_vertices", 1.5, "an int"), ("svg", 1, "True or False"),
+    ("time_limit", "1", "a number"), ("gradation", True, "a number"), ("algorithm", 3, "a str"),
+    ("sizing", False, "a str"),
+])
+def test_a_value_of_the_wrong_type_is_a_type_error(comb, keyword, value, wanted):
+    with pytest.raises(TypeError, match=f"^{keyword} takes {wanted}.*, not {type(value).__name__}$"):
+        delfs.estimate(comb[0], **{keyword: value})
+
+
+def test_numpy_scalars_and_none_are_values_of_their_kind(comb):
+    plc, full = comb
+    r = delfs.estimate(plc, max_vertices=np.int64(10_000), gradation=np.float32(0.25), svg=np.bool_(False),
+                       sizing=None)
+    assert r.options["max_vertices"] == 10_000 and r.options["gradation"] == 0.25
+    assert r.options["svg"] is False and r.options["sizing"] is None
+    np.testing.assert_array_equal(r.estimates, full.estimates)
+
+
+@pytest.mark.parametrize("keyword,value,sentence", [
+    ("max_vertices", 0, "max_vertices cannot be '0'."),
+    ("max_vertices", -3, "max_vertices cannot be '-3'."),
+    ("time_limit", -1.0, "time_limit cannot be '-1.0'."),
+    ("gradation", math.inf, "gradation takes a number, not 'inf'."),
+    ("algorithm", "delaunay", "algorithm must be one of lfs, ruppert, not 'delaunay'."),
+    ("sizing", "triangle", "sizing must be one of tetgen, gmsh, not 'triangle'."),
+])
+def test_a_bad_value_is_a_value_error_with_the_librarys_sentence(comb, keyword, value, sentence):
+    with pytest.raises(ValueError) as caught:
+        delfs.estimate(comb[0], **{keyword: value})
+    assert str(caught.value) == sentence
+
+
+def test_an_option_of_the_other_dimension_is_refused_unless_at_its_default(comb, three_squares):
+    with pytest.raises(ValueError, match="^algorithm applies to 2D input only; this input is 3D$"):
+        delfs.estimate(three_squares[0], algorithm="ruppert")
+    with pytest.raises(ValueError, match="^step2a applies to 3D input only; this input is 2D$"):
+        delfs.estimate(str(COMB), step2a="halves")  # a path: its dimension is read first
+    with pytest.raises(ValueError, match="^tets applies to 3D input only"):
+        comb[1].write("unused", tets=True)
+    # At their defaults they are accepted, so that one set of options serves both.
+    both = {"algorithm": "lfs", "step2a": "fourths", "tets": False}
+    assert delfs.estimate(comb[0], **both).status == delfs.estimate(THREE_SQUARES, **both).status == "complete"
+
+
+def test_a_plc_read_already_keeps_its_reading_options(tmp_path):
+    off = write_cube_off(tmp_path / "cube.off")
+    plc = delfs.read(off, merge_coplanar=True)
+    assert len(plc.faces) == 6
+    with pytest.raises(ValueError, match="^merge_coplanar says how a file is read, but this PLC was read "
+                                         "from .*cube.off already: pass merge_coplanar to delfs.read"):
+        delfs.estimate(plc, merge_coplanar=False)
+    r = delfs.estimate(plc, merge_coplanar=True)
+    assert r.options["merge_coplanar"] and r.plc.faces == plc.faces
+    r.write(tmp_path / "out", svg=False, vtu=False)
+    j = json.load(open(tmp_path / "out" / "cube.lfs.json"))
+    assert j["read"]["merge_coplanar"] and "--merge-coplanar" in j["options"]
+    with pytest.raises(ValueError, match="this PLC was built from arrays"):
+        delfs.estimate(delfs.Plc3(CUBE_POINTS, CUBE_TRIANGLES), strict=True)
+
+
+def test_write_writes_the_estimates_outputs_unless_told_otherwise(tmp_path):
+    r = delfs.estimate(COMB, svg=False, sizing="gmsh", gradation=0.25)
+    names = {pathlib.Path(p).name for p in r.write(tmp_path / "a")}
+    assert "comb.geo" in names and "comb.svg" not in names
+    names = {pathlib.Path(p).name for p in r.write(tmp_path / "b", svg=True, sizing=None)}
+    assert "comb.svg" in names and "comb.geo" not in names
+    assert r.options["sizing"] == "gmsh"  # write's options are its own
+    assert json.load(open(tmp_path / "b" / "comb.lfs.json"))["options"].endswith(" --gradation 0.25")
+
+
+def test_a_results_options_run_it_again(comb, three_squares):
+    for plc, r in (comb, three_squares):
+        again = delfs.estimate(plc, **dict(r.options, max_vertices=10**6))
+        np.testing.assert_array_equal(again.estimates, r.estimates)
+        assert again.options == dict(r.options, max_vertices=10**6)
+
+
+def same_run_as_the_cli(tmp_path, input_path, options, cli_args):
+    """delfs.estimate(input_path, **options).write(DIR) and `delfs estimate input_path -o DIR
+    cli_args` write the same files, byte for byte but for the command line NAME.lfs.json
+    records ("options": the CLI records its own argv); and that recorded command line, run,
+    writes the same files again."""
+    py_dir, cli_dir, again_dir = tmp_path / "py", tmp_path / "cli", tmp_path / "again"
+    r = delfs.estimate(str(input_path), **options)
+    written = r.write(py_dir)
+    cli = run_cli("estimate", input_path, "-o", cli_dir, "-q", *cli_args, check=False)
+    assert cli.returncode == (0 if not r.partial else 3), cli.stderr
+    names = sorted(pathlib.Path(p).name for p in written)
+    assert names == sorted(p.name for p in cli_dir.iterdir())
+    stem = pathlib.Path(input_path).stem
+    recorded = json.loads((py_dir / f"{stem}.lfs.json").read_bytes())["options"]
+    words = shlex.split(recorded)
+    assert words[:4] == ["estimate", str(input_path), "-o", str(py_dir)]
+    run_cli(*words[:3], again_dir, "-q", *words[4:], check=False)
+    for name in names:
+        a, b, c = (py_dir / name).read_bytes(), (cli_dir / name).read_bytes(), (again_dir / name).read_bytes()
+        if name.endswith(".lfs.json"):
+            ja, jb, jc = json.loads(a), json.loads(b), json.loads(c)
+            assert ja.get("plan") == jb.get("plan") == jc.get("plan")  # the run plan's record
+            for j in (ja, jb, jc):
+                j.pop("options")
+            assert ja == jb == jc, name
+            a, b = (x.replace(json.dumps(y["options"]).encode(), b'""')
+                    for x, y in ((a, json.loads(a)), (b, json.loads(b))))
+        assert a == b, name
+    return r, names
+
+
+def test_estimate_of_a_path_writes_the_cli_files_2d(tmp_path):
+    r, names = same_run_as_the_cli(
+        tmp_path, COMB,
+        {"gradation": 0.3, "sizing": "gmsh", "svg": False, "time_limit": 1000.0, "strict": True,
+         "max_records": 1000},
+        ["--max-records", "1000", "--strict", "--time-limit", "1000", "--gradation", "0.3",
+         "--sizing", "gmsh", "--no-svg"])
+    assert "comb.geo" in names and "comb.svg" not in names and r.status == "complete"
+
+
+def test_estimate_of_a_path_writes_the_cli_files_3d(tmp_path):
+    r, names = same_run_as_the_cli(
+        tmp_path, THREE_SQUARES,
+        {"step2a": "halves", "tets": True, "sizing": "tetgen", "snapshots": True, "picture_faces": 2,
+         "gradation": 0.7, "planarity_tolerance": 1e-6},
+        ["--picture-faces", "2", "--snapshots", "--step2a", "halves", "--tets", "--sizing", "tetgen",
+         "--gradation", "0.7", "--planarity-tolerance", "1e-6"])
+    assert "three-squares.1.mtr" in names and "three-squares.step-2b.node" in names
+    assert not any(".face-" in n for n in names)  # 3 faces > picture_faces
+
+
+def test_estimate_of_a_path_writes_the_cli_files_off_merged_and_partial(tmp_path):
+    off = write_cube_off(tmp_path / "cube.off")
+    r, names = same_run_as_the_cli(
+        tmp_path, off, {"merge_coplanar": True, "weld_tolerance": 1e-9, "max_vertices": 30, "vtu": False},
+        ["--merge-coplanar", "--weld-tolerance", "1e-9", "--max-vertices", "30", "--no-vtu"])
+    assert r.partial and r.status == "vertex-budget" and len(r.plc.faces) == 6
+    assert "cube.vtu" not in names and "cube.face-5.step-0.svg" in names

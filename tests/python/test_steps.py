@@ -182,3 +182,21 @@ def test_two_step_runs_in_two_threads():
         t.join()
     same_result(results[0], results[1])
     assert results[0].status == "complete"
+
+
+def test_a_step_run_takes_estimates_options_and_its_result_writes_estimates_files(tmp_path):
+    plc = delfs.read(THREE_SQUARES)
+    options = {"step2a": "halves", "svg": False, "snapshots": True, "sizing": "gmsh", "gradation": 0.75}
+    stepped, estimated = delfs.Algorithm4(plc, **options).finish(), delfs.estimate(plc, **options)
+    same_result(stepped, estimated)
+    assert stepped.options == estimated.options and stepped.gradation == 0.75
+    a, b = stepped.write(tmp_path / "a"), estimated.write(tmp_path / "b")
+    assert [p.replace("/a/", "/b/") for p in a] == b and any(".step-2b.node" in p for p in a)
+    for x, y in zip(a, b):
+        assert open(x, "rb").read().replace(b"/a ", b"/b ") == open(y, "rb").read(), x
+    # What Algorithm 4 keeps follows from the outputs: without pictures and snapshots, no
+    # per-step snapshots, so the result cannot write them.
+    bare = delfs.Algorithm4(plc, svg=False).finish()
+    with pytest.raises(ValueError, match="kept no per-step snapshots"):
+        bare.write(tmp_path / "c", svg=True)
+    assert len(bare.write(tmp_path / "c")) == len(delfs.estimate(plc, svg=False).write(tmp_path / "d"))
