@@ -491,7 +491,9 @@ def same_run_as_the_cli(tmp_path, input_path, options, cli_args):
         a, b, c = (py_dir / name).read_bytes(), (cli_dir / name).read_bytes(), (again_dir / name).read_bytes()
         if name.endswith(".lfs.json"):
             ja, jb, jc = json.loads(a), json.loads(b), json.loads(c)
-            assert ja.get("plan") == jb.get("plan") == jc.get("plan")  # the run plan's record
+            # The run plan's record: the same, and the Result's options (sizing None is "").
+            assert ja["plan"] == jb["plan"] == jc["plan"]
+            assert ja["plan"] == {k: "" if v is None else v for k, v in r.options.items()}
             for j in (ja, jb, jc):
                 j.pop("options")
             assert ja == jb == jc, name
@@ -505,9 +507,9 @@ def test_estimate_of_a_path_writes_the_cli_files_2d(tmp_path):
     r, names = same_run_as_the_cli(
         tmp_path, COMB,
         {"gradation": 0.3, "sizing": "gmsh", "svg": False, "time_limit": 1000.0, "strict": True,
-         "max_records": 1000},
+         "max_records": 1000, "vtu_format": "ascii"},
         ["--max-records", "1000", "--strict", "--time-limit", "1000", "--gradation", "0.3",
-         "--sizing", "gmsh", "--no-svg"])
+         "--sizing", "gmsh", "--no-svg", "--vtu-format", "ascii"])
     assert "comb.geo" in names and "comb.svg" not in names and r.status == "complete"
 
 
@@ -515,11 +517,12 @@ def test_estimate_of_a_path_writes_the_cli_files_3d(tmp_path):
     r, names = same_run_as_the_cli(
         tmp_path, THREE_SQUARES,
         {"step2a": "halves", "tets": True, "sizing": "tetgen", "snapshots": True, "picture_faces": 2,
-         "gradation": 0.7, "planarity_tolerance": 1e-6},
+         "gradation": 0.7, "planarity_tolerance": 1e-6, "picture_vertices": 100},
         ["--picture-faces", "2", "--snapshots", "--step2a", "halves", "--tets", "--sizing", "tetgen",
-         "--gradation", "0.7", "--planarity-tolerance", "1e-6"])
+         "--gradation", "0.7", "--planarity-tolerance", "1e-6", "--picture-vertices", "100"])
     assert "three-squares.1.mtr" in names and "three-squares.step-2b.node" in names
     assert not any(".face-" in n for n in names)  # 3 faces > picture_faces
+    assert "three-squares.overview.svg" not in names and len(r.vertices) > 100
 
 
 def test_estimate_of_a_path_writes_the_cli_files_off_merged_and_partial(tmp_path):
