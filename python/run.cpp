@@ -29,6 +29,16 @@ RunPlan plan_on_plc(const Plc& plc, const ReadOptions& read) {
   return plan;
 }
 
+/// The plan of a run on a PLC in memory: its `pointer` (plc2 or plc3) at the PLC, which
+/// `keep` shares for as long as the run.
+template <class PyPlc, class Plc>
+RunPlan plan_in_memory(const PyPlc& in, const Plc* RunPlan::*pointer, std::shared_ptr<const Plc>& keep) {
+  RunPlan plan = plan_on(in);
+  plan.*pointer = in.plc.get();
+  keep = in.plc;
+  return plan;
+}
+
 /// A PLC in memory was read already: a reading option given to estimate must be the one it
 /// was read with (NAME.lfs.json records the plan's).
 void check_read_unchanged(const RunPlan& plan, const RunPlan& as_read,
@@ -76,16 +86,10 @@ PyResult estimate(const py::object& what, const py::object& progress, const py::
     plan.input = py::module_::import("os").attr("fspath")(what).cast<std::string>();
     plan.name = std::filesystem::path(plan.input).stem().string();
   } else if (py::isinstance<PyPlc2>(what)) {
-    const PyPlc2& in = what.cast<const PyPlc2&>();
-    plan = plan_on(in);
-    plan.plc2 = in.plc.get();
-    plc2 = in.plc;
+    plan = plan_in_memory(what.cast<const PyPlc2&>(), &RunPlan::plc2, plc2);
     dimension = 2;
   } else if (py::isinstance<PyPlc3>(what)) {
-    const PyPlc3& in = what.cast<const PyPlc3&>();
-    plan = plan_on(in);
-    plan.plc3 = in.plc.get();
-    plc3 = in.plc;
+    plan = plan_in_memory(what.cast<const PyPlc3&>(), &RunPlan::plc3, plc3);
     dimension = 3;
   } else {
     throw py::type_error("estimate takes a delfs.Plc2, a delfs.Plc3 or a path, not " +
