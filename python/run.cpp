@@ -137,22 +137,11 @@ void check_progress(const py::object& progress) {
   }
 }
 
-Estimate2dOptions options_2d(const RunPlan& plan) {
-  Estimate2dOptions out;
-  out.algorithm = plan.algorithm;
-  out.force = plan.force;
-  out.max_vertices = plan.max_vertices;
-  out.time_limit_seconds = plan.time_limit_seconds;
-  return out;
-}
+Estimate2dOptions options_2d(const RunPlan& plan) { return estimate_options_2d(plan); }
 
 Estimate3dOptions options_3d(const RunPlan& plan, const Plc3& plc) {
-  Estimate3dOptions out;
-  out.step2a = plan.step2a;
-  out.max_vertices = plan.max_vertices;
-  out.time_limit_seconds = plan.time_limit_seconds;
-  request_output_data(plc, plan.outputs, out);
-  out.keep_tetrahedra = true;
+  Estimate3dOptions out = estimate_options_3d(plan, plc);
+  out.keep_tetrahedra = true;  // Result.tetrahedra and Result.sizing need them
   return out;
 }
 

@@ -86,9 +86,10 @@ TEST(PlanOptions, BadValuesAreOneSentenceAndChangeNothing) {
   const std::string before = plan_json(plan);
   EXPECT_EQ(set_plan_option(plan, "algorithm", "delaunay"),
             "algorithm must be one of lfs, ruppert, not 'delaunay'.");
-  EXPECT_EQ(set_plan_option(plan, "max_vertices", "0"), "max_vertices cannot be '0'.");
+  EXPECT_EQ(set_plan_option(plan, "max_vertices", "0"), "max_vertices must be positive, not '0'.");
   EXPECT_EQ(set_plan_option(plan, "max_vertices", "many"), "max_vertices takes a number, not 'many'.");
-  EXPECT_EQ(set_plan_option(plan, "gradation", "-1"), "gradation cannot be '-1'.");
+  EXPECT_EQ(set_plan_option(plan, "gradation", "-1"), "gradation must be positive, not '-1'.");
+  EXPECT_EQ(set_plan_option(plan, "time_limit", "-1"), "time_limit must be 0 or more, not '-1'.");
   EXPECT_EQ(set_plan_option(plan, "force", "maybe"), "force is a flag: true or false, not 'maybe'.");
   EXPECT_EQ(set_plan_option(plan, "colour", "red"), "there is no option colour.");
   EXPECT_EQ(plan_json(plan), before);
@@ -98,6 +99,20 @@ TEST(PlanOptions, BadValuesAreOneSentenceAndChangeNothing) {
   Result<RunPlan> newer = plan_from_json("{\"future_option\": 1, \"step2a\": \"halves\"}", "x");
   ASSERT_TRUE(newer);
   EXPECT_EQ(newer->step2a, Step2aSplit::kHalves);
+}
+
+TEST(PlanOptions, TheCommandLineOfAPlanNamesWhatDiffersFromTheDefaultsQuoted) {
+  RunPlan plan;
+  plan.input = "my part.off";
+  plan.out_dir = "out";
+  EXPECT_EQ(plan_command_line(plan), "estimate 'my part.off' -o out");
+  plan.read.merge_coplanar = true;
+  plan.outputs.svg = false;
+  plan.step2a = Step2aSplit::kHalves;
+  plan.max_vertices = 1000;
+  EXPECT_EQ(plan_command_line(plan),
+            "estimate 'my part.off' -o out --step2a halves --max-vertices 1000 --merge-coplanar "
+            "--no-svg");
 }
 
 TEST(Execute, FileInputWritesTheFilesOfItsOwnResultInOrderJsonLast) {

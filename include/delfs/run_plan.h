@@ -166,7 +166,8 @@ struct RunManifest {
   /// Not empty when an output could not be written (one sentence; exit code 4): the files
   /// before it are listed in `files`, the one that failed was removed.
   std::string write_error;
-  /// With keep_result: the PLC as read and the result (the one of its dimension).
+  /// With keep_result: the result (the one of its dimension) and the PLC as read from the
+  /// plan's input file (a PLC given in memory is not copied).
   std::optional<Plc2> plc2;
   std::optional<Plc3> plc3;
   std::optional<Estimate2dResult> result_2d;
@@ -180,6 +181,12 @@ struct RunManifest {
 /// Errors: every reader and validation error, and the estimate's (kNoPoints,
 /// kAcuteInputAngle). A budget or a cancel is not an error: the manifest's status says.
 Result<RunManifest> execute(const RunPlan& plan, const RunHooks& hooks = {});
+
+/// The refinement options a plan runs with (execute uses them; so do the step APIs of the
+/// fronts): algorithm, budgets, and in 3D what Algorithm 4 keeps for the plan's outputs
+/// (outputs.h, request_output_data). Progress and cancel are left unset.
+Estimate2dOptions estimate_options_2d(const RunPlan& plan);
+Estimate3dOptions estimate_options_3d(const RunPlan& plan, const Plc3& plc);
 
 /// The outputs of a result already made (Python's Result.write): writes plan.outputs into
 /// plan.out_dir as execute() would have, and fills `manifest.files` / `write_error`.

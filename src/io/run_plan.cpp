@@ -247,11 +247,7 @@ Result<RunManifest> execute_2d(const RunPlan& plan, const RunHooks& hooks) {
   m.segments = plc->segments.size();
   m.first_id = plc->first_id;
 
-  Estimate2dOptions options;
-  options.algorithm = plan.algorithm;
-  options.force = plan.force;
-  options.max_vertices = plan.max_vertices;
-  options.time_limit_seconds = plan.time_limit_seconds;
+  Estimate2dOptions options = estimate_options_2d(plan);
   options.progress = hooks.progress;
   options.cancel = hooks.cancel;
   if (options.algorithm == Algorithm2d::kRuppert && options.force && hooks.notice) {
@@ -272,7 +268,7 @@ Result<RunManifest> execute_2d(const RunPlan& plan, const RunHooks& hooks) {
   }
   if (plan.write) write_outputs(plan, *plc, *r, m);
   if (plan.keep_result) {
-    m.plc2 = loaded ? std::move(*loaded) : *plc;
+    if (loaded) m.plc2 = std::move(*loaded);
     m.result_2d = std::move(*r);
   }
   return m;
@@ -302,15 +298,9 @@ Result<RunManifest> execute_3d(const RunPlan& plan, const RunHooks& hooks) {
   m.first_id = plc->first_id;
   m.planarity = planarity(*plc);
 
-  Estimate3dOptions options;
-  options.step2a = plan.step2a;
-  options.max_vertices = plan.max_vertices;
-  options.time_limit_seconds = plan.time_limit_seconds;
+  Estimate3dOptions options = estimate_options_3d(plan, *plc);
   options.progress = hooks.progress;
   options.cancel = hooks.cancel;
-  // What Algorithm 4 keeps follows from the outputs asked for (a result kept for Python is
-  // written later with the plan's outputs).
-  if (plan.write || plan.keep_result) request_output_data(*plc, plan.outputs, options);
   Result<Estimate3dResult> r = estimate_3d(*plc, options);
   if (!r) return r.error();
   count_result(m, *r);
@@ -318,7 +308,7 @@ Result<RunManifest> execute_3d(const RunPlan& plan, const RunHooks& hooks) {
   if (plan.summary_spots > 0) m.thin_spots = smallest_estimates_3d(*r, plan.summary_spots);
   if (plan.write) write_outputs(plan, *plc, *r, m);
   if (plan.keep_result) {
-    m.plc3 = loaded ? std::move(*loaded) : *plc;
+    if (loaded) m.plc3 = std::move(*loaded);
     m.result_3d = std::move(*r);
   }
   return m;
@@ -369,14 +359,34 @@ std::string set_plan_option(RunPlan& plan, const std::string& name, const std::s
     }
     v = parsed;
   }
-  if (!set_field_json(*o, plan, v)) return fmt::format("{} cannot be '{}'.", name, value);
+  if (!set_field_json(*o, plan, v)) {
+    const char* rule = o->check == Check::kPositive      ? "must be positive"
+                       : o->check == Check::kNonNegative ? "must be 0 or more"
+                                                         : "cannot be";
+    return fmt::format("{} {}, not '{}'.", name, rule, value);
+  }
   return "";
 }
 
+namespace {
+
+/// A word of a command line, quoted for a POSIX shell when it needs it.
+std::string shell_word(const std::string& w) {
+  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_-./+=:,@%") == std::string::npos) {
+    return w;
+  }
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
 std::string plan_command_line(const RunPlan& plan) {
   const bool in_memory = plan.plc2 != nullptr || plan.plc3 != nullptr;
-  std::string line = "estimate " + (in_memory ? plan.name : plan.input);
-  if (!plan.out_dir.empty()) line += " -o " + plan.out_dir;
+  std::string line = "estimate " + shell_word(in_memory ? plan.name : plan.input);
+  if (!plan.out_dir.empty()) line += " -o " + shell_word(plan.out_dir);
   const RunPlan defaults;
   for (const PlanOption& o : plan_options()) {
     const Json value = field_json(o, plan);
@@ -398,6 +408,26 @@ std::string plan_command_line(const RunPlan& plan) {
 std::size_t RunManifest::count(OutputKind kind) const {
   return static_cast<std::size_t>(
       std::count_if(files.begin(), files.end(), [&](const WrittenOutput& f) { return f.kind == kind; }));
+}
+
+Estimate2dOptions estimate_options_2d(const RunPlan& plan) {
+  Estimate2dOptions options;
+  options.algorithm = plan.algorithm;
+  options.force = plan.force;
+  options.max_vertices = plan.max_vertices;
+  options.time_limit_seconds = plan.time_limit_seconds;
+  return options;
+}
+
+Estimate3dOptions estimate_options_3d(const RunPlan& plan, const Plc3& plc) {
+  Estimate3dOptions options;
+  options.step2a = plan.step2a;
+  options.max_vertices = plan.max_vertices;
+  options.time_limit_seconds = plan.time_limit_seconds;
+  // What Algorithm 4 keeps follows from the outputs asked for (a result kept for a front
+  // is written later with the plan's outputs).
+  if (plan.write || plan.keep_result) request_output_data(plc, plan.outputs, options);
+  return options;
 }
 
 Result<RunManifest> execute(const RunPlan& plan, const RunHooks& hooks) {

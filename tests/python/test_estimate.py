@@ -412,9 +412,9 @@ def test_numpy_scalars_and_none_are_values_of_their_kind(comb):
 
 
 @pytest.mark.parametrize("keyword,value,sentence", [
-    ("max_vertices", 0, "max_vertices cannot be '0'."),
-    ("max_vertices", -3, "max_vertices cannot be '-3'."),
-    ("time_limit", -1.0, "time_limit cannot be '-1.0'."),
+    ("max_vertices", 0, "max_vertices must be positive, not '0'."),
+    ("max_vertices", -3, "max_vertices must be positive, not '-3'."),
+    ("time_limit", -1.0, "time_limit must be 0 or more, not '-1.0'."),
     ("gradation", math.inf, "gradation takes a number, not 'inf'."),
     ("algorithm", "delaunay", "algorithm must be one of lfs, ruppert, not 'delaunay'."),
     ("sizing", "triangle", "sizing must be one of tetgen, gmsh, not 'triangle'."),
