@@ -177,7 +177,9 @@ TEST(Algorithm4Steps, StepByStepGivesEstimate3dsResult) {
     }
     EXPECT_EQ(seen, (std::vector<std::string>{"0", "1a", "1b", "2a", "2b"}));
     EXPECT_FALSE(run->run_next_step());
-    const Estimate3dResult stepped = run->finish();
+    const Result<Estimate3dResult> finished = run->finish();
+    ASSERT_TRUE(finished.ok());
+    const Estimate3dResult& stepped = *finished;
     auto whole = estimate_3d(in.plc);
     ASSERT_TRUE(whole.ok());
     ASSERT_EQ(stepped.vertices.size(), whole->vertices.size());
@@ -321,7 +323,9 @@ TEST(Lemmas, TenThroughoutStepTwoB) {
     }
     auto run = Algorithm4::start(in.plc);
     ASSERT_TRUE(run.ok());
-    const Estimate3dResult r = run->finish();
+    const Result<Estimate3dResult> finished = run->finish();
+    ASSERT_TRUE(finished.ok());
+    const Estimate3dResult& r = *finished;
     ASSERT_EQ(r.status, RunStatus::kComplete);
     expect_lower(in.name + " Lemma 10 after Step 2b", pieces(r), 1.0, bound);
   }
@@ -352,7 +356,9 @@ TEST(Refinement2dSteps, StepByStepGivesEstimate2dsResultAndTheoremTwoHoldsPartWa
       EXPECT_STREQ(run->current_step(), "0");
       const Estimate2dResult step0 = run->snapshot();
       EXPECT_EQ(step0.vertices.size(), plc.points.size());
-      const Estimate2dResult stepped = run->finish();
+      const Result<Estimate2dResult> finished = run->finish();
+      ASSERT_TRUE(finished.ok());
+      const Estimate2dResult& stepped = *finished;
       EXPECT_TRUE(run->finished());
       EXPECT_STREQ(run->current_step(), "refine");
       EXPECT_FALSE(run->run_next_step());
@@ -370,7 +376,9 @@ TEST(Refinement2dSteps, StepByStepGivesEstimate2dsResultAndTheoremTwoHoldsPartWa
         options.max_vertices = plc.points.size() + part;
         auto partial = Refinement2d::start(plc, options);
         ASSERT_TRUE(partial.ok());
-        const Estimate2dResult r = partial->finish();
+        const Result<Estimate2dResult> finished = partial->finish();
+        ASSERT_TRUE(finished.ok());
+        const Estimate2dResult& r = *finished;
         for (std::uint32_t q = 0; q < plc.points.size(); ++q) {
           const double lfs = oracle.lfs_at_point(PointId{q}).value;
           EXPECT_GE(r.nearest_distance[q], lfs / 2 * (1 - kSlack)) << "point " << q << " after " << part;

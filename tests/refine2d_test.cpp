@@ -326,8 +326,9 @@ TEST(Refinement2d, FinishAndReleaseGivesFinishsResult) {
           options.max_vertices = budget > 0 ? budget : 200'000;
           auto kept = Refinement2d::start(plc, options), released = Refinement2d::start(plc, options);
           ASSERT_TRUE(kept.ok() && released.ok());
-          const Estimate2dResult a = kept->finish();
-          const Estimate2dResult b = released->finish_and_release();
+          const Result<Estimate2dResult> ra = kept->finish(), rb = released->finish_and_release();
+          ASSERT_TRUE(ra.ok() && rb.ok());
+          const Estimate2dResult &a = *ra, &b = *rb;
           SCOPED_TRACE(plc.source + " budget " + std::to_string(budget));
           testing::expect_same_result(a, b);
           EXPECT_GT(b.vertices.size(), plc.points.size());  // refined: something to free

@@ -730,8 +730,9 @@ TEST(Algorithm4, FinishAndReleaseGivesFinishsResult) {
       if (budget > 0) options.max_vertices = budget;
       auto kept = Algorithm4::start(plc, options), released = Algorithm4::start(plc, options);
       ASSERT_TRUE(kept.ok() && released.ok());
-      const Estimate3dResult a = kept->finish();
-      const Estimate3dResult b = released->finish_and_release();
+      const Result<Estimate3dResult> ra = kept->finish(), rb = released->finish_and_release();
+      ASSERT_TRUE(ra.ok() && rb.ok());
+      const Estimate3dResult &a = *ra, &b = *rb;
       SCOPED_TRACE(plc.source + " budget " + std::to_string(budget));
       testing::expect_same_result(a, b);
       EXPECT_GT(b.face_triangles.size(), 0u);

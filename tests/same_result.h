@@ -19,7 +19,9 @@ void expect_same_result(const Result& a, const Result& b) {
   for (std::size_t i = 0; i < a.vertices.size(); ++i) {
     ASSERT_EQ(a.vertices[i].p.x, b.vertices[i].p.x) << "vertex " << i;
     ASSERT_EQ(a.vertices[i].p.y, b.vertices[i].p.y) << "vertex " << i;
-    if constexpr (requires { a.vertices[i].p.z; }) ASSERT_EQ(a.vertices[i].p.z, b.vertices[i].p.z) << "vertex " << i;
+    if constexpr (requires { a.vertices[i].p.z; }) {
+      ASSERT_EQ(a.vertices[i].p.z, b.vertices[i].p.z) << "vertex " << i;
+    }
     ASSERT_EQ(a.vertices[i].kind, b.vertices[i].kind) << "vertex " << i;
     ASSERT_EQ(a.vertices[i].feature, b.vertices[i].feature) << "vertex " << i;
   }

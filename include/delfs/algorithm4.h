@@ -2,9 +2,10 @@
 /// \file algorithm4.h
 /// Algorithm 4 one step at a time (Section 5): Step 0 (the meshes of the input points),
 /// then Steps 1a, 1b, 2a and 2b, with the state after any step available as a result.
-/// `estimate_3d` (estimate_3d.h) is `start(...)` followed by `finish()`; driving the steps
-/// yourself gives the same result, and lets a program (or a test) look at the mesh between
-/// steps, where the paper's intermediate lemmas hold (docs/ALGORITHMS.md §4):
+/// `estimate_3d` (estimate_3d.h) is `start(...)` followed by `finish_and_release()`;
+/// driving the steps yourself and calling `finish()` gives the same result, and lets a
+/// program (or a test) look at the mesh between steps, where the paper's intermediate
+/// lemmas hold (docs/ALGORITHMS.md §4):
 ///   after Step 1a, N(q0) = lfs_0(q0)/3 at every input point on a segment (Lemma 5's
 ///   setting); after Step 1b, fs_1(s)/4 <= |s| <= sqrt(2) fs_1(s) (Lemmas 6 and 7); after
 ///   Step 2a, fs_1(s)/16 <= |s| (Lemma 9) and, in fourths, |s| <= lfs_1(s)/(2 sqrt 2)
@@ -12,7 +13,14 @@
 ///
 ///     auto run = delfs::Algorithm4::start(plc, options);   // plc must outlive `run`
 ///     while (run->run_next_step()) inspect(run->snapshot());
-///     delfs::Estimate3dResult result = run->finish();
+///     delfs::Result<delfs::Estimate3dResult> result = run->finish();
+///
+/// Every call is allowed in any order. Once finished (every step run, or a budget, the
+/// precision limit or a cancel stopped the run), run_next_step() does nothing and returns
+/// false, and finish() returns the result again. After finish_and_release() the mesh is
+/// gone: snapshot() holds the steps and the status only, and finish() and
+/// finish_and_release() return the error kRunReleased. A moved-from object behaves as one
+/// finished and released before any step ran: no steps, status kComplete.
 #pragma once
 
 #include <array>
@@ -42,9 +50,9 @@ class Algorithm4 {
   const char* next_step() const;
   /// The last step run, "" before Step 0.
   const char* current_step() const;
-  /// Every step has run, or a budget (vertices, time, precision) stopped the run.
+  /// Every step has run, or a budget (vertices, time, precision) or a cancel stopped the run.
   bool finished() const;
-  /// kComplete unless a budget stopped the run (then the result is partial).
+  /// kComplete unless a budget or a cancel stopped the run (then the result is partial).
   RunStatus status() const;
 
   /// Runs the next step to its end (or to a budget stop). Returns false, doing nothing,
@@ -53,16 +61,19 @@ class Algorithm4 {
 
   /// The state now, shaped as the final result: the vertices, subsegments and face
   /// triangles so far, N(q0) in the current mesh, the steps run so far, the status.
-  /// Before Step 0 it holds no vertices. `tetrahedra`: also the Delaunay tetrahedra.
+  /// Before Step 0, and after finish_and_release(), it holds no vertices (only the steps
+  /// and the status). `tetrahedra`: also the Delaunay tetrahedra.
   Estimate3dResult snapshot(bool tetrahedra = false) const;
 
   /// Runs the remaining steps and returns the result (as estimate_3d does). The object is
-  /// finished afterwards; snapshot() still works.
-  Estimate3dResult finish();
+  /// finished afterwards; snapshot() and finish() still work. Error: kRunReleased after
+  /// finish_and_release() (or on a moved-from object).
+  Result<Estimate3dResult> finish();
   /// As finish(), but the mesh is freed while the result is built, so that only the
-  /// vertex list is ever held beside the whole mesh (estimate_3d does this).
-  /// Afterwards the object is finished and snapshot() holds only the steps and the status.
-  Estimate3dResult finish_and_release();
+  /// vertex list is ever held beside the whole mesh (estimate_3d does this). Afterwards
+  /// the object is finished and released: snapshot() holds only the steps and the status.
+  /// Error: kRunReleased when called again (or on a moved-from object).
+  Result<Estimate3dResult> finish_and_release();
 
  private:
   struct Impl;

@@ -50,6 +50,8 @@ enum class PlcError {
   kSegmentCrossesFace,   ///< a segment meets a face other than in the face's own features
   kFacesIntersect,       ///< two faces meet other than along shared segments and points
   kPointInFace,          ///< an input point lies inside a face it is not part of
+  // Using a run (algorithm4.h, refinement_2d.h).
+  kRunReleased,          ///< finish() or finish_and_release() on a run whose mesh is gone (released, moved from)
 };
 
 /// Short stable name of an error kind ("segments-cross"), used in tests and JSON.

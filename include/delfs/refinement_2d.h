@@ -3,12 +3,19 @@
 /// The 2D algorithms (Algorithm 1 or 3, by `Estimate2dOptions::algorithm`) one step at a
 /// time, as Algorithm4 (algorithm4.h) runs Algorithm 4: Step "0" (the Delaunay
 /// triangulation of the input points), then "refine". `estimate_2d` (estimate_2d.h) is
-/// `start(...)` followed by `finish()`.
+/// `start(...)` followed by `finish_and_release()`; `finish()` gives the same result and
+/// keeps the mesh.
 ///
 ///     auto run = delfs::Refinement2d::start(plc, options);  // plc must outlive `run`
 ///     run->run_next_step();                                 // Step 0
 ///     delfs::Estimate2dResult before = run->snapshot();     // N(q0) = lfs_0(q0) now
-///     delfs::Estimate2dResult result = run->finish();
+///     delfs::Result<delfs::Estimate2dResult> result = run->finish();
+///
+/// Every call is allowed in any order, as for Algorithm4: once finished, run_next_step()
+/// returns false and finish() the result again; after finish_and_release(), snapshot()
+/// holds the steps and the status only and finish() and finish_and_release() return the
+/// error kRunReleased; a moved-from object behaves as one finished and released before
+/// any step ran (no steps, status kComplete).
 #pragma once
 
 #include <array>
@@ -38,19 +45,22 @@ class Refinement2d {
   const char* next_step() const;
   /// The last step run, "" before Step 0.
   const char* current_step() const;
-  /// Every step has run, or a budget stopped the run.
+  /// Every step has run, or a budget or a cancel stopped the run.
   bool finished() const;
   RunStatus status() const;
   /// Runs the next step; false, doing nothing, when the run is already finished.
   bool run_next_step();
-  /// The state now, shaped as the final result (no vertices before Step 0).
+  /// The state now, shaped as the final result (no vertices before Step 0 and after
+  /// finish_and_release(): only the steps and the status).
   Estimate2dResult snapshot() const;
-  /// Runs the remaining steps and returns the result (as estimate_2d does).
-  Estimate2dResult finish();
+  /// Runs the remaining steps and returns the result (as estimate_2d does); the mesh is
+  /// kept. Error: kRunReleased after finish_and_release() (or on a moved-from object).
+  Result<Estimate2dResult> finish();
   /// As finish(), but the mesh is freed while the result is built, so that the two are
   /// held together only in part (estimate_2d does this). Afterwards the run is finished
-  /// and snapshot() holds only the steps and the status.
-  Estimate2dResult finish_and_release();
+  /// and released: snapshot() holds only the steps and the status. Error: kRunReleased
+  /// when called again (or on a moved-from object).
+  Result<Estimate2dResult> finish_and_release();
 
  private:
   struct Impl;

@@ -155,7 +155,19 @@ struct Refinement2d::Impl {
   Estimate2dResult result;      // status, stop message and the steps so far
   std::unique_ptr<Mesh2d> mesh;
   std::size_t next = 0;
+  bool released = false;  // finish_and_release() freed the mesh
 };
+
+namespace {
+
+/// finish() or finish_and_release() on a run whose mesh is gone.
+Error run_released_error(const char* call) {
+  return Error{PlcError::kRunReleased, "", 0, {},
+               std::string(call) + " was called on a Refinement2d whose mesh is gone (after "
+               "finish_and_release(), or moved from); its result was returned then."};
+}
+
+}  // namespace
 
 Refinement2d::Refinement2d(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Refinement2d::Refinement2d(Refinement2d&&) noexcept = default;
@@ -189,14 +201,15 @@ Result<Refinement2d> Refinement2d::start(const Plc2& plc, const Estimate2dOption
   return Refinement2d(std::make_unique<Impl>(plc, options));
 }
 
+// A moved-from object (impl_ null) answers as one finished and released before any step.
 bool Refinement2d::finished() const {
-  return impl_->result.status != RunStatus::kComplete || impl_->next >= kSteps.size();
+  return impl_ == nullptr || impl_->result.status != RunStatus::kComplete || impl_->next >= kSteps.size();
 }
 const char* Refinement2d::next_step() const { return finished() ? "" : kSteps[impl_->next]; }
 const char* Refinement2d::current_step() const {
-  return impl_->next == 0 ? "" : kSteps[impl_->next - 1];
+  return impl_ == nullptr || impl_->next == 0 ? "" : kSteps[impl_->next - 1];
 }
-RunStatus Refinement2d::status() const { return impl_->result.status; }
+RunStatus Refinement2d::status() const { return impl_ == nullptr ? RunStatus::kComplete : impl_->result.status; }
 
 bool Refinement2d::run_next_step() {
   if (finished()) return false;
@@ -227,25 +240,27 @@ bool Refinement2d::run_next_step() {
 }
 
 Estimate2dResult Refinement2d::snapshot() const {
+  if (impl_ == nullptr) return {};
   Estimate2dResult out = impl_->result;
   if (impl_->mesh != nullptr) impl_->mesh->export_result(out);
   return out;
 }
 
-Estimate2dResult Refinement2d::finish() {
+Result<Estimate2dResult> Refinement2d::finish() {
+  if (impl_ == nullptr || impl_->released) return run_released_error("finish()");
   while (run_next_step()) {
   }
   return snapshot();
 }
 
-Estimate2dResult Refinement2d::finish_and_release() {
+Result<Estimate2dResult> Refinement2d::finish_and_release() {
+  if (impl_ == nullptr || impl_->released) return run_released_error("finish_and_release()");
   while (run_next_step()) {
   }
   Estimate2dResult out = impl_->result;
-  if (impl_->mesh != nullptr) {
-    impl_->mesh->release_into(out);
-    impl_->mesh.reset();
-  }
+  impl_->mesh->release_into(out);
+  impl_->mesh.reset();
+  impl_->released = true;
   return out;
 }
 

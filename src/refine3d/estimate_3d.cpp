@@ -27,6 +27,17 @@ double since(std::chrono::steady_clock::time_point t) {
 
 }  // namespace refine3d
 
+namespace {
+
+/// finish() or finish_and_release() on a run whose mesh is gone.
+Error run_released_error(const char* call) {
+  return Error{PlcError::kRunReleased, "", 0, {},
+               std::string(call) + " was called on an Algorithm4 whose mesh is gone (after "
+               "finish_and_release(), or moved from); its result was returned then."};
+}
+
+}  // namespace
+
 // ---------------------------------------------------------------------------------------
 // Algorithm4: the steps in order. Step 0 builds the meshes; every later step runs in the
 // same StepContext (budgets count from the end of Step 0).
@@ -42,6 +53,7 @@ struct Algorithm4::Impl {
   std::unique_ptr<refine3d::StepContext> ctx;
   std::size_t next = 0;     // index into kSteps of the step to run next
   bool stopped = false;
+  bool released = false;    // finish_and_release() freed the mesh
 
   void record(const char* name, double seconds, std::size_t before) {
     StepSnapshot snap;
@@ -71,15 +83,18 @@ Result<Algorithm4> Algorithm4::start(const Plc3& plc, const Estimate3dOptions& o
   return Algorithm4(std::make_unique<Impl>(plc, options));
 }
 
-bool Algorithm4::finished() const { return impl_->stopped || impl_->next >= kSteps.size(); }
+// A moved-from object (impl_ null) answers as one finished and released before any step.
+bool Algorithm4::finished() const {
+  return impl_ == nullptr || impl_->stopped || impl_->next >= kSteps.size();
+}
 
 const char* Algorithm4::next_step() const { return finished() ? "" : kSteps[impl_->next]; }
 
 const char* Algorithm4::current_step() const {
-  return impl_->next == 0 ? "" : kSteps[impl_->next - 1];
+  return impl_ == nullptr || impl_->next == 0 ? "" : kSteps[impl_->next - 1];
 }
 
-RunStatus Algorithm4::status() const { return impl_->result.status; }
+RunStatus Algorithm4::status() const { return impl_ == nullptr ? RunStatus::kComplete : impl_->result.status; }
 
 bool Algorithm4::run_next_step() {
   if (finished()) return false;
@@ -111,12 +126,14 @@ bool Algorithm4::run_next_step() {
 }
 
 Estimate3dResult Algorithm4::snapshot(bool tetrahedra) const {
+  if (impl_ == nullptr) return {};
   Estimate3dResult out = impl_->result;
   if (impl_->mesh != nullptr) impl_->mesh->export_result(out, tetrahedra);
   return out;
 }
 
-Estimate3dResult Algorithm4::finish() {
+Result<Estimate3dResult> Algorithm4::finish() {
+  if (impl_ == nullptr || impl_->released) return run_released_error("finish()");
   while (run_next_step()) {
   }
   Impl& r = *impl_;
@@ -125,16 +142,16 @@ Estimate3dResult Algorithm4::finish() {
   return out;
 }
 
-Estimate3dResult Algorithm4::finish_and_release() {
+Result<Estimate3dResult> Algorithm4::finish_and_release() {
+  if (impl_ == nullptr || impl_->released) return run_released_error("finish_and_release()");
   while (run_next_step()) {
   }
   Impl& r = *impl_;
   Estimate3dResult out = r.result;
-  if (r.mesh != nullptr) {
-    r.ctx.reset();
-    r.mesh->release_into(out, r.options.keep_tetrahedra);
-    r.mesh.reset();
-  }
+  r.ctx.reset();
+  r.mesh->release_into(out, r.options.keep_tetrahedra);
+  r.mesh.reset();
+  r.released = true;
   return out;
 }
 

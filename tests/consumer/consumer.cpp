@@ -93,7 +93,10 @@ void run_3d(const std::filesystem::path& dir) {
     last = now.vertices.size();
   }
   expect(steps == "0 1a 1b 2a 2b" && growing, "the steps run in order, each only inserting (" + steps + ")");
-  const delfs::Estimate3dResult stepped = run->finish();
+  const delfs::Result<delfs::Estimate3dResult> finished = run->finish();
+  expect(finished.ok(), "finish() gives the result");
+  if (!finished) return;
+  const delfs::Estimate3dResult& stepped = *finished;
   const delfs::Result<delfs::Estimate3dResult> r = delfs::estimate_3d(plc);  // all at once
   expect(r.ok() && r->status == delfs::RunStatus::kComplete, "Algorithm 4 completes");
   if (!r) return;
