@@ -175,7 +175,7 @@ TEST(Algorithm4Steps, StepByStepGivesEstimate3dsResult) {
       EXPECT_EQ(now.steps.back().step, next);
       EXPECT_EQ(now.steps.back().vertices, now.vertices.size());
     }
-    EXPECT_EQ(seen, (std::vector<std::string>{"0", "1a", "1b", "2a", "2b"}));
+    EXPECT_EQ(seen, std::vector<std::string>(Algorithm4::steps().begin(), Algorithm4::steps().end()));
     EXPECT_FALSE(run->run_next_step());
     const Result<Estimate3dResult> finished = run->finish();
     ASSERT_TRUE(finished.ok());

@@ -11,6 +11,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -138,7 +139,7 @@ TEST(Algorithm4, ResultRecordsTheNearestVertexAndEveryStep) {
     EXPECT_EQ(vec3::distance(r.vertices[q].p, r.vertices[r.nearest[q]].p), r.nearest_distance[q])
         << "point " << q;
   }
-  const std::vector<std::string> names = {"0", "1a", "1b", "2a", "2b"};
+  const std::span<const char* const> names = Algorithm4::steps();
   ASSERT_EQ(r.steps.size(), names.size());
   std::size_t total = 0;
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -312,23 +313,24 @@ TEST(Algorithm4, TransformedCopies) {
 
 // --- Each step's rule alone, on the meshes of hand-made PLCs. ---
 
-// Runs Steps 1a .. `last` on a fresh mesh.
+// Runs Step 0 (on construction), then the steps of refine3d::kSteps up to `last`, as the
+// driver does.
 struct Stepped {
-  explicit Stepped(const Plc3& plc) : mesh(plc), ctx(mesh, options, result) {}
+  explicit Stepped(const Plc3& plc) : ctx(plc, options, result), steps(refine3d::kSteps), mesh(step0()) {}
   void through(const std::string& last) {
-    const std::pair<const char*, void (*)(refine3d::StepContext&)> steps[] = {
-        {"1a", refine3d::step1a}, {"1b", refine3d::step1b}, {"2a", refine3d::step2a},
-        {"2b", refine3d::step2b}};
-    for (const auto& [name, fn] : steps) {
-      ctx.begin(name);
-      fn(ctx);
-      if (last == name) break;
+    while (steps.current_step() != last && run_next()) {
     }
+  }
+  bool run_next() { return steps.run_next(ctx, [](const char*, double, std::size_t) {}); }
+  refine3d::Mesh3d& step0() {
+    run_next();
+    return *ctx.mesh;
   }
   Estimate3dOptions options;
   Estimate3dResult result;
-  refine3d::Mesh3d mesh;
   refine3d::StepContext ctx;
+  refine::StepSequence<refine3d::StepContext, refine3d::kSteps.size()> steps;
+  refine3d::Mesh3d& mesh;
 };
 
 double length(const refine3d::Mesh3d& mesh, const Sub& s) {

@@ -23,8 +23,8 @@
 /// finished and released before any step ran: no steps, status kComplete.
 #pragma once
 
-#include <array>
 #include <memory>
+#include <span>
 
 #include "delfs/error.h"
 #include "delfs/estimate_3d.h"
@@ -34,8 +34,9 @@ namespace delfs {
 
 class Algorithm4 {
  public:
-  /// The steps, in the order they run.
-  static constexpr std::array<const char*, 5> kSteps = {"0", "1a", "1b", "2a", "2b"};
+  /// The names of the steps, in the order they run: "0", "1a", "1b", "2a", "2b"
+  /// (StepRecord::step, next_step(), current_step()).
+  static std::span<const char* const> steps();
 
   /// Prepares a run on a valid 3D PLC (validate() returned nothing, topology built); no
   /// step has run yet. The PLC is referenced, not copied: it must outlive the object.

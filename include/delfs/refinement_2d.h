@@ -18,8 +18,8 @@
 /// any step ran (no steps, status kComplete).
 #pragma once
 
-#include <array>
 #include <memory>
+#include <span>
 
 #include "delfs/error.h"
 #include "delfs/estimate_2d.h"
@@ -29,8 +29,9 @@ namespace delfs {
 
 class Refinement2d {
  public:
-  /// The steps, in the order they run.
-  static constexpr std::array<const char*, 2> kSteps = {"0", "refine"};
+  /// The names of the steps, in the order they run: "0", "refine" (StepRecord::step,
+  /// next_step(), current_step()).
+  static std::span<const char* const> steps();
 
   /// Prepares a run on a valid 2D PLC (validate() returned nothing); no step has run yet.
   /// The PLC is referenced, not copied: it must outlive the object. Errors: kNoPoints,

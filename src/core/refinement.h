@@ -45,9 +45,10 @@ enum class Veto {
   kDrop,             ///< unsafe: leave it unrefined (Step 2b's unsafe triangles)
 };
 
-/// Budgets (vertices, seconds), progress reports and the precision stop of one run, shared
-/// by every step. The seconds count from the object's construction (the end of Step 0).
-/// When a budget stops the run, `status`, `stop_message` and `stopped_in_step` say why.
+/// Budgets (vertices, seconds), progress reports, the cancel flag and the precision stop of
+/// one run, shared by every step. The time limit counts from start_time_limit() (the end of
+/// Step 0), or from the object's construction until then. When a budget stops the run,
+/// `status`, `stop_message` and `stopped_in_step` say why.
 class RunControl {
  public:
   RunControl(std::size_t max_vertices, double time_limit_seconds,
@@ -89,6 +90,9 @@ class RunControl {
     return (++polls_ & 255) != 0 || !time_up(vertices);
   }
 
+  /// The time limit counts from now (the end of Step 0: the limit is on refinement).
+  void start_time_limit() { run_start_ = Clock::now(); }
+
   /// After an insertion that rounded onto an existing vertex.
   void precision_stop(const std::string& what) {
     stop(RunStatus::kPrecisionLimit, what + " rounds onto an existing vertex in " + phrase_ +
@@ -102,6 +106,13 @@ class RunControl {
     if (progress_ && (insertions_ & 1023) == 0) {
       progress_(Progress{name_, vertices, queued, seconds()});
     }
+  }
+
+  /// Stops the run in the current step with `status` and the message that says why.
+  void stop(RunStatus status, std::string message) {
+    status_ = status;
+    stop_message_ = std::move(message);
+    stopped_in_step_ = name_;
   }
 
   bool stopped() const { return status_ != RunStatus::kComplete; }
@@ -128,12 +139,6 @@ class RunControl {
                                      " with " + std::to_string(vertices) + " vertices");
     return true;
   }
-  void stop(RunStatus status, std::string message) {
-    status_ = status;
-    stop_message_ = std::move(message);
-    stopped_in_step_ = name_;
-  }
-
   std::size_t max_vertices_;
   double time_limit_;
   std::function<void(const Progress&)> progress_;
@@ -144,7 +149,7 @@ class RunControl {
   const char* name_ = "";
   std::string phrase_;
   Clock::time_point start_ = Clock::now();
-  const Clock::time_point run_start_ = Clock::now();
+  Clock::time_point run_start_ = Clock::now();
   std::size_t insertions_ = 0;
   std::size_t polls_ = 0;
 };

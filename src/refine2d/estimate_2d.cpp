@@ -6,7 +6,6 @@
 #include "delfs/refinement_2d.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -15,6 +14,7 @@
 #include <string>
 
 #include "core/refinement.h"
+#include "core/run_steps.h"
 #include "refine2d/mesh_2d.h"
 #include "refine2d/rules.h"
 
@@ -36,11 +36,6 @@ namespace {
 using refine2d::Mesh2d;
 using refine2d::Sub;
 using refine2d::VertexIndex;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // Angular order of directions from q (exact): upper half-plane first, then by orientation.
 bool direction_before(const CPoint2& q, const CPoint2& a, const CPoint2& b) {
@@ -146,28 +141,48 @@ SmallestAngle smallest_input_angle(const Plc2& plc) {
   return best;
 }
 
-struct Refinement2d::Impl {
-  Impl(const Plc2& plc, const Estimate2dOptions& options) : plc(plc), options(options) {
-    result.algorithm = options.algorithm;
-  }
-  const Plc2& plc;
-  Estimate2dOptions options;
-  Estimate2dResult result;      // status, stop message and the steps so far
-  std::unique_ptr<Mesh2d> mesh;
-  std::size_t next = 0;
-  bool released = false;  // finish_and_release() freed the mesh
-};
-
 namespace {
 
-/// finish() or finish_and_release() on a run whose mesh is gone.
-Error run_released_error(const char* call) {
-  return Error{PlcError::kRunReleased, "", 0, {},
-               std::string(call) + " was called on a Refinement2d whose mesh is gone (after "
-               "finish_and_release(), or moved from); its result was returned then."};
+using StepContext2d = refine::RunContext<Plc2, Estimate2dOptions, Estimate2dResult, Mesh2d>;
+
+/// Step 0: the Delaunay triangulation of the input points.
+void step0(StepContext2d& ctx) {
+  ctx.mesh = std::make_unique<Mesh2d>(ctx.plc);
+  ctx.run.start_time_limit();
 }
 
+/// The refinement: Algorithm 1's or Algorithm 3's rule as one level.
+void refine_step(StepContext2d& ctx) {
+  std::unique_ptr<refine2d::SegmentRule> rule;
+  if (ctx.options.algorithm == Algorithm2d::kRuppert) {
+    rule = std::make_unique<refine2d::Algorithm1Rule>();
+  } else {
+    rule = std::make_unique<refine2d::Algorithm3Rule>();
+  }
+  SubsegmentLevel2d level(*ctx.mesh, *rule);
+  level.scan();
+  refine::refine(ctx.run, level);
+}
+
+/// The 2D steps in the order they run: the one list of them.
+constexpr std::array<refine::Step<StepContext2d>, 2> kSteps = {{
+    {"0", "Step 0", step0}, {"refine", "the refinement step", refine_step}}};
+constexpr auto kStepNames = refine::step_names(kSteps);
+
+
 }  // namespace
+
+struct Refinement2d::Impl {
+  Impl(const Plc2& plc, const Estimate2dOptions& options)
+      : options(options), ctx(plc, this->options, result), steps(kSteps) {
+    result.algorithm = options.algorithm;
+  }
+  Estimate2dOptions options;
+  Estimate2dResult result;  // status, stop message and the steps so far
+  StepContext2d ctx;
+  refine::StepSequence<StepContext2d, kSteps.size()> steps;
+  bool released = false;    // finish_and_release() freed the mesh
+};
 
 Refinement2d::Refinement2d(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Refinement2d::Refinement2d(Refinement2d&&) noexcept = default;
@@ -201,65 +216,52 @@ Result<Refinement2d> Refinement2d::start(const Plc2& plc, const Estimate2dOption
   return Refinement2d(std::make_unique<Impl>(plc, options));
 }
 
+std::span<const char* const> Refinement2d::steps() { return kStepNames; }
+
 // A moved-from object (impl_ null) answers as one finished and released before any step.
-bool Refinement2d::finished() const {
-  return impl_ == nullptr || impl_->result.status != RunStatus::kComplete || impl_->next >= kSteps.size();
+bool Refinement2d::finished() const { return impl_ == nullptr || impl_->steps.finished(impl_->ctx); }
+const char* Refinement2d::next_step() const {
+  return impl_ == nullptr ? "" : impl_->steps.next_step(impl_->ctx);
 }
-const char* Refinement2d::next_step() const { return finished() ? "" : kSteps[impl_->next]; }
-const char* Refinement2d::current_step() const {
-  return impl_ == nullptr || impl_->next == 0 ? "" : kSteps[impl_->next - 1];
-}
+const char* Refinement2d::current_step() const { return impl_ == nullptr ? "" : impl_->steps.current_step(); }
 RunStatus Refinement2d::status() const { return impl_ == nullptr ? RunStatus::kComplete : impl_->result.status; }
 
 bool Refinement2d::run_next_step() {
-  if (finished()) return false;
+  if (impl_ == nullptr) return false;
   Impl& r = *impl_;
-  if (r.next++ == 0) {  // Step 0: the Delaunay triangulation of the input points
-    const auto t0 = Clock::now();
-    r.mesh = std::make_unique<Mesh2d>(r.plc);
-    r.result.steps.push_back(StepRecord{kSteps[0], r.mesh->vertex_count(), seconds_since(t0),
-                                        r.mesh->vertex_count()});
-    return true;
-  }
-  std::unique_ptr<refine2d::SegmentRule> rule;
-  if (r.options.algorithm == Algorithm2d::kRuppert) {
-    rule = std::make_unique<refine2d::Algorithm1Rule>();
-  } else {
-    rule = std::make_unique<refine2d::Algorithm3Rule>();
-  }
-  const auto t1 = Clock::now();
-  refine::RunControl run(r.options.max_vertices, r.options.time_limit_seconds, r.options.progress,
-                         r.options.cancel, r.result.status, r.result.stop_message, r.result.stopped_in_step);
-  run.begin("refine", "the refinement step");
-  SubsegmentLevel2d level(*r.mesh, *rule);
-  level.scan();
-  refine::refine(run, level);
-  r.result.steps.push_back(
-      StepRecord{kSteps[1], r.mesh->vertex_count(), seconds_since(t1), run.insertions()});
-  return true;
+  return r.steps.run_next(r.ctx, [&](const char* name, double seconds, std::size_t before) {
+    const std::size_t vertices = r.ctx.vertex_count();
+    r.result.steps.push_back(StepRecord{name, vertices, seconds, vertices - before});
+  });
 }
 
 Estimate2dResult Refinement2d::snapshot() const {
   if (impl_ == nullptr) return {};
   Estimate2dResult out = impl_->result;
-  if (impl_->mesh != nullptr) impl_->mesh->export_result(out);
+  if (impl_->ctx.mesh != nullptr) impl_->ctx.mesh->export_result(out);
   return out;
 }
 
 Result<Estimate2dResult> Refinement2d::finish() {
-  if (impl_ == nullptr || impl_->released) return run_released_error("finish()");
+  if (impl_ == nullptr || impl_->released) {
+    return refine::run_released_error("a Refinement2d", "finish()");
+  }
   while (run_next_step()) {
   }
   return snapshot();
 }
 
 Result<Estimate2dResult> Refinement2d::finish_and_release() {
-  if (impl_ == nullptr || impl_->released) return run_released_error("finish_and_release()");
+  if (impl_ == nullptr || impl_->released) {
+    return refine::run_released_error("a Refinement2d", "finish_and_release()");
+  }
   while (run_next_step()) {
   }
   Estimate2dResult out = impl_->result;
-  impl_->mesh->release_into(out);
-  impl_->mesh.reset();
+  if (impl_->ctx.mesh != nullptr) {
+    impl_->ctx.mesh->release_into(out);
+    impl_->ctx.mesh.reset();
+  }
   impl_->released = true;
   return out;
 }

@@ -9,8 +9,19 @@
 #include <vector>
 
 #include "refine3d/mesh_3d.h"
+#include "refine3d/steps.h"
 
 namespace delfs::refine3d {
+
+void step0(StepContext& ctx) {
+  ctx.mesh = std::make_unique<Mesh3d>(ctx.plc);
+  if (!ctx.mesh->precision_problem().empty()) {
+    ctx.run.stop(RunStatus::kPrecisionLimit, ctx.mesh->precision_problem() +
+                                                 " in Step 0: the input's features are too close "
+                                                 "for double precision beside its extent");
+  }
+  ctx.run.start_time_limit();
+}
 
 Mesh3d::Mesh3d(const Plc3& plc)
     : plc_(plc), chains_(plc.segments, plc.points.size()), segment_faces_(plc.segments.size()) {

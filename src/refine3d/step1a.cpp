@@ -77,7 +77,7 @@ class Step1aLevel {
 }  // namespace
 
 void step1a(StepContext& ctx) {
-  Step1aLevel level(ctx.mesh);
+  Step1aLevel level(*ctx.mesh);
   if (level.scan(ctx.run)) refine::refine(ctx.run, level);
 }
 

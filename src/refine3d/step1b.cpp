@@ -87,7 +87,7 @@ class Step1bLevel {
 }  // namespace
 
 void step1b(StepContext& ctx) {
-  Step1bLevel level(ctx.mesh);
+  Step1bLevel level(*ctx.mesh);
   if (level.scan(ctx.run)) refine::refine(ctx.run, level);
 }
 

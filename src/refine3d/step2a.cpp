@@ -56,7 +56,7 @@ class Step2aLevel {
 }  // namespace
 
 void step2a(StepContext& ctx) {
-  Step2aLevel level(ctx.mesh, ctx.options.step2a);
+  Step2aLevel level(*ctx.mesh, ctx.options.step2a);
   if (level.scan(ctx.run)) refine::refine(ctx.run, level);
 }
 

@@ -339,7 +339,7 @@ class Step2bSegments {
 }  // namespace
 
 void step2b(StepContext& ctx) {
-  Step2bQueues queues(ctx.mesh);
+  Step2bQueues queues(*ctx.mesh);
   if (!queues.scan(ctx.run)) return;
   Step2bTriangles triangles(queues, ctx.result.unsafe_triangles);
   Step2bSegments segments(queues);

@@ -1,43 +1,29 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// \file steps.h
-/// Algorithm 4's steps (Section 5), one file each, composed by estimate_3d.cpp, and the
-/// rules they decide with, exposed for unit tests. Each step is one or two refinement
-/// levels (core/refinement.h) driven by the one engine, `refine::refine`. Every rule is decided from labels and
-/// exact predicates on the current mesh; every re-queue is local to the inserted vertex.
+/// Algorithm 4's steps (Section 5), one file each, listed once (kSteps) and run in that
+/// order by estimate_3d.cpp, and the rules they decide with, exposed for unit tests. Each
+/// step after Step 0 is one or two refinement levels (core/refinement.h) driven by the one
+/// engine, `refine::refine`. Every rule is decided from labels and exact predicates on the
+/// current mesh; every re-queue is local to the inserted vertex.
 #pragma once
 
-#include <chrono>
+#include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "delfs/estimate_3d.h"
 #include "core/refinement.h"
+#include "core/run_steps.h"
 #include "refine3d/mesh_3d.h"
 
 namespace delfs::refine3d {
 
-/// What a step needs from the driver: the mesh, the options, the result being built and
-/// the run control (budgets, time limit, progress, precision stop: core/refinement.h),
-/// which counts from the end of Step 0 and is shared by all steps.
-class StepContext {
- public:
-  StepContext(Mesh3d& mesh, const Estimate3dOptions& options, Estimate3dResult& result)
-      : mesh(mesh),
-        options(options),
-        result(result),
-        run(options.max_vertices, options.time_limit_seconds, options.progress, options.cancel,
-            result.status,
-            result.stop_message, result.stopped_in_step) {}
-
-  Mesh3d& mesh;
-  const Estimate3dOptions& options;
-  Estimate3dResult& result;
-  refine::RunControl run;
-
-  void begin(const char* step) { run.begin(step, std::string("Step ") + step); }
-  bool stopped() const { return run.stopped(); }
-  double seconds() const { return run.seconds(); }
-};
+/// What a step needs from the driver: the input, the options, the result being built, the
+/// run control shared by all steps, and the mesh, which Step 0 makes and every later step
+/// refines (core/run_steps.h). The time limit counts from the end of Step 0 (README:
+/// "seconds of refinement").
+using StepContext = refine::RunContext<Plc3, Estimate3dOptions, Estimate3dResult, Mesh3d>;
 
 // Witness tests (docs/ALGORITHMS.md §3), from labels only.
 /// p lies on a point or segment disjoint from subsegment s itself.
@@ -171,10 +157,21 @@ bool step2b_triangle_safe(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, 
 /// vertex of that zone, q among them, unless it stops earlier, unsafe for another reason).
 bool step2b_still_unsafe_at(const Mesh3d& mesh, FaceId f, const CPoint3& c, VertexIndex q);
 
+/// Step 0: makes ctx.mesh (the meshes of the input points); a face its rounded plane
+/// would lose stops the run (a precision stop).
+void step0(StepContext& ctx);
 void step1a(StepContext& ctx);
 void step1b(StepContext& ctx);
 void step2a(StepContext& ctx);
 void step2b(StepContext& ctx);
+
+/// Algorithm 4's steps in the order they run (Section 5): the one list of them, which the
+/// driver (Algorithm4, estimate_3d.cpp) and the tests run.
+inline constexpr std::array<refine::Step<StepContext>, 5> kSteps = {{{"0", "Step 0", step0},
+                                                                     {"1a", "Step 1a", step1a},
+                                                                     {"1b", "Step 1b", step1b},
+                                                                     {"2a", "Step 2a", step2a},
+                                                                     {"2b", "Step 2b", step2b}}};
 
 /// The midpoint of two points, rounded.
 inline CPoint3 midpoint3(const CPoint3& a, const CPoint3& b) {

@@ -92,7 +92,9 @@ void run_3d(const std::filesystem::path& dir) {
     growing = growing && now.vertices.size() >= last;
     last = now.vertices.size();
   }
-  expect(steps == "0 1a 1b 2a 2b" && growing, "the steps run in order, each only inserting (" + steps + ")");
+  std::string all;
+  for (const char* name : delfs::Algorithm4::steps()) all += std::string(all.empty() ? "" : " ") + name;
+  expect(steps == all && growing, "the steps run in order, each only inserting (" + steps + ")");
   const delfs::Result<delfs::Estimate3dResult> finished = run->finish();
   expect(finished.ok(), "finish() gives the result");
   if (!finished) return;
