@@ -26,24 +26,6 @@ struct Sub {
   bool operator==(const Sub&) const = default;
 };
 
-/// A subsegment in a refinement queue, with its squared length as priority.
-struct SubEntry {
-  double squared_length;
-  Sub sub;
-};
-
-/// Longest first (docs/ALGORITHMS.md §5.5: ties by segment id, then by end indices, so runs are
-/// deterministic). A max-heap comparator for std::priority_queue. The length orders the
-/// queue; it never decides anything.
-struct LongestFirst {
-  bool operator()(const SubEntry& x, const SubEntry& y) const {
-    if (x.squared_length != y.squared_length) return x.squared_length < y.squared_length;
-    if (x.sub.segment != y.sub.segment) return y.sub.segment < x.sub.segment;
-    if (x.sub.a != y.sub.a) return y.sub.a < x.sub.a;
-    return y.sub.b < x.sub.b;
-  }
-};
-
 /// Is a vertex inside input segment `other` a 1-feature-size witness for subsegment s of
 /// another segment (docs/ALGORITHMS.md §3)? Yes unless `other` is s's own segment or holds an
 /// end of s; only an input-point end of s can lie on another segment (valid PLC), and

@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
-#include <queue>
 #include <string>
 
+#include "core/longest_first.h"
 #include "core/refinement.h"
 #include "core/run_steps.h"
 #include "refine2d/mesh_2d.h"
@@ -62,7 +62,7 @@ class SubsegmentLevel2d {
 
   SubsegmentLevel2d(Mesh2d& mesh, const refine2d::SegmentRule& rule)
       : mesh_(mesh), rule_(rule), offer_([this](const Sub& s) { offer(s); }),
-        push_([this](const Sub& s) { push(s); }) {}
+        push_([this](const Sub& s) { queue_.push(s); }), queue_(mesh) {}
 
   /// Every input segment (one subsegment each before refinement), tested in full.
   void scan() {
@@ -75,11 +75,7 @@ class SubsegmentLevel2d {
   bool empty() const { return queue_.empty(); }
   std::size_t queued() const { return queue_.size(); }
   std::size_t vertex_count() const { return mesh_.vertex_count(); }
-  Element pop() {
-    const SubEntry e = queue_.top();
-    queue_.pop();
-    return e;
-  }
+  Element pop() { return queue_.pop(); }
   bool is_unacceptable(const Element& e) const {
     return mesh_.alive(e.sub) && rule_.is_unacceptable(mesh_, e.sub);
   }
@@ -93,17 +89,14 @@ class SubsegmentLevel2d {
   void after_insertion(const Element& e, VertexIndex m) { rule_.requeue(mesh_, m, e.sub, offer_, push_); }
 
  private:
-  void push(const Sub& s) {
-    queue_.push(SubEntry{CGAL::squared_distance(mesh_.point(s.a), mesh_.point(s.b)), s});
-  }
   void offer(const Sub& s) {
-    if (mesh_.alive(s) && rule_.is_unacceptable(mesh_, s)) push(s);
+    if (mesh_.alive(s) && rule_.is_unacceptable(mesh_, s)) queue_.push(s);
   }
 
   Mesh2d& mesh_;
   const refine2d::SegmentRule& rule_;
   const std::function<void(const Sub&)> offer_, push_;
-  std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> queue_;
+  LongestFirstQueue<Mesh2d> queue_;
 };
 
 }  // namespace

@@ -5,7 +5,6 @@
 // when s is an end segment at least 1.5 times as long as another end segment at its input
 // point (longer_than_spindle: they start equal and the proofs need them equal). Split at
 // the midpoint. Lemma 6: |s| >= fs_1(s)/4 throughout; Lemma 7: |s| <= sqrt(2) fs_1(s) after.
-#include <queue>
 #include <string>
 #include <vector>
 
@@ -25,7 +24,7 @@ class Step1bLevel {
  public:
   using Element = SubEntry;
 
-  explicit Step1bLevel(Mesh3d& mesh) : mesh_(mesh), chains_(mesh.chains()) {}
+  explicit Step1bLevel(Mesh3d& mesh) : mesh_(mesh), chains_(mesh.chains()), queue_(mesh) {}
 
   /// Every subsegment after Step 1a, tested in full.
   bool scan(refine::RunControl&) {
@@ -38,11 +37,7 @@ class Step1bLevel {
   bool empty() const { return queue_.empty(); }
   std::size_t queued() const { return queue_.size(); }
   std::size_t vertex_count() const { return mesh_.vertex_count(); }
-  Element pop() {
-    const Element e = queue_.top();
-    queue_.pop();
-    return e;
-  }
+  Element pop() { return queue_.pop(); }
   bool is_unacceptable(const Element& e) {
     return chains_.alive(e.sub) && step1b_unacceptable(mesh_, e.sub, scratch_);
   }
@@ -64,24 +59,23 @@ class Step1bLevel {
     for (VertexIndex v : near_) {
       const CPoint3& pv = mesh_.point(v);
       for_each_spindle_reaching(mesh_, v, [&](const Sub& s) {
-        if (closer_than(pv, pm, mesh_.point(s.a), mesh_.point(s.b)) && is_1fs_witness(mesh_, m, s)) push(s);
+        if (closer_than(pv, pm, mesh_.point(s.a), mesh_.point(s.b)) && is_1fs_witness(mesh_, m, s)) {
+          queue_.push(s);
+        }
       });
     }
   }
   void dropped(const Element&) {}
 
  private:
-  void push(const Sub& s) {
-    queue_.push(SubEntry{CGAL::squared_distance(mesh_.point(s.a), mesh_.point(s.b)), s});
-  }
   void offer_full(const Sub& s) {
-    if (chains_.alive(s) && step1b_unacceptable(mesh_, s, scratch_)) push(s);
+    if (chains_.alive(s) && step1b_unacceptable(mesh_, s, scratch_)) queue_.push(s);
   }
 
   Mesh3d& mesh_;
   const SegmentChains& chains_;
   std::vector<VertexIndex> scratch_, near_;
-  std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> queue_;
+  LongestFirstQueue<Mesh3d> queue_;
 };
 
 }  // namespace

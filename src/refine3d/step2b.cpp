@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <deque>
 #include <limits>
-#include <queue>
 
 #include "core/assert.h"
 #include "refine3d/steps.h"
@@ -156,27 +155,24 @@ FaceMesh::VertexHandle handle_in(const Mesh3d& mesh, VertexIndex v, FaceId f) {
 /// Step 2b's two queues and what an insertion changes in both: shared by its two levels.
 class Step2bQueues {
  public:
-  explicit Step2bQueues(Mesh3d& mesh) : mesh(mesh) {}
+  explicit Step2bQueues(Mesh3d& mesh) : mesh(mesh), segments(mesh) {}
 
   Mesh3d& mesh;
   std::vector<VertexIndex> scratch, near;
-  std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> segments;
+  LongestFirstQueue<Mesh3d> segments;
   // Each queued triangle once: its record's `queued` flag (face_mesh.h) says it is in
   // the queue, an O(1) test with no hash table (which cost a tenth of Step 2b's time).
   // A triangle destroyed while queued stays in the deque and is skipped when popped.
   std::deque<TriangleKey> triangles;
   OffFaceBounds bounds;
 
-  void push_segment(const Sub& s) {
-    segments.push(SubEntry{CGAL::squared_distance(mesh.point(s.a), mesh.point(s.b)), s});
-  }
   void push_triangle(FaceId f, FaceMesh::FaceHandle t) {
     if (t->info().queued) return;
     t->info().queued = true;
     triangles.push_back(key_of(f, t));
   }
   void offer_segment(const Sub& s) {
-    if (mesh.chains().alive(s) && step2b_segment_unacceptable(mesh, s, scratch)) push_segment(s);
+    if (mesh.chains().alive(s) && step2b_segment_unacceptable(mesh, s, scratch)) segments.push(s);
   }
   void offer_triangle(FaceId f, FaceMesh::FaceHandle t) {
     if (t->info().queued) return;
@@ -225,7 +221,7 @@ class Step2bQueues {
       for_each_spindle_reaching(mesh, v, [&](const Sub& s) {
         if (closer_than(pv, pm, mesh.point(s.a), mesh.point(s.b)) &&
             (is_lfs_witness(mesh, m, s) || is_1fs_witness(mesh, m, s))) {
-          push_segment(s);
+          segments.push(s);
         }
       });
       for (const auto& fh : mesh.face_handles(v)) {
@@ -317,11 +313,7 @@ class Step2bSegments {
   bool empty() const { return q_.segments.empty(); }
   std::size_t queued() const { return q_.segments.size(); }
   std::size_t vertex_count() const { return mesh_.vertex_count(); }
-  Element pop() {
-    const SubEntry e = q_.segments.top();
-    q_.segments.pop();
-    return e;
-  }
+  Element pop() { return q_.segments.pop(); }
   bool is_unacceptable(const Element& e) {
     return mesh_.chains().alive(e.sub) && step2b_segment_unacceptable(mesh_, e.sub, q_.scratch);
   }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "delfs/estimate_3d.h"
+#include "core/longest_first.h"
 #include "core/refinement.h"
 #include "core/run_steps.h"
 #include "refine3d/mesh_3d.h"
