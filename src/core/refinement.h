@@ -9,41 +9,51 @@
 /// words, what is unacceptable, where the refinement point is, whether it is safe to
 /// insert (the veto), and what an insertion can have changed (the local re-queue).
 /// `refine()` drives any number of levels, highest priority first, in one loop; `RunControl`
-/// is the budgets, the time limit, progress and the precision stop shared by 2D and 3D.
+/// is the budgets, the time limit, progress, the cancel flag and the precision stop shared
+/// by 2D and 3D.
 ///
-/// A level L provides:
-///   using Element = ...;             // what its queue holds
-///   bool empty() const;              // nothing queued
-///   std::size_t queued() const;      // how many queued
-///   Element pop();                   // the next element (priority order), taken off
-///   bool is_unacceptable(const Element&);  // re-test: gone or fixed since queued -> false
-///   Veto veto(const Element&);       // may its refinement point be inserted now?
-///   VertexIndex insert(const Element&);    // insert it; kNoVertex if it rounds onto a vertex
+/// The contract is the concept `Level` below. A level provides
+///   using Element = ...;                   // what its queue holds
+///   bool empty() const;                    // nothing queued
+///   std::size_t queued() const;            // how many queued
+///   std::size_t vertex_count() const;      // vertices in the mesh
+///   Element pop();                         // the next element (priority order), taken off
 ///   std::string describe(const Element&) const;  // "the midpoint of ... of segment 7"
-///   void after_insertion(const Element&, VertexIndex m);  // local re-queue around m
-///   void dropped(const Element&);    // told when the veto said kDrop
-///   std::size_t vertex_count() const;
+/// and either (every refinement point is safe)
+///   VertexIndex insert(const Element&);    // insert it; kNoVertex if it rounds onto a vertex
+/// or (a safety rule decides, CGAL's test_point_conflict)
+///   using Candidate = ...;                 // the point and what the safety test found
+///   std::optional<Candidate> veto(const Element&);  // nullopt: unsafe, leave it unrefined
+///   VertexIndex insert(const Element&, Candidate&&);  // insert the candidate as found
+/// The candidate goes from the test to the insertion as a value (as CGAL's levels pass a
+/// point and its conflict zone), so nothing the test found is kept elsewhere. Where the
+/// defaults do not fit, a level also provides
+///   bool scan(RunControl&);                // queue the first elements (default: none);
+///                                          // false when the run stopped meanwhile
+///   bool is_unacceptable(const Element&);  // re-test when popped: gone or fixed since it
+///                                          // was queued -> false (default: true)
+///   void after_insertion(const Element&, VertexIndex m);  // after inserting its own
+///                                          // element's point m (default: nothing)
+///   void on_insert(VertexIndex m);         // after any level's insertion of m, the local
+///                                          // re-queue of its own kind (default: nothing)
+///   void dropped(const Element&);          // the veto said unsafe (default: nothing)
 #pragma once
 
 #include <atomic>
 #include <chrono>
+#include <concepts>
 #include <cstddef>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "core/segment_chains.h"  // VertexIndex, kNoVertex
 #include "delfs/run.h"
 
 namespace delfs::refine {
-
-/// What a level says about inserting an unacceptable element's refinement point now
-/// (CGAL Mesh_2's three outcomes).
-enum class Veto {
-  kInsert,           ///< safe: insert it
-  kReconsiderLater,  ///< not now: the level has queued it again (no level uses it today)
-  kDrop,             ///< unsafe: leave it unrefined (Step 2b's unsafe triangles)
-};
 
 /// Budgets (vertices, seconds), progress reports, the cancel flag and the precision stop of
 /// one run, shared by every step. The time limit counts from start_time_limit() (the end of
@@ -154,7 +164,52 @@ class RunControl {
   std::size_t polls_ = 0;
 };
 
+/// A level whose every refinement point is safe: insert(e) inserts it.
+template <class L>
+concept AlwaysSafeLevel = requires(L& level, const typename L::Element& e) {
+  { level.insert(e) } -> std::same_as<VertexIndex>;
+};
+
+/// A level with a safety rule: veto(e) is the candidate to insert, or nullopt when unsafe.
+template <class L>
+concept VetoingLevel = requires(L& level, const typename L::Element& e, typename L::Candidate&& c) {
+  { level.veto(e) } -> std::same_as<std::optional<typename L::Candidate>>;
+  { level.insert(e, std::move(c)) } -> std::same_as<VertexIndex>;
+};
+
+/// The level contract (see the file comment); the optional members have defaults.
+template <class L>
+concept Level = requires(L& level, const L& seen, const typename L::Element& e) {
+  { seen.empty() } -> std::convertible_to<bool>;
+  { seen.queued() } -> std::convertible_to<std::size_t>;
+  { seen.vertex_count() } -> std::convertible_to<std::size_t>;
+  { level.pop() } -> std::convertible_to<typename L::Element>;
+  { seen.describe(e) } -> std::convertible_to<std::string>;
+} && (AlwaysSafeLevel<L> || VetoingLevel<L>);
+
 namespace detail {
+
+// The defaults of the optional members.
+template <Level L>
+bool scan(RunControl& run, L& level) {
+  if constexpr (requires { level.scan(run); }) {
+    return level.scan(run);
+  } else {
+    return true;
+  }
+}
+template <Level L>
+bool is_unacceptable(L& level, const typename L::Element& e) {
+  if constexpr (requires { level.is_unacceptable(e); }) {
+    return level.is_unacceptable(e);
+  } else {
+    return true;
+  }
+}
+template <Level L>
+void on_insert(L& level, VertexIndex m) {
+  if constexpr (requires { level.on_insert(m); }) level.on_insert(m);
+}
 
 template <class Level, class... More>
 std::size_t vertex_count(const Level& level, const More&...) {
@@ -170,34 +225,61 @@ std::size_t total_queued(const Level& level, const More&... more) {
   return level.queued() + total_queued(more...);
 }
 
-/// One element of `level`: pop, re-test, veto, budget, insert, re-queue. False when the
-/// run must stop.
-template <class Level>
-bool refine_one(RunControl& run, Level& level, std::size_t queued_elsewhere) {
-  const typename Level::Element e = level.pop();
-  if (!level.is_unacceptable(e)) return true;  // gone, or fixed since it was queued
-  switch (level.veto(e)) {
-    case Veto::kInsert: break;
-    case Veto::kReconsiderLater: return true;
-    case Veto::kDrop: level.dropped(e); return true;
+/// Inserts e's refinement point unless the veto says unsafe: the new vertex, kNoVertex
+/// when it rounds onto a vertex, or nothing (dropped, or a budget says stop: `stop`).
+template <Level L>
+std::optional<VertexIndex> insert(RunControl& run, L& level, const typename L::Element& e,
+                                  std::size_t queued_elsewhere, bool& stop) {
+  if constexpr (VetoingLevel<L>) {
+    std::optional<typename L::Candidate> candidate = level.veto(e);
+    if (!candidate) {
+      if constexpr (requires { level.dropped(e); }) level.dropped(e);
+      return std::nullopt;
+    }
+    if (!run.may_insert(level.vertex_count(), level.queued() + queued_elsewhere)) {
+      stop = true;
+      return std::nullopt;
+    }
+    return level.insert(e, std::move(*candidate));
+  } else {
+    if (!run.may_insert(level.vertex_count(), level.queued() + queued_elsewhere)) {
+      stop = true;
+      return std::nullopt;
+    }
+    return level.insert(e);
   }
-  if (!run.may_insert(level.vertex_count(), level.queued() + queued_elsewhere)) return false;
-  const VertexIndex m = level.insert(e);
-  if (m == kNoVertex) {
+}
+
+/// One element of `level`: pop, re-test, veto, budget, insert, re-queue (its own
+/// after_insertion, then every level's on_insert, in priority order). False when the run
+/// must stop.
+template <Level L, Level... All>
+bool refine_one(RunControl& run, L& level, std::size_t queued_elsewhere, All&... all) {
+  const typename L::Element e = level.pop();
+  if (!detail::is_unacceptable(level, e)) return true;  // gone, or fixed since it was queued
+  bool stop = false;
+  const std::optional<VertexIndex> m = detail::insert(run, level, e, queued_elsewhere, stop);
+  if (stop) return false;
+  if (!m) return true;  // dropped
+  if (*m == kNoVertex) {
     run.precision_stop(level.describe(e));
     return false;
   }
   run.inserted(level.vertex_count(), level.queued() + queued_elsewhere);
-  level.after_insertion(e, m);
+  if constexpr (requires { level.after_insertion(e, *m); }) level.after_insertion(e, *m);
+  (detail::on_insert(all, *m), ...);
   return true;
 }
 
 /// The first level (in priority order) with something queued takes one element.
-template <class Level, class... Lower>
-bool refine_first(RunControl& run, std::size_t queued_after, Level& level, Lower&... lower) {
-  if (!level.empty()) return refine_one(run, level, queued_after - level.queued());
+template <class Levels, class Level, class... Lower>
+bool refine_first(RunControl& run, std::size_t queued_after, Levels& all, Level& level, Lower&... lower) {
+  if (!level.empty()) {
+    return std::apply([&](auto&... each) { return refine_one(run, level, queued_after - level.queued(), each...); },
+                      all);
+  }
   if constexpr (sizeof...(Lower) > 0) {
-    return refine_first(run, queued_after, lower...);
+    return refine_first(run, queued_after, all, lower...);
   } else {
     return true;
   }
@@ -205,14 +287,17 @@ bool refine_first(RunControl& run, std::size_t queued_after, Level& level, Lower
 
 }  // namespace detail
 
-/// The refinement loop of every step: while any level has something queued, the highest
-/// priority level with a non-empty queue (the first argument first) takes its next
-/// element. Stops when every queue is empty, or when `run` says a budget is exhausted.
-template <class... Levels>
+/// The refinement loop of every step: each level scans (in order), then, while any level
+/// has something queued, the highest priority level with a non-empty queue (the first
+/// argument first) takes its next element. Stops when every queue is empty, or when `run`
+/// says a budget is exhausted.
+template <Level... Levels>
 void refine(RunControl& run, Levels&... levels) {
+  if (!(detail::scan(run, levels) && ...)) return;
+  std::tuple<Levels&...> all(levels...);
   while ((!levels.empty() || ...)) {
     if (!run.poll(detail::vertex_count(levels...))) return;
-    if (!detail::refine_first(run, detail::total_queued(levels...), levels...)) return;
+    if (!detail::refine_first(run, detail::total_queued(levels...), all, levels...)) return;
   }
 }
 

@@ -55,7 +55,7 @@ double angle_degrees(const CPoint2& q, const CPoint2& a, const CPoint2& b) {
 
 /// Algorithm 1's or Algorithm 3's subsegments as a refinement level (core/refinement.h):
 /// longest first; the rule says what is unacceptable and what an insertion re-queues; the
-/// action is the midpoint; every split is safe.
+/// action is the midpoint; every split is safe (no veto).
 class SubsegmentLevel2d {
  public:
   using Element = SubEntry;
@@ -65,11 +65,12 @@ class SubsegmentLevel2d {
         push_([this](const Sub& s) { queue_.push(s); }), queue_(mesh) {}
 
   /// Every input segment (one subsegment each before refinement), tested in full.
-  void scan() {
+  bool scan(refine::RunControl&) {
     const Plc2& plc = mesh_.plc();
     for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
       offer(Sub{plc.segments[s].a.value, plc.segments[s].b.value, SegmentId{s}});
     }
+    return true;
   }
 
   bool empty() const { return queue_.empty(); }
@@ -79,8 +80,6 @@ class SubsegmentLevel2d {
   bool is_unacceptable(const Element& e) const {
     return mesh_.alive(e.sub) && rule_.is_unacceptable(mesh_, e.sub);
   }
-  refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }
-  void dropped(const Element&) {}
   VertexIndex insert(const Element& e) { return mesh_.split(e.sub); }
   std::string describe(const Element& e) const {
     return "the midpoint of a subsegment of segment " +
@@ -153,7 +152,6 @@ void refine_step(StepContext2d& ctx) {
     rule = std::make_unique<refine2d::Algorithm3Rule>();
   }
   SubsegmentLevel2d level(*ctx.mesh, *rule);
-  level.scan();
   refine::refine(ctx.run, level);
 }
 

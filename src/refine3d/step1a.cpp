@@ -51,9 +51,8 @@ class Step1aLevel {
   std::size_t queued() const { return splits_.size() - next_; }
   std::size_t vertex_count() const { return mesh_.vertex_count(); }
   Element pop() { return splits_[next_++]; }
-  /// Every end segment is split once: there is nothing to re-test.
-  bool is_unacceptable(const Element&) const { return true; }
-  refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }
+  // Every end segment is split once (no re-test: is_unacceptable's default, true), and
+  // every split is safe (no veto).
   VertexIndex insert(const Element& e) {
     const Segment& seg = mesh_.plc().segments[e.segment.value];
     const VertexIndex far = seg.a.value == e.q0 ? seg.b.value : seg.a.value;
@@ -63,9 +62,7 @@ class Step1aLevel {
   std::string describe(const Element& e) const {
     return "a Step 1a split point of segment " + std::to_string(e.segment.value + mesh_.plc().first_id);
   }
-  /// The split points are fixed in advance: an insertion queues nothing.
-  void after_insertion(const Element&, VertexIndex) {}
-  void dropped(const Element&) {}
+  // The split points are fixed in advance: an insertion queues nothing (no after_insertion).
 
  private:
   Mesh3d& mesh_;
@@ -78,7 +75,7 @@ class Step1aLevel {
 
 void step1a(StepContext& ctx) {
   Step1aLevel level(*ctx.mesh);
-  if (level.scan(ctx.run)) refine::refine(ctx.run, level);
+  refine::refine(ctx.run, level);
 }
 
 }  // namespace delfs::refine3d

@@ -19,7 +19,7 @@ bool step1b_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexInd
 
 namespace {
 
-/// Step 1b as a level: subsegments, longest first.
+/// Step 1b as a level: subsegments, longest first; every split is safe (no veto).
 class Step1bLevel {
  public:
   using Element = SubEntry;
@@ -41,7 +41,6 @@ class Step1bLevel {
   bool is_unacceptable(const Element& e) {
     return chains_.alive(e.sub) && step1b_unacceptable(mesh_, e.sub, scratch_);
   }
-  refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }  // always safe
   VertexIndex insert(const Element& e) { return insert_midpoint(mesh_, e.sub); }
   std::string describe(const Element& e) const { return describe_midpoint(mesh_, e.sub); }
   /// After an insertion only three things change: the two new halves (tested in full),
@@ -65,7 +64,6 @@ class Step1bLevel {
       });
     }
   }
-  void dropped(const Element&) {}
 
  private:
   void offer_full(const Sub& s) {
@@ -82,7 +80,7 @@ class Step1bLevel {
 
 void step1b(StepContext& ctx) {
   Step1bLevel level(*ctx.mesh);
-  if (level.scan(ctx.run)) refine::refine(ctx.run, level);
+  refine::refine(ctx.run, level);
 }
 
 }  // namespace delfs::refine3d

@@ -35,9 +35,8 @@ class Step2aLevel {
     queue_.pop_front();
     return e;
   }
-  /// Every subsegment is split: there is nothing to re-test.
-  bool is_unacceptable(const Element&) const { return true; }
-  refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }
+  // Every subsegment is split (no re-test: is_unacceptable's default, true), and every
+  // split is safe (no veto).
   VertexIndex insert(const Element& e) { return insert_midpoint(mesh_, e.sub); }
   std::string describe(const Element& e) const { return describe_midpoint(mesh_, e.sub); }
   void after_insertion(const Element& e, VertexIndex m) {
@@ -45,7 +44,6 @@ class Step2aLevel {
     queue_.push_front(Element{Sub{m, e.sub.b, e.sub.segment}, e.splits - 1});
     queue_.push_front(Element{Sub{e.sub.a, m, e.sub.segment}, e.splits - 1});
   }
-  void dropped(const Element&) {}
 
  private:
   Mesh3d& mesh_;
@@ -57,7 +55,7 @@ class Step2aLevel {
 
 void step2a(StepContext& ctx) {
   Step2aLevel level(*ctx.mesh, ctx.options.step2a);
-  if (level.scan(ctx.run)) refine::refine(ctx.run, level);
+  refine::refine(ctx.run, level);
 }
 
 }  // namespace delfs::refine3d

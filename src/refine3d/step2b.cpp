@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <deque>
 #include <limits>
+#include <optional>
 
 #include "core/assert.h"
 #include "refine3d/steps.h"
@@ -245,6 +246,13 @@ class Step2bQueues {
 class Step2bTriangles {
  public:
   using Element = TriangleKey;
+  /// A safe circumcentre and where it goes: in the 3D mesh and in its face's mesh.
+  struct Candidate {
+    CPoint3 point;
+    Location3 where;
+    CPoint2 plane;
+    FaceMesh::Spot spot;
+  };
 
   Step2bTriangles(Step2bQueues& q, std::size_t& unsafe_count) : q_(q), mesh_(q.mesh), unsafe_(unsafe_count) {}
 
@@ -265,28 +273,32 @@ class Step2bTriangles {
     triangle_->info().queued = false;  // out of the queue
     return step2b_triangle_unacceptable(mesh_, f, k.v, q_.scratch, &q_.bounds);
   }
-  /// The safety rule, at the circumcentre; a safe one's location is kept for insert().
-  refine::Veto veto(const Element& k) {
+  /// The safety rule, at the circumcentre: where a safe one goes, for insert().
+  std::optional<Candidate> veto(const Element& k) {
     // In the face's own plane (exactly planar faces: the 3D circumcentre; near-planar ones:
     // the 2D circumcentre lifted into the face's plane, docs/ALGORITHMS.md §7).
-    c_ = mesh_.face_mesh(FaceId{k.face}).circumcentre(triangle_, mesh_.point(k.v[0]), mesh_.point(k.v[1]),
-                                                      mesh_.point(k.v[2]));
+    Candidate c;
+    c.point = mesh_.face_mesh(FaceId{k.face}).circumcentre(triangle_, mesh_.point(k.v[0]), mesh_.point(k.v[1]),
+                                                           mesh_.point(k.v[2]));
     // Still unsafe for the reason it was last dropped: the same answer, found locally.
     FaceTriangleInfo& info = triangle_->info();
     const VertexIndex last = info.unsafe_at();
     if (last != kNoVertex && mesh_.witness_reuse() &&
-        step2b_still_unsafe_at(mesh_, FaceId{k.face}, c_, last)) {
+        step2b_still_unsafe_at(mesh_, FaceId{k.face}, c.point, last)) {
       mesh_.count_witness_hit();
-      return refine::Veto::kDrop;
+      return std::nullopt;
     }
     VertexIndex witness = kNoVertex;
-    const bool safe = step2b_triangle_safe(mesh_, FaceId{k.face}, triangle_, c_, where_, plane_,
-                                           spot_, q_.scratch, &witness);
+    const bool safe = step2b_triangle_safe(mesh_, FaceId{k.face}, triangle_, c.point, c.where, c.plane,
+                                           c.spot, q_.scratch, &witness);
     info.set_unsafe_at(witness);
-    return safe ? refine::Veto::kInsert : refine::Veto::kDrop;
+    if (!safe) return std::nullopt;
+    return c;
   }
   void dropped(const Element&) { ++unsafe_; }
-  VertexIndex insert(const Element& k) { return mesh_.insert_in_face(FaceId{k.face}, c_, where_, plane_, spot_); }
+  VertexIndex insert(const Element& k, Candidate&& c) {
+    return mesh_.insert_in_face(FaceId{k.face}, c.point, c.where, c.plane, c.spot);
+  }
   std::string describe(const Element& k) const {
     return "the circumcentre of a triangle of face " + std::to_string(k.face + mesh_.plc().first_id);
   }
@@ -296,14 +308,11 @@ class Step2bTriangles {
   Step2bQueues& q_;
   Mesh3d& mesh_;
   std::size_t& unsafe_;
-  FaceMesh::FaceHandle triangle_;
-  CPoint3 c_;
-  Location3 where_;
-  CPoint2 plane_;
-  FaceMesh::Spot spot_;
+  FaceMesh::FaceHandle triangle_;  // the triangle is_unacceptable found, for veto()
 };
 
-/// Step 2b's second level: subsegments, longest first, split at their midpoint.
+/// Step 2b's second level: subsegments, longest first, split at their midpoint (always
+/// safe: no veto).
 class Step2bSegments {
  public:
   using Element = SubEntry;
@@ -317,8 +326,6 @@ class Step2bSegments {
   bool is_unacceptable(const Element& e) {
     return mesh_.chains().alive(e.sub) && step2b_segment_unacceptable(mesh_, e.sub, q_.scratch);
   }
-  refine::Veto veto(const Element&) const { return refine::Veto::kInsert; }  // always safe
-  void dropped(const Element&) {}
   VertexIndex insert(const Element& e) { return insert_midpoint(mesh_, e.sub); }
   std::string describe(const Element& e) const { return describe_midpoint(mesh_, e.sub); }
   void after_insertion(const Element&, VertexIndex m) { q_.after_insertion(m); }
