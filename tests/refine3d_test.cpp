@@ -533,10 +533,8 @@ TEST(Step2b, SafetyRule) {
     if (!refine3d::FaceMesh::inside(t)) continue;
     const CPoint3 c = CGAL::circumcenter(mesh.point(t->vertex(0)->info()), mesh.point(t->vertex(1)->info()),
                                          mesh.point(t->vertex(2)->info()));
-    refine3d::Location3 where;
-    CPoint2 plane;
-    refine3d::FaceMesh::Spot spot;
-    const bool ok = refine3d::step2b_triangle_safe(mesh, FaceId{0}, t, c, where, plane, spot, scratch);
+    refine3d::FaceCandidate candidate;
+    const bool ok = refine3d::step2b_triangle_safe(mesh, FaceId{0}, t, c, candidate, scratch);
     // Face 0 is [0,1]^2 at z = 0.
     const bool outside = c.x() < 0 || c.x() > 1 || c.y() < 0 || c.y() > 1;
     if (outside) {
@@ -552,7 +550,8 @@ TEST(Step2b, SafetyRule) {
       ++safe;
       // A safe circumcentre has no future neighbour q ending a subsegment s of face 0 with
       // |c - q| < |s|: checked here against every subsegment of the face (no locality).
-      mesh.future_neighbours(c, where, scratch);
+      refine3d::ConflictZone zone;
+      mesh.future_neighbours(c, candidate.where, scratch, zone);
       for (VertexIndex q : scratch) {
         mesh.chains().for_each_incident_sub(q, [&](const Sub& s) {
           if (s.segment.value < 4) {
@@ -637,7 +636,7 @@ TEST(Step2b, SafetyWitnessGivesTheSameMesh) {
   std::size_t hits = 0;
   for (std::size_t i = 0; i < plcs.size(); ++i) {
     Stepped fast(plcs[i]), slow(plcs[i]);
-    slow.mesh.set_witness_reuse(false);
+    slow.ctx.step2b.witness_reuse = false;
     fast.through("2b");
     slow.through("2b");
     ASSERT_FALSE(fast.ctx.stopped()) << i;
@@ -652,8 +651,8 @@ TEST(Step2b, SafetyWitnessGivesTheSameMesh) {
     }
     ASSERT_EQ(a.face_triangles.size(), b.face_triangles.size()) << i;
     EXPECT_EQ(fast.result.unsafe_triangles, slow.result.unsafe_triangles) << i;
-    EXPECT_EQ(slow.mesh.witness_hits(), 0u);
-    hits += fast.mesh.witness_hits();
+    EXPECT_EQ(slow.ctx.step2b.witness_hits, 0u);
+    hits += fast.ctx.step2b.witness_hits;
   }
   std::printf("[ witness  ] %zu safety tests answered by the witness\n", hits);
   EXPECT_GT(hits, 1000u);
@@ -677,13 +676,14 @@ TEST(Mesh3d, InConflictZoneIsMembershipOfTheFutureNeighbours) {
       return lo - pad + u * (hi - lo + 2 * pad);
     };
     std::vector<VertexIndex> zone;
+    refine3d::ConflictZone cells;
     std::size_t members = 0;
     for (int k = 0; k < 60; ++k) {
       const CPoint3 p(uniform(box.xmin(), box.xmax()), uniform(box.ymin(), box.ymax()),
                       uniform(box.zmin(), box.zmax()));
       const refine3d::Location3 where = mesh.locate(p, 0);
       ASSERT_NE(where.type, refine3d::Delaunay3::VERTEX);
-      mesh.future_neighbours(p, where, zone);
+      mesh.future_neighbours(p, where, zone, cells);
       std::vector<char> in(mesh.vertex_count(), 0);
       for (VertexIndex q : zone) in[q] = 1;
       for (VertexIndex q = 0; q < mesh.vertex_count(); ++q) {

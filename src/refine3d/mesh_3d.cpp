@@ -66,9 +66,10 @@ void Mesh3d::clear_neighbour_cache() const {
   }
 }
 
-Delaunay3::Vertex_handle Mesh3d::insert_3d(const CPoint3& p, const Location3& where, VertexIndex m) {
+Delaunay3::Vertex_handle Mesh3d::insert_3d(const CPoint3& p, const Location3& where, const ConflictZone* zone,
+                                           VertexIndex m) {
   const bool was_3d = dt_.dimension() == 3;
-  const Delaunay3::Vertex_handle h = insert_into_tetrahedralization(p, where);
+  const Delaunay3::Vertex_handle h = insert_into_tetrahedralization(p, where, zone);
   h->info() = m;
   if (!was_3d) {  // a lower-dimensional mesh grew or changed shape: forget every list
     clear_neighbour_cache();
@@ -87,19 +88,18 @@ Delaunay3::Vertex_handle Mesh3d::insert_3d(const CPoint3& p, const Location3& wh
   return h;
 }
 
-Delaunay3::Vertex_handle Mesh3d::insert_into_tetrahedralization(const CPoint3& p, const Location3& where) {
-  const bool kept = conflict_kept_ && conflict_point_ == p && dt_.dimension() == 3;
-  conflict_kept_ = false;
-  if (kept) {
+Delaunay3::Vertex_handle Mesh3d::insert_into_tetrahedralization(const CPoint3& p, const Location3& where,
+                                                                const ConflictZone* zone) {
+  if (zone != nullptr && !zone->facets.empty() && dt_.dimension() == 3) {
     // The conflict zone CGAL's insert would search for (the same test, the same walk, so
     // the same cells and boundary facets in the same order), filled as CGAL fills it: a
     // small hole facet by facet, a large one from its last boundary facet. The
     // tetrahedralization comes out exactly as dt_.insert would build it, cell for cell.
-    if (dt_.tds().is_small_hole(conflict_facets_.size())) {
-      return dt_._insert_in_small_hole(p, conflict_cells_, conflict_facets_);
+    if (dt_.tds().is_small_hole(zone->facets.size())) {
+      return dt_._insert_in_small_hole(p, zone->cells, zone->facets);
     }
-    return dt_.insert_in_hole(p, conflict_cells_.begin(), conflict_cells_.end(),
-                              conflict_facets_.back().first, conflict_facets_.back().second);
+    return dt_.insert_in_hole(p, zone->cells.begin(), zone->cells.end(), zone->facets.back().first,
+                              zone->facets.back().second);
   }
   return dt_.insert(p, where.type, where.cell, where.li, where.lj);
 }
@@ -128,9 +128,11 @@ Location3 Mesh3d::locate(const CPoint3& p, VertexIndex near) const {
   return l;
 }
 
-void Mesh3d::future_neighbours(const CPoint3& p, const Location3& where,
-                               std::vector<VertexIndex>& out) const {
+void Mesh3d::future_neighbours(const CPoint3& p, const Location3& where, std::vector<VertexIndex>& out,
+                               ConflictZone& zone) const {
   out.clear();
+  zone.cells.clear();
+  zone.facets.clear();
   if (where.type == Delaunay3::VERTEX) return;
   if (dt_.dimension() < 3) {
     // Coplanar (or collinear) input points: a point off their plane sees every vertex.
@@ -139,18 +141,13 @@ void Mesh3d::future_neighbours(const CPoint3& p, const Location3& where,
     }
     return;
   }
-  conflict_cells_.clear();
-  conflict_facets_.clear();
-  dt_.find_conflicts(p, where.cell, std::back_inserter(conflict_facets_),
-                     std::back_inserter(conflict_cells_));
-  conflict_kept_ = !conflict_facets_.empty();
-  if (conflict_kept_) conflict_point_ = p;
+  dt_.find_conflicts(p, where.cell, std::back_inserter(zone.facets), std::back_inserter(zone.cells));
   if (stamp_.size() < records_.size()) stamp_.resize(records_.size() + records_.size() / 2 + 16, 0);
   if (++stamp_now_ == 0) {  // wrapped: every old stamp could collide
     std::fill(stamp_.begin(), stamp_.end(), 0);
     stamp_now_ = 1;
   }
-  for (const auto& c : conflict_cells_) {
+  for (const auto& c : zone.cells) {
     for (int i = 0; i < 4; ++i) {
       const auto v = c->vertex(i);
       if (dt_.is_infinite(v)) continue;
@@ -201,7 +198,7 @@ VertexIndex Mesh3d::insert_on_segment(const Sub& s, const CPoint3& p) {
   Record r;
   r.kind = VertexKind3::kSegmentInterior;
   r.feature = s.segment.value;
-  r.handle = insert_3d(p, where, m);
+  r.handle = insert_3d(p, where, nullptr, m);
   r.faces_first = static_cast<std::uint32_t>(face_handles_.size());
   r.faces_count = static_cast<std::uint32_t>(faces.size());
   for (std::size_t k = 0; k < faces.size(); ++k) {
@@ -212,14 +209,14 @@ VertexIndex Mesh3d::insert_on_segment(const Sub& s, const CPoint3& p) {
   return m;
 }
 
-VertexIndex Mesh3d::insert_in_face(FaceId f, const CPoint3& p, const Location3& where,
+VertexIndex Mesh3d::insert_in_face(FaceId f, const CPoint3& p, const Location3& where, const ConflictZone& zone,
                                    const CPoint2& c, const FaceMesh::Spot& spot) {
   DELFS_ASSERT(where.type != Delaunay3::VERTEX);
   const VertexIndex m = static_cast<VertexIndex>(records_.size());
   Record r;
   r.kind = VertexKind3::kFaceInterior;
   r.feature = f.value;
-  r.handle = insert_3d(p, where, m);
+  r.handle = insert_3d(p, where, &zone, m);
   r.faces_first = static_cast<std::uint32_t>(face_handles_.size());
   r.faces_count = 1;
   face_handles_.push_back(faces_[f.value]->insert_at(m, c, spot));
@@ -332,9 +329,6 @@ void Mesh3d::release_scratch() {
   free_vector(neighbour_scratch_);
   free_vector(cached_lists_);
   free_vector(cached_vertices_);
-  conflict_kept_ = false;
-  free_vector(conflict_cells_);
-  free_vector(conflict_facets_);
   free_vector(star_cells_);
   free_vector(stamp_);
 }

@@ -36,6 +36,16 @@ struct Location3 {
   int li = 0, lj = 0;
 };
 
+/// The conflict zone of a candidate point p, as CGAL's insertion would find it: the
+/// tetrahedra whose circumsphere holds p, and the facets of their boundary (in the order
+/// of CGAL's search). Its vertices are the Delaunay neighbours p would have. Found by
+/// Mesh3d::future_neighbours and handed to Mesh3d::insert_in_face, so that the insertion
+/// does not search it again; valid only while the mesh does not change.
+struct ConflictZone {
+  std::vector<Delaunay3::Cell_handle> cells;
+  std::vector<Delaunay3::Facet> facets;
+};
+
 /// The face meshes a vertex is in, with its handle in each, as (FaceId, handle) pairs:
 /// the handles are the mesh's, the faces those of the vertex's point or segment (in the
 /// same order), or the one face it lies inside.
@@ -130,14 +140,6 @@ class Mesh3d {
   void set_walk_reuse(bool on) {
     for (auto& f : faces_) f->set_walk_reuse(on);
   }
-  /// Step 2b: a dropped triangle tested again is first tested at the vertex that made it
-  /// unsafe (FaceTriangleInfo::unsafe_at, step2b_still_unsafe_at). false: every test is a
-  /// full one (for tests: the mesh must be the same). witness_hits() counts the tests
-  /// answered by the witness.
-  void set_witness_reuse(bool on) { witness_reuse_ = on; }
-  bool witness_reuse() const { return witness_reuse_; }
-  void count_witness_hit() { ++witness_hits_; }
-  std::size_t witness_hits() const { return witness_hits_; }
 
   /// Inserts a new vertex at p on alive subsegment s (into the 3D mesh and the mesh of
   /// every face containing s's segment). Returns kNoVertex when p coincides with an
@@ -148,18 +150,20 @@ class Mesh3d {
   Location3 locate(const CPoint3& p, VertexIndex near) const;
   /// The vertices that would be p's Delaunay neighbours if it were inserted (the
   /// vertices of its conflict zone, in no particular order), without inserting it
-  /// (docs/ALGORITHMS.md §5.3). The conflict zone is kept, so that inserting p next
-  /// (insert_in_face) does not search it again.
-  void future_neighbours(const CPoint3& p, const Location3& where, std::vector<VertexIndex>& out) const;
+  /// (docs/ALGORITHMS.md §5.3), into `out`; the conflict zone itself into `zone` (empty
+  /// when the mesh is not yet three-dimensional), for insert_in_face.
+  void future_neighbours(const CPoint3& p, const Location3& where, std::vector<VertexIndex>& out,
+                         ConflictZone& zone) const;
   /// Is vertex q one of future_neighbours(p), for p not a vertex? Decided from q's own
   /// tetrahedra with the test CGAL's conflict search uses (a cell is in conflict when p is
   /// inside its circumsphere, perturbed); p's conflict zone is connected, so q is in it
-  /// exactly when one of its cells is. The kept conflict zone is left alone.
+  /// exactly when one of its cells is.
   bool in_conflict_zone(VertexIndex q, const CPoint3& p) const;
-  /// Inserts a new vertex at p inside face f: in the 3D mesh at `where`, and in f's mesh
-  /// at plane point c, at `spot`.
-  VertexIndex insert_in_face(FaceId f, const CPoint3& p, const Location3& where, const CPoint2& c,
-                             const FaceMesh::Spot& spot);
+  /// Inserts a new vertex at p inside face f: in the 3D mesh at `where`, into p's conflict
+  /// zone `zone` as future_neighbours found it (when not empty: the mesh unchanged since),
+  /// and in f's mesh at plane point c, at `spot`.
+  VertexIndex insert_in_face(FaceId f, const CPoint3& p, const Location3& where, const ConflictZone& zone,
+                             const CPoint2& c, const FaceMesh::Spot& spot);
 
   /// N(q0) for every input point, and the final lists.
   void export_result(Estimate3dResult& out, bool tetrahedra) const;
@@ -201,10 +205,12 @@ class Mesh3d {
   std::vector<std::unique_ptr<FaceMesh>> faces_;  // stable addresses: handles point in
   std::vector<std::vector<FaceId>> segment_faces_;
   std::string precision_problem_;
-  /// Inserts p into the 3D mesh as vertex m: into the kept conflict zone if it is p's, else
-  /// at `where`.
-  Delaunay3::Vertex_handle insert_3d(const CPoint3& p, const Location3& where, VertexIndex m);
-  Delaunay3::Vertex_handle insert_into_tetrahedralization(const CPoint3& p, const Location3& where);
+  /// Inserts p into the 3D mesh as vertex m: into its conflict zone `zone` when given and
+  /// not empty, else at `where`.
+  Delaunay3::Vertex_handle insert_3d(const CPoint3& p, const Location3& where, const ConflictZone* zone,
+                                     VertexIndex m);
+  Delaunay3::Vertex_handle insert_into_tetrahedralization(const CPoint3& p, const Location3& where,
+                                                          const ConflictZone* zone);
 
   mutable std::vector<Delaunay3::Vertex_handle> scratch_;
   std::vector<VertexIndex> neighbour_scratch_;
@@ -230,14 +236,7 @@ class Mesh3d {
   void walk_neighbours(Delaunay3::Vertex_handle h, std::vector<VertexIndex>& out) const;
   bool check_cache_ = false;
   mutable std::size_t cache_hits_ = 0, cache_mismatches_ = 0;
-  // The conflict zone of the last future_neighbours call (dimension 3 only).
-  mutable bool conflict_kept_ = false;
-  mutable CPoint3 conflict_point_;
-  mutable std::vector<Delaunay3::Cell_handle> conflict_cells_;
-  mutable std::vector<Delaunay3::Facet> conflict_facets_;  // its boundary
   mutable std::vector<Delaunay3::Cell_handle> star_cells_;  // in_conflict_zone's scratch
-  bool witness_reuse_ = true;
-  std::size_t witness_hits_ = 0;
   // future_neighbours' duplicate filter: stamp_[v] == stamp_now_ once v is listed.
   mutable std::vector<std::uint32_t> stamp_;
   mutable std::uint32_t stamp_now_ = 0;

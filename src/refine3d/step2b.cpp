@@ -109,16 +109,16 @@ bool encroaches_at(const Mesh3d& mesh, FaceId f, const CPoint3& c, VertexIndex q
 }  // namespace
 
 bool step2b_triangle_safe(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, const CPoint3& c,
-                          Location3& where, CPoint2& plane, FaceMesh::Spot& spot,
-                          std::vector<VertexIndex>& scratch, VertexIndex* witness) {
+                          FaceCandidate& candidate, std::vector<VertexIndex>& scratch, VertexIndex* witness) {
   if (witness != nullptr) *witness = kNoVertex;
   const FaceMesh& fm = mesh.face_mesh(f);
-  plane = fm.to_plane(c);
-  spot = fm.locate_visible(plane, t);
-  if (!spot) return false;  // outside f, across or on a constraint, or on a vertex
-  where = mesh.locate(c, t->vertex(0)->info());
-  if (where.type == Delaunay3::VERTEX) return false;
-  mesh.future_neighbours(c, where, scratch);
+  candidate.point = c;
+  candidate.plane = fm.to_plane(c);
+  candidate.spot = fm.locate_visible(candidate.plane, t);
+  if (!candidate.spot) return false;  // outside f, across or on a constraint, or on a vertex
+  candidate.where = mesh.locate(c, t->vertex(0)->info());
+  if (candidate.where.type == Delaunay3::VERTEX) return false;
+  mesh.future_neighbours(c, candidate.where, scratch, candidate.zone);
   for (VertexIndex q : scratch) {
     if (encroaches_at(mesh, f, c, q)) {
       if (witness != nullptr) *witness = q;
@@ -153,115 +153,34 @@ FaceMesh::VertexHandle handle_in(const Mesh3d& mesh, VertexIndex v, FaceId f) {
   return FaceMesh::VertexHandle();
 }
 
-/// Step 2b's two queues and what an insertion changes in both: shared by its two levels.
-class Step2bQueues {
- public:
-  explicit Step2bQueues(Mesh3d& mesh) : mesh(mesh), segments(mesh) {}
-
-  Mesh3d& mesh;
-  std::vector<VertexIndex> scratch, near;
-  LongestFirstQueue<Mesh3d> segments;
-  // Each queued triangle once: its record's `queued` flag (face_mesh.h) says it is in
-  // the queue, an O(1) test with no hash table (which cost a tenth of Step 2b's time).
-  // A triangle destroyed while queued stays in the deque and is skipped when popped.
-  std::deque<TriangleKey> triangles;
-  OffFaceBounds bounds;
-
-  void push_triangle(FaceId f, FaceMesh::FaceHandle t) {
-    if (t->info().queued) return;
-    t->info().queued = true;
-    triangles.push_back(key_of(f, t));
-  }
-  void offer_segment(const Sub& s) {
-    if (mesh.chains().alive(s) && step2b_segment_unacceptable(mesh, s, scratch)) segments.push(s);
-  }
-  void offer_triangle(FaceId f, FaceMesh::FaceHandle t) {
-    if (t->info().queued) return;
-    if (step2b_triangle_unacceptable(mesh, f, key_of(f, t).v, scratch, &bounds)) push_triangle(f, t);
-  }
-
-  /// Every subsegment and every face triangle inside its face, tested in full.
-  bool scan(refine::RunControl& run) {
-    for (std::uint32_t s = 0; s < mesh.plc().segments.size(); ++s) {
-      if (!run.poll(mesh.vertex_count())) return false;
-      mesh.chains().for_each_sub_of(SegmentId{s}, [&](const Sub& sub) { offer_segment(sub); });
-    }
-    for (std::uint32_t f = 0; f < mesh.face_count(); ++f) {
-      const FaceCdt2& cdt = mesh.face_mesh(FaceId{f}).cdt();
-      for (auto t = cdt.finite_faces_begin(); t != cdt.finite_faces_end(); ++t) {
-        if (!run.poll(mesh.vertex_count())) return false;
-        if (FaceMesh::inside(t)) offer_triangle(FaceId{f}, t);
-      }
-    }
-    return true;
-  }
-
-  /// After inserting m: the new subsegments and the new face triangles (all have m as a
-  /// corner) are tested in full; every other simplex can only have become unacceptable
-  /// through its vertices' one new Delaunay neighbour, m, so it is tested against m alone.
-  void after_insertion(VertexIndex m) {
-    // First the bounds of m's neighbours (m is the one neighbour each of them gained).
-    mesh.neighbours(m, near);
-    bounds.inserted(mesh, m, near);
-    mesh.chains().for_each_incident_sub(m, [&](const Sub& s) { offer_segment(s); });
-    // A split end segment at q0 changes the spindle of every end segment at q0.
-    mesh.chains().for_each_incident_sub(m, [&](const Sub& half) {
-      for (VertexIndex q0 : {half.a, half.b}) {
-        if (mesh.is_input_point(q0)) mesh.chains().for_each_incident_sub(q0, [&](const Sub& s) { offer_segment(s); });
-      }
-    });
-    // Plain pairs, not structured bindings: clang 14 (the fuzz build) cannot capture those.
-    for (const auto& fh : mesh.face_handles(m)) {
-      const FaceId f = fh.first;
-      const FaceMesh::VertexHandle h = fh.second;
-      mesh.face_mesh(f).for_each_inside_triangle_at(h, [&](FaceMesh::FaceHandle t) { offer_triangle(f, t); });
-    }
-    const CPoint3& pm = mesh.point(m);
-    for (VertexIndex v : near) {
-      const CPoint3& pv = mesh.point(v);
-      for_each_spindle_reaching(mesh, v, [&](const Sub& s) {
-        if (closer_than(pv, pm, mesh.point(s.a), mesh.point(s.b)) &&
-            (is_lfs_witness(mesh, m, s) || is_1fs_witness(mesh, m, s))) {
-          segments.push(s);
-        }
-      });
-      for (const auto& fh : mesh.face_handles(v)) {
-        const FaceId f = fh.first;
-        const FaceMesh::VertexHandle h = fh.second;
-        if (mesh.on_face(m, f)) continue;
-        mesh.face_mesh(f).for_each_inside_triangle_at(h, [&](FaceMesh::FaceHandle t) {
-          if (closer_than_circumdiameter(pm, pv, mesh.point(t->vertex(0)->info()),
-                                         mesh.point(t->vertex(1)->info()),
-                                         mesh.point(t->vertex(2)->info()))) {
-            push_triangle(f, t);
-          }
-        });
-      }
-    }
-  }
-};
-
 /// Step 2b's first level: face triangles, first in first out, split at their circumcentre
 /// unless that is unsafe (then dropped).
 class Step2bTriangles {
  public:
   using Element = TriangleKey;
-  /// A safe circumcentre and where it goes: in the 3D mesh and in its face's mesh.
-  struct Candidate {
-    CPoint3 point;
-    Location3 where;
-    CPoint2 plane;
-    FaceMesh::Spot spot;
-  };
+  using Candidate = FaceCandidate;
 
-  Step2bTriangles(Step2bQueues& q, std::size_t& unsafe_count) : q_(q), mesh_(q.mesh), unsafe_(unsafe_count) {}
+  Step2bTriangles(Mesh3d& mesh, Step2bProbe& probe, std::size_t& unsafe_count)
+      : mesh_(mesh), probe_(probe), unsafe_(unsafe_count) {}
 
-  bool empty() const { return q_.triangles.empty(); }
-  std::size_t queued() const { return q_.triangles.size(); }
+  /// Every face triangle inside its face, tested in full.
+  bool scan(refine::RunControl& run) {
+    for (std::uint32_t f = 0; f < mesh_.face_count(); ++f) {
+      const FaceCdt2& cdt = mesh_.face_mesh(FaceId{f}).cdt();
+      for (auto t = cdt.finite_faces_begin(); t != cdt.finite_faces_end(); ++t) {
+        if (!run.poll(mesh_.vertex_count())) return false;
+        if (FaceMesh::inside(t)) offer(FaceId{f}, t);
+      }
+    }
+    return true;
+  }
+
+  bool empty() const { return queue_.empty(); }
+  std::size_t queued() const { return queue_.size(); }
   std::size_t vertex_count() const { return mesh_.vertex_count(); }
   Element pop() {
-    const TriangleKey k = q_.triangles.front();
-    q_.triangles.pop_front();
+    const TriangleKey k = queue_.front();
+    queue_.pop_front();
     return k;
   }
   /// Still a triangle of its face (not split since it was queued), and unacceptable.
@@ -271,44 +190,98 @@ class Step2bTriangles {
                hc = handle_in(mesh_, k.v[2], f);
     if (!mesh_.face_mesh(f).find_triangle(ha, hb, hc, triangle_)) return false;
     triangle_->info().queued = false;  // out of the queue
-    return step2b_triangle_unacceptable(mesh_, f, k.v, q_.scratch, &q_.bounds);
+    return step2b_triangle_unacceptable(mesh_, f, k.v, scratch_, &bounds_);
   }
-  /// The safety rule, at the circumcentre: where a safe one goes, for insert().
+  /// The safety rule, at the circumcentre of the triangle is_unacceptable found: a safe
+  /// one, with where it goes and its conflict zone, for insert().
   std::optional<Candidate> veto(const Element& k) {
     // In the face's own plane (exactly planar faces: the 3D circumcentre; near-planar ones:
     // the 2D circumcentre lifted into the face's plane, docs/ALGORITHMS.md §7).
-    Candidate c;
-    c.point = mesh_.face_mesh(FaceId{k.face}).circumcentre(triangle_, mesh_.point(k.v[0]), mesh_.point(k.v[1]),
-                                                           mesh_.point(k.v[2]));
+    const CPoint3 c = mesh_.face_mesh(FaceId{k.face}).circumcentre(triangle_, mesh_.point(k.v[0]),
+                                                                   mesh_.point(k.v[1]), mesh_.point(k.v[2]));
     // Still unsafe for the reason it was last dropped: the same answer, found locally.
     FaceTriangleInfo& info = triangle_->info();
     const VertexIndex last = info.unsafe_at();
-    if (last != kNoVertex && mesh_.witness_reuse() &&
-        step2b_still_unsafe_at(mesh_, FaceId{k.face}, c.point, last)) {
-      mesh_.count_witness_hit();
+    if (last != kNoVertex && probe_.witness_reuse && step2b_still_unsafe_at(mesh_, FaceId{k.face}, c, last)) {
+      ++probe_.witness_hits;
       return std::nullopt;
     }
+    // The zone's vectors are the last candidate's, reused for their capacity.
+    Candidate candidate;
+    candidate.zone = std::move(spare_zone_);
     VertexIndex witness = kNoVertex;
-    const bool safe = step2b_triangle_safe(mesh_, FaceId{k.face}, triangle_, c.point, c.where, c.plane,
-                                           c.spot, q_.scratch, &witness);
+    const bool safe = step2b_triangle_safe(mesh_, FaceId{k.face}, triangle_, c, candidate, scratch_, &witness);
     info.set_unsafe_at(witness);
-    if (!safe) return std::nullopt;
-    return c;
+    if (!safe) {
+      spare_zone_ = std::move(candidate.zone);
+      return std::nullopt;
+    }
+    return candidate;
   }
   void dropped(const Element&) { ++unsafe_; }
   VertexIndex insert(const Element& k, Candidate&& c) {
-    return mesh_.insert_in_face(FaceId{k.face}, c.point, c.where, c.plane, c.spot);
+    const VertexIndex m = mesh_.insert_in_face(FaceId{k.face}, c.point, c.where, c.zone, c.plane, c.spot);
+    spare_zone_ = std::move(c.zone);
+    return m;
   }
   std::string describe(const Element& k) const {
     return "the circumcentre of a triangle of face " + std::to_string(k.face + mesh_.plc().first_id);
   }
-  void after_insertion(const Element&, VertexIndex m) { q_.after_insertion(m); }
+
+  /// After inserting m (by either level): the new face triangles (all have m as a corner)
+  /// are tested in full; every other triangle can only have become unacceptable through
+  /// its corners' one new Delaunay neighbour, m, so it is tested against m alone.
+  void on_insert(VertexIndex m) {
+    // First the bounds of m's neighbours (m is the one neighbour each of them gained:
+    // docs/ALGORITHMS.md §8).
+    mesh_.neighbours(m, near_);
+    bounds_.inserted(mesh_, m, near_);
+    // Plain pairs, not structured bindings: clang 14 (the fuzz build) cannot capture those.
+    for (const auto& fh : mesh_.face_handles(m)) {
+      const FaceId f = fh.first;
+      const FaceMesh::VertexHandle h = fh.second;
+      mesh_.face_mesh(f).for_each_inside_triangle_at(h, [&](FaceMesh::FaceHandle t) { offer(f, t); });
+    }
+    const CPoint3& pm = mesh_.point(m);
+    for (VertexIndex v : near_) {
+      const CPoint3& pv = mesh_.point(v);
+      for (const auto& fh : mesh_.face_handles(v)) {
+        const FaceId f = fh.first;
+        const FaceMesh::VertexHandle h = fh.second;
+        if (mesh_.on_face(m, f)) continue;
+        mesh_.face_mesh(f).for_each_inside_triangle_at(h, [&](FaceMesh::FaceHandle t) {
+          if (closer_than_circumdiameter(pm, pv, mesh_.point(t->vertex(0)->info()),
+                                         mesh_.point(t->vertex(1)->info()),
+                                         mesh_.point(t->vertex(2)->info()))) {
+            push(f, t);
+          }
+        });
+      }
+    }
+  }
 
  private:
-  Step2bQueues& q_;
+  void push(FaceId f, FaceMesh::FaceHandle t) {
+    if (t->info().queued) return;
+    t->info().queued = true;
+    queue_.push_back(key_of(f, t));
+  }
+  void offer(FaceId f, FaceMesh::FaceHandle t) {
+    if (t->info().queued) return;
+    if (step2b_triangle_unacceptable(mesh_, f, key_of(f, t).v, scratch_, &bounds_)) push(f, t);
+  }
+
   Mesh3d& mesh_;
+  Step2bProbe& probe_;
   std::size_t& unsafe_;
+  // Each queued triangle once: its record's `queued` flag (face_mesh.h) says it is in
+  // the queue, an O(1) test with no hash table (which cost a tenth of Step 2b's time).
+  // A triangle destroyed while queued stays in the deque and is skipped when popped.
+  std::deque<TriangleKey> queue_;
+  OffFaceBounds bounds_;
+  std::vector<VertexIndex> scratch_, near_;
   FaceMesh::FaceHandle triangle_;  // the triangle is_unacceptable found, for veto()
+  ConflictZone spare_zone_;
 };
 
 /// Step 2b's second level: subsegments, longest first, split at their midpoint (always
@@ -317,31 +290,68 @@ class Step2bSegments {
  public:
   using Element = SubEntry;
 
-  explicit Step2bSegments(Step2bQueues& q) : q_(q), mesh_(q.mesh) {}
+  explicit Step2bSegments(Mesh3d& mesh) : mesh_(mesh), queue_(mesh) {}
 
-  bool empty() const { return q_.segments.empty(); }
-  std::size_t queued() const { return q_.segments.size(); }
+  /// Every subsegment, tested in full.
+  bool scan(refine::RunControl& run) {
+    for (std::uint32_t s = 0; s < mesh_.plc().segments.size(); ++s) {
+      if (!run.poll(mesh_.vertex_count())) return false;
+      mesh_.chains().for_each_sub_of(SegmentId{s}, [&](const Sub& sub) { offer(sub); });
+    }
+    return true;
+  }
+
+  bool empty() const { return queue_.empty(); }
+  std::size_t queued() const { return queue_.size(); }
   std::size_t vertex_count() const { return mesh_.vertex_count(); }
-  Element pop() { return q_.segments.pop(); }
+  Element pop() { return queue_.pop(); }
   bool is_unacceptable(const Element& e) {
-    return mesh_.chains().alive(e.sub) && step2b_segment_unacceptable(mesh_, e.sub, q_.scratch);
+    return mesh_.chains().alive(e.sub) && step2b_segment_unacceptable(mesh_, e.sub, scratch_);
   }
   VertexIndex insert(const Element& e) { return insert_midpoint(mesh_, e.sub); }
   std::string describe(const Element& e) const { return describe_midpoint(mesh_, e.sub); }
-  void after_insertion(const Element&, VertexIndex m) { q_.after_insertion(m); }
+
+  /// After inserting m (by either level): the new subsegments (at m) and the spindles a
+  /// split end segment changed are tested in full; every other subsegment can only have
+  /// become unacceptable through m, a new Delaunay neighbour of the ends of its spindle,
+  /// so it is tested against m alone.
+  void on_insert(VertexIndex m) {
+    mesh_.neighbours(m, near_);
+    const SegmentChains& chains = mesh_.chains();
+    chains.for_each_incident_sub(m, [&](const Sub& s) { offer(s); });
+    // A split end segment at q0 changes the spindle of every end segment at q0.
+    chains.for_each_incident_sub(m, [&](const Sub& half) {
+      for (VertexIndex q0 : {half.a, half.b}) {
+        if (mesh_.is_input_point(q0)) chains.for_each_incident_sub(q0, [&](const Sub& s) { offer(s); });
+      }
+    });
+    const CPoint3& pm = mesh_.point(m);
+    for (VertexIndex v : near_) {
+      const CPoint3& pv = mesh_.point(v);
+      for_each_spindle_reaching(mesh_, v, [&](const Sub& s) {
+        if (closer_than(pv, pm, mesh_.point(s.a), mesh_.point(s.b)) &&
+            (is_lfs_witness(mesh_, m, s) || is_1fs_witness(mesh_, m, s))) {
+          queue_.push(s);
+        }
+      });
+    }
+  }
 
  private:
-  Step2bQueues& q_;
+  void offer(const Sub& s) {
+    if (mesh_.chains().alive(s) && step2b_segment_unacceptable(mesh_, s, scratch_)) queue_.push(s);
+  }
+
   Mesh3d& mesh_;
+  LongestFirstQueue<Mesh3d> queue_;
+  std::vector<VertexIndex> scratch_, near_;
 };
 
 }  // namespace
 
 void step2b(StepContext& ctx) {
-  Step2bQueues queues(*ctx.mesh);
-  if (!queues.scan(ctx.run)) return;
-  Step2bTriangles triangles(queues, ctx.result.unsafe_triangles);
-  Step2bSegments segments(queues);
+  Step2bTriangles triangles(*ctx.mesh, ctx.step2b, ctx.result.unsafe_triangles);
+  Step2bSegments segments(*ctx.mesh);
   refine::refine(ctx.run, triangles, segments);  // triangles first
 }
 

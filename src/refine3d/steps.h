@@ -20,11 +20,23 @@
 
 namespace delfs::refine3d {
 
+/// Step 2b's switch and counter, for tests: with `witness_reuse`, a dropped triangle
+/// tested again is first tested at the vertex that made it unsafe
+/// (FaceTriangleInfo::unsafe_at, step2b_still_unsafe_at); without it every test is a full
+/// one (the mesh must be the same). `witness_hits` counts the tests the witness answered.
+struct Step2bProbe {
+  bool witness_reuse = true;
+  std::size_t witness_hits = 0;
+};
+
 /// What a step needs from the driver: the input, the options, the result being built, the
 /// run control shared by all steps, and the mesh, which Step 0 makes and every later step
 /// refines (core/run_steps.h). The time limit counts from the end of Step 0 (README:
 /// "seconds of refinement").
-using StepContext = refine::RunContext<Plc3, Estimate3dOptions, Estimate3dResult, Mesh3d>;
+struct StepContext : refine::RunContext<Plc3, Estimate3dOptions, Estimate3dResult, Mesh3d> {
+  using RunContext::RunContext;
+  Step2bProbe step2b;  ///< for tests
+};
 
 // Witness tests (docs/ALGORITHMS.md §3), from labels only.
 /// p lies on a point or segment disjoint from subsegment s itself.
@@ -142,14 +154,27 @@ class OffFaceBounds {
 bool step2b_triangle_unacceptable(const Mesh3d& mesh, FaceId f, const std::array<VertexIndex, 3>& t,
                                   std::vector<VertexIndex>& scratch, OffFaceBounds* bounds = nullptr);
 
+/// Where Step 2b would insert a point inside face f, as its safety test found it: the
+/// point, its location in the 3D mesh, its conflict zone there (which the insertion
+/// fills) and its place in the face's mesh. It goes from the test to the insertion as a
+/// value (as CGAL's mesher levels pass a point and its zone), valid while the mesh does
+/// not change.
+struct FaceCandidate {
+  CPoint3 point;
+  Location3 where;
+  ConflictZone zone;
+  CPoint2 plane;
+  FaceMesh::Spot spot;
+};
+
 /// Step 2b's safety rule for triangle t of face f with circumcentre c (3D): unsafe when c
 /// falls outside the face or across a constraint (docs/ALGORITHMS.md §5.2), onto a vertex, or
 /// when a vertex of its future conflict zone is an end q of a subsegment s of f with
-/// |c - q| < |s|. When safe, `where`, `plane` and `spot` say where to insert it; when unsafe
-/// by the last rule, `*witness` is that q (else kNoVertex).
+/// |c - q| < |s|. `candidate` gets c and what the test found: when safe, where to insert
+/// it (Mesh3d::insert_in_face); when unsafe by the last rule, `*witness` is that q (else
+/// kNoVertex).
 bool step2b_triangle_safe(const Mesh3d& mesh, FaceId f, FaceMesh::FaceHandle t, const CPoint3& c,
-                          Location3& where, CPoint2& plane, FaceMesh::Spot& spot,
-                          std::vector<VertexIndex>& scratch,
+                          FaceCandidate& candidate, std::vector<VertexIndex>& scratch,
                           VertexIndex* witness = nullptr);
 
 /// Is the circumcentre c of a triangle of face f still unsafe by the safety rule's last
