@@ -24,12 +24,6 @@
 
 namespace delfs::python {
 
-// Algorithm4::finish_and_release() and Refinement2d's return the bare result today and are
-// to return delfs::Result<...> (an error after a release): finish() below takes either
-// through take() (errors.h). Once both return Result<...>, delete these two lines.
-static Estimate2dResult take(Estimate2dResult&& r) { return std::move(r); }
-static Estimate3dResult take(Estimate3dResult&& r) { return std::move(r); }
-
 namespace {
 
 Estimate2dResult snapshot_of(const Refinement2d& run, bool) { return run.snapshot(); }
@@ -140,8 +134,9 @@ using Steps3 = StepRun<Algorithm4, PyPlc3>;
 /// The properties and methods both classes share.
 template <class Steps, class Run>
 void bind_common(py::class_<Steps>& c, const char* name) {
-  py::tuple steps(Run::kSteps.size());
-  for (std::size_t i = 0; i < Run::kSteps.size(); ++i) steps[i] = py::str(Run::kSteps[i]);
+  const auto names = Run::steps();
+  py::tuple steps(names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) steps[i] = py::str(names[i]);
   c.attr("steps") = steps;
   c.def("run_next_step", &Steps::run_next_step,
         "run_next_step(self)\n--\n\n"
