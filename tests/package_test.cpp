@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "delfs/delfs.h"
+#include "delfs/run_plan.h"
 
 namespace fs = std::filesystem;
 using namespace delfs;
@@ -211,6 +212,11 @@ TEST(Outputs, LibraryCallWritesTheCommandLinesFiles) {
   info.input = input;
   info.command_line = args;
   info.timings = false;
+  // The run plan's record (run_plan.h) of the same options, as the command line writes it.
+  RunPlan plan;
+  plan.input = input;
+  plan.outputs = outputs;
+  info.plan_json = plan_json(plan);
   const std::vector<OutputFile> files = run_outputs_3d(*plc, *r, outputs, info);
   const WrittenFiles written =
       write_output_files(output_base(input, (d / "lib").string()), files);
@@ -285,7 +291,8 @@ TEST(ReadRecord, OldResultsAreReadFromTheirCommandLine) {
             0);
   const fs::path result = d / "square.lfs.json";
   json j = json::parse(slurp(result));
-  j.erase("read");
+  j.erase("read");  // as written before the "read" and "plan" records
+  j.erase("plan");
   spit(result, j.dump(1));
   ASSERT_EQ(run_delfs("report " + result.string() + " -q", d).code, 0);
 

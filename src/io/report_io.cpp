@@ -67,14 +67,17 @@ ReadOptions read_options_from_command_line(const std::string& command_line) {
 /// written before that record existed, the saved command line. A field missing from the
 /// record keeps its default; one of the wrong type is an error.
 Result<ReadOptions> recorded_read_options(const json& j, const std::string& json_path) {
-  // The run plan (run_plan.h) when the file has one: the whole plan, read back exactly.
-  if (const auto plan = j.find("plan"); plan != j.end()) {
-    Result<RunPlan> p = plan_from_json(plan->dump(), json_path);
-    if (!p) return p.error();
-    return p->read;
-  }
+  // The "read" record; in a file without one, the run plan's (run_plan.h: both are written
+  // from the one plan), or in a file older than both, the saved command line.
   const auto record = j.find("read");
-  if (record == j.end()) return read_options_from_command_line(j.value("options", std::string()));
+  if (record == j.end()) {
+    if (const auto plan = j.find("plan"); plan != j.end()) {
+      Result<RunPlan> p = plan_from_json(plan->dump(), json_path);
+      if (!p) return p.error();
+      return p->read;
+    }
+    return read_options_from_command_line(j.value("options", std::string()));
+  }
   const Error bad = json_error(json_path,
                                "has a \"read\" record that is not {\"merge_coplanar\": true|false, "
                                "\"weld_tolerance\": number, \"strict\": true|false, "
