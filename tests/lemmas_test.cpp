@@ -106,7 +106,7 @@ std::vector<Piece> pieces(const Estimate3dResult& r) {
     p.a = r.vertices[s.a].p;
     p.b = r.vertices[s.b].p;
     p.length = distance(p.a, p.b);
-    p.end_segment = s.a < r.input_points || s.b < r.input_points;
+    p.end_segment = is_end_segment(s.a, s.b, r.input_points);
     p.segment = s.segment;
     out.push_back(p);
   }

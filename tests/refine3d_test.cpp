@@ -73,7 +73,7 @@ void expect_theorems(const Plc3& plc, const Estimate3dResult& r, Worst3& worst) 
     const Subsegment3& s = r.subsegments[i];
     const Point3& a = r.vertices[s.a].p;
     const Point3& b = r.vertices[s.b].p;
-    const bool end = s.a < r.input_points || s.b < r.input_points;
+    const bool end = is_end_segment(s.a, s.b, r.input_points);
     const double len = std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
     const double fs1 = oracle.fs_1(a, b, end).value;
     const double lfs = oracle.lfs(a, b).value;
@@ -377,7 +377,7 @@ TEST(Step1b, LongestFirstWithDeterministicTies) {
   Oracle oracle(plc);
   for (const Subsegment3& s : run.mesh.subsegments()) {
     const CPoint3 &a = run.mesh.point(s.a), &b = run.mesh.point(s.b);
-    const bool end = s.a < plc.points.size() || s.b < plc.points.size();
+    const bool end = is_end_segment(s.a, s.b, plc.points.size());
     const double fs1 = oracle.fs_1({a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}, end).value;
     EXPECT_LE(length(run.mesh, Sub{s.a, s.b, s.segment}), kUpperFs1 * fs1 * (1 + kCheckSlack));
     // Lemma 6: |s| >= fs_1 / 4 throughout Step 1b.

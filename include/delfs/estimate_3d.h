@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <atomic>
 #include <functional>
@@ -51,6 +52,13 @@ struct Subsegment3 {
   std::uint32_t a = 0, b = 0;  ///< vertex indices; a nearer the input segment's first end
   SegmentId segment;
 };
+
+/// Is the subsegment with ends a and b (vertex indices) an end segment, one with an input
+/// point as an end (docs/ALGORITHMS.md §3)? The input points are the vertices
+/// [0, input_points).
+constexpr bool is_end_segment(std::uint32_t a, std::uint32_t b, std::size_t input_points) {
+  return a < input_points || b < input_points;
+}
 
 /// A triangle of a face's final triangulation (inside the face), counter-clockwise
 /// around the face's frame normal.

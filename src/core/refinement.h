@@ -40,7 +40,6 @@
 #pragma once
 
 #include <atomic>
-#include <chrono>
 #include <concepts>
 #include <cstddef>
 #include <cstdio>
@@ -50,6 +49,7 @@
 #include <tuple>
 #include <utility>
 
+#include "core/clock.h"
 #include "core/segment_chains.h"  // VertexIndex, kNoVertex
 #include "delfs/run.h"
 
@@ -127,22 +127,18 @@ class RunControl {
 
   bool stopped() const { return status_ != RunStatus::kComplete; }
   /// Seconds since the current step began.
-  double seconds() const { return since(start_); }
+  double seconds() const { return seconds_since(start_); }
   /// Insertions since the run began.
   std::size_t insertions() const { return insertions_; }
 
  private:
-  using Clock = std::chrono::steady_clock;
-  static double since(Clock::time_point t) {
-    return std::chrono::duration<double>(Clock::now() - t).count();
-  }
   bool time_up(std::size_t vertices) {
     if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) {
       stop(RunStatus::kCancelled, "cancelled in " + phrase_ + " with " + std::to_string(vertices) +
                                       " vertices");
       return true;
     }
-    if (time_limit_ <= 0 || since(run_start_) <= time_limit_) return false;
+    if (time_limit_ <= 0 || seconds_since(run_start_) <= time_limit_) return false;
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g s", time_limit_);  // as the user wrote it
     stop(RunStatus::kTimeBudget, "time limit of " + std::string(limit) + " reached in " + phrase_ +

@@ -4,18 +4,11 @@
 // validate()'s and estimate_3d()'s precondition.
 #include "delfs/load.h"
 
-#include <chrono>
-
+#include "core/clock.h"
 #include "delfs/validate.h"
 
 namespace delfs {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 Read3Options reader_options_3d(const ReadOptions& options) {
   Read3Options read;

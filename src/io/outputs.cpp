@@ -3,19 +3,15 @@
 // that a library call writes the same files; their contents are made by write.h.
 #include "delfs/outputs.h"
 
-#include <chrono>
 #include <filesystem>
 #include <system_error>
+
+#include "core/clock.h"
 
 namespace delfs {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 }  // namespace
 

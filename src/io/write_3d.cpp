@@ -146,7 +146,7 @@ std::string lfs_json_3d(const Plc3& plc, const Estimate3dResult& r, const RunInf
     e["b"] = s.b + plc.first_id;
     e["length"] = std::sqrt(dx * dx + dy * dy + dz * dz);
     // An end segment has an input point as an end (Section 5, Step 2a).
-    e["end_segment"] = s.a < r.input_points || s.b < r.input_points;
+    e["end_segment"] = is_end_segment(s.a, s.b, r.input_points);
     subsegments.push_back(std::move(e));
   }
   j["subsegments"] = std::move(subsegments);

@@ -18,6 +18,7 @@
 #include "core/predicates.h"
 #include "core/vec3.h"
 #include "delfs/check.h"
+#include "delfs/estimate_3d.h"
 
 namespace delfs {
 
@@ -77,7 +78,7 @@ CheckReport3d check_3d(const Plc3& plc, const std::vector<Point3>& vertices,
       CheckedSubsegment3& s = report.subsegments[i];
       const Point3& a = vertices[s.a];
       const Point3& b = vertices[s.b];
-      s.end_segment = s.a < input_points || s.b < input_points;
+      s.end_segment = is_end_segment(s.a, s.b, input_points);
       s.length = std::sqrt(squared_distance(a, b));
       s.fs_1 = oracle.fs_1(a, b, s.end_segment).value;
       s.lfs = oracle.lfs(a, b).value;

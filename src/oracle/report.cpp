@@ -138,9 +138,8 @@ std::vector<ThinItem3> thin_items_3d(const Estimate3dResult& r) {
   std::vector<ThinItem3> items;
   items.reserve(r.subsegments.size());
   for (const Subsegment3& s : r.subsegments) {
-    // An end segment has an input point as an end (Definition 3).
-    items.push_back({r.vertices[s.a].p, r.vertices[s.b].p, s.segment,
-                     s.a < r.input_points || s.b < r.input_points});
+    items.push_back(
+        {r.vertices[s.a].p, r.vertices[s.b].p, s.segment, is_end_segment(s.a, s.b, r.input_points)});
   }
   return items;
 }

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/assert.h"
+#include "core/nearest.h"
 
 namespace delfs::refine2d {
 
@@ -72,23 +73,8 @@ void Mesh2d::export_subsegments(Estimate2dResult& out) const {
 }
 
 void Mesh2d::export_nearest(Estimate2dResult& out) const {
-  // N(q0): the nearest neighbour of a point is always one of its Delaunay neighbours.
-  out.input_points = plc_.points.size();
-  out.nearest_distance.assign(plc_.points.size(), std::numeric_limits<double>::infinity());
-  out.nearest.assign(plc_.points.size(), kNoVertex);
-  for (VertexIndex q = 0; q < plc_.points.size(); ++q) {
-    double best = std::numeric_limits<double>::infinity();
-    VertexIndex arg = kNoVertex;
-    for_each_neighbour(q, [&](VertexIndex p) {
-      const double d2 = CGAL::squared_distance(point(q), point(p));
-      if (d2 < best || (d2 == best && p < arg)) {
-        best = d2;
-        arg = p;
-      }
-    });
-    out.nearest_distance[q] = std::sqrt(best);
-    out.nearest[q] = arg;
-  }
+  delfs::export_nearest(*this, plc_.points.size(), out,
+                        [&](VertexIndex q, auto&& f) { for_each_neighbour(q, f); });
 }
 
 void Mesh2d::export_result(Estimate2dResult& out) const {

@@ -51,8 +51,6 @@ class Mesh2d {
 
   /// Is `s` still a subsegment (its ends consecutive on its segment)?
   bool alive(const Sub& s) const { return chains_->alive(s); }
-  /// Is s an end segment (one of its ends an input point)?
-  bool is_end(const Sub& s) const { return is_input_point(s.a) || is_input_point(s.b); }
 
   /// Calls f(VertexIndex) for every finite Delaunay neighbour of v.
   template <class F>

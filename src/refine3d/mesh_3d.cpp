@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/assert.h"
+#include "core/nearest.h"
 
 namespace delfs::refine3d {
 
@@ -261,26 +262,11 @@ void Mesh3d::export_vertices(Estimate3dResult& out) const {
 }
 
 void Mesh3d::export_nearest(Estimate3dResult& out) const {
-  out.input_points = plc_.points.size();
-  // N(q0): the nearest neighbour of a point is always one of its Delaunay neighbours
-  // (ties to the smallest index, as in 2D).
-  out.nearest_distance.assign(plc_.points.size(), std::numeric_limits<double>::infinity());
-  out.nearest.assign(plc_.points.size(), kNoVertex);
   std::vector<VertexIndex> nb;
-  for (VertexIndex q = 0; q < plc_.points.size(); ++q) {
+  delfs::export_nearest(*this, plc_.points.size(), out, [&](VertexIndex q, auto&& f) {
     neighbours(q, nb);
-    double best = std::numeric_limits<double>::infinity();
-    VertexIndex arg = kNoVertex;
-    for (VertexIndex p : nb) {
-      const double d2 = CGAL::squared_distance(point(q), point(p));
-      if (d2 < best || (d2 == best && p < arg)) {
-        best = d2;
-        arg = p;
-      }
-    }
-    out.nearest_distance[q] = std::sqrt(best);
-    out.nearest[q] = arg;
-  }
+    for (VertexIndex p : nb) f(p);
+  });
 }
 
 void Mesh3d::export_tetrahedra(Estimate3dResult& out, bool tetrahedra) const {

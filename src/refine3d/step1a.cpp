@@ -3,12 +3,11 @@
 // from q0, with every N(q0) taken from the Step 0 mesh before anything is inserted. After
 // it, N(q0) = lfs_0(q0)/3, adjacent segments cannot encroach each other, and end segments
 // of different input points are at least as far apart as they are long.
-#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 #include <vector>
 
+#include "core/nearest.h"
 #include "refine3d/steps.h"
 
 namespace delfs::refine3d {
@@ -39,9 +38,9 @@ class Step1aLevel {
     for (VertexIndex q = 0; q < n_.size(); ++q) {
       if (!run.poll(mesh_.vertex_count())) return false;
       mesh_.neighbours(q, nb);
-      double best = std::numeric_limits<double>::infinity();
-      for (VertexIndex p : nb) best = std::min(best, CGAL::squared_distance(mesh_.point(q), mesh_.point(p)));
-      n_[q] = std::sqrt(best);
+      n_[q] = std::sqrt(nearest_neighbour(mesh_, q, [&](auto&& f) {
+                          for (VertexIndex p : nb) f(p);
+                        }).squared_distance);
       for (SegmentId s : mesh_.chains().segments_at(q)) splits_.push_back(Element{q, s});
     }
     return true;
