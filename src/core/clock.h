@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The wall clock every phase is timed with (steps, reading, writing), in one place.
+/// \file clock.h
+/// The clock of every timing in the library (step records, budgets, the read, validate and
+/// write phases): steady, in seconds.
 #pragma once
 
 #include <chrono>
@@ -8,9 +10,9 @@ namespace delfs {
 
 using Clock = std::chrono::steady_clock;
 
-/// Seconds from `start` to now.
-inline double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+/// Seconds from `t` to now.
+inline double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
 }  // namespace delfs

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <exception>
 #include <filesystem>
 #include <memory>
@@ -15,11 +14,12 @@
 #include <thread>
 #include <utility>
 
+#include "core/clock.h"
+
 namespace delfs {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 /// What the files of one run share: the sizing function, computed once by the first file
 /// that needs it (files may be written two at a time), and when the first file began to be

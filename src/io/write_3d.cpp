@@ -151,7 +151,7 @@ void write_lfs_json_3d(OutputStream& stream, const Plc3& plc, const Estimate3dRe
     e["b"] = s.b + plc.first_id;
     e["length"] = std::sqrt(dx * dx + dy * dy + dz * dz);
     // An end segment has an input point as an end (Section 5, Step 2a).
-    e["end_segment"] = s.a < r.input_points || s.b < r.input_points;
+    e["end_segment"] = is_end_segment(s.a, s.b, r.input_points);
     return e;
   });
   j.close();

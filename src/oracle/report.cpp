@@ -133,7 +133,7 @@ std::vector<ThinSpot> smallest_estimates_3d(const Estimate3dResult& r, std::size
       fold_candidates(std::move(candidates), top, [](ThinSpot&) { return false; });
   for (ThinSpot& s : spots) {
     s.segment = r.subsegments[s.item].segment;
-    s.end_segment = r.subsegments[s.item].a < r.input_points || r.subsegments[s.item].b < r.input_points;
+    s.end_segment = is_end_segment(r.subsegments[s.item].a, r.subsegments[s.item].b, r.input_points);
   }
   return spots;
 }
@@ -181,9 +181,8 @@ std::vector<ThinItem3> thin_items_3d(const Estimate3dResult& r) {
   std::vector<ThinItem3> items;
   items.reserve(r.subsegments.size());
   for (const Subsegment3& s : r.subsegments) {
-    // An end segment has an input point as an end (Definition 3).
-    items.push_back({r.vertices[s.a].p, r.vertices[s.b].p, s.segment,
-                     s.a < r.input_points || s.b < r.input_points});
+    items.push_back(
+        {r.vertices[s.a].p, r.vertices[s.b].p, s.segment, is_end_segment(s.a, s.b, r.input_points)});
   }
   return items;
 }
