@@ -31,6 +31,7 @@ configure_file(cmake/version.h.in "${PROJECT_BINARY_DIR}/include/delfs/version.h
 # --- delfs::core: PLC model, validation, predicates, refinement, oracle (no I/O) ---
 add_library(delfs_core STATIC
   src/core/error.cpp
+  src/core/run_status.cpp
   src/core/topology.cpp
   src/core/validate_2d.cpp
   src/core/validate_3d.cpp
@@ -88,6 +89,7 @@ add_library(delfs_io STATIC
   src/io/outputs.cpp
   src/io/output_stream.cpp
   src/io/run_plan.cpp
+  src/io/write_poly.cpp
 )
 # The generated delfs/version.h (build tree; installed beside the other headers). The core
 # does not use it, which keeps the core's compile lines, and so the compiler cache, as they were.
