@@ -31,6 +31,7 @@ configure_file(cmake/version.h.in "${PROJECT_BINARY_DIR}/include/delfs/version.h
 # --- delfs::core: PLC model, validation, predicates, refinement, oracle (no I/O) ---
 add_library(delfs_core STATIC
   src/core/error.cpp
+  src/core/run.cpp
   src/core/topology.cpp
   src/core/validate_2d.cpp
   src/core/validate_3d.cpp
@@ -79,6 +80,7 @@ add_library(delfs_io STATIC
   src/io/write_2d.cpp
   src/io/svg.cpp
   src/io/write_3d.cpp
+  src/io/write_tetgen_poly.cpp
   src/io/svg_3d.cpp
   src/io/vtu.cpp
   src/io/sizing_files.cpp

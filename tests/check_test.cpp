@@ -18,6 +18,7 @@
 #include "delfs/examples.h"
 #include "delfs/io.h"
 #include "delfs/validate.h"
+#include "delfs/write.h"
 
 namespace delfs {
 namespace {

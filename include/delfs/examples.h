@@ -15,9 +15,8 @@ namespace delfs {
 
 /// "three-squares", "pyramid", "wheel", "nonconvex".
 std::vector<std::string> paper_example_names();
-/// The example as a 3D PLC with topology built; nullopt for an unknown name.
+/// The example as a 3D PLC with topology built; nullopt for an unknown name. As a file:
+/// tetgen_poly_text (write.h, delfs::io).
 std::optional<Plc3> paper_example(const std::string& name);
-/// The same as TetGen .poly text (1-based), with a comment header saying what it is.
-std::string tetgen_poly_text(const Plc3& plc, const std::string& title);
 
 }  // namespace delfs

@@ -18,6 +18,8 @@ enum class RunStatus {
   kPrecisionLimit,   ///< a midpoint rounded onto an existing vertex (features near 1e-16 relative)
   kCancelled,        ///< the caller's cancel flag was set (Ctrl-C); the result is partial
 };
+/// Its short stable name: "complete", "vertex-budget", "time-budget", "precision-limit",
+/// "cancelled" (the JSON's "status", messages).
 const char* run_status_name(RunStatus status);
 
 /// Reported to the caller during long runs (the core never prints).

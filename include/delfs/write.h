@@ -49,6 +49,11 @@ std::string lfs_json_2d(const Plc2& plc, const Estimate2dResult& r, const RunInf
 std::string svg_2d(const Plc2& plc, const Estimate2dResult& r);
 
 // --- 3D (Algorithm 4) ---
+/// A 3D PLC as TetGen .poly text (1-based), with `title` as a comment header (one comment
+/// line per line of it): how `delfs example` writes the paper's examples (examples.h).
+/// Coordinates with 17 significant digits; a segment that lies in no face cannot be
+/// written in a .poly and is named in a comment instead.
+std::string tetgen_poly_text(const Plc3& plc, const std::string& title);
 /// NAME.1.node: "<n> 3 0 1", then "id x y z marker" for every vertex in [0, count) (count 0:
 /// all vertices). The marker says where the vertex lives: 0 an input point, 1 inside an
 /// input segment, 2 inside an input face (the JSON names which one).

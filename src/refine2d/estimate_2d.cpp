@@ -20,17 +20,6 @@
 
 namespace delfs {
 
-const char* run_status_name(RunStatus status) {
-  switch (status) {
-    case RunStatus::kComplete: return "complete";
-    case RunStatus::kVertexBudget: return "vertex-budget";
-    case RunStatus::kTimeBudget: return "time-budget";
-    case RunStatus::kPrecisionLimit: return "precision-limit";
-    case RunStatus::kCancelled: return "cancelled";
-  }
-  return "unknown";
-}
-
 namespace {
 
 using refine2d::Mesh2d;
