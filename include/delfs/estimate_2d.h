@@ -30,11 +30,14 @@ struct Estimate2dOptions {
   /// Algorithm 1 on input with an angle under 90 degrees: refuse (false) or run anyway.
   bool force = false;
   std::size_t max_vertices = 20'000'000;  ///< total vertices, input points included
-  double time_limit_seconds = 0;          ///< 0: none
+  /// Seconds of refinement (counted from the end of Step 0); 0: none.
+  double time_limit_seconds = 0;
   std::function<void(const Progress&)> progress;  ///< called about every 1024 insertions
   /// When set and it becomes true (a Ctrl-C handler, another thread), the run stops at
-  /// its next budget check, within a second, with status kCancelled and a partial result.
-  /// Not owned; must outlive the run.
+  /// its next check, within a second, with status kCancelled and a partial result: the
+  /// mesh so far, or, stopped in Step 0 before every input point is in, no vertices (as
+  /// before Step 0). Step 0 looks at it every 1024 points, the refinement as it looks at
+  /// the time limit. Not owned; must outlive the run.
   const std::atomic<bool>* cancel = nullptr;
 };
 

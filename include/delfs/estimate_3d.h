@@ -28,14 +28,18 @@ enum class Step2aSplit { kFourths, kHalves };
 struct Estimate3dOptions {
   Step2aSplit step2a = Step2aSplit::kFourths;
   std::size_t max_vertices = 20'000'000;
-  double time_limit_seconds = 0;  ///< 0: none
+  /// Seconds of refinement (counted from the end of Step 0); 0: none.
+  double time_limit_seconds = 0;
   /// Keep the face triangulations and subsegments after every step (for the per-step
   /// pictures and --snapshots).
   bool keep_snapshots = false;
   /// Also export the final Delaunay tetrahedra.
   bool keep_tetrahedra = false;
   std::function<void(const Progress&)> progress;
-  /// As Estimate2dOptions::cancel: set to true, the run stops within a second (kCancelled).
+  /// As Estimate2dOptions::cancel: set to true, the run stops within a second (kCancelled)
+  /// with a partial result; in Step 0, before every input point is in, one with no
+  /// vertices, and after that the Delaunay mesh of the input points without face
+  /// triangles (Step 0 looks at it every 1024 points and before every face mesh).
   const std::atomic<bool>* cancel = nullptr;
 };
 

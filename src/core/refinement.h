@@ -103,6 +103,14 @@ class RunControl {
   /// The time limit counts from now (the end of Step 0: the limit is on refinement).
   void start_time_limit() { run_start_ = Clock::now(); }
 
+  /// In Step 0, before the time limit counts: false (and the reason recorded) once the
+  /// cancel flag is set; `vertices` is what the result will hold if the run stops here.
+  /// Looks at the flag on every call (one relaxed atomic load).
+  bool poll_cancel(std::size_t vertices) {
+    if (stopped()) return false;
+    return !cancelled(vertices);
+  }
+
   /// After an insertion that rounded onto an existing vertex.
   void precision_stop(const std::string& what) {
     stop(RunStatus::kPrecisionLimit, what + " rounds onto an existing vertex in " + phrase_ +
@@ -132,12 +140,13 @@ class RunControl {
   std::size_t insertions() const { return insertions_; }
 
  private:
+  bool cancelled(std::size_t vertices) {
+    if (cancel_ == nullptr || !cancel_->load(std::memory_order_relaxed)) return false;
+    stop(RunStatus::kCancelled, "cancelled in " + phrase_ + " with " + std::to_string(vertices) + " vertices");
+    return true;
+  }
   bool time_up(std::size_t vertices) {
-    if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) {
-      stop(RunStatus::kCancelled, "cancelled in " + phrase_ + " with " + std::to_string(vertices) +
-                                      " vertices");
-      return true;
-    }
+    if (cancelled(vertices)) return true;
     if (time_limit_ <= 0 || seconds_since(run_start_) <= time_limit_) return false;
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g s", time_limit_);  // as the user wrote it

@@ -54,9 +54,10 @@ class SubsegmentLevel2d {
         push_([this](const Sub& s) { queue_.push(s); }), queue_(mesh) {}
 
   /// Every input segment (one subsegment each before refinement), tested in full.
-  bool scan(refine::RunControl&) {
+  bool scan(refine::RunControl& run) {
     const Plc2& plc = mesh_.plc();
     for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
+      if (!run.poll(mesh_.vertex_count())) return false;
       offer(Sub{plc.segments[s].a.value, plc.segments[s].b.value, SegmentId{s}});
     }
     return true;
@@ -126,9 +127,12 @@ namespace {
 
 using StepContext2d = refine::RunContext<Plc2, Estimate2dOptions, Estimate2dResult, Mesh2d>;
 
-/// Step 0: the Delaunay triangulation of the input points.
+/// Step 0: the Delaunay triangulation of the input points. A cancel while the points go
+/// in leaves no mesh (the result holds no vertices, as before Step 0).
 void step0(StepContext2d& ctx) {
-  ctx.mesh = std::make_unique<Mesh2d>(ctx.plc);
+  refine::RunControl& run = ctx.run;
+  ctx.mesh = std::make_unique<Mesh2d>(ctx.plc, [&run] { return run.poll_cancel(0); });
+  if (!ctx.mesh->has_all_points()) ctx.mesh.reset();
   ctx.run.start_time_limit();
 }
 

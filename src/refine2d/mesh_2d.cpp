@@ -5,20 +5,38 @@
 #include <limits>
 #include <utility>
 
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+
 #include "core/assert.h"
+#include "core/sorted_insertion.h"
 #include "core/nearest.h"
 
 namespace delfs::refine2d {
 
-Mesh2d::Mesh2d(const Plc2& plc)
+Mesh2d::Mesh2d(const Plc2& plc, const std::function<bool()>& keep_going)
     : plc_(plc), chains_(std::in_place, plc.segments, plc.points.size()) {
   handles_.reserve(plc.points.size() + 2 * plc.segments.size());
   handles_.resize(plc.points.size());
-  std::vector<std::pair<CPoint2, VertexIndex>> batch;
-  batch.reserve(plc.points.size());
-  for (std::uint32_t i = 0; i < plc.points.size(); ++i) batch.emplace_back(to_cgal(plc.points[i]), i);
-  // Batch insertion sorts spatially (Step 0): much faster than one by one.
-  dt_.insert(batch.begin(), batch.end());
+  std::vector<CPoint2> points;
+  points.reserve(plc.points.size());
+  for (const Point2& p : plc.points) points.push_back(to_cgal(p));
+  // Step 0: insertion with spatial sorting, much faster than one by one, as
+  // dt_.insert(range) does it (its vertices and triangles and their order are those),
+  // asking keep_going between points.
+  Delaunay::Face_handle hint;
+  const bool all = insert_sorted<CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::Pointer_property_map<CPoint2>::type>,
+                                 Kernel>(
+      points,
+      [&](const CPoint2& p, std::size_t i) {
+        const VertexHandle v = dt_.insert(p, hint);
+        if (v != VertexHandle()) {
+          v->info() = static_cast<VertexIndex>(i);
+          hint = v->face();
+        }
+      },
+      [&] { return !keep_going || keep_going(); });
+  if (!all) return;
+  has_all_points_ = true;
   DELFS_ASSERT(dt_.number_of_vertices() == plc.points.size());  // valid: no duplicate point
   for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v) {
     handles_[v->info()] = v;

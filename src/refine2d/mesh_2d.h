@@ -12,6 +12,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -34,8 +35,12 @@ using VertexHandle = Delaunay::Vertex_handle;
 class Mesh2d {
  public:
   /// Step 0: the Delaunay triangulation of the input points (batch, spatially sorted);
-  /// every segment is one subsegment. Precondition: plc valid.
-  explicit Mesh2d(const Plc2& plc);
+  /// every segment is one subsegment. Precondition: plc valid. `keep_going()` is asked
+  /// every 1024 points; false stops Step 0 and leaves the mesh unusable
+  /// (has_all_points() false: only the destructor may follow).
+  explicit Mesh2d(const Plc2& plc, const std::function<bool()>& keep_going = {});
+  /// Every input point is in (Step 0 was not stopped).
+  bool has_all_points() const { return has_all_points_; }
 
   const Plc2& plc() const { return plc_; }
   std::size_t vertex_count() const { return handles_.size(); }
@@ -98,6 +103,7 @@ class Mesh2d {
   // of 32; README, "Performance").
   std::vector<VertexHandle> handles_;
   std::optional<SegmentChains> chains_;  // always there until release_into
+  bool has_all_points_ = false;
   void export_vertices(Estimate2dResult& out) const;
   void export_triangles(Estimate2dResult& out) const;
   void export_subsegments(Estimate2dResult& out) const;

@@ -12,6 +12,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -86,7 +87,14 @@ class Mesh3d {
  public:
   /// Step 0: the Delaunay tetrahedralization of the input points and, for every face, the
   /// constrained Delaunay triangulation of its points with its segments as constraints.
-  explicit Mesh3d(const Plc3& plc);
+  /// `keep_going(vertices)` is asked every 1024 points and before every face mesh
+  /// (`vertices`: those the mesh would give if it stopped there); false stops Step 0:
+  /// before every point is in, the mesh is unusable (has_all_points() false: only the
+  /// destructor may follow); later, it is the Delaunay mesh of the input points without
+  /// face meshes, as after a precision_problem().
+  explicit Mesh3d(const Plc3& plc, const std::function<bool(std::size_t)>& keep_going = {});
+  /// Every input point is in the Delaunay mesh (Step 0 was not stopped before that).
+  bool has_all_points() const { return has_all_points_; }
 
   const Plc3& plc() const { return plc_; }
   const SegmentChains& chains() const { return chains_; }
@@ -205,6 +213,8 @@ class Mesh3d {
   std::vector<std::unique_ptr<FaceMesh>> faces_;  // stable addresses: handles point in
   std::vector<std::vector<FaceId>> segment_faces_;
   std::string precision_problem_;
+  bool has_all_points_ = false;
+  void drop_face_meshes();
   /// Inserts p into the 3D mesh as vertex m: into its conflict zone `zone` when given and
   /// not empty, else at `where`.
   Delaunay3::Vertex_handle insert_3d(const CPoint3& p, const Location3& where, const ConflictZone* zone,

@@ -3,40 +3,60 @@
 // face the constrained Delaunay triangulation of its points with its segments as
 // constraints (the mesh each later step refines). After it, for every input point,
 // lfs_2(q0) <= lfs_1(q0) <= lfs_0(q0) = N(q0). A face whose rounded projection loses part
-// of it (FaceMesh::problem) ends the run here instead (Mesh3d::precision_problem).
+// of it (FaceMesh::problem) ends the run here instead (Mesh3d::precision_problem). A
+// cancel is looked at every 1024 points and before every face mesh.
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+
+#include <functional>
 #include <memory>
-#include <utility>
 #include <vector>
 
+#include "core/sorted_insertion.h"
 #include "refine3d/mesh_3d.h"
 #include "refine3d/steps.h"
 
 namespace delfs::refine3d {
 
 void step0(StepContext& ctx) {
-  ctx.mesh = std::make_unique<Mesh3d>(ctx.plc);
-  if (!ctx.mesh->precision_problem().empty()) {
-    ctx.run.stop(RunStatus::kPrecisionLimit, ctx.mesh->precision_problem() +
-                                                 " in Step 0: the input's features are too close "
-                                                 "for double precision beside its extent");
+  refine::RunControl& run = ctx.run;
+  ctx.mesh = std::make_unique<Mesh3d>(ctx.plc, [&run](std::size_t vertices) { return run.poll_cancel(vertices); });
+  if (!ctx.mesh->has_all_points()) {
+    ctx.mesh.reset();  // cancelled before every input point was in: no mesh to give
+  } else if (!ctx.mesh->precision_problem().empty()) {
+    run.stop(RunStatus::kPrecisionLimit, ctx.mesh->precision_problem() +
+                                             " in Step 0: the input's features are too close "
+                                             "for double precision beside its extent");
   }
-  ctx.run.start_time_limit();
+  run.start_time_limit();
 }
 
-Mesh3d::Mesh3d(const Plc3& plc)
+Mesh3d::Mesh3d(const Plc3& plc, const std::function<bool(std::size_t)>& keep_going)
     : plc_(plc), chains_(plc.segments, plc.points.size()), segment_faces_(plc.segments.size()) {
+  auto go = [&](std::size_t vertices) { return !keep_going || keep_going(vertices); };
   records_.reserve(plc.points.size() * 4);
-  std::vector<std::pair<CPoint3, VertexIndex>> batch;
-  batch.reserve(plc.points.size());
+  std::vector<CPoint3> points;
+  points.reserve(plc.points.size());
   for (std::uint32_t i = 0; i < plc.points.size(); ++i) {
     Record r;
     r.kind = VertexKind3::kInputPoint;
     r.feature = i;
     records_.push_back(r);
-    batch.emplace_back(to_cgal(plc.points[i]), i);
+    points.push_back(to_cgal(plc.points[i]));
   }
-  // Step 0: batch insertion with spatial sorting.
-  dt_.insert(batch.begin(), batch.end());
+  // Step 0: insertion with spatial sorting, as dt_.insert(range) does it (its vertices,
+  // cells and their order are those), asking `go` between points. A stop here leaves no
+  // usable mesh (the caller drops it).
+  Delaunay3::Vertex_handle hint;
+  const bool all = insert_sorted<CGAL::Spatial_sort_traits_adapter_3<Kernel, CGAL::Pointer_property_map<CPoint3>::type>,
+                                 Kernel>(
+      points,
+      [&](const CPoint3& p, std::size_t i) {
+        hint = dt_.insert(p, hint);
+        if (hint != Delaunay3::Vertex_handle()) hint->info() = static_cast<VertexIndex>(i);
+      },
+      [&] { return go(0); });
+  if (!all) return;
+  has_all_points_ = true;
   for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v) {
     records_[v->info()].handle = v;
   }
@@ -56,16 +76,17 @@ Mesh3d::Mesh3d(const Plc3& plc)
   faces_.reserve(plc.faces.size());
   std::vector<FaceMesh::VertexHandle> handles;
   for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
+    if (!go(records_.size())) {
+      // Stopped: the Delaunay mesh of the input points without its face meshes.
+      drop_face_meshes();
+      return;
+    }
     faces_.push_back(std::make_unique<FaceMesh>(plc, FaceId{f}, handles));
     if (!faces_.back()->problem().empty()) {
       // A face lost in its rounded projection (FaceMesh::problem): no face mesh is kept,
       // and the run stops here with the Delaunay mesh of the input points.
       precision_problem_ = faces_.back()->problem();
-      faces_.clear();
-      for (Record& r : records_) r.faces_first = r.faces_count = 0;
-      face_handles_.clear();
-      input_point_faces_.clear();
-      for (auto& list : segment_faces_) list.clear();
+      drop_face_meshes();
       return;
     }
     const Face3& face = plc.faces[f];
@@ -77,6 +98,14 @@ Mesh3d::Mesh3d(const Plc3& plc)
     }
     for (SegmentId s : face.segments) segment_faces_[s.value].push_back(FaceId{f});
   }
+}
+
+void Mesh3d::drop_face_meshes() {
+  faces_.clear();
+  for (Record& r : records_) r.faces_first = r.faces_count = 0;
+  face_handles_.clear();
+  input_point_faces_.clear();
+  for (auto& list : segment_faces_) list.clear();
 }
 
 }  // namespace delfs::refine3d

@@ -27,11 +27,8 @@ class Step1bLevel {
   explicit Step1bLevel(Mesh3d& mesh) : mesh_(mesh), chains_(mesh.chains()), queue_(mesh) {}
 
   /// Every subsegment after Step 1a, tested in full.
-  bool scan(refine::RunControl&) {
-    for (std::uint32_t s = 0; s < mesh_.plc().segments.size(); ++s) {
-      chains_.for_each_sub_of(SegmentId{s}, [&](const Sub& sub) { offer_full(sub); });
-    }
-    return true;
+  bool scan(refine::RunControl& run) {
+    return scan_subsegments(mesh_, run, [&](const Sub& sub) { offer_full(sub); });
   }
 
   bool empty() const { return queue_.empty(); }

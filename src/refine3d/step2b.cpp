@@ -294,11 +294,7 @@ class Step2bSegments {
 
   /// Every subsegment, tested in full.
   bool scan(refine::RunControl& run) {
-    for (std::uint32_t s = 0; s < mesh_.plc().segments.size(); ++s) {
-      if (!run.poll(mesh_.vertex_count())) return false;
-      mesh_.chains().for_each_sub_of(SegmentId{s}, [&](const Sub& sub) { offer(sub); });
-    }
-    return true;
+    return scan_subsegments(mesh_, run, [&](const Sub& sub) { offer(sub); });
   }
 
   bool empty() const { return queue_.empty(); }

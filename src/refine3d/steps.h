@@ -44,6 +44,20 @@ bool is_1fs_witness(const Mesh3d& mesh, VertexIndex p, const Sub& s);
 /// Some feature holding p is disjoint from s's input segment S.
 bool is_lfs_witness(const Mesh3d& mesh, VertexIndex p, const Sub& s);
 
+/// Offers every subsegment, segment by segment and along each, to `offer` (a level's
+/// first scan), polling `run` before each: false when it says stop.
+template <class Offer>
+bool scan_subsegments(const Mesh3d& mesh, refine::RunControl& run, Offer&& offer) {
+  bool going = true;
+  for (std::uint32_t s = 0; going && s < mesh.plc().segments.size(); ++s) {
+    mesh.chains().for_each_sub_of(SegmentId{s}, [&](const Sub& sub) {
+      if (going) going = run.poll(mesh.vertex_count());
+      if (going) offer(sub);
+    });
+  }
+  return going;
+}
+
 /// Calls f(Sub) for every member of Spind(s): s, and for each input-point end q0 of s
 /// every end subsegment at q0.
 template <class F>
