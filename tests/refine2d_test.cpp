@@ -7,7 +7,6 @@
 #include "test_data.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -425,10 +424,10 @@ TEST(Estimate2d, ResultRecordsEveryStep) {
   EXPECT_EQ(partial->steps[1].vertices, plc.points.size() + 2);
 }
 
-// A cancel (Estimate2dOptions::cancel) set during the run, here from the progress callback
-// (the first report comes after 1024 insertions), stops it at the next budget check with
-// status kCancelled and the partial result a vertex budget at the same count gives; a
-// flag set before the run stops it in Step 0, with no vertices.
+// A cancel (Estimate2dOptions::cancel) set during the run, here from the progress callback,
+// stops it at the next check with status kCancelled and the partial result a vertex
+// budget at the same count gives; a flag set before the run stops it in Step 0, with no
+// vertices (testing::cancel_runs).
 TEST(Estimate2d, CancelStopsWithPartialResult) {
   // Two parallel segments 1e-4 apart, the short one's ends in the long one's diametral
   // disk: Algorithm 3 splits them down to about that length.
@@ -436,54 +435,14 @@ TEST(Estimate2d, CancelStopsWithPartialResult) {
   plc.points = {{0, 0}, {1, 0}, {0.3, 1e-4}, {0.7, 1e-4}};
   plc.segments = {{PointId{0}, PointId{1}}, {PointId{2}, PointId{3}}};
   ASSERT_FALSE(validate(plc));
-  std::atomic<bool> cancel{false};
-  std::size_t reports = 0;
-  Estimate2dOptions options;
-  options.cancel = &cancel;
-  options.progress = [&](const Progress&) {
-    ++reports;
-    cancel = true;
-  };
-  const Result<Estimate2dResult> r = estimate_2d(plc, options);
-  ASSERT_TRUE(r.ok());
-  EXPECT_EQ(reports, 1u);
-  EXPECT_EQ(r->status, RunStatus::kCancelled);
-  EXPECT_STREQ(run_status_name(r->status), "cancelled");
-  EXPECT_EQ(r->stopped_in_step, "refine");
-  EXPECT_NE(r->stop_message.find("cancelled in the refinement step"), std::string::npos) << r->stop_message;
-  ASSERT_EQ(r->steps.size(), 2u);
-  EXPECT_EQ(r->steps.back().vertices, r->vertices.size());
-  EXPECT_GE(r->vertices.size(), plc.points.size() + 1024);
-  ASSERT_EQ(r->nearest_distance.size(), plc.points.size());
-  for (std::size_t q = 0; q < plc.points.size(); ++q) {
-    EXPECT_GT(r->nearest_distance[q], 0);
-    EXPECT_LT(r->nearest[q], r->vertices.size());
-  }
-  for (const Subsegment2& s : r->subsegments) EXPECT_LT(std::max(s.a, s.b), r->vertices.size());
-  // The same partial mesh as a vertex budget stopping at that count.
-  Estimate2dOptions budget;
-  budget.max_vertices = r->vertices.size();
-  const Result<Estimate2dResult> b = estimate_2d(plc, budget);
-  ASSERT_TRUE(b.ok());
-  EXPECT_EQ(b->status, RunStatus::kVertexBudget);
-  Estimate2dResult same = *b;
-  same.status = r->status;
-  testing::expect_same_result(*r, same);
-  EXPECT_EQ(r->triangles, b->triangles);
-
-  const std::atomic<bool> already{true};
-  Estimate2dOptions before;
-  before.cancel = &already;
-  const Result<Estimate2dResult> none = estimate_2d(plc, before);
-  ASSERT_TRUE(none.ok());
-  EXPECT_EQ(none->status, RunStatus::kCancelled);
-  EXPECT_EQ(none->stopped_in_step, "0");
-  EXPECT_EQ(none->stop_message, "cancelled in Step 0 with 0 vertices");
-  ASSERT_EQ(none->steps.size(), 1u);
-  EXPECT_EQ(none->steps[0].vertices, 0u);
-  EXPECT_TRUE(none->vertices.empty());
-  EXPECT_TRUE(none->subsegments.empty());
-  EXPECT_EQ(none->input_points, 0u);
+  const auto runs = testing::cancel_runs<Estimate2dOptions>(
+      plc, [](const Plc2& p, const Estimate2dOptions& o) { return estimate_2d(p, o); });
+  const Estimate2dResult& r = runs.cancelled;
+  EXPECT_STREQ(run_status_name(r.status), "cancelled");
+  EXPECT_EQ(r.stopped_in_step, "refine");
+  EXPECT_NE(r.stop_message.find("cancelled in the refinement step"), std::string::npos) << r.stop_message;
+  EXPECT_GE(r.vertices.size(), plc.points.size() + 1024);
+  EXPECT_EQ(r.triangles, runs.budget.triangles);
 }
 
 TEST(Estimate2d, VertexBudgetStopsWithPartialResult) {

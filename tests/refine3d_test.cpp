@@ -6,7 +6,6 @@
 #include "test_data.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -760,61 +759,24 @@ TEST(Algorithm4, FinishAndReleaseGivesFinishsResult) {
   EXPECT_EQ(compared, 14u);
 }
 
-// A cancel (Estimate3dOptions::cancel) set during the run, here from the progress callback
-// (the first report comes after 1024 insertions), stops it at the next budget check with
-// status kCancelled and the partial result a vertex budget at the same count gives; a
-// flag set before the run stops it in Step 0, with no vertices.
+// A cancel (Estimate3dOptions::cancel) set during the run, here from the progress callback,
+// stops it at the next check with status kCancelled and the partial result a vertex
+// budget at the same count gives; a flag set before the run stops it in Step 0, with no
+// vertices (testing::cancel_runs).
 TEST(Algorithm4, CancelStopsWithPartialResult) {
   const Plc3 plc = *paper_example("wheel");
-  std::atomic<bool> cancel{false};
-  std::size_t reports = 0;
-  Estimate3dOptions options;
-  options.cancel = &cancel;
-  options.progress = [&](const Progress&) {
-    ++reports;
-    cancel = true;
-  };
-  const Result<Estimate3dResult> r = estimate_3d(plc, options);
-  ASSERT_TRUE(r.ok());
-  EXPECT_EQ(reports, 1u);
-  EXPECT_EQ(r->status, RunStatus::kCancelled);
-  EXPECT_NE(r->stopped_in_step, "0");
-  EXPECT_NE(r->stop_message.find("cancelled in Step " + r->stopped_in_step), std::string::npos) << r->stop_message;
-  EXPECT_EQ(r->steps.back().step, r->stopped_in_step);
-  EXPECT_EQ(r->steps.back().vertices, r->vertices.size());
-  EXPECT_GE(r->vertices.size(), plc.points.size() + 1024);
-  ASSERT_EQ(r->nearest_distance.size(), plc.points.size());
-  for (std::size_t q = 0; q < plc.points.size(); ++q) {
-    EXPECT_GT(r->nearest_distance[q], 0);
-    EXPECT_LT(r->nearest[q], r->vertices.size());
+  const auto runs = testing::cancel_runs<Estimate3dOptions>(
+      plc, [](const Plc3& p, const Estimate3dOptions& o) { return estimate_3d(p, o); });
+  const Estimate3dResult& r = runs.cancelled;
+  EXPECT_NE(r.stopped_in_step, "0");
+  EXPECT_NE(r.stop_message.find("cancelled in Step " + r.stopped_in_step), std::string::npos) << r.stop_message;
+  EXPECT_GE(r.vertices.size(), plc.points.size() + 1024);
+  EXPECT_GT(r.face_triangles.size(), 0u);
+  ASSERT_EQ(r.face_triangles.size(), runs.budget.face_triangles.size());
+  for (std::size_t i = 0; i < r.face_triangles.size(); ++i) {
+    EXPECT_EQ(r.face_triangles[i].v, runs.budget.face_triangles[i].v);
   }
-  for (const Subsegment3& s : r->subsegments) EXPECT_LT(std::max(s.a, s.b), r->vertices.size());
-  EXPECT_GT(r->face_triangles.size(), 0u);
-  // The same partial mesh as a vertex budget stopping at that count.
-  Estimate3dOptions budget;
-  budget.max_vertices = r->vertices.size();
-  const Result<Estimate3dResult> b = estimate_3d(plc, budget);
-  ASSERT_TRUE(b.ok());
-  EXPECT_EQ(b->status, RunStatus::kVertexBudget);
-  Estimate3dResult same = *b;
-  same.status = r->status;
-  testing::expect_same_result(*r, same);
-  ASSERT_EQ(r->face_triangles.size(), b->face_triangles.size());
-  for (std::size_t i = 0; i < r->face_triangles.size(); ++i) EXPECT_EQ(r->face_triangles[i].v, b->face_triangles[i].v);
-
-  const std::atomic<bool> already{true};
-  Estimate3dOptions before;
-  before.cancel = &already;
-  const Result<Estimate3dResult> none = estimate_3d(plc, before);
-  ASSERT_TRUE(none.ok());
-  EXPECT_EQ(none->status, RunStatus::kCancelled);
-  EXPECT_EQ(none->stopped_in_step, "0");
-  EXPECT_EQ(none->stop_message, "cancelled in Step 0 with 0 vertices");
-  ASSERT_EQ(none->steps.size(), 1u);
-  EXPECT_EQ(none->steps[0].vertices, 0u);
-  EXPECT_TRUE(none->vertices.empty());
-  EXPECT_TRUE(none->face_triangles.empty());
-  EXPECT_EQ(none->input_points, 0u);
+  EXPECT_TRUE(runs.before.face_triangles.empty());
 }
 
 // Step 0 stopped after the Delaunay mesh of the points, before the face meshes: that mesh

@@ -58,4 +58,25 @@ class LongestFirstQueue {
   std::priority_queue<SubEntry, std::vector<SubEntry>, LongestFirst> heap_;
 };
 
+/// The queue half of a longest-first subsegment level (core/refinement.h): its Element
+/// and the contract's empty, queued, vertex_count and pop, over a LongestFirstQueue. A
+/// level derives from it and adds its rule (scan, is_unacceptable, insert, describe, the
+/// re-queue), pushing into `queue_`.
+template <class Mesh>
+class LongestFirstLevel {
+ public:
+  using Element = SubEntry;
+
+  explicit LongestFirstLevel(Mesh& mesh) : mesh_(mesh), queue_(mesh) {}
+
+  bool empty() const { return queue_.empty(); }
+  std::size_t queued() const { return queue_.size(); }
+  std::size_t vertex_count() const { return mesh_.vertex_count(); }
+  Element pop() { return queue_.pop(); }
+
+ protected:
+  Mesh& mesh_;
+  LongestFirstQueue<Mesh> queue_;
+};
+
 }  // namespace delfs

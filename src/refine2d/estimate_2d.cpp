@@ -45,13 +45,11 @@ double angle_degrees(const CPoint2& q, const CPoint2& a, const CPoint2& b) {
 /// Algorithm 1's or Algorithm 3's subsegments as a refinement level (core/refinement.h):
 /// longest first; the rule says what is unacceptable and what an insertion re-queues; the
 /// action is the midpoint; every split is safe (no veto).
-class SubsegmentLevel2d {
+class SubsegmentLevel2d : public LongestFirstLevel<Mesh2d> {
  public:
-  using Element = SubEntry;
-
   SubsegmentLevel2d(Mesh2d& mesh, const refine2d::SegmentRule& rule)
-      : mesh_(mesh), rule_(rule), offer_([this](const Sub& s) { offer(s); }),
-        push_([this](const Sub& s) { queue_.push(s); }), queue_(mesh) {}
+      : LongestFirstLevel(mesh), rule_(rule), offer_([this](const Sub& s) { offer(s); }),
+        push_([this](const Sub& s) { queue_.push(s); }) {}
 
   /// Every input segment (one subsegment each before refinement), tested in full.
   bool scan(refine::RunControl& run) {
@@ -63,10 +61,6 @@ class SubsegmentLevel2d {
     return true;
   }
 
-  bool empty() const { return queue_.empty(); }
-  std::size_t queued() const { return queue_.size(); }
-  std::size_t vertex_count() const { return mesh_.vertex_count(); }
-  Element pop() { return queue_.pop(); }
   bool is_unacceptable(const Element& e) const {
     return mesh_.alive(e.sub) && rule_.is_unacceptable(mesh_, e.sub);
   }
@@ -82,10 +76,8 @@ class SubsegmentLevel2d {
     if (mesh_.alive(s) && rule_.is_unacceptable(mesh_, s)) queue_.push(s);
   }
 
-  Mesh2d& mesh_;
   const refine2d::SegmentRule& rule_;
   const std::function<void(const Sub&)> offer_, push_;
-  LongestFirstQueue<Mesh2d> queue_;
 };
 
 }  // namespace

@@ -20,26 +20,18 @@ bool step1b_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexInd
 namespace {
 
 /// Step 1b as a level: subsegments, longest first; every split is safe (no veto).
-class Step1bLevel {
+class Step1bLevel : public MidpointLevel {
  public:
-  using Element = SubEntry;
-
-  explicit Step1bLevel(Mesh3d& mesh) : mesh_(mesh), chains_(mesh.chains()), queue_(mesh) {}
+  explicit Step1bLevel(Mesh3d& mesh) : MidpointLevel(mesh), chains_(mesh.chains()) {}
 
   /// Every subsegment after Step 1a, tested in full.
   bool scan(refine::RunControl& run) {
     return scan_subsegments(mesh_, run, [&](const Sub& sub) { offer_full(sub); });
   }
 
-  bool empty() const { return queue_.empty(); }
-  std::size_t queued() const { return queue_.size(); }
-  std::size_t vertex_count() const { return mesh_.vertex_count(); }
-  Element pop() { return queue_.pop(); }
   bool is_unacceptable(const Element& e) {
     return chains_.alive(e.sub) && step1b_unacceptable(mesh_, e.sub, scratch_);
   }
-  VertexIndex insert(const Element& e) { return insert_midpoint(mesh_, e.sub); }
-  std::string describe(const Element& e) const { return describe_midpoint(mesh_, e.sub); }
   /// After an insertion only three things change: the two new halves (tested in full),
   /// the spindles of the end segments at an input point whose end segment was split
   /// (tested in full), and the neighbours of the new vertex m, which gained m and nothing
@@ -67,10 +59,8 @@ class Step1bLevel {
     if (chains_.alive(s) && step1b_unacceptable(mesh_, s, scratch_)) queue_.push(s);
   }
 
-  Mesh3d& mesh_;
   const SegmentChains& chains_;
   std::vector<VertexIndex> scratch_, near_;
-  LongestFirstQueue<Mesh3d> queue_;
 };
 
 }  // namespace

@@ -286,26 +286,18 @@ class Step2bTriangles {
 
 /// Step 2b's second level: subsegments, longest first, split at their midpoint (always
 /// safe: no veto).
-class Step2bSegments {
+class Step2bSegments : public MidpointLevel {
  public:
-  using Element = SubEntry;
-
-  explicit Step2bSegments(Mesh3d& mesh) : mesh_(mesh), queue_(mesh) {}
+  explicit Step2bSegments(Mesh3d& mesh) : MidpointLevel(mesh) {}
 
   /// Every subsegment, tested in full.
   bool scan(refine::RunControl& run) {
     return scan_subsegments(mesh_, run, [&](const Sub& sub) { offer(sub); });
   }
 
-  bool empty() const { return queue_.empty(); }
-  std::size_t queued() const { return queue_.size(); }
-  std::size_t vertex_count() const { return mesh_.vertex_count(); }
-  Element pop() { return queue_.pop(); }
   bool is_unacceptable(const Element& e) {
     return mesh_.chains().alive(e.sub) && step2b_segment_unacceptable(mesh_, e.sub, scratch_);
   }
-  VertexIndex insert(const Element& e) { return insert_midpoint(mesh_, e.sub); }
-  std::string describe(const Element& e) const { return describe_midpoint(mesh_, e.sub); }
 
   /// After inserting m (by either level): the new subsegments (at m) and the spindles a
   /// split end segment changed are tested in full; every other subsegment can only have
@@ -338,8 +330,6 @@ class Step2bSegments {
     if (mesh_.chains().alive(s) && step2b_segment_unacceptable(mesh_, s, scratch_)) queue_.push(s);
   }
 
-  Mesh3d& mesh_;
-  LongestFirstQueue<Mesh3d> queue_;
   std::vector<VertexIndex> scratch_, near_;
 };
 

@@ -227,4 +227,13 @@ inline std::string describe_midpoint(const Mesh3d& mesh, const Sub& s) {
   return "the midpoint of a subsegment of segment " + std::to_string(s.segment.value + mesh.plc().first_id);
 }
 
+/// A longest-first subsegment level that splits at the midpoint, always safe (Steps 1b and
+/// 2b): the queue half and the action; a step adds its rule and its re-queue.
+class MidpointLevel : public LongestFirstLevel<Mesh3d> {
+ public:
+  using LongestFirstLevel::LongestFirstLevel;
+  VertexIndex insert(const Element& e) { return insert_midpoint(mesh_, e.sub); }
+  std::string describe(const Element& e) const { return describe_midpoint(mesh_, e.sub); }
+};
+
 }  // namespace delfs::refine3d
