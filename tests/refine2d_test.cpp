@@ -424,6 +424,27 @@ TEST(Estimate2d, ResultRecordsEveryStep) {
   EXPECT_EQ(partial->steps[1].vertices, plc.points.size() + 2);
 }
 
+// A cancel (Estimate2dOptions::cancel) set during the run, here from the progress callback,
+// stops it at the next check with status kCancelled and the partial result a vertex
+// budget at the same count gives; a flag set before the run stops it in Step 0, with no
+// vertices (testing::cancel_runs).
+TEST(Estimate2d, CancelStopsWithPartialResult) {
+  // Two parallel segments 1e-4 apart, the short one's ends in the long one's diametral
+  // disk: Algorithm 3 splits them down to about that length.
+  Plc2 plc;
+  plc.points = {{0, 0}, {1, 0}, {0.3, 1e-4}, {0.7, 1e-4}};
+  plc.segments = {{PointId{0}, PointId{1}}, {PointId{2}, PointId{3}}};
+  ASSERT_FALSE(validate(plc));
+  const auto runs = testing::cancel_runs<Estimate2dOptions>(
+      plc, [](const Plc2& p, const Estimate2dOptions& o) { return estimate_2d(p, o); });
+  const Estimate2dResult& r = runs.cancelled;
+  EXPECT_STREQ(run_status_name(r.status), "cancelled");
+  EXPECT_EQ(r.stopped_in_step, "refine");
+  EXPECT_NE(r.stop_message.find("cancelled in the refinement step"), std::string::npos) << r.stop_message;
+  EXPECT_GE(r.vertices.size(), plc.points.size() + 1024);
+  EXPECT_EQ(r.triangles, runs.budget.triangles);
+}
+
 TEST(Estimate2d, VertexBudgetStopsWithPartialResult) {
   const Plc2 plc = testing::random_plc_2d(Family2d::kNearlyTouching, 3);
   const Estimate2dResult full = run(plc, Algorithm2d::kLfs);

@@ -759,6 +759,46 @@ TEST(Algorithm4, FinishAndReleaseGivesFinishsResult) {
   EXPECT_EQ(compared, 14u);
 }
 
+// A cancel (Estimate3dOptions::cancel) set during the run, here from the progress callback,
+// stops it at the next check with status kCancelled and the partial result a vertex
+// budget at the same count gives; a flag set before the run stops it in Step 0, with no
+// vertices (testing::cancel_runs).
+TEST(Algorithm4, CancelStopsWithPartialResult) {
+  const Plc3 plc = *paper_example("wheel");
+  const auto runs = testing::cancel_runs<Estimate3dOptions>(
+      plc, [](const Plc3& p, const Estimate3dOptions& o) { return estimate_3d(p, o); });
+  const Estimate3dResult& r = runs.cancelled;
+  EXPECT_NE(r.stopped_in_step, "0");
+  EXPECT_NE(r.stop_message.find("cancelled in Step " + r.stopped_in_step), std::string::npos) << r.stop_message;
+  EXPECT_GE(r.vertices.size(), plc.points.size() + 1024);
+  EXPECT_GT(r.face_triangles.size(), 0u);
+  ASSERT_EQ(r.face_triangles.size(), runs.budget.face_triangles.size());
+  for (std::size_t i = 0; i < r.face_triangles.size(); ++i) {
+    EXPECT_EQ(r.face_triangles[i].v, runs.budget.face_triangles[i].v);
+  }
+  EXPECT_TRUE(runs.before.face_triangles.empty());
+}
+
+// Step 0 stopped after the Delaunay mesh of the points, before the face meshes: that mesh
+// without faces (N(q0) = lfs_0 as after a whole Step 0), as after a precision stop there.
+TEST(Mesh3d, Step0StoppedBeforeTheFaceMeshesKeepsThePoints) {
+  const Plc3 plc = *paper_example("three-squares");
+  const refine3d::Mesh3d whole(plc);
+  const refine3d::Mesh3d stopped(plc, [](std::size_t vertices) { return vertices == 0; });
+  ASSERT_TRUE(stopped.has_all_points());
+  EXPECT_EQ(whole.face_count(), plc.faces.size());
+  EXPECT_EQ(stopped.face_count(), 0u);
+  Estimate3dResult a, b;
+  whole.export_result(a, true);
+  stopped.export_result(b, true);
+  testing::expect_same_result(a, b);
+  EXPECT_EQ(a.tetrahedra, b.tetrahedra);
+  EXPECT_GT(a.face_triangles.size(), 0u);
+  EXPECT_TRUE(b.face_triangles.empty());
+  const refine3d::Mesh3d none(plc, [](std::size_t) { return false; });
+  EXPECT_FALSE(none.has_all_points());
+}
+
 // Faces whose rounded projection into their plane loses what is apart in space (an
 // extent some 20 orders of magnitude above the smallest feature; found by the fuzzer):
 // a precision stop naming what was lost, never a crash or a corrupt face mesh.

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "delfs/examples.h"
+#include "delfs/write.h"
 
 extern char** environ;
 

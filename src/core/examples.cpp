@@ -59,7 +59,6 @@
 //   16 points, 16 segments, 2 faces.
 #include "delfs/examples.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>

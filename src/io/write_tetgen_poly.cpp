@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A 3D PLC as TetGen .poly text (examples.h): how `delfs example` writes the paper's
-// examples and the bench its generated inputs. It lives in delfs::io, not in the core
-// with the examples themselves: the core does no I/O and formats no files.
+// A 3D PLC as TetGen .poly text (write.h): how `delfs example` writes the paper's examples,
+// and how tests and benchmarks write the PLCs they build.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "delfs/examples.h"
+#include "delfs/write.h"
 
 namespace delfs {
 namespace {

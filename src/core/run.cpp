@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The names of why a run stopped (run.h), shared by 2D and 3D.
+// What 2D and 3D runs share (run.h).
 #include "delfs/run.h"
 
 namespace delfs {
