@@ -225,14 +225,15 @@ void write_files(const RunPlan& plan, std::vector<OutputFile> files, RunManifest
   m.seconds_write = seconds_since(t);
 }
 
-Result<RunManifest> execute_2d(const RunPlan& plan, const RunHooks& hooks) {
-  RunManifest m;
-  m.dimension = 2;
-  std::optional<Plc2> loaded;
-  const Plc2* plc = plan.plc2;
+/// The plan's input: the PLC it gives, or the file it names read with `load` (into
+/// `loaded`); the manifest gets its name, reading seconds, warnings and counts.
+template <class Plc, class Load>
+Result<const Plc*> take_input(const RunPlan& plan, const Plc* given, Load load,
+                              std::optional<Plc>& loaded, RunManifest& m, const RunHooks& hooks) {
+  const Plc* plc = given;
   if (plc == nullptr) {
     LoadTimes times;
-    Result<Plc2> r = load_plc2(plan.input, plan.read, &times);
+    Result<Plc> r = load(plan.input, plan.read, &times);
     if (!r) return r.error();
     loaded = std::move(*r);
     plc = &*loaded;
@@ -246,6 +247,16 @@ Result<RunManifest> execute_2d(const RunPlan& plan, const RunHooks& hooks) {
   m.input_points = plc->points.size();
   m.segments = plc->segments.size();
   m.first_id = plc->first_id;
+  return plc;
+}
+
+Result<RunManifest> execute_2d(const RunPlan& plan, const RunHooks& hooks) {
+  RunManifest m;
+  m.dimension = 2;
+  std::optional<Plc2> loaded;
+  const Result<const Plc2*> input = take_input(plan, plan.plc2, load_plc2, loaded, m, hooks);
+  if (!input) return input.error();
+  const Plc2* plc = *input;
 
   Estimate2dOptions options = estimate_options_2d(plan);
   options.progress = hooks.progress;
@@ -278,24 +289,10 @@ Result<RunManifest> execute_3d(const RunPlan& plan, const RunHooks& hooks) {
   RunManifest m;
   m.dimension = 3;
   std::optional<Plc3> loaded;
-  const Plc3* plc = plan.plc3;
-  if (plc == nullptr) {
-    LoadTimes times;
-    Result<Plc3> r = load_plc3(plan.input, plan.read, &times);
-    if (!r) return r.error();
-    loaded = std::move(*r);
-    plc = &*loaded;
-    m.seconds_read = times.seconds_read;
-    m.seconds_validate = times.seconds_validate;
-    m.input = plan.input;
-  } else {
-    m.input = plan.name;
-  }
-  add_warnings(m, plc->warnings, plc->source, hooks);
-  m.input_points = plc->points.size();
-  m.segments = plc->segments.size();
+  const Result<const Plc3*> input = take_input(plan, plan.plc3, load_plc3, loaded, m, hooks);
+  if (!input) return input.error();
+  const Plc3* plc = *input;
   m.faces = plc->faces.size();
-  m.first_id = plc->first_id;
   m.planarity = planarity(*plc);
 
   Estimate3dOptions options = estimate_options_3d(plan, *plc);
