@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "bindings.h"
 #include "convert.h"
@@ -18,14 +19,16 @@
 namespace delfs::python {
 
 void PyResult::set(Estimate2dResult&& r) {
-  spacing = local_spacing_2d(r);
-  sizing = sizing_2d(r, plan.outputs.gradation);
+  SizingField f = sizing_field_2d(r, plan.outputs.gradation);
+  spacing = std::move(f.spacing);
+  sizing = std::move(f.sizing);
   r2 = std::make_shared<const Estimate2dResult>(std::move(r));
 }
 
 void PyResult::set(Estimate3dResult&& r) {
-  spacing = local_spacing_3d(r);
-  sizing = sizing_3d(r, plan.outputs.gradation);
+  SizingField f = sizing_field_3d(r, plan.outputs.gradation);
+  spacing = std::move(f.spacing);
+  sizing = std::move(f.sizing);
   r3 = std::make_shared<const Estimate3dResult>(std::move(r));
 }
 

@@ -14,12 +14,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -767,26 +769,28 @@ void on_interrupt(int) {
 
 // A file size limit (RLIMIT_FSIZE, SIGXFSZ ignored: write(2) fails with EFBIG) stops the
 // write of a large file midway, as a full disk would: the old file stays, whole, and no
-// temporary is left; the files before it are written, those after it are not.
+// temporary is left; the files started before it are written (NAME.lfs.json first, then
+// the others in order), those after it are not.
 TEST(AtomicFiles, AFailedWriteLeavesTheOldFileAndNoTemporary) {
   const fs::path dir = temp_dir("atomic_limit");
   const std::string base = (dir / "part").string();
-  spit(base + ".vtu", "the old file\n");
+  spit(base + ".svg", "the old file\n");
   const ChildResult c = in_child([&] {
     const rlimit limit{64 * 1024, 64 * 1024};
     ::setrlimit(RLIMIT_FSIZE, &limit);
     ::signal(SIGXFSZ, SIG_IGN);
     const WrittenFiles w = write_output_files(
         base, {text_file(".1.node", "small\n"),
-               text_file(".vtu", std::string(1 << 20, 'x'), OutputKind::kVtu),
+               text_file(".svg", std::string(1 << 20, 'x'), OutputKind::kPicture),
                text_file(".1.face", "after\n"), text_file(".lfs.json", "{}\n", OutputKind::kJson)});
     return w.error + "|" + std::to_string(w.paths.size());
   });
   EXPECT_TRUE(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0);
-  EXPECT_EQ(c.output, "cannot write " + base + ".vtu: File too large.|1");
-  EXPECT_EQ(read_text(base + ".vtu"), "the old file\n");
+  EXPECT_EQ(c.output, "cannot write " + base + ".svg: File too large.|2");
+  EXPECT_EQ(read_text(base + ".svg"), "the old file\n");
   EXPECT_EQ(read_text(base + ".1.node"), "small\n");
-  EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"part.1.node", "part.vtu"}));
+  EXPECT_EQ(folder_listing(dir),
+            (std::vector<std::string>{"part.1.node", "part.lfs.json", "part.svg"}));
 }
 
 // Ctrl-C while a file is being written: the handler removes the temporaries and exits; the
@@ -795,10 +799,10 @@ TEST(AtomicFiles, AFailedWriteLeavesTheOldFileAndNoTemporary) {
 TEST(AtomicFiles, ACtrlCHandlerLeavesOnlyCompleteFiles) {
   const fs::path dir = temp_dir("atomic_interrupt");
   const std::string base = (dir / "part").string();
-  spit(base + ".vtu", "the old file\n");
+  spit(base + ".svg", "the old file\n");
   const ChildResult c = in_child([&] {
     ::signal(SIGINT, on_interrupt);
-    const OutputFile interrupted{".vtu", OutputKind::kVtu, [](OutputStream& out) {
+    const OutputFile interrupted{".svg", OutputKind::kPicture, [](OutputStream& out) {
                                    out.write(std::string(200'000, 'x'));
                                    out.flush();
                                    ::raise(SIGINT);
@@ -810,8 +814,9 @@ TEST(AtomicFiles, ACtrlCHandlerLeavesOnlyCompleteFiles) {
   });
   EXPECT_TRUE(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 130) << c.status;
   EXPECT_EQ(c.output, "");
-  EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"part.1.node", "part.vtu"}));
-  EXPECT_EQ(read_text(base + ".vtu"), "the old file\n");
+  EXPECT_EQ(folder_listing(dir),
+            (std::vector<std::string>{"part.1.node", "part.lfs.json", "part.svg"}));
+  EXPECT_EQ(read_text(base + ".svg"), "the old file\n");
 }
 
 TEST(AtomicFiles, RemoveTemporaryOutputsUnlinksEveryOpenTemporary) {
@@ -884,11 +889,91 @@ TEST(WriteOutputFiles, AWriterThatThrowsStopsTheRunAndNamesItsFile) {
                                               {text_file(".1.node", "node\n"), throwing,
                                                text_file(".lfs.json", "{}\n", OutputKind::kJson)},
                                               threads);
+    // NAME.lfs.json is started first, then the others in order: the node file and the JSON
+    // are written, nothing after the failing file is started.
     EXPECT_EQ(w.error, "cannot write " + base + ".svg: out of memory.");
-    EXPECT_EQ(w.paths, (std::vector<std::string>{base + ".1.node"}));
-    EXPECT_EQ(w.kinds, (std::vector<OutputKind>{OutputKind::kMesh}));
-    EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"part.1.node"}));
+    EXPECT_EQ(w.paths, (std::vector<std::string>{base + ".1.node", base + ".lfs.json"}));
+    EXPECT_EQ(w.kinds, (std::vector<OutputKind>{OutputKind::kMesh, OutputKind::kJson}));
+    EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"part.1.node", "part.lfs.json"}));
   }
+}
+
+// A stop (Ctrl-C while the outputs are written) ends a file being written at its next
+// piece: its temporary goes, the old file stays, no later file is started.
+TEST(WriteOutputFiles, AStopEndsTheFileBeingWrittenAndLeavesTheOldOne) {
+  const fs::path dir = temp_dir("stopped_writer");
+  const std::string base = (dir / "part").string();
+  for (const std::size_t threads : {1u, 2u}) {
+    ASSERT_EQ(write_text_file(base + ".vtu", "old vtu\n"), "");
+    ASSERT_EQ(write_text_file(base + ".1.node", "old node\n"), "");
+    std::atomic<bool> stop{false};
+    std::size_t pieces = 0;
+    // 100 MB unless stopped; the stop comes after 5 MB.
+    const OutputFile large{".vtu", OutputKind::kVtu,
+                           [&](OutputStream& out) {
+                             const std::string piece(1000, 'x');
+                             for (; pieces < 100'000; ++pieces) {
+                               out.write(piece);
+                               if (pieces == 5000) stop.store(true);
+                             }
+                           }};
+    const WrittenFiles w =
+        write_output_files(base, {text_file(".1.node", "new node\n"), large}, threads, &stop);
+    EXPECT_TRUE(w.stopped);
+    EXPECT_EQ(w.error, "");
+    EXPECT_LT(pieces, 5100u);  // stopped within a piece of the buffer, not at the end
+    EXPECT_EQ(read_text(base + ".vtu"), "old vtu\n");
+    // NAME.vtu comes after the files that do not wait for the sizing: with one thread the
+    // node file is written first; with two it may have been stopped before it started.
+    const std::string node = read_text(base + ".1.node");
+    EXPECT_TRUE(node == "old node\n" || node == "new node\n");
+    EXPECT_EQ(w.paths.size(), node == "new node\n" ? 1u : 0u);
+    if (threads == 1) {
+      EXPECT_EQ(node, "new node\n");
+    }
+    EXPECT_EQ(folder_listing(dir), (std::vector<std::string>{"part.1.node", "part.vtu"}));
+  }
+}
+
+// A step's pictures draw its face meshes' every vertex: like the overall picture, they are
+// written only up to picture_vertices vertices.
+TEST(WriteOutputFiles, PicturesAreWrittenOnlyUpToPictureVertices) {
+  const Result<Plc3> plc =
+      load_plc3(std::string(DELFS_SOURCE_DIR) + "/examples/3d/three-squares.poly");
+  ASSERT_TRUE(plc.ok());
+  OutputOptions outputs;
+  Estimate3dOptions options;
+  request_output_data(*plc, outputs, options);
+  const Result<Estimate3dResult> r = estimate_3d(*plc, options);
+  ASSERT_TRUE(r.ok());
+  ASSERT_GE(r->steps.size(), 3u);
+  auto pictures = [&](std::size_t cap) {
+    OutputOptions o = outputs;
+    o.picture_vertices = cap;
+    std::set<std::string> steps;
+    bool overall = false;
+    for (const OutputFile& f : run_outputs_3d(*plc, *r, o, RunInfo{})) {
+      if (f.kind == OutputKind::kStepPicture || f.kind == OutputKind::kFacePicture) {
+        steps.insert(f.suffix.substr(f.suffix.rfind(".step-") + 6));
+      }
+      overall = overall || f.kind == OutputKind::kPicture;
+    }
+    return std::pair{steps, overall};
+  };
+  const auto [all, overall] = pictures(r->vertices.size());
+  EXPECT_EQ(all.size(), r->steps.size());
+  EXPECT_TRUE(overall);
+  // A cap between the second step's count and the last's: the first two steps only.
+  const std::size_t cap = r->steps[1].vertices;
+  ASSERT_LT(cap, r->vertices.size());
+  const auto [some, overall_capped] = pictures(cap);
+  std::set<std::string> expected;
+  for (const StepSnapshot& step : r->steps) {
+    if (step.vertices <= cap) expected.insert(step.step + ".svg");
+  }
+  EXPECT_EQ(some, expected);
+  EXPECT_GE(some.size(), 2u);
+  EXPECT_FALSE(overall_capped);
 }
 
 // The files are independent: two threads write the same bytes as one, and the result

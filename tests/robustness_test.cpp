@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cctype>
 #include <optional>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/clock.h"
 #include "delfs/error.h"
 #include "delfs/estimate_2d.h"
 #include "delfs/io.h"
@@ -61,10 +61,10 @@ CliRun run_delfs(const std::string& args) {
   const fs::path dir = scratch("capture");
   const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
   const std::string cmd = std::string(DELFS_BINARY) + " " + args + " >" + out + " 2>" + err;
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = delfs::Clock::now();
   const int status = std::system(cmd.c_str());
   CliRun r;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.seconds = delfs::seconds_since(start);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(out);
   r.err = slurp(err);

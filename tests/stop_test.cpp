@@ -97,6 +97,15 @@ int run_delfs(const std::vector<std::string>& args, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/// Polls `ready` every `step` until it is true or two minutes have passed.
+template <class Ready>
+void wait_until(Ready&& ready, std::chrono::microseconds step = std::chrono::milliseconds(20)) {
+  const auto start = Clock::now();
+  while (!ready() && std::chrono::duration<double>(Clock::now() - start).count() < 120) {
+    std::this_thread::sleep_for(step);
+  }
+}
+
 /// A 3D input that takes Algorithm 4 a few seconds: `n` copies of the paper's wheel in a
 /// row, each a wheel's width from the next, written as a TetGen .poly.
 fs::path slow_input(const fs::path& dir, int n) {
@@ -219,11 +228,7 @@ TEST(StopByHand, CtrlCEndsTheRunSoonWithThePartialResultWrittenAndMarked) {
   const pid_t pid = spawn_delfs({"estimate", input.string(), "-o", out.string(), "--no-svg"}, log);
   ASSERT_GT(pid, 0);
   // Wait until the refinement reports progress, then interrupt it.
-  const auto start = Clock::now();
-  while (slurp(log).find("delfs: 2") == std::string::npos &&
-         std::chrono::duration<double>(Clock::now() - start).count() < 120) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  wait_until([&] { return slurp(log).find("delfs: 2") != std::string::npos; });
   kill(pid, SIGINT);
   const int status = wait_for(pid, 60);
   ASSERT_TRUE(WIFEXITED(status)) << slurp(log);
@@ -236,6 +241,55 @@ TEST(StopByHand, CtrlCEndsTheRunSoonWithThePartialResultWrittenAndMarked) {
   for (const auto& [name, bytes] : contents(out)) EXPECT_NE(name.rfind('.', 0), 0u) << name;
 }
 
+// Ctrl-C once the refinement is done and the files are being written: the writing stops
+// (the file being written keeps its old version, no further file is started), exit 130,
+// one sentence, no temporary; every file is the old run's or the new run's whole.
+TEST(StopByHand, CtrlCWhileWritingStopsTheWritingAndLeavesEachFileOldOrNew) {
+  const fs::path dir = fresh_dir("sigint_writing");
+  const fs::path input = slow_input(dir, 12);
+  const fs::path log = dir / "log";
+  const fs::path out = dir / "out";
+  // The ASCII NAME.vtu, tens of megabytes, makes the writing last long enough to be hit.
+  const std::vector<std::string> new_run = {"estimate", input.string(), "-o", out.string(), "-q",
+                                            "--no-svg", "--vtu-format", "ascii",
+                                            "--gradation", "0.25"};
+  ASSERT_EQ(run_delfs(new_run, log), 0) << slurp(log);
+  const auto fresh = contents(out);
+  fs::remove_all(out);
+  ASSERT_EQ(run_delfs({"estimate", input.string(), "-o", out.string(), "-q", "--no-svg",
+                       "--vtu-format", "ascii"},
+                      log),
+            0)
+      << slurp(log);
+  const auto old = contents(out);
+  ASSERT_NE(old.at("wheels.vtu"), fresh.at("wheels.vtu"));  // the sizing differs
+  const pid_t pid = spawn_delfs(new_run, log);
+  ASSERT_GT(pid, 0);
+  // Wait for the first temporary output, then interrupt.
+  wait_until(
+      [&] {
+        for (const auto& e : fs::directory_iterator(out)) {
+          if (e.path().filename().string().rfind('.', 0) == 0) return true;
+        }
+        return false;
+      },
+      std::chrono::microseconds(500));
+  kill(pid, SIGINT);
+  const int status = wait_for(pid, 60);
+  ASSERT_TRUE(WIFEXITED(status)) << slurp(log);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << slurp(log);
+  EXPECT_NE(slurp(log).find("delfs: stopped while writing the outputs: "), std::string::npos)
+      << slurp(log);
+  std::size_t kept_old = 0;
+  for (const auto& [name, bytes] : contents(out)) {
+    EXPECT_NE(name.rfind('.', 0), 0u) << "a temporary is left: " << name;
+    ASSERT_TRUE(old.count(name)) << name;
+    EXPECT_TRUE(bytes == old.at(name) || bytes == fresh.at(name)) << name;
+    kept_old += bytes == old.at(name) && bytes != fresh.at(name);
+  }
+  EXPECT_GT(kept_old, 0u);  // the stop came before every file was new
+}
+
 TEST(StopByHand, ASecondCtrlCQuitsAtOnceAndLeavesNoTemporary) {
   const fs::path dir = fresh_dir("sigint2");
   const fs::path input = slow_input(dir, 12);
@@ -243,11 +297,7 @@ TEST(StopByHand, ASecondCtrlCQuitsAtOnceAndLeavesNoTemporary) {
   const fs::path out = dir / "out";
   const pid_t pid = spawn_delfs({"estimate", input.string(), "-o", out.string()}, log);
   ASSERT_GT(pid, 0);
-  const auto start = Clock::now();
-  while (slurp(log).find("delfs: 2") == std::string::npos &&
-         std::chrono::duration<double>(Clock::now() - start).count() < 120) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  wait_until([&] { return slurp(log).find("delfs: 2") != std::string::npos; });
   kill(pid, SIGINT);
   std::this_thread::sleep_for(std::chrono::milliseconds(2));
   kill(pid, SIGINT);

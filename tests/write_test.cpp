@@ -8,11 +8,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <map>
+#include <random>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -27,6 +30,10 @@
 #include "delfs/plc.h"
 #include "delfs/sizing.h"
 #include "delfs/write.h"
+#include "io/json_stream.h"
+#include "io/text_stream.h"
+#include "random_plc.h"
+#include "random_plc_3d.h"
 
 namespace delfs {
 namespace {
@@ -655,7 +662,8 @@ TEST(Stream, Every3dWriterStreamsItsStringFormsBytes) {
       {vtu_3d(plc, r, h, true, VtuFormat::kBinary),
        [&](OutputStream& o) { write_vtu_3d(o, plc, r, h, true, VtuFormat::kBinary); }},
       {vtu_3d(small_plc, small, {}, true, VtuFormat::kBinary),
-       [&](OutputStream& o) { write_vtu_3d(o, small_plc, small, {}, true, VtuFormat::kBinary); }},
+       [&](OutputStream& o) { write_vtu_3d(o, small_plc, small, std::vector<double>{}, true,
+                                                     VtuFormat::kBinary); }},
       {tetgen_smesh_3d(plc, r), [&](OutputStream& o) { write_tetgen_smesh_3d(o, plc, r); }},
       {tetgen_mtr_3d(plc, r, h, 0.5),
        [&](OutputStream& o) { write_tetgen_mtr_3d(o, plc, r, h, 0.5); }},
@@ -863,6 +871,167 @@ TEST(Vtu, DataHoldsOneValuePerPointAndPerCell) {
   EXPECT_FALSE(d2.has_face_id);
   EXPECT_TRUE(d2.face_id.empty());
   EXPECT_EQ(d2.sizing, std::vector<double>(d2.points.size(), 0.0));  // missing sizes are 0
+}
+
+// --- The sizing field (sizing.h) against its definition ---
+
+/// h by its definition, the slow way: h = s, then every edge relaxed both ways, with the
+/// formula sizing.cpp rounds, until none lowers anything (Bellman-Ford).
+std::vector<double> lipschitz_by_relaxation(const std::vector<Point3>& p,
+                                            const std::vector<std::array<std::uint32_t, 2>>& edges,
+                                            std::vector<double> h, double g) {
+  auto dist = [&](std::uint32_t a, std::uint32_t b) {
+    return std::sqrt((p[a].x - p[b].x) * (p[a].x - p[b].x) + (p[a].y - p[b].y) * (p[a].y - p[b].y) +
+                     (p[a].z - p[b].z) * (p[a].z - p[b].z));
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& [a, b] : edges) {
+      for (const auto& [v, w] : {std::pair{a, b}, std::pair{b, a}}) {
+        const double candidate = h[v] + g * dist(v, w);
+        if (candidate < h[w]) {
+          h[w] = candidate;
+          changed = true;
+        }
+      }
+    }
+  }
+  return h;
+}
+
+TEST(Sizing, FieldIsTheLargestLipschitzFunctionBelowTheSpacing2d) {
+  using testing::Family2d;
+  std::size_t checked = 0;
+  for (const Family2d family : {Family2d::kFan, Family2d::kNearlyTouching, Family2d::kFreePoints,
+                                Family2d::kGrid, Family2d::kRandomSegments}) {
+    for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+      const Plc2 plc = testing::random_plc_2d(family, seed);
+      const Result<Estimate2dResult> r = estimate_2d(plc);
+      ASSERT_TRUE(r.ok()) << testing::family_name(family) << " " << seed;
+      std::vector<Point3> p;
+      for (const MeshVertex2& v : r->vertices) p.push_back({v.p.x, v.p.y, 0});
+      std::vector<std::array<std::uint32_t, 2>> edges;
+      for (const auto& t : r->triangles) {
+        for (int i = 0; i < 3; ++i) edges.push_back({t[i], t[(i + 1) % 3]});
+      }
+      for (const Subsegment2& e : r->subsegments) edges.push_back({e.a, e.b});
+      for (const double g : {0.5, 0.2, 2.0}) {
+        const SizingField f = sizing_field_2d(*r, g);
+        EXPECT_EQ(f.spacing, local_spacing_2d(*r));
+        EXPECT_EQ(f.sizing, sizing_2d(*r, g));
+        // Exactly the relaxation's fixed point, bit for bit, whatever the order.
+        EXPECT_EQ(f.sizing, lipschitz_by_relaxation(p, edges, f.spacing, g))
+            << testing::family_name(family) << " seed " << seed << " g " << g;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 45u);
+}
+
+TEST(Sizing, FieldIsTheLargestLipschitzFunctionBelowTheSpacing3d) {
+  using testing::Family3d;
+  for (const Family3d family : {Family3d::kDihedral, Family3d::kParallel, Family3d::kNonConvex,
+                                Family3d::kHoles, Family3d::kFreeSegments}) {
+    const Plc3 plc = testing::random_plc_3d(family, 1);
+    Estimate3dOptions options;
+    options.keep_tetrahedra = true;
+    const Result<Estimate3dResult> r = estimate_3d(plc, options);
+    ASSERT_TRUE(r.ok()) << testing::family_name(family);
+    std::vector<Point3> p;
+    for (const MeshVertex3& v : r->vertices) p.push_back(v.p);
+    std::vector<std::array<std::uint32_t, 2>> edges;
+    for (const auto& t : r->tetrahedra) {
+      for (int i = 0; i < 4; ++i) {
+        for (int j = i + 1; j < 4; ++j) edges.push_back({t[i], t[j]});
+      }
+    }
+    for (const FaceTriangle& t : r->face_triangles) {
+      for (int i = 0; i < 3; ++i) edges.push_back({t.v[i], t.v[(i + 1) % 3]});
+    }
+    for (const Subsegment3& e : r->subsegments) edges.push_back({e.a, e.b});
+    const SizingField f = sizing_field_3d(*r, 0.5);
+    EXPECT_EQ(f.spacing, local_spacing_3d(*r));
+    EXPECT_EQ(f.sizing, sizing_3d(*r, 0.5));
+    EXPECT_EQ(f.sizing, lipschitz_by_relaxation(p, edges, f.spacing, 0.5))
+        << testing::family_name(family);
+  }
+}
+
+// --- The fast number and record writers against what they replace ---
+
+TEST(TextStream, WritesRealsAsFmtsSeventeenDigitsDo) {
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, 1e-5, 1e-4, 1e16, 1e17, 1e-300,
+                                123456789012345678.0, 0.30000000000000004, 5e-324,
+                                std::numeric_limits<double>::max(),
+                                std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN()};
+  std::mt19937_64 rng(20261221);
+  for (int i = 0; i < 1'000'000; ++i) {
+    double x;
+    const std::uint64_t bits = rng();
+    std::memcpy(&x, &bits, sizeof x);
+    values.push_back(x);                                     // any bit pattern
+    values.push_back(std::ldexp(static_cast<double>(rng() % 2000001) - 1e6, -int(rng() % 40)));
+    values.push_back(std::round(static_cast<double>(rng() % 100000000)) / 1000.0);  // decimals
+  }
+  for (const double x : values) {
+    char digits[32];
+    const std::string ours(digits, write_real(digits, x));
+    ASSERT_EQ(ours, fmt::format("{:.17g}", x)) << "bits of x differ in their text";
+    ASSERT_EQ(fmt::format("{}", real(x)), ours);
+  }
+}
+
+TEST(JsonStream, FlatRecordsAreTheBytesOfTheirJsonValues) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1e3, 1e3);
+  const std::size_t n = 2000;
+  std::vector<std::array<double, 2>> reals(n);
+  std::vector<std::uint64_t> ids(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    reals[i] = {u(rng) * std::pow(10.0, static_cast<double>(rng() % 30) - 15), u(rng)};
+    if (i % 97 == 0) reals[i][0] = std::numeric_limits<double>::infinity();  // null
+    if (i % 89 == 0) reals[i][1] = -0.0;
+    if (i % 83 == 0) reals[i][1] = 3.0;  // integral: "3.0"
+    ids[i] = rng() >> (rng() % 64);
+  }
+  auto written = [&](bool flat) {
+    return collect_text([&](OutputStream& stream) {
+      TextStream out(stream);
+      JsonObjectStream j(out);
+      j.field("before", 1);
+      j.array_field("empty", 0, [](std::size_t) { return nlohmann::ordered_json(); });
+      if (flat) {
+        j.flat_array_field("records", n, [&](std::size_t i, auto& rec) {
+          rec.field("id", ids[i]);
+          rec.field("x", reals[i][0]);
+          rec.field("y", reals[i][1]);
+          rec.field("odd", i % 2 == 1);
+          if (i % 5 == 0) rec.field("none", nullptr);
+        });
+        j.flat_array_field("none", 0, [](std::size_t, auto&) {});
+      } else {
+        j.array_field("records", n, [&](std::size_t i) {
+          nlohmann::ordered_json rec;
+          rec["id"] = ids[i];
+          rec["x"] = reals[i][0];
+          rec["y"] = reals[i][1];
+          rec["odd"] = i % 2 == 1;
+          if (i % 5 == 0) rec["none"] = nullptr;
+          return rec;
+        });
+        j.array_field("none", 0, [](std::size_t) { return nlohmann::ordered_json(); });
+      }
+      j.close();
+    });
+  };
+  const std::string flat = written(true);
+  EXPECT_EQ(flat, written(false));
+  EXPECT_NE(flat.find("null"), std::string::npos);
+  EXPECT_FALSE(nlohmann::json::parse(flat, nullptr, false).is_discarded());
 }
 
 }  // namespace

@@ -141,6 +141,11 @@ struct EstimateArgs {
 /// Says why the overall picture was not written when the result was too large for it.
 void print_picture_note(const RunManifest& m, const RunPlan& plan) {
   if (!plan.outputs.svg || m.vertices <= plan.outputs.picture_vertices) return;
+  if (m.dimension == 3) {
+    std::printf("  (the overall and per-step pictures are written for results and steps of at "
+                "most %zu vertices: --picture-vertices)\n", plan.outputs.picture_vertices);
+    return;
+  }
   std::printf("  (the overall picture is written for results of at most %zu vertices: "
               "--picture-vertices)\n", plan.outputs.picture_vertices);
 }
@@ -209,6 +214,11 @@ int run_estimate(EstimateArgs& args, const std::string& command_line) {
   if (!m->write_error.empty()) {
     std::fprintf(stderr, "delfs: error: %s\n", m->write_error.c_str());
     return kExitWrite;
+  }
+  if (m->write_stopped) {
+    std::fprintf(stderr, "delfs: stopped while writing the outputs: %zu file%s written, the "
+                 "others left as they were.\n", m->files.size(), m->files.size() == 1 ? "" : "s");
+    return 128 + (g_signal != 0 ? static_cast<int>(g_signal) : SIGINT);
   }
   if (!args.quiet) print_summary(*m, plan);
   if (m->status == RunStatus::kCancelled) {

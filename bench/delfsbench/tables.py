@@ -7,7 +7,6 @@ from .figures import (complete, floor_ratio, in_process_seconds, label_of, ratio
 from .fits import fit_exponent
 from .formats import fmt_mb, fmt_mib, fmt_n, fmt_r, fmt_rate, fmt_s, table
 
-STEPS_3D = ("0", "1a", "1b", "2a", "2b")
 EXPONENT_FAMILIES = ("segments2d", "wheels3d", "triangles3d")
 
 
@@ -207,5 +206,12 @@ def exponents_table(rows):
 
 
 def steps_table(three):
-    cells = [[label_of(r)] + [fmt_s(r["steps"].get(k)) for k in STEPS_3D] for r in three]
-    return table(["input", *STEPS_3D], ["---"] + ["---:"] * 5, cells)
+    """Seconds per step of the 3D rows; the steps are the runs' own (delfs-bench's "steps",
+    in the order the run recorded them), not a list kept here."""
+    steps = []
+    for r in three:
+        for k in r["steps"]:
+            if k not in steps:
+                steps.append(k)
+    cells = [[label_of(r)] + [fmt_s(r["steps"].get(k)) for k in steps] for r in three]
+    return table(["input", *steps], ["---"] + ["---:"] * len(steps), cells)

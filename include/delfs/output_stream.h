@@ -7,11 +7,19 @@
 /// in memory.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace delfs {
+
+/// Thrown by OutputStream::write once the stream's stop flag is set (stop_when): the
+/// writer of a large file ends at once instead of formatting it to the end.
+struct OutputStopped : std::runtime_error {
+  OutputStopped() : std::runtime_error("stopped") {}
+};
 
 /// A buffered byte sink. write() collects bytes in a buffer and hands them to the sink
 /// (consume) in large pieces; a piece at least as large as the buffer goes to the sink
@@ -28,6 +36,9 @@ class OutputStream {
   void write(std::string_view bytes);
   /// Hands the buffered bytes to the sink.
   void flush();
+  /// Once *flag is true, the next write() fails the stream ("stopped") and throws
+  /// OutputStopped (later writes, as after any failure, do nothing). nullptr: never.
+  void stop_when(const std::atomic<bool>* flag) { stop_ = flag; }
   /// True once the sink failed; error() then says why (strerror's text, e.g. "No space
   /// left on device").
   bool failed() const { return !error_.empty(); }
@@ -45,6 +56,7 @@ class OutputStream {
   static constexpr std::size_t kBufferSize = std::size_t{1} << 16;
   std::string buffer_;
   std::string error_;
+  const std::atomic<bool>* stop_ = nullptr;
 };
 
 /// The bytes in memory.

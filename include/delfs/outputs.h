@@ -16,6 +16,7 @@
 /// not fsync'ed: the promise is about a killed process or a full disk, not a power cut.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -71,6 +72,10 @@ struct OutputFile {
   std::string suffix;
   OutputKind kind = OutputKind::kMesh;
   std::function<void(OutputStream&)> write;
+  /// Work that write needs and that may be done ahead, on another thread (the sizing
+  /// function); empty for most files. write_output_files starts it before any file, and
+  /// write waits for it where it needs its result.
+  std::function<void()> prepare = {};
 };
 
 /// True when the run writes its overall picture (NAME.svg, NAME.overview.svg): svg on and
@@ -86,10 +91,9 @@ bool writes_face_pictures(const Plc3& plc, const OutputOptions& outputs);
 void request_output_data(const Plc3& plc, const OutputOptions& outputs,
                          Estimate3dOptions& options);
 
-/// Every file of a 2D run, in the order the command line writes them, NAME.lfs.json last;
+/// Every file of a 2D run, in the order the command line lists them, NAME.lfs.json last;
 /// nothing is formatted until the files are written. `info` (copied) is recorded in the
-/// JSON, its seconds_write measured from the start of the first file's write to the
-/// JSON's. `plc` and `r` must outlive the files' writes (OutputFile).
+/// JSON. `plc` and `r` must outlive the files' writes (OutputFile).
 std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& r,
                                        const OutputOptions& outputs, const RunInfo& info);
 /// Every file of a 3D run, as run_outputs_2d. Per-step files need r.steps' snapshots and
@@ -108,24 +112,30 @@ struct WrittenFiles {
   std::vector<std::string> paths;
   std::vector<OutputKind> kinds;  ///< kinds[i] is the kind of paths[i]
   std::string error;  ///< empty when every file was written
+  /// The stop flag ended the writing (write_output_files' `stop`): `error` is empty, the
+  /// files listed were written, the others left as they were.
+  bool stopped = false;
 };
 
 /// Writes `write`'s bytes to `path` atomically (see the top of this header). Returns the
 /// empty string, or one sentence naming the file and the reason; an exception thrown by
 /// `write` is caught and becomes that sentence.
 std::string write_output_file(const std::string& path,
-                              const std::function<void(OutputStream&)>& write);
+                              const std::function<void(OutputStream&)>& write,
+                              const std::atomic<bool>* stop = nullptr);
 
 /// Writes every file to `base` + suffix atomically (write_output_file), creating base's
-/// folder first, in the order of `files`, except that the files of kind kJson are written
-/// after all others are done (NAME.lfs.json records the others' seconds). With `threads`
-/// greater than 1, that many files are written at a time (the files are independent); the
-/// bytes and the order of the result are the same for any count. On a failure no further
-/// file is started and `error` names the first failing file (in the files' order); with
-/// one thread the files after it are not written, with more a file after it that was
-/// being written at the same time may have been, and is then listed.
+/// folder first. The files' prepares are started first, then the kJson file, the others
+/// in the order of `files`, and last the kVtu and kSizing files (which wait for the
+/// prepared sizing), so that one worker computes the sizing while another writes the rest. With `threads` greater than 1, that many files are
+/// written at a time (the files are independent); the bytes and the order of the result
+/// (the order of `files`) are the same for any count. On a failure no further file is
+/// started and `error` names the first failing file (in the files' order); files started
+/// before it, or at the same time, may have been written, and are then listed.
+/// `stop`: once it is true, no file is started and the files being written stop at their
+/// next piece (OutputStream::stop_when), their temporaries removed: `stopped` is then set.
 WrittenFiles write_output_files(const std::string& base, const std::vector<OutputFile>& files,
-                                std::size_t threads = 1);
+                                std::size_t threads = 1, const std::atomic<bool>* stop = nullptr);
 
 /// Async-signal-safe: removes (unlink(2)) every temporary file that an AtomicFileStream of
 /// this process has open at this moment, so that a signal handler (Ctrl-C) can clean up

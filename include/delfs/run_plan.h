@@ -127,7 +127,9 @@ struct RunHooks {
   /// Progress of the refinement (about every 1024 insertions) and of writing.
   std::function<void(const Progress&)> progress;
   /// When it becomes true the run stops within a second, as a budget does: the partial
-  /// result is written (atomically) and marked "cancelled" (RunStatus::kCancelled).
+  /// result is written (atomically) and marked "cancelled" (RunStatus::kCancelled). When
+  /// it becomes true while the outputs are written, the writing stops instead
+  /// (RunManifest::write_stopped).
   const std::atomic<bool>* cancel = nullptr;
   /// Called once the input is read, before refinement, with what the reader accepted and
   /// did (so that a front can print warnings before a long run).
@@ -166,6 +168,10 @@ struct RunManifest {
   /// Not empty when an output could not be written (one sentence; exit code 4): the files
   /// before it are listed in `files`, the one that failed was removed.
   std::string write_error;
+  /// The cancel came while the outputs were being written (a cancel during refinement
+  /// writes the partial result whole): the files in `files` were written, the others
+  /// left as they were, with no temporary behind.
+  bool write_stopped = false;
   /// With keep_result: the result (the one of its dimension) and the PLC as read from the
   /// plan's input file (a PLC given in memory is not copied).
   std::optional<Plc2> plc2;
@@ -191,10 +197,11 @@ Estimate3dOptions estimate_options_3d(const RunPlan& plan, const Plc3& plc);
 /// The outputs of a result already made (Python's Result.write): writes plan.outputs into
 /// plan.out_dir as execute() would have, and fills `manifest.files` / `write_error`.
 /// `manifest` carries the run's figures (status, seconds) recorded in NAME.lfs.json.
+/// Once `stop` is true the writing stops within a piece of a file (manifest.write_stopped).
 void write_outputs(const RunPlan& plan, const Plc2& plc, const Estimate2dResult& result,
-                   RunManifest& manifest);
+                   RunManifest& manifest, const std::atomic<bool>* stop = nullptr);
 void write_outputs(const RunPlan& plan, const Plc3& plc, const Estimate3dResult& result,
-                   RunManifest& manifest);
+                   RunManifest& manifest, const std::atomic<bool>* stop = nullptr);
 
 /// The plan as recorded in NAME.lfs.json ("plan"): read options, refinement options and
 /// outputs, as JSON text; `plan_from_json` reads it back (`delfs report` reads the input

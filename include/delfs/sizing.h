@@ -31,6 +31,18 @@ namespace delfs {
 /// Gradation g of the sizing function when none is given.
 inline constexpr double kDefaultGradation = 0.5;
 
+/// The local spacing and the sizing of one result, computed from one graph.
+struct SizingField {
+  std::vector<double> spacing;  ///< s(v), index = vertex index
+  std::vector<double> sizing;   ///< h(v), index = vertex index
+};
+
+/// s and h of a 2D result (one graph, where local_spacing_2d and sizing_2d build one
+/// each). Precondition: gradation > 0.
+SizingField sizing_field_2d(const Estimate2dResult& r, double gradation = kDefaultGradation);
+/// s and h of a 3D result (keep_tetrahedra for the full graph).
+SizingField sizing_field_3d(const Estimate3dResult& r, double gradation = kDefaultGradation);
+
 /// s(v) for every final vertex of a 2D result (index = vertex index).
 std::vector<double> local_spacing_2d(const Estimate2dResult& r);
 /// s(v) for every final vertex of a 3D result. Uses r.tetrahedra when they were kept

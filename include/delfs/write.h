@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "delfs/load.h"
 #include "delfs/output_stream.h"
 #include "delfs/plc.h"
+#include "delfs/sizing.h"
 #include "delfs/validate.h"
 
 namespace delfs {
@@ -34,7 +36,6 @@ struct RunInfo {
   ReadOptions read;
   double seconds_read = 0;
   double seconds_validate = 0;
-  double seconds_write = 0;
   /// Write the "seconds" fields into NAME.lfs.json. They differ from run to run, so the
   /// command line leaves them out unless asked (`--timings`): its outputs are then
   /// byte-identical for the same input and options.
@@ -172,7 +173,20 @@ VtuData vtu_data_3d(const Plc3& plc, const Estimate3dResult& r, const std::vecto
                     bool with_tetrahedra = true);
 /// NAME.vtu: VTK XML UnstructuredGrid of `data`, which ParaView and meshio read.
 void write_vtu(OutputStream& out, const VtuData& data, VtuFormat format);
-/// NAME.vtu of a 2D or 3D run (vtu_data_2d / vtu_data_3d, then write_vtu).
+/// NAME.vtu of a 2D or 3D run: the arrays of vtu_data_2d / vtu_data_3d, read from the
+/// result as they are written (no copy of them is made). `field` gives "estimate" and
+/// "sizing"; the overloads with `sizing` only compute the local spacing themselves. A
+/// VtuField is called once, when those two arrays are written: in the binary file after
+/// every other array, so that another thread may still be computing them until then.
+using VtuField = std::function<const SizingField&()>;
+void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
+                  const VtuField& field, VtuFormat format);
+void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
+                  const VtuField& field, bool with_tetrahedra, VtuFormat format);
+void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
+                  const SizingField& field, VtuFormat format);
+void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
+                  const SizingField& field, bool with_tetrahedra, VtuFormat format);
 void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
                   const std::vector<double>& sizing, VtuFormat format);
 void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The sizing function of sizing.h: local spacing at every vertex, then the largest
-// g-Lipschitz function below it along the mesh graph (multi-source Dijkstra: every vertex
-// is a source at distance s(v), an edge of length L costs g L).
+// g-Lipschitz function below it along the mesh graph (every vertex a source at s(v), an
+// edge of length L costing g L), by rounds of relaxations (lipschitz_field).
 #include "delfs/sizing.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -19,11 +21,17 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// An undirected graph in compressed rows: neighbours of v are adj[start[v] .. start[v+1]).
+/// An undirected graph in compressed rows: neighbours of v are adj[start[v] .. start[v+1])
+/// (once each from build_graph; build_graph_2d may list one twice).
 struct Graph {
   std::vector<std::size_t> start;
   std::vector<std::uint32_t> adj;
 };
+
+template <class T>
+void free_memory(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
 
 /// The graph of the edges that `for_each_edge(f)` passes to f(a, b), each once however
 /// often it is passed (a tetrahedron's edge comes once per tetrahedron around it). It is
@@ -89,30 +97,108 @@ std::vector<double> nearest_neighbour(const Graph& g, const std::vector<Point3>&
   return s;
 }
 
-/// h(v) = min over u of s(u) + g d(u, v). A vertex without any edge keeps s(v); an
-/// infinite s(v) (an isolated vertex) stays infinite only if no neighbour reaches it.
-std::vector<double> lipschitz_below(const Graph& g, const std::vector<Point3>& p,
-                                    std::vector<double> h, double gradation) {
+/// The local spacing s and h(v) = min over u of s(u) + g d(u, v), with
+/// s(v) = spacing_of(v, nearest) for `nearest` v's nearest-neighbour distance in g
+/// (infinite without an edge). A vertex without any edge keeps s(v); an infinite s(v)
+/// stays infinite only if no neighbour reaches it.
+///
+/// Any order of the relaxations (h(w) = min(h(w), h(v) + g |vw|), rounded) that ends with
+/// none lowering anything, from values at least h and at most s, gives the same values bit
+/// for bit: the largest function below s that satisfies them all (rounding is monotone),
+/// which every relaxation keeps above and no relaxation can lower. So the order is free
+/// for speed. Rounds first. The first visits every vertex in index order: its neighbours'
+/// distances give s(v), its value becomes min(s(v), what its neighbours lowered it to),
+/// and it relaxes its edges, marking the neighbours already visited that it lowers. Each
+/// later round relaxes the edges of the vertices marked in the round before, in index
+/// order. A vertex's edges are read in one sweep and its neighbours' values are
+/// independent loads, which the processor overlaps, where a heap's pops wait for each
+/// other. Most lowerings reach a few edges (2 to 7 rounds on the inputs measured); after
+/// kRounds rounds the vertices still marked go on in Dijkstra's order, which bounds the
+/// work whatever the mesh.
+template <class SpacingOf>
+SizingField lipschitz_field(const Graph& g, const std::vector<Point3>& p, SpacingOf spacing_of,
+                            double gradation) {
   DELFS_ASSERT(gradation > 0);
-  using Entry = std::pair<double, std::uint32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  for (std::uint32_t v = 0; v < h.size(); ++v) {
-    if (std::isfinite(h[v])) queue.push({h[v], v});
-  }
-  while (!queue.empty()) {
-    const auto [hv, v] = queue.top();
-    queue.pop();
-    if (hv > h[v]) continue;  // a stale entry: v was lowered after it was queued
+  constexpr int kRounds = 32;
+  const std::size_t n = p.size();
+  // A vertex's position and value side by side: one cache line per neighbour looked at.
+  struct alignas(32) Node {
+    double x, y, z, h;
+  };
+  std::vector<Node> node(n);
+  for (std::size_t v = 0; v < n; ++v) node[v] = {p[v].x, p[v].y, p[v].z, kInf};
+  auto length = [&node](std::uint32_t v, std::uint32_t w) {
+    const Node &nv = node[v], &nw = node[w];
+    // distance(p[v], p[w]), term for term.
+    return std::sqrt((nv.x - nw.x) * (nv.x - nw.x) + (nv.y - nw.y) * (nv.y - nw.y) +
+                     (nv.z - nw.z) * (nv.z - nw.z));
+  };
+  // Relaxes v's edges; lowered(w, value) for each neighbour it lowers.
+  auto relax = [&](std::uint32_t v, auto&& lowered) {
+    const double hv = node[v].h;
     for (std::size_t k = g.start[v]; k < g.start[v + 1]; ++k) {
       const std::uint32_t w = g.adj[k];
-      const double candidate = hv + gradation * distance(p[v], p[w]);
-      if (candidate < h[w]) {
-        h[w] = candidate;
-        queue.push({candidate, w});
+      const double candidate = hv + gradation * length(v, w);
+      if (candidate < node[w].h) {
+        node[w].h = candidate;
+        lowered(w, candidate);
       }
     }
+  };
+  SizingField f;
+  f.spacing.resize(n);
+  // The next round's vertices are marked, then collected in index order by one scan.
+  std::vector<char> marked(n, 0);
+  bool any = false;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    double nearest = kInf;
+    for (std::size_t k = g.start[v]; k < g.start[v + 1]; ++k) {
+      nearest = std::min(nearest, length(v, g.adj[k]));
+    }
+    f.spacing[v] = spacing_of(v, nearest);
+    node[v].h = std::min(node[v].h, f.spacing[v]);
+    relax(v, [&](std::uint32_t w, double) {
+      if (w < v) {
+        marked[w] = 1;
+        any = true;
+      }
+    });
   }
-  return h;
+  std::vector<std::uint32_t> frontier;
+  for (int round = 1; any; ++round) {
+    frontier.clear();
+    for (std::uint32_t v = 0; v < n; ++v) {
+      if (marked[v]) {
+        frontier.push_back(v);
+        marked[v] = 0;
+      }
+    }
+    if (round == kRounds) break;
+    any = false;
+    for (const std::uint32_t v : frontier) {
+      relax(v, [&](std::uint32_t w, double) {
+        marked[w] = 1;
+        any = true;
+      });
+    }
+    if (!any) frontier.clear();
+  }
+  if (!frontier.empty()) {
+    // Dijkstra from the vertices whose edges are still to be relaxed; every other value
+    // already satisfies its edges.
+    using Entry = std::pair<double, std::uint32_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    for (const std::uint32_t v : frontier) queue.push({node[v].h, v});
+    while (!queue.empty()) {
+      const auto [hv, v] = queue.top();
+      queue.pop();
+      if (hv > node[v].h) continue;  // a stale entry: v was lowered after it was queued
+      relax(v, [&](std::uint32_t w, double candidate) { queue.push({candidate, w}); });
+    }
+  }
+  f.sizing.resize(n);
+  for (std::size_t v = 0; v < n; ++v) f.sizing[v] = node[v].h;
+  return f;
 }
 
 Point3 lift(const Point2& p) { return {p.x, p.y, 0}; }
@@ -122,16 +208,71 @@ struct Setup {
   Graph graph;
 };
 
+/// A bijection of 64-bit integers that scatters their bits (splitmix64's finalizer).
+std::uint64_t mixed(std::uint64_t x) {
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+/// The 2D graph without bucketing every edge. Around a vertex v inside a triangulation
+/// whose triangles all turn the same way, the vertices that follow v in its triangles are
+/// its neighbours, each once: v's row is its successors, one pass to count and one to
+/// fill. Where the triangles around v do not close (the hull), the successors miss a
+/// neighbour, and the row also takes the predecessors. Such an open vertex is found by the
+/// counting pass: the sums of a bijection of v's successors and of its predecessors are
+/// equal where the two are the same set, and differ on the hull, where they differ by one
+/// neighbour each. The subsegments' ends are added both ways. A row may list a neighbour
+/// twice (an open vertex, a subsegment); the spacing (a minimum) and the sizing (a fixed
+/// point of the relaxations) read the same values either way.
+Graph build_graph_2d(const Estimate2dResult& r) {
+  const std::size_t n = r.vertices.size();
+  struct Count {
+    std::uint64_t difference = 0;  // sum of mixed(successor) - mixed(predecessor)
+    std::uint32_t corners = 0;
+  };
+  std::vector<Count> count(n);
+  for (const auto& t : r.triangles) {
+    for (int i = 0; i < 3; ++i) {
+      Count& c = count[t[i]];
+      c.difference += mixed(t[(i + 1) % 3]) - mixed(t[(i + 2) % 3]);
+      ++c.corners;
+    }
+  }
+  std::vector<char> open(n);
+  Graph g;
+  g.start.assign(n + 1, 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    open[v] = count[v].difference != 0;
+    g.start[v + 1] = count[v].corners * (open[v] ? 2 : 1);
+  }
+  free_memory(count);
+  for (const Subsegment2& e : r.subsegments) {
+    ++g.start[e.a + 1];
+    ++g.start[e.b + 1];
+  }
+  for (std::size_t v = 0; v < n; ++v) g.start[v + 1] += g.start[v];
+  g.adj.resize(g.start[n]);
+  std::vector<std::size_t> fill(g.start.begin(), g.start.end() - 1);
+  for (const auto& t : r.triangles) {
+    for (int i = 0; i < 3; ++i) {
+      const std::uint32_t v = t[i];
+      g.adj[fill[v]++] = t[(i + 1) % 3];
+      if (open[v]) g.adj[fill[v]++] = t[(i + 2) % 3];
+    }
+  }
+  for (const Subsegment2& e : r.subsegments) {
+    g.adj[fill[e.a]++] = e.b;
+    g.adj[fill[e.b]++] = e.a;
+  }
+  return g;
+}
+
 Setup setup_2d(const Estimate2dResult& r) {
   Setup s;
   s.points.reserve(r.vertices.size());
   for (const MeshVertex2& v : r.vertices) s.points.push_back(lift(v.p));
-  s.graph = build_graph(r.vertices.size(), [&](auto&& edge) {
-    for (const auto& t : r.triangles) {
-      for (int i = 0; i < 3; ++i) edge(t[i], t[(i + 1) % 3]);
-    }
-    for (const Subsegment2& e : r.subsegments) edge(e.a, e.b);
-  });
+  s.graph = build_graph_2d(r);
   return s;
 }
 
@@ -153,54 +294,66 @@ Setup setup_3d(const Estimate3dResult& r) {
   return s;
 }
 
-std::vector<double> spacing_3d(const Estimate3dResult& r, const Setup& s) {
-  std::vector<double> spacing = nearest_neighbour(s.graph, s.points);
-  // Vertices on segments: the shortest incident subsegment (Theorems 4-5 bound it; the
-  // nearest neighbour may be a Step 2b face vertex, which no theorem bounds below).
+/// 3D: s(v) from v's nearest-neighbour distance. A vertex on a segment: its shortest
+/// incident subsegment (Theorems 4-5 bound it; the nearest neighbour may be a Step 2b face
+/// vertex, which no theorem bounds below); an isolated input point of a flat result without
+/// tetrahedra: N(q0) from the run.
+auto spacing_rule_3d(const Estimate3dResult& r, const Setup& s) {
   std::vector<double> on_segment(r.vertices.size(), kInf);
   for (const Subsegment3& e : r.subsegments) {
     const double len = distance(s.points[e.a], s.points[e.b]);
     on_segment[e.a] = std::min(on_segment[e.a], len);
     on_segment[e.b] = std::min(on_segment[e.b], len);
   }
-  for (std::size_t v = 0; v < spacing.size(); ++v) {
-    if (std::isfinite(on_segment[v])) spacing[v] = on_segment[v];
-    // An isolated input point of a flat result without tetrahedra: N(q0) from the run.
-    if (!std::isfinite(spacing[v]) && v < r.nearest_distance.size()) {
-      spacing[v] = r.nearest_distance[v];
-    }
-  }
-  return spacing;
+  return [&r, on_segment = std::move(on_segment)](std::uint32_t v, double nearest) {
+    if (std::isfinite(on_segment[v])) return on_segment[v];
+    if (!std::isfinite(nearest) && v < r.nearest_distance.size()) return r.nearest_distance[v];
+    return nearest;
+  };
 }
 
-std::vector<double> spacing_2d(const Estimate2dResult& r, const Setup& s) {
+/// 2D: N(q0) from the run is the same number for every input point (its nearest neighbour
+/// is a Delaunay neighbour); taking it keeps the estimate bit for bit.
+auto spacing_rule_2d(const Estimate2dResult& r) {
+  return [&r](std::uint32_t v, double nearest) {
+    return v < r.nearest_distance.size() ? r.nearest_distance[v] : nearest;
+  };
+}
+
+template <class SpacingOf>
+std::vector<double> spacing_by(const Setup& s, SpacingOf spacing_of) {
   std::vector<double> spacing = nearest_neighbour(s.graph, s.points);
-  // N(q0) from the run is the same number for every input point (its nearest neighbour
-  // is a Delaunay neighbour); taking it keeps the estimate bit for bit.
-  for (std::size_t v = 0; v < r.nearest_distance.size() && v < spacing.size(); ++v) {
-    spacing[v] = r.nearest_distance[v];
-  }
+  for (std::uint32_t v = 0; v < spacing.size(); ++v) spacing[v] = spacing_of(v, spacing[v]);
   return spacing;
 }
 
 }  // namespace
 
 std::vector<double> local_spacing_2d(const Estimate2dResult& r) {
-  return spacing_2d(r, setup_2d(r));
+  return spacing_by(setup_2d(r), spacing_rule_2d(r));
 }
 
 std::vector<double> local_spacing_3d(const Estimate3dResult& r) {
-  return spacing_3d(r, setup_3d(r));
+  const Setup s = setup_3d(r);
+  return spacing_by(s, spacing_rule_3d(r, s));
 }
 
 std::vector<double> sizing_2d(const Estimate2dResult& r, double gradation) {
-  const Setup s = setup_2d(r);
-  return lipschitz_below(s.graph, s.points, spacing_2d(r, s), gradation);
+  return sizing_field_2d(r, gradation).sizing;
 }
 
 std::vector<double> sizing_3d(const Estimate3dResult& r, double gradation) {
+  return sizing_field_3d(r, gradation).sizing;
+}
+
+SizingField sizing_field_2d(const Estimate2dResult& r, double gradation) {
+  const Setup s = setup_2d(r);
+  return lipschitz_field(s.graph, s.points, spacing_rule_2d(r), gradation);
+}
+
+SizingField sizing_field_3d(const Estimate3dResult& r, double gradation) {
   const Setup s = setup_3d(r);
-  return lipschitz_below(s.graph, s.points, spacing_3d(r, s), gradation);
+  return lipschitz_field(s.graph, s.points, spacing_rule_3d(r, s), gradation);
 }
 
 double sizing_at(const std::vector<Point3>& vertices, const std::vector<double>& h,

@@ -8,10 +8,15 @@
 /// depth d is its own dump(1) with d spaces after every newline.
 #pragma once
 
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <concepts>
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "io/text_stream.h"
 
@@ -30,6 +35,90 @@ class JsonObjectStream {
   /// A field holding an array of `count` records; record(i) gives the i-th one.
   template <class Record>
   void array_field(std::string_view key, std::size_t count, Record&& record) {
+    records(key, count, [&](std::size_t i) {
+      indented(nlohmann::ordered_json(record(i)).dump(1), 2);
+    });
+  }
+  /// A field holding an array of `count` flat records (numbers, booleans and nulls only):
+  /// record(i, rec) calls rec.field(key, value) for the i-th record's fields in order. The
+  /// bytes are array_field's with the same records, without building them as JSON values
+  /// (a tenth of the time on the large arrays).
+  template <class Record>
+  void flat_array_field(std::string_view key, std::size_t count, Record&& record) {
+    FlatRecord rec(out_);
+    records(key, count, [&](std::size_t i) {
+      rec.append("{");
+      rec.fields = 0;
+      record(i, rec);
+      rec.append(rec.fields == 0 ? "}" : "\n  }");
+      rec.flush();
+    });
+  }
+
+  /// One record of flat_array_field, at depth 2: its fields at depth 3, as dump(1) writes
+  /// them (numbers as nlohmann's serializer writes them: integers in decimal, doubles by
+  /// its to_chars, not finite ones as null). The record's text collects in a buffer of its
+  /// own and goes to the stream whole.
+  struct FlatRecord {
+    explicit FlatRecord(TextStream& stream) : out(stream) {}
+    FlatRecord(const FlatRecord&) = delete;
+    FlatRecord& operator=(const FlatRecord&) = delete;
+    TextStream& out;
+    std::size_t fields = 0;
+    char text[512];
+    char* end = text;
+    void append(std::string_view t) {
+      if (t.size() > static_cast<std::size_t>(text + sizeof text - end)) flush();
+      if (t.size() > sizeof text) {
+        out += t;
+        return;
+      }
+      std::memcpy(end, t.data(), t.size());
+      end += t.size();
+    }
+    void flush() {
+      out += std::string_view(text, static_cast<std::size_t>(end - text));
+      end = text;
+    }
+    void key(std::string_view k) {
+      append(fields++ == 0 ? "\n   \"" : ",\n   \"");
+      append(k);
+      append("\": ");
+    }
+    template <std::integral I>
+    void field(std::string_view k, I value) {
+      key(k);
+      if constexpr (std::is_same_v<I, bool>) {
+        append(value ? "true" : "false");
+      } else {
+        char digits[24];
+        append({digits, static_cast<std::size_t>(
+                            std::to_chars(digits, digits + sizeof digits, value).ptr - digits)});
+      }
+    }
+    void field(std::string_view k, double value) {
+      key(k);
+      if (!std::isfinite(value)) {
+        append("null");
+        return;
+      }
+      char digits[64];
+      append({digits, static_cast<std::size_t>(
+                          nlohmann::detail::to_chars(digits, digits + 64, value) - digits)});
+    }
+    void field(std::string_view k, std::nullptr_t) {
+      key(k);
+      append("null");
+    }
+  };
+
+  /// Closes the object ("}" on a line of its own, or "{}" when it has no field).
+  void close() { out_ += fields_ == 0 ? "}" : "\n}"; }
+
+ private:
+  /// An array field of `count` records at depth 2, write(i) writing the i-th.
+  template <class Write>
+  void records(std::string_view key, std::size_t count, Write&& write) {
     begin_field(key);
     if (count == 0) {
       out_ += "[]";
@@ -38,14 +127,10 @@ class JsonObjectStream {
     out_ += '[';
     for (std::size_t i = 0; i < count; ++i) {
       out_ += i == 0 ? "\n  " : ",\n  ";
-      indented(nlohmann::ordered_json(record(i)).dump(1), 2);
+      write(i);
     }
     out_ += "\n ]";
   }
-  /// Closes the object ("}" on a line of its own, or "{}" when it has no field).
-  void close() { out_ += fields_ == 0 ? "}" : "\n}"; }
-
- private:
   void begin_field(std::string_view key) {
     out_ += fields_++ == 0 ? "\n " : ",\n ";
     out_ += nlohmann::ordered_json(std::string(key)).dump();

@@ -79,6 +79,10 @@ void remove_temporary_outputs() noexcept {
 
 void OutputStream::write(std::string_view bytes) {
   if (failed()) return;
+  if (stop_ != nullptr && stop_->load(std::memory_order_relaxed)) {
+    fail("stopped");
+    throw OutputStopped();
+  }
   if (buffer_.size() + bytes.size() <= kBufferSize) {
     if (buffer_.capacity() < kBufferSize) buffer_.reserve(kBufferSize);
     buffer_.append(bytes);

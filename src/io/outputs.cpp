@@ -14,74 +14,69 @@
 #include <thread>
 #include <utility>
 
-#include "core/clock.h"
 
 namespace delfs {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// What the files of one run share: the sizing function, computed once by the first file
-/// that needs it (files may be written two at a time), and when the first file began to be
-/// written, for NAME.lfs.json's seconds_write.
+/// What the files of one run share: the local spacing and the sizing function, computed
+/// once (from one graph) by the first file that needs them; files may be written two at a
+/// time.
 class SharedRun {
  public:
-  explicit SharedRun(std::function<std::vector<double>()> compute_sizing)
-      : compute_sizing_(std::move(compute_sizing)) {}
-  const std::vector<double>& sizing() {
-    std::call_once(sizing_once_, [this] { sizing_ = compute_sizing_(); });
-    return sizing_;
-  }
-  void started() {
-    std::call_once(start_once_, [this] { start_ = Clock::now(); });
-  }
-  double seconds_since_start() {
-    started();
-    return std::chrono::duration<double>(Clock::now() - start_).count();
+  explicit SharedRun(std::function<SizingField()> compute) : compute_(std::move(compute)) {}
+  const SizingField& field() {
+    std::call_once(once_, [this] { field_ = compute_(); });
+    return field_;
   }
 
  private:
-  std::function<std::vector<double>()> compute_sizing_;
-  std::once_flag sizing_once_, start_once_;
-  std::vector<double> sizing_;
-  Clock::time_point start_;
+  std::function<SizingField()> compute_;
+  std::once_flag once_;
+  SizingField field_;
 };
 
 /// The files of one run, as they are added.
 class FileList {
  public:
-  explicit FileList(std::function<std::vector<double>()> compute_sizing)
-      : shared_(std::make_shared<SharedRun>(std::move(compute_sizing))) {}
+  explicit FileList(std::function<SizingField()> compute)
+      : shared_(std::make_shared<SharedRun>(std::move(compute))) {}
   void add(std::string suffix, OutputKind kind, std::function<void(OutputStream&)> write) {
-    files_.push_back(
-        {std::move(suffix), kind, [shared = shared_, write = std::move(write)](OutputStream& out) {
-           shared->started();
-           write(out);
-         }});
+    files_.push_back({std::move(suffix), kind, std::move(write)});
   }
   /// A file that needs the sizing function: write(out, sizing).
   template <class Write>
   void add_sized(std::string suffix, OutputKind kind, Write write) {
-    add(std::move(suffix), kind,
-        [shared = shared_.get(), write = std::move(write)](OutputStream& out) {
-          write(out, shared->sizing());
-        });
+    add_field(std::move(suffix), kind, [write = std::move(write)](OutputStream& out, const VtuField& f) {
+      write(out, f().sizing);
+    });
   }
-  /// NAME.lfs.json, last: write(out, info) with info's seconds_write measured.
+  /// A file that needs the local spacing and the sizing: write(out, field), field() giving
+  /// them (computed by the first caller, or by the file's prepare on another thread).
+  template <class Write>
+  void add_field(std::string suffix, OutputKind kind, Write write) {
+    std::shared_ptr<SharedRun> shared = shared_;
+    add(std::move(suffix), kind, [shared, write = std::move(write)](OutputStream& out) {
+      write(out, VtuField([&shared]() -> const SizingField& { return shared->field(); }));
+    });
+    if (!prepared_) {
+      files_.back().prepare = [shared] { shared->field(); };
+      prepared_ = true;
+    }
+  }
+  /// NAME.lfs.json, last in the list.
   template <class Write>
   std::vector<OutputFile> finish(const RunInfo& info, Write write) {
     files_.push_back({".lfs.json", OutputKind::kJson,
-                      [shared = shared_, info, write = std::move(write)](OutputStream& out) {
-                        RunInfo with_write = info;
-                        with_write.seconds_write = shared->seconds_since_start();
-                        write(out, with_write);
-                      }});
+                      [info, write = std::move(write)](OutputStream& out) { write(out, info); }});
     return std::move(files_);
   }
 
  private:
   std::shared_ptr<SharedRun> shared_;
   std::vector<OutputFile> files_;
+  bool prepared_ = false;  // a file has the prepare that computes the field
 };
 
 }  // namespace
@@ -104,7 +99,7 @@ void request_output_data(const Plc3& plc, const OutputOptions& outputs,
 std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& r,
                                        const OutputOptions& outputs, const RunInfo& info) {
   const double g = outputs.gradation;
-  FileList files([&r, g] { return sizing_2d(r, g); });
+  FileList files([&r, g] { return sizing_field_2d(r, g); });
   files.add(".1.node", OutputKind::kMesh,
             [&](OutputStream& out) { write_node_file_2d(out, plc, r); });
   files.add(".1.ele", OutputKind::kMesh,
@@ -115,9 +110,9 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
     files.add(".svg", OutputKind::kPicture, [&](OutputStream& out) { write_svg_2d(out, plc, r); });
   }
   if (outputs.vtu) {
-    files.add_sized(".vtu", OutputKind::kVtu,
-                    [&plc, &r, format = outputs.vtu_format](OutputStream& out, const auto& h) {
-                      write_vtu_2d(out, plc, r, h, format);
+    files.add_field(".vtu", OutputKind::kVtu,
+                    [&plc, &r, format = outputs.vtu_format](OutputStream& out, const auto& f) {
+                      write_vtu_2d(out, plc, r, f, format);
                     });
   }
   if (outputs.sizing == "gmsh") {
@@ -137,8 +132,8 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
       write_triangle_area_2d(out, plc, r, h);
     });
   }
-  return files.finish(info, [&plc, &r](OutputStream& out, const RunInfo& with_write) {
-    write_lfs_json_2d(out, plc, r, with_write);
+  return files.finish(info, [&plc, &r](OutputStream& out, const RunInfo& run_info) {
+    write_lfs_json_2d(out, plc, r, run_info);
   });
 }
 
@@ -146,7 +141,7 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
                                        const OutputOptions& outputs, const RunInfo& info) {
   const double g = outputs.gradation;
   const bool pictures = writes_face_pictures(plc, outputs);
-  FileList files([&r, g] { return sizing_3d(r, g); });
+  FileList files([&r, g] { return sizing_field_3d(r, g); });
   files.add(".1.node", OutputKind::kMesh,
             [&](OutputStream& out) { write_node_file_3d(out, plc, r); });
   files.add(".1.edge", OutputKind::kMesh,
@@ -158,10 +153,10 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
               [&](OutputStream& out) { write_svg_overview_3d(out, plc, r); });
   }
   if (outputs.vtu) {
-    files.add_sized(
+    files.add_field(
         ".vtu", OutputKind::kVtu,
         [&plc, &r, tets = outputs.tets, format = outputs.vtu_format](
-            OutputStream& out, const auto& h) { write_vtu_3d(out, plc, r, h, tets, format); });
+            OutputStream& out, const auto& f) { write_vtu_3d(out, plc, r, f, tets, format); });
   }
   if (outputs.sizing == "tetgen") {
     files.add(".1.smesh", OutputKind::kSizing,
@@ -186,7 +181,9 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
       files.add(s + ".face", OutputKind::kSnapshot,
                 [&](OutputStream& out) { write_face_file_3d(out, plc, step.face_triangles); });
     }
-    if (pictures) {
+    // A step's pictures draw every vertex of its face meshes: as the overall picture,
+    // only up to picture_vertices of them.
+    if (pictures && step.vertices <= outputs.picture_vertices) {
       files.add(s + ".svg", OutputKind::kStepPicture,
                 [&](OutputStream& out) { write_svg_faces_page_3d(out, plc, r, step); });
       for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
@@ -197,8 +194,8 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
       }
     }
   }
-  return files.finish(info, [&plc, &r](OutputStream& out, const RunInfo& with_write) {
-    write_lfs_json_3d(out, plc, r, with_write);
+  return files.finish(info, [&plc, &r](OutputStream& out, const RunInfo& run_info) {
+    write_lfs_json_3d(out, plc, r, run_info);
   });
 }
 
@@ -207,12 +204,24 @@ std::string output_base(const std::string& input, const std::string& out_dir) {
   return (fs::path(dir.empty() ? "." : dir) / fs::path(input).stem()).string();
 }
 
+/// What write_output_file returns for a file whose writing was stopped.
+constexpr std::string_view kStopped = "stopped";
+
 std::string write_output_file(const std::string& path,
-                              const std::function<void(OutputStream&)>& write) {
+                              const std::function<void(OutputStream&)>& write,
+                              const std::atomic<bool>* stop) {
   AtomicFileStream out(path);
   if (out.failed()) return out.commit();  // the temporary could not be created
+  out.stop_when(stop);
   try {
     write(out);
+    if (out.failed() && out.error() == kStopped) {  // stopped in the writer's last flush
+      out.abandon();
+      return std::string(kStopped);
+    }
+  } catch (const OutputStopped&) {
+    out.abandon();
+    return std::string(kStopped);
   } catch (const std::exception& e) {
     out.abandon();
     return "cannot write " + path + ": " + e.what() + ".";
@@ -224,7 +233,7 @@ std::string write_output_file(const std::string& path,
 }
 
 WrittenFiles write_output_files(const std::string& base, const std::vector<OutputFile>& files,
-                                std::size_t threads) {
+                                std::size_t threads, const std::atomic<bool>* stop) {
   WrittenFiles result;
   std::error_code ec;
   const fs::path folder = fs::path(base).parent_path();
@@ -233,51 +242,79 @@ WrittenFiles write_output_files(const std::string& base, const std::vector<Outpu
     result.error = "cannot create output folder " + folder.string() + ": " + ec.message() + ".";
     return result;
   }
-  // Two rounds: every file but NAME.lfs.json, then NAME.lfs.json, which records how long
-  // the others took. In each, `threads` workers take the next file in order.
-  std::vector<std::size_t> others, last;
+  // `threads` workers take the next job: the files' prepares first (the sizing function),
+  // then the files that do not wait for them, NAME.lfs.json first, then NAME.vtu and the
+  // mesher files, which do. So one worker computes the sizing while the others write
+  // everything else, and NAME.vtu (which asks for the sizing only at its last two arrays)
+  // comes when the sizing is nearly there, where started first it would wait for it idle.
+  std::vector<const std::function<void()>*> prepares;
+  for (const OutputFile& file : files) {
+    if (file.prepare) prepares.push_back(&file.prepare);
+  }
+  auto waits = [](const OutputFile& f) {
+    return f.kind == OutputKind::kVtu || f.kind == OutputKind::kSizing;
+  };
+  std::vector<std::size_t> order;
   for (std::size_t i = 0; i < files.size(); ++i) {
-    (files[i].kind == OutputKind::kJson ? last : others).push_back(i);
+    if (files[i].kind == OutputKind::kJson) order.push_back(i);
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (files[i].kind != OutputKind::kJson && !waits(files[i])) order.push_back(i);
+  }
+  for (const OutputKind last : {OutputKind::kVtu, OutputKind::kSizing}) {
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      if (files[i].kind == last) order.push_back(i);
+    }
   }
   std::vector<std::string> errors(files.size());
   std::vector<char> written(files.size(), 0);
   std::atomic<bool> failed{false};
-  auto round = [&](const std::vector<std::size_t>& order) {
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-      while (!failed.load()) {
-        const std::size_t k = next.fetch_add(1);
-        if (k >= order.size()) return;
-        const OutputFile& file = files[order[k]];
-        errors[order[k]] = write_output_file(base + file.suffix, file.write);
-        if (errors[order[k]].empty()) {
-          written[order[k]] = 1;
-        } else {
-          failed.store(true);
+  std::atomic<std::size_t> next{0};
+  auto stopped = [stop] { return stop != nullptr && stop->load(); };
+  auto worker = [&] {
+    while (!failed.load() && !stopped()) {
+      std::size_t k = next.fetch_add(1);
+      if (k < prepares.size()) {
+        try {
+          (*prepares[k])();
+        } catch (...) {
+          // The file that needs it meets the same failure when it asks, and says so.
         }
+        continue;
       }
-    };
-    std::vector<std::thread> helpers;
-    for (std::size_t t = 1; t < std::min(threads, order.size()); ++t) {
-      try {
-        helpers.emplace_back(worker);
-      } catch (const std::system_error&) {
-        break;  // no more threads: the others do the work
+      k -= prepares.size();
+      if (k >= order.size()) return;
+      const OutputFile& file = files[order[k]];
+      errors[order[k]] = write_output_file(base + file.suffix, file.write, stop);
+      if (errors[order[k]].empty()) {
+        written[order[k]] = 1;
+      } else {
+        failed.store(true);
       }
     }
-    worker();
-    for (std::thread& h : helpers) h.join();
   };
-  round(others);
-  if (!failed.load()) round(last);
+  std::vector<std::thread> helpers;
+  for (std::size_t t = 1; t < std::min(threads, prepares.size() + order.size()); ++t) {
+    try {
+      helpers.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;  // no more threads: the others do the work
+    }
+  }
+  worker();
+  for (std::thread& h : helpers) h.join();
   for (std::size_t i = 0; i < files.size(); ++i) {
     if (written[i]) {
       result.paths.push_back(base + files[i].suffix);
       result.kinds.push_back(files[i].kind);
+    } else if (errors[i] == kStopped) {
+      result.stopped = true;
     } else if (result.error.empty() && !errors[i].empty()) {
       result.error = errors[i];
     }
   }
+  if (stopped() && result.paths.size() < files.size()) result.stopped = true;
+  if (result.stopped) result.error.clear();
   return result;
 }
 

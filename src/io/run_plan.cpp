@@ -113,7 +113,7 @@ std::vector<PlanOption> make_plan_options() {
                Group::kOutput, 3, [](RunPlan& p) -> std::size_t& { return p.outputs.picture_faces; }});
   o.push_back({"picture_vertices",
                "the overall picture (NAME.svg, NAME.overview.svg) only for results with at most "
-               "this many vertices",
+               "this many vertices, and 3D's per-step pictures only for steps with at most this many",
                Group::kOutput, 0,
                [](RunPlan& p) -> std::size_t& { return p.outputs.picture_vertices; }});
   o.push_back({"timings",
@@ -214,15 +214,23 @@ std::string base_of(const RunPlan& plan) {
   return output_base(plan.input, plan.out_dir);
 }
 
-void write_files(const RunPlan& plan, std::vector<OutputFile> files, RunManifest& m) {
+void write_files(const RunPlan& plan, std::vector<OutputFile> files, RunManifest& m,
+                 const std::atomic<bool>* stop) {
   const auto t = Clock::now();
-  WrittenFiles written = write_output_files(m.base, files, plan.write_threads);
+  WrittenFiles written = write_output_files(m.base, files, plan.write_threads, stop);
   m.files.clear();
   for (std::size_t i = 0; i < written.paths.size(); ++i) {
     m.files.push_back({written.paths[i], written.kinds[i]});
   }
   m.write_error = written.error;
+  m.write_stopped = written.stopped;
   m.seconds_write = seconds_since(t);
+}
+
+/// The cancel flag that stops the writing of the outputs: the run's, unless it was set
+/// already (the run was cancelled, and its partial result is written whole).
+const std::atomic<bool>* stop_while_writing(const RunHooks& hooks) {
+  return hooks.cancel != nullptr && !hooks.cancel->load() ? hooks.cancel : nullptr;
 }
 
 /// The plan's input: the PLC it gives, or the file it names read with `load` (into
@@ -277,7 +285,7 @@ Result<RunManifest> execute_2d(const RunPlan& plan, const RunHooks& hooks) {
   if (plan.summary_spots > 0) {
     m.thin_spots = smallest_estimates_2d(*plc, r->nearest_distance, plan.summary_spots);
   }
-  if (plan.write) write_outputs(plan, *plc, *r, m);
+  if (plan.write) write_outputs(plan, *plc, *r, m, stop_while_writing(hooks));
   if (plan.keep_result) {
     if (loaded) m.plc2 = std::move(*loaded);
     m.result_2d = std::move(*r);
@@ -303,7 +311,7 @@ Result<RunManifest> execute_3d(const RunPlan& plan, const RunHooks& hooks) {
   count_result(m, *r);
   m.base = base_of(plan);
   if (plan.summary_spots > 0) m.thin_spots = smallest_estimates_3d(*r, plan.summary_spots);
-  if (plan.write) write_outputs(plan, *plc, *r, m);
+  if (plan.write) write_outputs(plan, *plc, *r, m, stop_while_writing(hooks));
   if (plan.keep_result) {
     if (loaded) m.plc3 = std::move(*loaded);
     m.result_3d = std::move(*r);
@@ -440,17 +448,17 @@ Result<RunManifest> execute(const RunPlan& plan, const RunHooks& hooks) {
 }
 
 void write_outputs(const RunPlan& plan, const Plc2& plc, const Estimate2dResult& result,
-                   RunManifest& manifest) {
+                   RunManifest& manifest, const std::atomic<bool>* stop) {
   if (manifest.base.empty()) manifest.base = base_of(plan);
   write_files(
-      plan, run_outputs_2d(plc, result, plan.outputs, run_info(plan, manifest)), manifest);
+      plan, run_outputs_2d(plc, result, plan.outputs, run_info(plan, manifest)), manifest, stop);
 }
 
 void write_outputs(const RunPlan& plan, const Plc3& plc, const Estimate3dResult& result,
-                   RunManifest& manifest) {
+                   RunManifest& manifest, const std::atomic<bool>* stop) {
   if (manifest.base.empty()) manifest.base = base_of(plan);
   write_files(
-      plan, run_outputs_3d(plc, result, plan.outputs, run_info(plan, manifest)), manifest);
+      plan, run_outputs_3d(plc, result, plan.outputs, run_info(plan, manifest)), manifest, stop);
 }
 
 std::string plan_json(const RunPlan& plan) {

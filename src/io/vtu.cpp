@@ -46,16 +46,27 @@ struct ArrayTag {
 /// The file, in order: calls v.text(...) for the XML around the arrays and
 /// v.array(type, tag, for_values) for each array, where for_values(put, end_row) calls
 /// put(value) for every value in order and end_row() after every row (Layout::kRows).
-/// Ends after </UnstructuredGrid>.
-template <class Visitor>
-void visit_vtu(const VtuData& d, Visitor& v) {
-  const std::size_t n = d.points.size();
-  const std::size_t cells = d.cell_count();
-  std::size_t corners = 0;
-  for (const VtuCellBlock& b : d.blocks) corners += b.connectivity.size();
-  auto each = [](const auto& values) {
-    return [&values](auto&& put, auto&&) {
-      for (const auto& x : values) put(x);
+/// Ends after </UnstructuredGrid>. The values come from a Source (below): the result
+/// itself, read in place, or a VtuData.
+template <class Source, class Visitor>
+void visit_vtu(const Source& s, Visitor& v) {
+  const std::size_t n = s.points();
+  std::size_t cells = 0, corners = 0;
+  for (std::size_t b = 0; b < s.blocks(); ++b) {
+    cells += s.block_size(b);
+    corners += s.block_size(b) * s.block_corners(b);
+  }
+  // Every value of a point array, or of a cell array over the blocks in order.
+  auto each_point = [&s, n](auto value) {
+    return [&s, n, value](auto&& put, auto&&) {
+      for (std::size_t i = 0; i < n; ++i) put(value(s, i));
+    };
+  };
+  auto each_cell = [&s](auto value) {
+    return [&s, value](auto&& put, auto&&) {
+      for (std::size_t b = 0; b < s.blocks(); ++b) {
+        for (std::size_t c = 0; c < s.block_size(b); ++c) put(value(s, b, c));
+      }
     };
   };
   v.text("<?xml version=\"1.0\"?>\n"
@@ -64,22 +75,37 @@ void visit_vtu(const VtuData& d, Visitor& v) {
          "  <UnstructuredGrid>\n");
   v.text(fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, cells));
   v.text("      <PointData Scalars=\"estimate\">\n");
-  v.array(kFloat64, {"estimate", 0, Layout::kEightPerLine, n}, each(d.estimate));
-  v.array(kFloat64, {"sizing", 0, Layout::kEightPerLine, n}, each(d.sizing));
-  v.array(kInt32, {"feature_kind", 0, Layout::kEightPerLine, n}, each(d.feature_kind));
-  v.array(kInt64, {"feature_id", 0, Layout::kEightPerLine, n}, each(d.feature_id));
+  // The local spacing and the sizing are asked for only here, when their values are
+  // written: last in the binary file, so that they may still be being computed until then.
+  v.array(kFloat64, {"estimate", 0, Layout::kEightPerLine, n}, [&](auto&& put, auto&&) {
+    s.need_field();
+    for (std::size_t i = 0; i < n; ++i) put(s.estimate(i));
+  });
+  v.array(kFloat64, {"sizing", 0, Layout::kEightPerLine, n}, [&](auto&& put, auto&&) {
+    s.need_field();
+    for (std::size_t i = 0; i < n; ++i) put(s.sizing(i));
+  });
+  v.array(kInt32, {"feature_kind", 0, Layout::kEightPerLine, n},
+          each_point([](const Source& x, std::size_t i) { return x.feature_kind(i); }));
+  v.array(kInt64, {"feature_id", 0, Layout::kEightPerLine, n},
+          each_point([](const Source& x, std::size_t i) { return x.feature_id(i); }));
   v.text("      </PointData>\n"
          "      <CellData>\n");
   v.array(kFloat64, {"subsegment_length", 0, Layout::kEightPerLine, cells},
-          each(d.subsegment_length));
-  v.array(kInt64, {"segment_id", 0, Layout::kEightPerLine, cells}, each(d.segment_id));
-  if (d.has_face_id) {
-    v.array(kInt64, {"face_id", 0, Layout::kEightPerLine, cells}, each(d.face_id));
+          each_cell([](const Source& x, std::size_t b, std::size_t c) {
+            return x.subsegment_length(b, c);
+          }));
+  v.array(kInt64, {"segment_id", 0, Layout::kEightPerLine, cells},
+          each_cell([](const Source& x, std::size_t b, std::size_t c) { return x.segment_id(b, c); }));
+  if (s.has_face_id()) {
+    v.array(kInt64, {"face_id", 0, Layout::kEightPerLine, cells},
+            each_cell([](const Source& x, std::size_t b, std::size_t c) { return x.face_id(b, c); }));
   }
   v.text("      </CellData>\n"
          "      <Points>\n");
   v.array(kFloat64, {nullptr, 3, Layout::kRows, 3 * n}, [&](auto&& put, auto&& end_row) {
-    for (const Point3& p : d.points) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point3 p = s.point(i);
       put(p.x);
       put(p.y);
       put(p.z);
@@ -89,25 +115,27 @@ void visit_vtu(const VtuData& d, Visitor& v) {
   v.text("      </Points>\n"
          "      <Cells>\n");
   v.array(kInt64, {"connectivity", 0, Layout::kRows, corners}, [&](auto&& put, auto&& end_row) {
-    for (const VtuCellBlock& b : d.blocks) {
-      for (std::size_t i = 0; i < b.connectivity.size(); ++i) {
-        put(static_cast<std::int64_t>(b.connectivity[i]));
-        if ((i + 1) % b.corners == 0) end_row();
+    for (std::size_t b = 0; b < s.blocks(); ++b) {
+      const std::size_t k = s.block_corners(b);
+      for (std::size_t c = 0; c < s.block_size(b); ++c) {
+        for (std::size_t j = 0; j < k; ++j) put(static_cast<std::int64_t>(s.corner(b, c, j)));
+        end_row();
       }
     }
   });
   v.array(kInt64, {"offsets", 0, Layout::kEightPerLine, cells}, [&](auto&& put, auto&&) {
     std::int64_t offset = 0;
-    for (const VtuCellBlock& b : d.blocks) {
-      for (std::size_t i = 0; i < b.size(); ++i) {
-        offset += static_cast<std::int64_t>(b.corners);
+    for (std::size_t b = 0; b < s.blocks(); ++b) {
+      for (std::size_t c = 0; c < s.block_size(b); ++c) {
+        offset += static_cast<std::int64_t>(s.block_corners(b));
         put(offset);
       }
     }
   });
   v.array(kUInt8, {"types", 0, Layout::kEightPerLine, cells}, [&](auto&& put, auto&&) {
-    for (const VtuCellBlock& b : d.blocks) {
-      for (std::size_t i = 0; i < b.size(); ++i) put(static_cast<std::uint8_t>(b.type));
+    for (std::size_t b = 0; b < s.blocks(); ++b) {
+      const auto type = static_cast<std::uint8_t>(s.block_type(b));
+      for (std::size_t c = 0; c < s.block_size(b); ++c) put(type);
     }
   });
   v.text("      </Cells>\n"
@@ -133,9 +161,9 @@ struct AsciiWriter {
     auto put = [&](T x) {
       out += column == 0 ? "          " : " ";
       if constexpr (std::is_same_v<T, double>) {
-        out.format("{}", real(x));
+        out.put(real(x));
       } else {
-        out.format("{}", static_cast<std::int64_t>(x));
+        out.put(static_cast<std::int64_t>(x));
       }
       if (++column == 8 && tag.layout == Layout::kEightPerLine) {
         out += '\n';
@@ -186,22 +214,24 @@ struct BinaryHeaderWriter {
 /// Binary, second pass: array number `target`'s byte count (UInt64) and values,
 /// little-endian, in pieces of 1 MiB.
 struct BinaryDataWriter {
+  static constexpr std::size_t kChunk = std::size_t{1} << 20;
   OutputStream& out;
   std::size_t target = 0;
   std::size_t index = 0;
-  std::string chunk;
+  std::vector<char> chunk = std::vector<char>(kChunk);
+  std::size_t used = 0;
   void text(std::string_view) {}
   template <class T>
   void put(T x) {
-    std::array<char, sizeof(T)> bytes;
-    std::memcpy(bytes.data(), &x, sizeof(T));
-    if constexpr (std::endian::native == std::endian::big) std::reverse(bytes.begin(), bytes.end());
-    chunk.append(bytes.data(), bytes.size());
-    if (chunk.size() >= (std::size_t{1} << 20)) flush();
+    if (used + sizeof(T) > kChunk) flush();
+    char* at = chunk.data() + used;
+    std::memcpy(at, &x, sizeof(T));
+    if constexpr (std::endian::native == std::endian::big) std::reverse(at, at + sizeof(T));
+    used += sizeof(T);
   }
   void flush() {
-    out.write(chunk);
-    chunk.clear();
+    out.write(std::string_view(chunk.data(), used));
+    used = 0;
   }
   template <class T, class ForValues>
   void array(VtkType<T>, const ArrayTag& tag, ForValues&& for_values) {
@@ -213,6 +243,185 @@ struct BinaryDataWriter {
 
 using vec3::distance;
 
+// --- Sources: what visit_vtu reads. A source has points() and, for a point i, point(i),
+// estimate(i), sizing(i), feature_kind(i), feature_id(i); blocks() cell blocks, each with
+// block_type(b), block_corners(b), block_size(b), and for its cell c corner(b, c, j),
+// subsegment_length(b, c), segment_id(b, c), face_id(b, c); has_face_id(). ---
+
+/// A result read in place, with its local spacing and sizing (missing values: 0), which
+/// `field` gives when need_field() is first called.
+template <class Result>
+struct ResultSource {
+  const Result& r;
+  const VtuField& field;
+  int first_id;
+  mutable const SizingField* f = nullptr;
+  void need_field() const {
+    if (f == nullptr) f = &field();
+  }
+  std::size_t points() const { return r.vertices.size(); }
+  double estimate(std::size_t i) const { return i < f->spacing.size() ? f->spacing[i] : 0.0; }
+  double sizing(std::size_t i) const { return i < f->sizing.size() ? f->sizing[i] : 0.0; }
+  std::int64_t feature_id(std::size_t i) const {
+    return static_cast<std::int64_t>(r.vertices[i].feature) + first_id;
+  }
+  double length(std::uint32_t a, std::uint32_t b) const {
+    return distance(point_of(r.vertices[a]), point_of(r.vertices[b]));
+  }
+  static Point3 point_of(const MeshVertex2& v) { return {v.p.x, v.p.y, 0}; }
+  static Point3 point_of(const MeshVertex3& v) { return v.p; }
+  Point3 point(std::size_t i) const { return point_of(r.vertices[i]); }
+};
+
+/// 2D: the Delaunay triangles, then the subsegments (VTK_LINE).
+struct Source2d : ResultSource<Estimate2dResult> {
+  bool has_face_id() const { return false; }
+  std::int32_t feature_kind(std::size_t i) const {
+    return r.vertices[i].kind == VertexKind::kInputPoint ? 0 : 1;
+  }
+  std::size_t blocks() const { return 2; }
+  VtkCellType block_type(std::size_t b) const {
+    return b == 0 ? VtkCellType::kTriangle : VtkCellType::kLine;
+  }
+  std::size_t block_corners(std::size_t b) const { return b == 0 ? 3 : 2; }
+  std::size_t block_size(std::size_t b) const {
+    return b == 0 ? r.triangles.size() : r.subsegments.size();
+  }
+  std::uint32_t corner(std::size_t b, std::size_t c, std::size_t j) const {
+    if (b == 0) return r.triangles[c][j];
+    return j == 0 ? r.subsegments[c].a : r.subsegments[c].b;
+  }
+  double subsegment_length(std::size_t b, std::size_t c) const {
+    return b == 1 ? length(r.subsegments[c].a, r.subsegments[c].b) : 0.0;
+  }
+  std::int64_t segment_id(std::size_t b, std::size_t c) const {
+    return b == 1 ? static_cast<std::int64_t>(r.subsegments[c].segment.value) + first_id : -1;
+  }
+  std::int64_t face_id(std::size_t, std::size_t) const { return -1; }
+};
+
+/// 3D: the face triangles, the subsegments and, with_tetrahedra, the tetrahedra.
+struct Source3d : ResultSource<Estimate3dResult> {
+  bool with_tetrahedra;
+  bool has_face_id() const { return true; }
+  std::int32_t feature_kind(std::size_t i) const {
+    const VertexKind3 k = r.vertices[i].kind;
+    return k == VertexKind3::kInputPoint ? 0 : k == VertexKind3::kSegmentInterior ? 1 : 2;
+  }
+  std::size_t blocks() const { return with_tetrahedra ? 3 : 2; }
+  VtkCellType block_type(std::size_t b) const {
+    return b == 0 ? VtkCellType::kTriangle : b == 1 ? VtkCellType::kLine : VtkCellType::kTetra;
+  }
+  std::size_t block_corners(std::size_t b) const { return b == 0 ? 3 : b == 1 ? 2 : 4; }
+  std::size_t block_size(std::size_t b) const {
+    return b == 0 ? r.face_triangles.size() : b == 1 ? r.subsegments.size() : r.tetrahedra.size();
+  }
+  std::uint32_t corner(std::size_t b, std::size_t c, std::size_t j) const {
+    if (b == 0) return r.face_triangles[c].v[j];
+    if (b == 1) return j == 0 ? r.subsegments[c].a : r.subsegments[c].b;
+    return r.tetrahedra[c][j];
+  }
+  double subsegment_length(std::size_t b, std::size_t c) const {
+    return b == 1 ? length(r.subsegments[c].a, r.subsegments[c].b) : 0.0;
+  }
+  std::int64_t segment_id(std::size_t b, std::size_t c) const {
+    return b == 1 ? static_cast<std::int64_t>(r.subsegments[c].segment.value) + first_id : -1;
+  }
+  std::int64_t face_id(std::size_t b, std::size_t c) const {
+    return b == 0 ? static_cast<std::int64_t>(r.face_triangles[c].face.value) + first_id : -1;
+  }
+};
+
+/// A VtuData's arrays.
+struct DataSource {
+  const VtuData& d;
+  std::vector<std::size_t> first_cell;  // of each block, in the cell arrays
+  explicit DataSource(const VtuData& data) : d(data) {
+    std::size_t k = 0;
+    for (const VtuCellBlock& b : d.blocks) {
+      first_cell.push_back(k);
+      k += b.size();
+    }
+  }
+  void need_field() const {}
+  std::size_t points() const { return d.points.size(); }
+  Point3 point(std::size_t i) const { return d.points[i]; }
+  double estimate(std::size_t i) const { return d.estimate[i]; }
+  double sizing(std::size_t i) const { return d.sizing[i]; }
+  std::int32_t feature_kind(std::size_t i) const { return d.feature_kind[i]; }
+  std::int64_t feature_id(std::size_t i) const { return d.feature_id[i]; }
+  bool has_face_id() const { return d.has_face_id; }
+  std::size_t blocks() const { return d.blocks.size(); }
+  VtkCellType block_type(std::size_t b) const { return d.blocks[b].type; }
+  std::size_t block_corners(std::size_t b) const { return d.blocks[b].corners; }
+  std::size_t block_size(std::size_t b) const { return d.blocks[b].size(); }
+  std::uint32_t corner(std::size_t b, std::size_t c, std::size_t j) const {
+    return d.blocks[b].connectivity[c * d.blocks[b].corners + j];
+  }
+  double subsegment_length(std::size_t b, std::size_t c) const {
+    return d.subsegment_length[first_cell[b] + c];
+  }
+  std::int64_t segment_id(std::size_t b, std::size_t c) const {
+    return d.segment_id[first_cell[b] + c];
+  }
+  std::int64_t face_id(std::size_t b, std::size_t c) const { return d.face_id[first_cell[b] + c]; }
+};
+
+/// The arrays of a source, as a VtuData.
+template <class Source>
+VtuData collect(const Source& s) {
+  VtuData d;
+  const std::size_t n = s.points();
+  s.need_field();
+  for (std::size_t i = 0; i < n; ++i) {
+    d.points.push_back(s.point(i));
+    d.estimate.push_back(s.estimate(i));
+    d.sizing.push_back(s.sizing(i));
+    d.feature_kind.push_back(s.feature_kind(i));
+    d.feature_id.push_back(s.feature_id(i));
+  }
+  d.has_face_id = s.has_face_id();
+  for (std::size_t b = 0; b < s.blocks(); ++b) {
+    VtuCellBlock block{s.block_type(b), s.block_corners(b), {}};
+    for (std::size_t c = 0; c < s.block_size(b); ++c) {
+      for (std::size_t j = 0; j < block.corners; ++j) block.connectivity.push_back(s.corner(b, c, j));
+      d.subsegment_length.push_back(s.subsegment_length(b, c));
+      d.segment_id.push_back(s.segment_id(b, c));
+      if (d.has_face_id) d.face_id.push_back(s.face_id(b, c));
+    }
+    d.blocks.push_back(std::move(block));
+  }
+  return d;
+}
+
+template <class Source>
+void write_source(OutputStream& stream, const Source& source, VtuFormat format) {
+  TextStream out(stream);
+  if (format == VtuFormat::kAscii) {
+    AsciiWriter writer{out};
+    visit_vtu(source, writer);
+    out += "</VTKFile>\n";
+    return;
+  }
+  BinarySizes sizes;
+  visit_vtu(source, sizes);
+  const std::size_t arrays = sizes.bytes.size();
+  BinaryHeaderWriter header{out, std::vector<std::size_t>(arrays)};
+  std::size_t offset = 0;
+  for (std::size_t k = arrays; k-- > 0;) {
+    header.offsets[k] = offset;
+    offset += sizes.bytes[k];
+  }
+  visit_vtu(source, header);
+  out += "  <AppendedData encoding=\"raw\">\n   _";
+  for (std::size_t k = arrays; k-- > 0;) {
+    BinaryDataWriter bytes{out.stream(), k};
+    visit_vtu(source, bytes);
+    bytes.flush();
+  }
+  out += "\n  </AppendedData>\n</VTKFile>\n";
+}
+
 }  // namespace
 
 std::size_t VtuData::cell_count() const {
@@ -221,142 +430,52 @@ std::size_t VtuData::cell_count() const {
   return n;
 }
 
-namespace {
-
-/// The points and point data of either dimension; point(v) and kind(v) give a vertex's
-/// position in 3D and its feature_kind.
-template <class Vertex, class PointOf, class KindOf>
-VtuData with_points(const std::vector<Vertex>& vertices, std::vector<double> estimate,
-                    const std::vector<double>& sizing, int first_id, PointOf point, KindOf kind) {
-  VtuData d;
-  d.estimate = std::move(estimate);
-  d.sizing = sizing;
-  d.sizing.resize(vertices.size(), 0);
-  d.points.reserve(vertices.size());
-  d.feature_kind.reserve(vertices.size());
-  d.feature_id.reserve(vertices.size());
-  for (const Vertex& v : vertices) {
-    d.points.push_back(point(v));
-    d.feature_kind.push_back(kind(v));
-    d.feature_id.push_back(static_cast<std::int64_t>(v.feature) + first_id);
-  }
-  return d;
-}
-
-}  // namespace
-
 VtuData vtu_data_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing) {
-  VtuData d = with_points(
-      r.vertices, local_spacing_2d(r), sizing, plc.first_id,
-      [](const MeshVertex2& v) { return Point3{v.p.x, v.p.y, 0}; },
-      [](const MeshVertex2& v) { return v.kind == VertexKind::kInputPoint ? 0 : 1; });
-  VtuCellBlock triangles{VtkCellType::kTriangle, 3, {}};
-  triangles.connectivity.reserve(3 * r.triangles.size());
-  for (const auto& t : r.triangles) {
-    triangles.connectivity.insert(triangles.connectivity.end(), t.begin(), t.end());
-  }
-  VtuCellBlock lines{VtkCellType::kLine, 2, {}};
-  lines.connectivity.reserve(2 * r.subsegments.size());
-  const std::size_t cells = r.triangles.size() + r.subsegments.size();
-  d.subsegment_length.assign(r.triangles.size(), 0);
-  d.segment_id.assign(r.triangles.size(), -1);
-  d.subsegment_length.reserve(cells);
-  d.segment_id.reserve(cells);
-  for (const Subsegment2& s : r.subsegments) {
-    lines.connectivity.push_back(s.a);
-    lines.connectivity.push_back(s.b);
-    d.segment_id.push_back(static_cast<std::int64_t>(s.segment.value) + plc.first_id);
-    d.subsegment_length.push_back(distance(d.points[s.a], d.points[s.b]));
-  }
-  d.blocks.push_back(std::move(triangles));
-  d.blocks.push_back(std::move(lines));
-  return d;
+  const SizingField f{local_spacing_2d(r), sizing};
+  const VtuField field = [&f]() -> const SizingField& { return f; };
+  return collect(Source2d{{r, field, plc.first_id}});
 }
 
 VtuData vtu_data_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector<double>& sizing,
                     bool with_tetrahedra) {
-  VtuData d = with_points(
-      r.vertices, local_spacing_3d(r), sizing, plc.first_id,
-      [](const MeshVertex3& v) { return v.p; },
-      [](const MeshVertex3& v) {
-        return v.kind == VertexKind3::kInputPoint        ? 0
-               : v.kind == VertexKind3::kSegmentInterior ? 1
-                                                         : 2;
-      });
-  d.has_face_id = true;
-  const std::size_t tets = with_tetrahedra ? r.tetrahedra.size() : 0;
-  const std::size_t cells = r.face_triangles.size() + r.subsegments.size() + tets;
-  d.subsegment_length.reserve(cells);
-  d.segment_id.reserve(cells);
-  d.face_id.reserve(cells);
-  VtuCellBlock triangles{VtkCellType::kTriangle, 3, {}};
-  triangles.connectivity.reserve(3 * r.face_triangles.size());
-  for (const FaceTriangle& t : r.face_triangles) {
-    triangles.connectivity.insert(triangles.connectivity.end(), t.v.begin(), t.v.end());
-    d.subsegment_length.push_back(0);
-    d.segment_id.push_back(-1);
-    d.face_id.push_back(static_cast<std::int64_t>(t.face.value) + plc.first_id);
-  }
-  VtuCellBlock lines{VtkCellType::kLine, 2, {}};
-  lines.connectivity.reserve(2 * r.subsegments.size());
-  for (const Subsegment3& s : r.subsegments) {
-    lines.connectivity.push_back(s.a);
-    lines.connectivity.push_back(s.b);
-    d.subsegment_length.push_back(distance(d.points[s.a], d.points[s.b]));
-    d.segment_id.push_back(static_cast<std::int64_t>(s.segment.value) + plc.first_id);
-    d.face_id.push_back(-1);
-  }
-  d.blocks.push_back(std::move(triangles));
-  d.blocks.push_back(std::move(lines));
-  if (with_tetrahedra) {
-    VtuCellBlock tetrahedra{VtkCellType::kTetra, 4, {}};
-    tetrahedra.connectivity.reserve(4 * tets);
-    for (const auto& t : r.tetrahedra) {
-      tetrahedra.connectivity.insert(tetrahedra.connectivity.end(), t.begin(), t.end());
-    }
-    d.subsegment_length.resize(cells, 0);
-    d.segment_id.resize(cells, -1);
-    d.face_id.resize(cells, -1);
-    d.blocks.push_back(std::move(tetrahedra));
-  }
-  return d;
+  const SizingField f{local_spacing_3d(r), sizing};
+  const VtuField field = [&f]() -> const SizingField& { return f; };
+  return collect(Source3d{{r, field, plc.first_id}, with_tetrahedra});
 }
 
-void write_vtu(OutputStream& stream, const VtuData& data, VtuFormat format) {
-  TextStream out(stream);
-  if (format == VtuFormat::kAscii) {
-    AsciiWriter writer{out};
-    visit_vtu(data, writer);
-    out += "</VTKFile>\n";
-    return;
-  }
-  BinarySizes sizes;
-  visit_vtu(data, sizes);
-  const std::size_t arrays = sizes.bytes.size();
-  BinaryHeaderWriter header{out, std::vector<std::size_t>(arrays)};
-  std::size_t offset = 0;
-  for (std::size_t k = arrays; k-- > 0;) {
-    header.offsets[k] = offset;
-    offset += sizes.bytes[k];
-  }
-  visit_vtu(data, header);
-  out += "  <AppendedData encoding=\"raw\">\n   _";
-  for (std::size_t k = arrays; k-- > 0;) {
-    BinaryDataWriter bytes{out.stream(), k, 0, {}};
-    visit_vtu(data, bytes);
-    bytes.flush();
-  }
-  out += "\n  </AppendedData>\n</VTKFile>\n";
+void write_vtu(OutputStream& out, const VtuData& data, VtuFormat format) {
+  write_source(out, DataSource(data), format);
+}
+
+void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
+                  const VtuField& field, VtuFormat format) {
+  write_source(out, Source2d{{r, field, plc.first_id}}, format);
+}
+
+void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
+                  const VtuField& field, bool with_tetrahedra, VtuFormat format) {
+  write_source(out, Source3d{{r, field, plc.first_id}, with_tetrahedra}, format);
+}
+
+void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
+                  const SizingField& field, VtuFormat format) {
+  write_vtu_2d(out, plc, r, VtuField([&field]() -> const SizingField& { return field; }), format);
+}
+
+void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
+                  const SizingField& field, bool with_tetrahedra, VtuFormat format) {
+  write_vtu_3d(out, plc, r, VtuField([&field]() -> const SizingField& { return field; }),
+               with_tetrahedra, format);
 }
 
 void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
                   const std::vector<double>& sizing, VtuFormat format) {
-  write_vtu(out, vtu_data_2d(plc, r, sizing), format);
+  write_vtu_2d(out, plc, r, SizingField{local_spacing_2d(r), sizing}, format);
 }
 
 void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
                   const std::vector<double>& sizing, bool with_tetrahedra, VtuFormat format) {
-  write_vtu(out, vtu_data_3d(plc, r, sizing, with_tetrahedra), format);
+  write_vtu_3d(out, plc, r, SizingField{local_spacing_3d(r), sizing}, with_tetrahedra, format);
 }
 
 std::string vtu_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing,

@@ -29,7 +29,8 @@ void write_node_file_2d(OutputStream& stream, const Plc2& plc, const Estimate2dR
   out.format("{} 2 0 1\n", r.vertices.size());
   for (std::size_t i = 0; i < r.vertices.size(); ++i) {
     const MeshVertex2& v = r.vertices[i];
-    out.format("{} {:.17g} {:.17g} {}\n", i + plc.first_id, v.p.x, v.p.y, vertex_marker(plc, v));
+    out.put(Line().put(i + plc.first_id).put(' ').put(real(v.p.x)).put(' ').put(real(v.p.y))
+                .put(' ').put(vertex_marker(plc, v)).put('\n'));
   }
 }
 
@@ -38,8 +39,8 @@ void write_ele_file_2d(OutputStream& stream, const Plc2& plc, const Estimate2dRe
   out.format("{} 3 0\n", r.triangles.size());
   for (std::size_t i = 0; i < r.triangles.size(); ++i) {
     const auto& t = r.triangles[i];
-    out.format("{} {} {} {}\n", i + plc.first_id, t[0] + plc.first_id, t[1] + plc.first_id,
-               t[2] + plc.first_id);
+    out.put(Line().put(i + plc.first_id).put(' ').put(t[0] + plc.first_id).put(' ')
+                .put(t[1] + plc.first_id).put(' ').put(t[2] + plc.first_id).put('\n'));
   }
 }
 
@@ -48,8 +49,8 @@ void write_edge_file_2d(OutputStream& stream, const Plc2& plc, const Estimate2dR
   out.format("{} 1\n", r.subsegments.size());
   for (std::size_t i = 0; i < r.subsegments.size(); ++i) {
     const Subsegment2& s = r.subsegments[i];
-    out.format("{} {} {} {}\n", i + plc.first_id, s.a + plc.first_id, s.b + plc.first_id,
-               s.segment.value + plc.first_id);
+    out.put(Line().put(i + plc.first_id).put(' ').put(s.a + plc.first_id).put(' ')
+                .put(s.b + plc.first_id).put(' ').put(s.segment.value + plc.first_id).put('\n'));
   }
 }
 
@@ -89,14 +90,12 @@ void write_lfs_json_2d(OutputStream& stream, const Plc2& plc, const Estimate2dRe
                         {"triangulate", step_seconds(r.steps, "0")},
                         {"refine", step_seconds(r.steps, "refine")}});
   }
-  j.array_field("points", r.input_points, [&](std::size_t i) {
-    ordered_json p;
-    p["id"] = i + plc.first_id;
-    p["x"] = plc.points[i].x;
-    p["y"] = plc.points[i].y;
-    p["estimate"] = r.nearest_distance[i];
-    p["nearest"] = r.nearest[i] + plc.first_id;
-    return p;
+  j.flat_array_field("points", r.input_points, [&](std::size_t i, auto& p) {
+    p.field("id", i + plc.first_id);
+    p.field("x", plc.points[i].x);
+    p.field("y", plc.points[i].y);
+    p.field("estimate", r.nearest_distance[i]);
+    p.field("nearest", r.nearest[i] + plc.first_id);
   });
   j.close();
   out += '\n';

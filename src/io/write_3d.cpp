@@ -44,8 +44,8 @@ void write_node_file_3d(OutputStream& stream, const Plc3& plc, const Estimate3dR
   out.format("{} 3 0 1\n", n);
   for (std::size_t i = 0; i < n; ++i) {
     const MeshVertex3& v = r.vertices[i];
-    out.format("{} {:.17g} {:.17g} {:.17g} {}\n", i + plc.first_id, v.p.x, v.p.y, v.p.z,
-               vertex_marker(v));
+    out.put(Line().put(i + plc.first_id).put(' ').put(real(v.p.x)).put(' ').put(real(v.p.y))
+                .put(' ').put(real(v.p.z)).put(' ').put(vertex_marker(v)).put('\n'));
   }
 }
 
@@ -55,8 +55,8 @@ void write_edge_file_3d(OutputStream& stream, const Plc3& plc,
   out.format("{} 1\n", subsegments.size());
   for (std::size_t i = 0; i < subsegments.size(); ++i) {
     const Subsegment3& s = subsegments[i];
-    out.format("{} {} {} {}\n", i + plc.first_id, s.a + plc.first_id, s.b + plc.first_id,
-               s.segment.value + plc.first_id);
+    out.put(Line().put(i + plc.first_id).put(' ').put(s.a + plc.first_id).put(' ')
+                .put(s.b + plc.first_id).put(' ').put(s.segment.value + plc.first_id).put('\n'));
   }
 }
 
@@ -66,8 +66,9 @@ void write_face_file_3d(OutputStream& stream, const Plc3& plc,
   out.format("{} 1\n", triangles.size());
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     const FaceTriangle& t = triangles[i];
-    out.format("{} {} {} {} {}\n", i + plc.first_id, t.v[0] + plc.first_id, t.v[1] + plc.first_id,
-               t.v[2] + plc.first_id, t.face.value + plc.first_id);
+    out.put(Line().put(i + plc.first_id).put(' ').put(t.v[0] + plc.first_id).put(' ')
+                .put(t.v[1] + plc.first_id).put(' ').put(t.v[2] + plc.first_id).put(' ')
+                .put(t.face.value + plc.first_id).put('\n'));
   }
 }
 
@@ -126,33 +127,30 @@ void write_lfs_json_3d(OutputStream& stream, const Plc3& plc, const Estimate3dRe
     if (info.timings) s["seconds"] = step.seconds;
     return s;
   });
-  j.array_field("points", std::min(r.input_points, plc.points.size()), [&](std::size_t i) {
-    ordered_json p;
-    p["id"] = i + plc.first_id;
-    p["x"] = plc.points[i].x;
-    p["y"] = plc.points[i].y;
-    p["z"] = plc.points[i].z;
-    // A run that stopped early may not have measured every point.
-    if (i < r.nearest_distance.size()) {
-      p["estimate"] = r.nearest_distance[i];
-    } else {
-      p["estimate"] = nullptr;
-    }
-    return p;
-  });
-  j.array_field("subsegments", r.subsegments.size(), [&](std::size_t i) {
+  j.flat_array_field("points", std::min(r.input_points, plc.points.size()),
+                     [&](std::size_t i, auto& p) {
+                       p.field("id", i + plc.first_id);
+                       p.field("x", plc.points[i].x);
+                       p.field("y", plc.points[i].y);
+                       p.field("z", plc.points[i].z);
+                       // A run that stopped early may not have measured every point.
+                       if (i < r.nearest_distance.size()) {
+                         p.field("estimate", r.nearest_distance[i]);
+                       } else {
+                         p.field("estimate", nullptr);
+                       }
+                     });
+  j.flat_array_field("subsegments", r.subsegments.size(), [&](std::size_t i, auto& e) {
     const Subsegment3& s = r.subsegments[i];
     const Point3& a = r.vertices[s.a].p;
     const Point3& b = r.vertices[s.b].p;
     const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
-    ordered_json e;
-    e["segment"] = s.segment.value + plc.first_id;
-    e["a"] = s.a + plc.first_id;
-    e["b"] = s.b + plc.first_id;
-    e["length"] = std::sqrt(dx * dx + dy * dy + dz * dz);
+    e.field("segment", s.segment.value + plc.first_id);
+    e.field("a", s.a + plc.first_id);
+    e.field("b", s.b + plc.first_id);
+    e.field("length", std::sqrt(dx * dx + dy * dy + dz * dz));
     // An end segment has an input point as an end (Section 5, Step 2a).
-    e["end_segment"] = is_end_segment(s.a, s.b, r.input_points);
-    return e;
+    e.field("end_segment", is_end_segment(s.a, s.b, r.input_points));
   });
   j.close();
   out += '\n';

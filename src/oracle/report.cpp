@@ -43,9 +43,22 @@ std::vector<ThinSpot> fold_candidates(std::vector<Candidate> candidates, std::si
                                       Explain&& explain) {
   std::vector<ThinSpot> spots;
   if (top == 0) return spots;
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& p, const Candidate& q) {
+  // Smallest first, sorted only as far as the loop reads: a few hundred candidates
+  // usually, of up to millions (every input point or subsegment). Each step sorts the
+  // next smallest ones of the rest, twice as many as the step before; the order is total
+  // (ties by item), so it is the full sort's.
+  const auto before = [](const Candidate& p, const Candidate& q) {
     return p.estimate < q.estimate || (p.estimate == q.estimate && p.item < q.item);
-  });
+  };
+  std::size_t sorted = 0;
+  auto sorted_up_to = [&](std::size_t i) {
+    if (i < sorted) return;
+    const std::size_t upto = std::min(candidates.size(), std::max<std::size_t>(2 * sorted, 1024));
+    std::partial_sort(candidates.begin() + static_cast<std::ptrdiff_t>(sorted),
+                      candidates.begin() + static_cast<std::ptrdiff_t>(upto), candidates.end(),
+                      before);
+    sorted = upto;
+  };
   struct Examined {
     Point3 location;
     double estimate;
@@ -54,8 +67,10 @@ std::vector<ThinSpot> fold_candidates(std::vector<Candidate> candidates, std::si
   };
   std::vector<Examined> examined;
   const std::size_t budget = thin_spot_query_budget(top);
-  for (const Candidate& c : candidates) {
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
     if (spots.size() >= top || examined.size() >= budget) break;
+    sorted_up_to(i);
+    const Candidate& c = candidates[i];
     bool folded = false;
     for (const Examined& e : examined) {
       if ((c.group != 0 && c.group == e.group) ||

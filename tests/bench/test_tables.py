@@ -62,3 +62,12 @@ def test_exponents_table_needs_finished_runs_of_10k_vertices(row):
     lines = tables.exponents_table(rows)
     assert lines[2] == "| segments2d | 0 | - | - |"
     assert lines[3] == "| wheels3d | 2 | 10,000 to 100,000 | 1.00 |"
+
+
+def test_steps_table_takes_the_steps_from_the_runs(row):
+    a = row("a", "wheels3d", 1000, 1.0, steps={"0": 0.5, "1a": 1.0, "2b": 3.0})
+    b = row("b", "wheels3d", 1000, 1.0, steps={"0": 0.25, "1b": 2.0})
+    lines = tables.steps_table([a, b])
+    assert lines[0] == "| input | 0 | 1a | 2b | 1b |"
+    assert len(lines) == 4
+    assert "| - |" in lines[3]  # a step b did not run
