@@ -347,9 +347,13 @@ int run_estimate(const std::vector<std::string>& args) {
   Options o;
   if (!parse_options(args, o)) return usage();
   // The run plan's own path (run_plan.h), as `delfs estimate` runs it, without the files.
+  // seconds_execute is that whole library call: reading, validation, the steps and the
+  // result taken from the mesh (what the users' path is compared with).
+  const auto t_execute = Clock::now();
   Result<RunManifest> m = execute(o.plan);
+  const double seconds_execute = seconds_since(t_execute);
   if (!m) return fail(format_error(m.error()));
-  Json j{{"input", o.plan.input}};
+  Json j{{"input", o.plan.input}, {"seconds_execute", seconds_execute}};
   std::vector<double> xyz;
   std::uint32_t d = 0;
   Json steps = Json::object();

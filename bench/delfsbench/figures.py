@@ -20,6 +20,7 @@ def delfs_figures(results, peaks, dim):
     fig = dict(points=last["points"], segments=last["segments"], faces=last.get("faces", 0),
                vertices=last["vertices"], status=last["status"],
                seconds=med(results, "seconds"), seconds_read=med(results, "seconds_read"),
+               seconds_execute=med(results, "seconds_execute") if "seconds_execute" in last else None,
                peak_kib=median(peaks), runs=[r["seconds"] for r in results])
     fig["features"] = fig["points"] + fig["segments"] + fig["faces"]
     for key in ("on_segments", "on_faces", "subsegments", "stopped_in_step", "closed"):
@@ -66,12 +67,21 @@ def memory_ratio(fig):
     return ratio(fig.get("peak_kib"), fig.get("floor_peak_kib")) if fig else None
 
 
-def in_process_seconds(fig):
-    """What the whole command is compared with: delfs-bench's in-process seconds of
-    reading, validating and estimating."""
+def steps_seconds(fig):
+    """delfs-bench's in-process seconds of reading, validating and the steps alone."""
     if not fig or fig.get("seconds") is None or fig.get("seconds_read") is None:
         return None
     return fig["seconds_read"] + fig["seconds"]
+
+
+def in_process_seconds(fig):
+    """What the whole command is compared with: delfs-bench's in-process seconds of the
+    library call that gives the result (reading, validation, the steps and the result
+    taken from the mesh); for a binary that does not report that call, reading,
+    validation and the steps alone."""
+    if fig and fig.get("seconds_execute") is not None:
+        return fig["seconds_execute"]
+    return steps_seconds(fig)
 
 
 def users_path(fig):
@@ -84,6 +94,12 @@ def users_time_ratio(fig):
     """Whole command's wall seconds over delfs-bench's in-process seconds."""
     users = users_path(fig)
     return ratio(users["seconds"], in_process_seconds(fig)) if users else None
+
+
+def users_steps_ratio(fig):
+    """Whole command's wall seconds over delfs-bench's reading, validation and steps."""
+    users = users_path(fig)
+    return ratio(users["seconds"], steps_seconds(fig)) if users else None
 
 
 def users_peak_ratio(fig):

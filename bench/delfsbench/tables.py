@@ -2,8 +2,8 @@
 """The report's tables (but the Goals table, goals.py), each a list of Markdown lines made
 from the rows."""
 
-from .figures import (complete, floor_ratio, in_process_seconds, label_of, ratio, side,
-                      users_path, users_peak_ratio, users_time_ratio)
+from .figures import (complete, floor_ratio, in_process_seconds, label_of, ratio, side, steps_seconds,
+                      users_path, users_peak_ratio, users_steps_ratio, users_time_ratio)
 from .fits import fit_exponent
 from .formats import fmt_mb, fmt_mib, fmt_n, fmt_r, fmt_rate, fmt_s, table
 
@@ -56,10 +56,12 @@ def users_cells(fig):
 
 
 def users_path_table(rows, have_before, goal_cells):
-    """Per input: delfs-bench's in-process seconds and peak, the whole command's, their
-    ratios and the bytes it wrote; with --before, before's whole command; last, the goal
-    row (`goal_cells`: its label, the time verdict and the memory verdict)."""
-    header = ["input", "in-process s (read + estimate)", "whole command s", "whole / in-process",
+    """Per input: delfs-bench's in-process seconds (the library call, and its reading and
+    steps alone) and peak, the whole command's, their ratios and the bytes it wrote; with
+    --before, before's whole command; last, the goal row (`goal_cells`: its label, the time
+    verdict and the memory verdict)."""
+    header = ["input", "in-process s (read + estimate + result)", "whole command s", "whole / in-process",
+              "read + steps s", "whole / (read + steps)",
               "in-process peak MiB", "whole command peak MiB", "whole / in-process", "MB written"]
     if have_before:
         header += ["before: whole command s", "before: whole / in-process", "before: whole command peak MiB",
@@ -68,13 +70,14 @@ def users_path_table(rows, have_before, goal_cells):
     for r in rows:
         users = users_path(r)
         after = users_cells(r)
-        line = [label_of(r), fmt_s(in_process_seconds(r)), after[0], after[1], fmt_mib(r["peak_kib"]),
-                after[2], after[3], fmt_mb(users["bytes"]) if users else "-"]
+        line = [label_of(r), fmt_s(in_process_seconds(r)), after[0], after[1], fmt_s(steps_seconds(r)),
+                fmt_r(users_steps_ratio(r)), fmt_mib(r["peak_kib"]), after[2], after[3],
+                fmt_mb(users["bytes"]) if users else "-"]
         if have_before:
             line += users_cells(side(r, "before"))
         cells.append(line)
     label, time_met, peak_met = goal_cells
-    goal = [label, "", "", time_met, "", "", peak_met, ""] + (["", "", "", ""] if have_before else [])
+    goal = [label, "", "", time_met, "", "", "", "", peak_met, ""] + (["", "", "", ""] if have_before else [])
     cells.append(goal)
     return table(header, ["---"] + ["---:"] * (len(header) - 1), cells)
 

@@ -4,7 +4,7 @@ import pytest
 
 from delfsbench.figures import (complete, delfs_figures, floor_ratio, goals_input_2d, in_process_seconds,
                                 label_of, memory_ratio, side, users_path_figures, users_peak_ratio,
-                                users_time_ratio)
+                                users_steps_ratio, users_time_ratio)
 
 
 def estimate_3d(seconds, step2b_seconds, inserted=True):
@@ -55,6 +55,18 @@ def test_users_path_figures_and_ratios(row):
     assert users_time_ratio(r) == pytest.approx(3.0 / 2.5)
     assert users_peak_ratio(r) == pytest.approx(1.2)
     assert users_path_figures([1.0], [1], [0], [3])["status"] == "stopped"
+
+
+def test_the_users_path_is_compared_with_the_whole_library_call_where_reported(row):
+    users = users_path_figures([3.0], [1200], [10], [0])
+    r = row("a", "cad", 100, seconds=2.0, seconds_read=0.5, seconds_execute=2.8, peak_kib=1000, users_path=users)
+    assert in_process_seconds(r) == 2.8
+    assert users_time_ratio(r) == pytest.approx(3.0 / 2.8)
+    assert users_steps_ratio(r) == pytest.approx(3.0 / 2.5)
+    figs = delfs_figures([{"points": 1, "segments": 1, "vertices": 9, "status": "complete", "seconds": s,
+                           "seconds_read": 0.1, "seconds_execute": s + 0.2, "steps": {}} for s in (1.0, 3.0, 2.0)],
+                         [10, 30, 20], 2)
+    assert figs["seconds_execute"] == pytest.approx(2.2)
 
 
 def test_a_failed_or_missing_users_path_has_no_ratio(row):

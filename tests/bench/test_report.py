@@ -48,9 +48,9 @@ def test_report_with_users_path_has_its_table_and_goals(rows):
     text = write(rows)
     assert "\n- **the users' path**: the command users run" in text
     assert "\n## The users' path\n\n" in text
-    assert "| joint.off | 2.00 | 2.50 | 1.25 | 1.0 | 1.1 | 1.07 | 1.0 |" in text
+    assert "| joint.off | 2.00 | 2.50 | 1.25 | 2.00 | 1.25 | 1.0 | 1.1 | 1.07 | 1.0 |" in text
     assert "| **goal** (worst of the CAD parts and segments2d-1100: at most 1.15 and 1.2) |  |  " \
-           "| 1.25 (no) |  |  | 1.07 (yes) |  |" in text
+           "| 1.25 (no) |  |  |  |  | 1.07 (yes) |  |" in text
     assert "| the users' path: whole command / in-process time (worst: joint.off, of 1 inputs: the CAD parts " \
            "and segments2d-1100) | <= 1.15 | 1.25 | no |" in text
     assert "\n\n\n" not in text

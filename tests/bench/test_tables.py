@@ -12,14 +12,19 @@ def test_cost_table_row(row):
 
 def test_users_path_table_rows_and_goal_row(row):
     users = {"seconds": 2.4, "peak_kib": 2200, "bytes": 3_500_000, "runs": [2.4], "status": "complete"}
-    r = row("joint.off", "cad", 1000, seconds=1.5, seconds_read=0.5, peak_kib=2048, users_path=users)
+    r = row("joint.off", "cad", 1000, seconds=1.5, seconds_read=0.5, seconds_execute=2.4 / 1.2, peak_kib=2048,
+            users_path=users)
+    older = row("casting.off", "cad", 1000, seconds=1.5, seconds_read=0.5, peak_kib=2048, users_path=users)
     missing = row("wedge-1.smesh", "real3d", 100, seconds=0.1, users_path={"error": "x", "status": "failed"})
-    lines = tables.users_path_table([r, missing], False, ("**goal**", "1.20 (no)", "1.07 (yes)"))
-    assert lines[0].startswith("| input | in-process s (read + estimate) | whole command s | whole / in-process |")
-    assert lines[1] == "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
-    assert lines[2] == "| joint.off | 2.00 | 2.40 | 1.20 | 2.0 | 2.1 | 1.07 | 3.5 |"
-    assert lines[3] == "| wedge-1.smesh | 0.100 | failed | - | 1.0 | - | - | - |"
-    assert lines[4] == "| **goal** |  |  | 1.20 (no) |  |  | 1.07 (yes) |  |"
+    lines = tables.users_path_table([r, older, missing], False, ("**goal**", "1.20 (no)", "1.07 (yes)"))
+    assert lines[0].startswith("| input | in-process s (read + estimate + result) | whole command s "
+                               "| whole / in-process | read + steps s | whole / (read + steps) |")
+    assert lines[1] == "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+    assert lines[2] == "| joint.off | 2.00 | 2.40 | 1.20 | 2.00 | 1.20 | 2.0 | 2.1 | 1.07 | 3.5 |"
+    # A binary without the library call's seconds: read + steps stand for it.
+    assert lines[3] == "| casting.off | 2.00 | 2.40 | 1.20 | 2.00 | 1.20 | 2.0 | 2.1 | 1.07 | 3.5 |"
+    assert lines[4] == "| wedge-1.smesh | 0.100 | failed | - | 0.100 | - | 1.0 | - | - | - |"
+    assert lines[5] == "| **goal** |  |  | 1.20 (no) |  |  |  |  | 1.07 (yes) |  |"
 
 
 def test_users_path_table_with_before(row):
@@ -30,7 +35,7 @@ def test_users_path_table_with_before(row):
     lines = tables.users_path_table([r], True, ("goal", "-", "-"))
     assert lines[0].endswith("| before: whole command s | before: whole / in-process "
                              "| before: whole command peak MiB | before: whole / in-process |")
-    assert lines[2] == "| x | 2.00 | 2.00 | 1.00 | 1.0 | 1.0 | 1.00 | 0.0 | 8.00 | 2.00 | 1.0 | 1.00 |"
+    assert lines[2] == "| x | 2.00 | 2.00 | 1.00 | 2.00 | 1.00 | 1.0 | 1.0 | 1.00 | 0.0 | 8.00 | 2.00 | 1.0 | 1.00 |"
     assert len(lines[1].split("|")) == len(lines[2].split("|")) == len(lines[3].split("|"))
 
 
