@@ -21,6 +21,7 @@ def delfs_figures(results, peaks, dim):
                vertices=last["vertices"], status=last["status"],
                seconds=med(results, "seconds"), seconds_read=med(results, "seconds_read"),
                seconds_execute=med(results, "seconds_execute") if "seconds_execute" in last else None,
+               execute_runs=[r["seconds_execute"] for r in results] if "seconds_execute" in last else None,
                peak_kib=median(peaks), runs=[r["seconds"] for r in results])
     fig["features"] = fig["points"] + fig["segments"] + fig["faces"]
     for key in ("on_segments", "on_faces", "subsegments", "stopped_in_step", "closed"):
@@ -91,9 +92,17 @@ def users_path(fig):
 
 
 def users_time_ratio(fig):
-    """Whole command's wall seconds over delfs-bench's in-process seconds."""
+    """Whole command's wall seconds over delfs-bench's in-process seconds: the median of
+    the ratios of each run to the delfs-bench run just before it (the two share the
+    machine's state of the moment), where both are recorded run by run; else the ratio
+    of the medians."""
     users = users_path(fig)
-    return ratio(users["seconds"], in_process_seconds(fig)) if users else None
+    if not users:
+        return None
+    whole, alone = users.get("runs") or [], (fig or {}).get("execute_runs") or []
+    if whole and len(whole) == len(alone) and all(alone):
+        return median([w / a for w, a in zip(whole, alone)])
+    return ratio(users["seconds"], in_process_seconds(fig))
 
 
 def users_steps_ratio(fig):

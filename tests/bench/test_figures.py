@@ -67,6 +67,18 @@ def test_the_users_path_is_compared_with_the_whole_library_call_where_reported(r
                            "seconds_read": 0.1, "seconds_execute": s + 0.2, "steps": {}} for s in (1.0, 3.0, 2.0)],
                          [10, 30, 20], 2)
     assert figs["seconds_execute"] == pytest.approx(2.2)
+    assert figs["execute_runs"] == pytest.approx([1.2, 3.2, 2.2])
+
+
+def test_the_time_ratio_is_the_median_of_the_paired_runs_ratios(row):
+    # Each whole command's run beside the delfs-bench run before it: a slow moment (the
+    # third pair) slows both, and the pairs say 1.1 where the medians say 3.3 / 4.0.
+    users = users_path_figures([2.2, 3.3, 11.0], [1200] * 3, [10] * 3, [0] * 3)
+    r = row("a", "cad", 100, seconds=2.0, seconds_execute=4.0, execute_runs=[2.0, 4.0, 10.0],
+            users_path=users)
+    assert users_time_ratio(r) == pytest.approx(1.1)
+    r["execute_runs"] = [2.0, 4.0]  # a run missing: the ratio of the medians
+    assert users_time_ratio(r) == pytest.approx(3.3 / 4.0)
 
 
 def test_a_failed_or_missing_users_path_has_no_ratio(row):
