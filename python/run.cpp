@@ -6,12 +6,14 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "bindings.h"
 #include "cancel.h"
 #include "delfs/io.h"
+#include "delfs/load.h"
 #include "delfs/outputs.h"
 #include "errors.h"
 #include "options.h"
@@ -156,6 +158,9 @@ py::list write_result(const PyResult& r, const std::filesystem::path& folder_pat
     throw py::value_error(
         "this result kept no per-step snapshots; estimate with snapshots=True to write the "
         "per-step files and pictures (or pass svg=False)");
+  }
+  if (r.dimension == 3 && plan.read.strict && !plan.outputs.sizing.empty()) {
+    if (std::optional<Error> e = open_surface_error(*r.plc3)) raise_input_error(*e);
   }
   const std::string stem = name.value_or(plan.name);
   if (stem.empty() || stem.find('/') != std::string::npos) throw py::value_error("name must be a file name without '/'");

@@ -14,9 +14,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "delfs/load.h"
 #include "delfs/plc.h"
 #include "io/text_scanner.h"
 
@@ -1106,6 +1108,93 @@ TEST(ReadingHabits, FormatWarningNamesTheFileAndLine) {
   EXPECT_EQ(format_warning({"it was so.", 3, ""}, "a.poly"), "a.poly:3: it was so.");
   EXPECT_EQ(format_warning({"it was so.", 0, "a.node"}, "a.poly"), "a.node: it was so.");
   EXPECT_EQ(format_warning({"it was so.", 0, ""}, ""), "it was so.");
+}
+
+// ---------------------------------------------------------------------------
+// A surface (OFF, STL) that does not close a volume: one warning after validation, and
+// --strict's refusal of sizing files for it (load.h). The CLI side is the catalogue's
+// open-box.off row and cli_test.
+
+/// An ASCII STL of the unit cube, two triangles a square, the top square left out when
+/// `open`.
+std::string cube_stl(bool open) {
+  const int corners[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                             {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  const int squares[6][4] = {{0, 3, 2, 1}, {0, 1, 5, 4}, {1, 2, 6, 5},
+                             {2, 3, 7, 6}, {3, 0, 4, 7}, {4, 5, 6, 7}};
+  std::string text = "solid cube\n";
+  auto vertex = [&](int v) {
+    text += "vertex " + std::to_string(corners[v][0]) + " " + std::to_string(corners[v][1]) + " " +
+            std::to_string(corners[v][2]) + "\n";
+  };
+  for (int f = 0; f < (open ? 5 : 6); ++f) {
+    for (const auto& t : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
+      text += "facet normal 0 0 0\nouter loop\n";
+      for (int k : t) vertex(squares[f][k]);
+      text += "endloop\nendfacet\n";
+    }
+  }
+  return text + "endsolid cube\n";
+}
+
+TEST(OpenSurfaces, AnOpenOffIsReadWithOneWarningNamingItsFirstOpenEdge) {
+  const std::string path = std::string(DELFS_SOURCE_DIR) + "/tests/data/bad/open-box.off";
+  Result<Plc3> plc = load_plc3(path);
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  ASSERT_EQ(plc->warnings.size(), 1u);
+  EXPECT_EQ(format_warning(plc->warnings[0], plc->source),
+            path + ": the surface does not close a volume: 4 of its 12 edges lie on one face "
+                   "only, the first from (1, 0, 1) to (0, 0, 1); a volume mesher given its sizing "
+                   "files (--sizing) meshes the box around it as well, and --strict refuses to "
+                   "write them.");
+  EXPECT_EQ(open_surface_edges(*plc).size(), 4u);
+  const std::optional<Error> e = open_surface_error(*plc);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->kind, PlcError::kOpenSurface);
+  EXPECT_EQ(e->file, path);
+  EXPECT_EQ(e->line, 0u);
+  EXPECT_EQ(e->ids, (std::vector<std::int64_t>{5, 4}));
+  EXPECT_TRUE(contains(format_error(*e), "; --strict refuses to write sizing files for a volume "
+                                         "mesher of it."));
+}
+
+TEST(OpenSurfaces, AnOpenStlWarnsAndAClosedOneMergedOrNotDoesNot) {
+  const std::string open = write_scratch("open-cube.stl", cube_stl(true));
+  Result<Plc3> plc = load_plc3(open);
+  ASSERT_TRUE(plc.ok()) << format_error(plc.error());
+  ASSERT_EQ(plc->warnings.size(), 1u);
+  // 10 triangles: 12 cube edges and 5 diagonals; the top's 4 edges are open.
+  EXPECT_TRUE(contains(plc->warnings[0].message, "4 of its 17 edges lie on one face only"))
+      << plc->warnings[0].message;
+  ReadOptions merge;
+  merge.merge_coplanar = true;
+  Result<Plc3> merged = load_plc3(open, merge);
+  ASSERT_TRUE(merged.ok()) << format_error(merged.error());
+  ASSERT_EQ(merged->faces.size(), 5u);
+  ASSERT_EQ(merged->warnings.size(), 1u);
+  EXPECT_TRUE(contains(merged->warnings[0].message, "4 of its 12 edges lie on one face only"))
+      << merged->warnings[0].message;
+
+  const std::string closed = write_scratch("closed-cube.stl", cube_stl(false));
+  for (const ReadOptions& options : {ReadOptions{}, merge}) {
+    Result<Plc3> cube = load_plc3(closed, options);
+    ASSERT_TRUE(cube.ok()) << format_error(cube.error());
+    EXPECT_TRUE(cube->warnings.empty()) << cube->warnings[0].message;
+    EXPECT_TRUE(open_surface_edges(*cube).empty());
+    EXPECT_FALSE(open_surface_error(*cube).has_value());
+  }
+  Result<Plc3> quads = load_plc3(own_data("quads.off"));
+  ASSERT_TRUE(quads.ok()) << format_error(quads.error());
+  EXPECT_TRUE(quads->warnings.empty());
+}
+
+TEST(OpenSurfaces, ATetgenPlcNeedNotCloseAVolume) {
+  // The paper's wheel bounds no volume; a .poly is a PLC, not a surface: no warning.
+  Result<Plc3> wheel = load_plc3(std::string(DELFS_SOURCE_DIR) + "/examples/3d/wheel.poly");
+  ASSERT_TRUE(wheel.ok()) << format_error(wheel.error());
+  EXPECT_TRUE(wheel->warnings.empty());
+  EXPECT_TRUE(open_surface_edges(*wheel).empty());
+  EXPECT_FALSE(open_surface_error(*wheel).has_value());
 }
 
 }  // namespace

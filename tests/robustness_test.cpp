@@ -24,6 +24,7 @@
 #include "delfs/error.h"
 #include "delfs/estimate_2d.h"
 #include "delfs/io.h"
+#include "delfs/load.h"
 #include "delfs/validate.h"
 
 namespace fs = std::filesystem;
@@ -129,7 +130,10 @@ std::optional<Error> library_error(const Entry& e, const fs::path& folder = kBad
     read.strict = strict;
     Result<Plc3> plc = read_plc3(path, read);
     if (!plc) return plc.error();
-    return validate(*plc);
+    if (auto v = validate(*plc)) return v;
+    // --strict's refusal of sizing files for an open surface belongs to the run (load.h).
+    if (strict && e.options.find("--sizing") != std::string::npos) return open_surface_error(*plc);
+    return std::nullopt;
   }
   Read2Options read;
   read.strict = strict;

@@ -207,6 +207,34 @@ TEST(Execute, ABadInputIsTheReadersError) {
   EXPECT_EQ(m.error().kind, PlcError::kCannotOpen);
 }
 
+TEST(Execute, StrictRefusesSizingFilesForAnOpenSurfaceBeforeItsWarningIsTold) {
+  const fs::path dir = fresh_dir("open-surface");
+  RunPlan plan;
+  plan.input = kSource + "/tests/data/bad/open-box.off";
+  plan.out_dir = dir.string();
+  plan.outputs.sizing = "tetgen";
+  plan.read.strict = true;
+  std::size_t told = 0;
+  RunHooks hooks;
+  hooks.warnings = [&](const std::vector<InputWarning>& w, const std::string&) { told += w.size(); };
+  Result<RunManifest> refused = execute(plan, hooks);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().kind, PlcError::kOpenSurface);
+  EXPECT_EQ(told, 0u);
+  EXPECT_TRUE(fs::is_empty(dir));
+  // Without sizing files, or without --strict, the run goes on with the warning.
+  for (const bool strict : {true, false}) {
+    plan.read.strict = strict;
+    plan.outputs.sizing = strict ? "" : "gmsh";
+    told = 0;
+    Result<RunManifest> m = execute(plan, hooks);
+    ASSERT_TRUE(m) << m.error().message;
+    EXPECT_EQ(told, 1u);
+    ASSERT_EQ(m->warnings.size(), 1u);
+    EXPECT_NE(m->warnings[0].message.find("the surface does not close a volume"), std::string::npos);
+  }
+}
+
 TEST(Execute, ACancelStopsTheRunAndItsPartialResultIsWrittenMarked) {
   const fs::path dir = fresh_dir("cancel");
   RunPlan plan;

@@ -50,6 +50,7 @@ enum class PlcError {
   kSegmentCrossesFace,   ///< a segment meets a face other than in the face's own features
   kFacesIntersect,       ///< two faces meet other than along shared segments and points
   kPointInFace,          ///< an input point lies inside a face it is not part of
+  kOpenSurface,          ///< --strict, sizing files for a volume mesher, and an OFF or STL surface that does not close a volume
   // Using a run (algorithm4.h, refinement_2d.h).
   kRunReleased,          ///< finish() or finish_and_release() on a run whose mesh is gone (released, moved from)
 };

@@ -10,8 +10,10 @@
 ///     delfs::Result<delfs::Estimate3dResult> r = delfs::estimate_3d(*plc);
 #pragma once
 
+#include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "delfs/error.h"
 #include "delfs/io.h"
@@ -55,6 +57,23 @@ Result<Plc2> load_plc2(const std::string& path, const ReadOptions& options = {},
 /// `options.merge_coplanar`, builds its topology and validates it.
 Result<Plc3> load_plc3(const std::string& path, const ReadOptions& options = {},
                        LoadTimes* times = nullptr);
+
+/// The edges of a surface read from OFF or STL (told by the extension of `plc.source`)
+/// that lie on fewer than two of its faces: empty when the surface closes a volume, and
+/// for every PLC of another format (a TetGen .poly or .smesh need not bound a volume: the
+/// paper's examples do not). `load_plc3` warns when there are some, after validation:
+/// a volume mesher given the sizing files of such a surface meshes the box around it.
+std::vector<SegmentId> open_surface_edges(const Plc3& plc);
+
+/// "the surface does not close a volume: N of its M edges lie on one face only, the first
+/// from (x, y, z) to (x, y, z)", for a non-empty answer of open_surface_edges.
+std::string open_surface_sentence(const Plc3& plc, const std::vector<SegmentId>& open);
+
+/// `--strict`'s refusal (kOpenSurface, naming the first open edge's points) to write
+/// sizing files for a volume mesher of an OFF or STL surface that does not close a
+/// volume; nullopt for a closed surface or another format. `execute` asks it when the
+/// plan is strict and asks for sizing files.
+std::optional<Error> open_surface_error(const Plc3& plc);
 
 /// A PLC of either dimension.
 using AnyPlc = std::variant<Plc2, Plc3>;

@@ -34,6 +34,7 @@ const char* error_kind_name(PlcError kind) {
     case PlcError::kSegmentCrossesFace: return "segment-crosses-face";
     case PlcError::kFacesIntersect: return "faces-intersect";
     case PlcError::kPointInFace: return "point-in-face";
+    case PlcError::kOpenSurface: return "open-surface";
     case PlcError::kRunReleased: return "run-released";
   }
   return "unknown";

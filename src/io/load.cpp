@@ -4,11 +4,29 @@
 // validate()'s and estimate_3d()'s precondition.
 #include "delfs/load.h"
 
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <filesystem>
+
+#include <fmt/format.h>
+
 #include "core/clock.h"
 #include "delfs/validate.h"
 
 namespace delfs {
 namespace {
+
+/// A surface format: OFF or STL, whose faces are a model's triangulated surface (README,
+/// "Input formats"), by the path's extension as read_plc3 tells them.
+bool is_surface_file(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".off" || extension == ".stl";
+}
+
+std::string point_text(const Point3& p) { return fmt::format("({}, {}, {})", p.x, p.y, p.z); }
 
 Read3Options reader_options_3d(const ReadOptions& options) {
   Read3Options read;
@@ -45,7 +63,49 @@ Result<Plc3> load_plc3(const std::string& path, const ReadOptions& options, Load
   t = Clock::now();
   if (auto e = validate(*plc, validate_options)) return *e;
   if (times) times->seconds_validate = seconds_since(t);
+  const std::vector<SegmentId> open = open_surface_edges(*plc);
+  if (!open.empty()) {
+    plc->warnings.push_back({open_surface_sentence(*plc, open) +
+                                 "; a volume mesher given its sizing files (--sizing) meshes the "
+                                 "box around it as well, and --strict refuses to write them.",
+                             0, {}});
+  }
   return plc;
+}
+
+std::vector<SegmentId> open_surface_edges(const Plc3& plc) {
+  std::vector<SegmentId> open;
+  if (!is_surface_file(plc.source)) return open;
+  std::vector<std::uint8_t> faces_at(plc.segments.size(), 0);
+  for (const Face3& f : plc.faces) {
+    for (SegmentId s : f.segments) {
+      if (faces_at[s.value] < 2) ++faces_at[s.value];
+    }
+  }
+  for (std::size_t s = 0; s < faces_at.size(); ++s) {
+    if (faces_at[s] < 2) open.push_back(SegmentId{static_cast<std::uint32_t>(s)});
+  }
+  return open;
+}
+
+std::string open_surface_sentence(const Plc3& plc, const std::vector<SegmentId>& open) {
+  const Segment& first = plc.segments.at(open.at(0).value);
+  return fmt::format(
+      "the surface does not close a volume: {} of its {} edges lie on one face only, the first "
+      "from {} to {}",
+      open.size(), plc.segments.size(), point_text(plc.points[first.a.value]),
+      point_text(plc.points[first.b.value]));
+}
+
+std::optional<Error> open_surface_error(const Plc3& plc) {
+  const std::vector<SegmentId> open = open_surface_edges(plc);
+  if (open.empty()) return std::nullopt;
+  const Segment& first = plc.segments[open[0].value];
+  return Error{PlcError::kOpenSurface, plc.source, 0,
+               {static_cast<std::int64_t>(first.a.value) + plc.first_id,
+                static_cast<std::int64_t>(first.b.value) + plc.first_id},
+               open_surface_sentence(plc, open) +
+                   "; --strict refuses to write sizing files for a volume mesher of it."};
 }
 
 Result<AnyPlc> load_plc(const std::string& path, const ReadOptions& options, LoadTimes* times) {

@@ -532,3 +532,18 @@ def test_estimate_of_a_path_writes_the_cli_files_off_merged_and_partial(tmp_path
         ["--merge-coplanar", "--weld-tolerance", "1e-9", "--max-vertices", "30", "--no-vtu"])
     assert r.partial and r.status == "vertex-budget" and len(r.plc.faces) == 6
     assert "cube.vtu" not in names and "cube.face-5.step-0.svg" in names
+
+
+def test_strict_refuses_sizing_files_for_an_open_surface(tmp_path):
+    open_box = SOURCE_DIR / "tests" / "data" / "bad" / "open-box.off"
+    with pytest.raises(delfs.InputError) as caught:
+        delfs.estimate(str(open_box), strict=True, sizing="tetgen")
+    assert caught.value.kind == "open-surface"
+    assert "the surface does not close a volume: 4 of its 12 edges" in str(caught.value)
+    # Without sizing files it runs, with the warning; asking for them at write() is refused.
+    r = delfs.estimate(str(open_box), strict=True)
+    assert any("does not close a volume" in w for w in r.plc.warnings)
+    with pytest.raises(delfs.InputError) as at_write:
+        r.write(str(tmp_path), sizing="gmsh")
+    assert at_write.value.kind == "open-surface"
+    assert list(tmp_path.iterdir()) == []

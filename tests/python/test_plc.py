@@ -155,6 +155,8 @@ def test_every_broken_input_raises_input_error_with_the_cli_sentence(tmp_path, r
         kwargs["algorithm"] = "ruppert"
     elif options == "--strict":
         kwargs["strict"] = True
+    elif options == "--strict --sizing tetgen":
+        kwargs.update(strict=True, sizing="tetgen")
     elif options:
         pytest.fail(f"no Python equivalent of {options} known to this test")
     with pytest.raises(delfs.InputError) as caught:
