@@ -2,6 +2,7 @@
 // The command-line tool end to end: outputs, exit codes, messages, nothing written on error.
 #include <gtest/gtest.h>
 
+#include "test_files.h"
 #include "test_data.h"
 
 #include <array>
@@ -45,10 +46,7 @@ CliRun run_delfs(const std::string& args) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "delfs_cli_test" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return delfs_test::fresh_dir("delfs_cli_test", name);
 }
 
 void write(const fs::path& p, const std::string& text) {

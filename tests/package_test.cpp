@@ -17,6 +17,7 @@
 #include <variant>
 #include <vector>
 
+#include "test_files.h"
 #include "delfs/delfs.h"
 #include "delfs/run_plan.h"
 
@@ -28,12 +29,7 @@ namespace {
 
 const std::string kSource = DELFS_SOURCE_DIR;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using delfs_test::slurp;
 
 void spit(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
@@ -42,11 +38,7 @@ void spit(const fs::path& p, const std::string& text) {
 
 /// A fresh folder per test and process (the tests run as parallel processes).
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "delfs_package_test" /
-                     (name + "-" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return delfs_test::fresh_dir("delfs_package_test", name);
 }
 
 struct CliRun {

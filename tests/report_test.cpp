@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "test_files.h"
 #include "test_data.h"
 #include <sys/wait.h>
 #include <unistd.h>
@@ -37,20 +38,11 @@ struct CliRun {
   std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using delfs_test::slurp;
 
 /// A fresh folder per test and process (the tests run as parallel processes).
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "delfs_report_test" /
-                     (name + "-" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return delfs_test::fresh_dir("delfs_report_test", name);
 }
 
 CliRun run_delfs(const std::string& args, const fs::path& dir) {

@@ -4,6 +4,7 @@
 // code 2, exactly one line on stderr naming file, line and what is wrong, and write nothing.
 #include <gtest/gtest.h>
 
+#include "test_files.h"
 #include "test_data.h"
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -36,12 +37,7 @@ const std::string kData = delfs_test::data_dir();
 const fs::path kBad = fs::path(DELFS_SOURCE_DIR) / "tests" / "data" / "bad";
 const fs::path kQuirks = fs::path(DELFS_SOURCE_DIR) / "tests" / "data" / "quirks";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using delfs_test::slurp;
 
 struct CliRun {
   int code = -1;
@@ -49,13 +45,9 @@ struct CliRun {
   double seconds = 0;
 };
 
-/// A scratch folder of this test process (tests run in parallel processes).
+/// A scratch folder of this test process.
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / "delfs_robustness_test" / std::to_string(getpid()) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return delfs_test::fresh_dir("delfs_robustness_test", name);
 }
 
 CliRun run_delfs(const std::string& args) {

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "test_files.h"
 #include "delfs/examples.h"
 #include "delfs/load.h"
 #include "delfs/run_plan.h"
@@ -23,18 +24,10 @@ namespace {
 const std::string kSource = DELFS_SOURCE_DIR;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "delfs_run_plan_test" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return delfs_test::fresh_dir("delfs_run_plan_test", name);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using delfs_test::slurp;
 
 TEST(PlanOptions, NamesAreUniqueAndEveryOneRoundTripsThroughTheRecord) {
   std::set<std::string> names;

@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "test_files.h"
 #include "delfs/examples.h"
 #include "delfs/write.h"
 
@@ -35,18 +36,10 @@ using Clock = std::chrono::steady_clock;
 const std::string kSource = DELFS_SOURCE_DIR;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "delfs_stop_test" / std::to_string(getpid()) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return delfs_test::fresh_dir("delfs_stop_test", name);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using delfs_test::slurp;
 
 /// Every regular file of a folder, by name, with its bytes.
 std::map<std::string, std::string> contents(const fs::path& dir) {
