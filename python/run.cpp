@@ -13,7 +13,6 @@
 #include "bindings.h"
 #include "cancel.h"
 #include "delfs/io.h"
-#include "delfs/load.h"
 #include "delfs/outputs.h"
 #include "errors.h"
 #include "options.h"
@@ -159,9 +158,9 @@ py::list write_result(const PyResult& r, const std::filesystem::path& folder_pat
         "this result kept no per-step snapshots; estimate with snapshots=True to write the "
         "per-step files and pictures (or pass svg=False)");
   }
-  if (r.dimension == 3 && plan.read.strict && !plan.outputs.sizing.empty()) {
-    if (std::optional<Error> e = open_surface_error(*r.plc3)) raise_input_error(*e);
-  }
+  const std::optional<Error> refused =
+      r.dimension == 2 ? plan_refusal(plan, *r.plc2) : plan_refusal(plan, *r.plc3);
+  if (refused) raise_input_error(*refused);
   const std::string stem = name.value_or(plan.name);
   if (stem.empty() || stem.find('/') != std::string::npos) throw py::value_error("name must be a file name without '/'");
   const std::string folder = folder_path.string();

@@ -194,6 +194,14 @@ Result<RunManifest> execute(const RunPlan& plan, const RunHooks& hooks = {});
 Estimate2dOptions estimate_options_2d(const RunPlan& plan);
 Estimate3dOptions estimate_options_3d(const RunPlan& plan, const Plc3& plc);
 
+/// What `plan` refuses of a PLC that read and validated, before anything is refined or
+/// written: `--strict` with sizing files for a volume mesher of an OFF or STL surface that
+/// does not close a volume (open_surface_error, load.h); nullopt otherwise (always in 2D).
+/// execute() asks it, and so does a front that writes a result made earlier (Python's
+/// Result.write, whose outputs may differ from the estimate's).
+std::optional<Error> plan_refusal(const RunPlan& plan, const Plc2& plc);
+std::optional<Error> plan_refusal(const RunPlan& plan, const Plc3& plc);
+
 /// The outputs of a result already made (Python's Result.write): writes plan.outputs into
 /// plan.out_dir as execute() would have, and fills `manifest.files` / `write_error`.
 /// `manifest` carries the run's figures (status, seconds) recorded in NAME.lfs.json.

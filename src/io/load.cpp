@@ -4,29 +4,26 @@
 // validate()'s and estimate_3d()'s precondition.
 #include "delfs/load.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cstdint>
-#include <filesystem>
 
 #include <fmt/format.h>
 
 #include "core/clock.h"
+#include "core/validate_common.h"
 #include "delfs/validate.h"
+#include "io/text_scanner.h"
 
 namespace delfs {
 namespace {
 
+using validate_detail::point_text;
+
 /// A surface format: OFF or STL, whose faces are a model's triangulated surface (README,
 /// "Input formats"), by the path's extension as read_plc3 tells them.
 bool is_surface_file(const std::string& path) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string extension = io_detail::lower_extension(path);
   return extension == ".off" || extension == ".stl";
 }
-
-std::string point_text(const Point3& p) { return fmt::format("({}, {}, {})", p.x, p.y, p.z); }
 
 Read3Options reader_options_3d(const ReadOptions& options) {
   Read3Options read;

@@ -38,10 +38,6 @@ Error unsupported(const std::string& path, std::string_view expected) {
   return error;
 }
 
-std::string lower_extension(const std::string& path) {
-  return io_detail::to_lower(std::filesystem::path(path).extension().string());
-}
-
 }  // namespace
 
 Result<std::string> read_file(const std::string& path) {
@@ -65,7 +61,7 @@ Result<std::string> read_file(const std::string& path) {
 }
 
 Result<InputDimension> detect_dimension(const std::string& path) {
-  const std::string extension = lower_extension(path);
+  const std::string extension = io_detail::lower_extension(path);
   if (extension == ".smesh" || extension == ".off" || extension == ".stl") {
     return InputDimension::k3;
   }
@@ -118,7 +114,7 @@ Result<InputDimension> detect_dimension(const std::string& path) {
 }
 
 Result<Plc2> read_plc2(const std::string& path, const Read2Options& options) {
-  const std::string extension = lower_extension(path);
+  const std::string extension = io_detail::lower_extension(path);
   if (extension == ".poly") return read_triangle_poly(path, options);
   if (extension == ".node") return read_triangle_node(path, options);
   return unsupported(path, ".poly or .node for a 2D PLC");
@@ -129,7 +125,7 @@ Result<Plc2> read_plc2(const std::string& path, const ReadLimits& limits) {
 }
 
 Result<Plc3> read_plc3(const std::string& path, const Read3Options& options) {
-  const std::string extension = lower_extension(path);
+  const std::string extension = io_detail::lower_extension(path);
   if (extension == ".poly") return read_tetgen_poly(path, options);
   if (extension == ".smesh") return read_tetgen_smesh(path, options);
   if (extension == ".off") return read_off(path, options);

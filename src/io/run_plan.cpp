@@ -234,17 +234,9 @@ const std::atomic<bool>* stop_while_writing(const RunHooks& hooks) {
   return hooks.cancel != nullptr && !hooks.cancel->load() ? hooks.cancel : nullptr;
 }
 
-/// What a plan refuses of a PLC that read and validated: `--strict` with sizing files for a
-/// volume mesher of an OFF or STL surface that does not close a volume (load.h).
-std::optional<Error> refusal(const RunPlan&, const Plc2&) { return std::nullopt; }
-std::optional<Error> refusal(const RunPlan& plan, const Plc3& plc) {
-  if (!plan.read.strict || plan.outputs.sizing.empty()) return std::nullopt;
-  return open_surface_error(plc);
-}
-
 /// The plan's input: the PLC it gives, or the file it names read with `load` (into
-/// `loaded`), and refused as `refusal` says before its warnings are told; the manifest gets
-/// its name, reading seconds, warnings and counts.
+/// `loaded`), and refused as plan_refusal says before its warnings are told; the manifest
+/// gets its name, reading seconds, warnings and counts.
 template <class Plc, class Load>
 Result<const Plc*> take_input(const RunPlan& plan, const Plc* given, Load load,
                               std::optional<Plc>& loaded, RunManifest& m, const RunHooks& hooks) {
@@ -261,7 +253,7 @@ Result<const Plc*> take_input(const RunPlan& plan, const Plc* given, Load load,
   } else {
     m.input = plan.name;
   }
-  if (std::optional<Error> refused = refusal(plan, *plc)) return *refused;
+  if (std::optional<Error> refused = plan_refusal(plan, *plc)) return *refused;
   add_warnings(m, plc->warnings, plc->source, hooks);
   m.input_points = plc->points.size();
   m.segments = plc->segments.size();
@@ -456,6 +448,13 @@ Result<RunManifest> execute(const RunPlan& plan, const RunHooks& hooks) {
   Result<InputDimension> dim = detect_dimension(plan.input);
   if (!dim) return dim.error();
   return *dim == InputDimension::k3 ? execute_3d(plan, hooks) : execute_2d(plan, hooks);
+}
+
+std::optional<Error> plan_refusal(const RunPlan&, const Plc2&) { return std::nullopt; }
+
+std::optional<Error> plan_refusal(const RunPlan& plan, const Plc3& plc) {
+  if (!plan.read.strict || plan.outputs.sizing.empty()) return std::nullopt;
+  return open_surface_error(plc);
 }
 
 void write_outputs(const RunPlan& plan, const Plc2& plc, const Estimate2dResult& result,

@@ -79,6 +79,10 @@ std::string to_lower(std::string_view text) {
   return out;
 }
 
+std::string lower_extension(const std::string& path) {
+  return to_lower(std::filesystem::path(path).extension().string());
+}
+
 std::string numbering_phrase(std::string_view things, std::size_t count, int first_id) {
   if (count == 0) return fmt::format("there are no {}", things);
   return fmt::format("{} are numbered {} to {}", things, first_id,

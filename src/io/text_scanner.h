@@ -49,6 +49,10 @@ std::string counted(std::size_t n, std::string_view singular, std::string_view p
 /// ASCII lower-case copy, for case-insensitive keywords and extensions.
 std::string to_lower(std::string_view text);
 
+/// A path's extension in lower case (".poly", ".stl"; empty without one): the readers
+/// tell formats by it.
+std::string lower_extension(const std::string& path);
+
 class TextScanner {
  public:
   /// `text` must outlive the scanner. `source` names the text in errors.
