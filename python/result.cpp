@@ -6,13 +6,15 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <utility>
+#include <vector>
 
 #include "bindings.h"
 #include "convert.h"
 #include "delfs/sizing.h"
+#include "delfs/write.h"
 #include "options.h"
 #include "run.h"
 
@@ -87,75 +89,43 @@ py::list steps_of(const PyResult& r) {
   return steps;
 }
 
-/// A meshio.Mesh with the points, cells, point data and cell data of NAME.vtu (vtu.cpp).
+/// A meshio.Mesh with the points, cells, point data and cell data of NAME.vtu: its arrays
+/// as the writer makes them (vtu_data_2d/3d), cell data split by cell block.
 py::object to_meshio(const PyResult& r, bool tets) {
   py::module_ meshio = py::module_::import("meshio");
-  const int first = r.first_id();
-  const std::size_t n = r.vertex_count();
-  // meshio's points are 3D: a 2D result's z is 0.
-  auto coordinate_of = [&](std::uint32_t v, std::size_t axis) -> double {
-    if (r.dimension == 2) return axis < 2 ? coordinate(r.r2->vertices[v].p, axis) : 0.0;
-    return coordinate(r.r3->vertices[v].p, axis);
-  };
-  py::array_t<double> points = array_2d<double>(n, 3, [&](std::size_t i, std::size_t j) {
-    return coordinate_of(static_cast<std::uint32_t>(i), j);
-  });
-  std::vector<std::int32_t> kind;
-  std::vector<std::int64_t> id;
-  for (std::uint8_t k : kinds_of(r)) kind.push_back(k);
-  for (std::uint32_t f : features_of(r)) id.push_back(static_cast<std::int64_t>(f) + first);
-  std::vector<double> sizing = r.sizing;
-  sizing.resize(n, 0);
+  const SizingField field{r.spacing, r.sizing};
+  const VtuData d = r.dimension == 2 ? vtu_data_with_field_2d(*r.plc2, *r.r2, field)
+                                     : vtu_data_with_field_3d(*r.plc3, *r.r3, field, tets);
+  auto coordinate_of = [&d](std::size_t i, std::size_t j) { return coordinate(d.points[i], j); };
+  py::array_t<double> points = array_2d<double>(d.points.size(), 3, coordinate_of);
   py::dict point_data;
-  point_data["estimate"] = array_1d(r.spacing);
-  point_data["sizing"] = array_1d(sizing);
-  point_data["feature_kind"] = array_1d(kind);
-  point_data["feature_id"] = array_1d(id);
-
-  auto line_data = [&](const auto& subsegments, std::vector<double>& length, std::vector<std::int64_t>& segment) {
-    for (const auto& s : subsegments) {
-      double sum = 0;
-      for (std::size_t k = 0; k < 3; ++k) {
-        const double d = coordinate_of(s.a, k) - coordinate_of(s.b, k);
-        sum += d * d;
-      }
-      length.push_back(std::sqrt(sum));
-      segment.push_back(static_cast<std::int64_t>(s.segment.value) + first);
-    }
-  };
+  point_data["estimate"] = array_1d(d.estimate);
+  point_data["sizing"] = array_1d(d.sizing);
+  point_data["feature_kind"] = array_1d(d.feature_kind);
+  point_data["feature_id"] = array_1d(d.feature_id);
   // Every cell block carries every cell data array: zeros and -1 where it does not apply.
   py::list cells, lengths, segment_ids, face_ids;
-  auto add_block = [&](const char* type, py::object block, std::size_t count) {
-    cells.append(py::make_tuple(type, block));
-    lengths.append(array_1d(std::vector<double>(count, 0.0)));
-    segment_ids.append(array_1d(std::vector<std::int64_t>(count, -1)));
-    if (r.dimension == 3) face_ids.append(array_1d(std::vector<std::int64_t>(count, -1)));
-  };
-  auto add_lines = [&](const auto& subsegments) {
-    std::vector<double> len;
-    std::vector<std::int64_t> seg;
-    line_data(subsegments, len, seg);
-    cells.append(py::make_tuple("line", subsegment_ends(subsegments)));
-    lengths.append(array_1d(len));
-    segment_ids.append(array_1d(seg));
-    if (r.dimension == 3) face_ids.append(array_1d(std::vector<std::int64_t>(subsegments.size(), -1)));
-  };
-  if (r.dimension == 2) {
-    add_block("triangle", cells_array(r.r2->triangles), r.r2->triangles.size());
-    add_lines(r.r2->subsegments);
-  } else {
-    const Estimate3dResult& e = *r.r3;
-    add_block("triangle", face_triangles_of(r), e.face_triangles.size());
-    std::vector<std::int64_t> faces;
-    for (const FaceTriangle& f : e.face_triangles) faces.push_back(static_cast<std::int64_t>(f.face.value) + first);
-    face_ids[0] = array_1d(faces);
-    add_lines(e.subsegments);
-    if (tets) add_block("tetra", cells_array(e.tetrahedra), e.tetrahedra.size());
+  std::size_t first = 0;
+  for (const VtuCellBlock& block : d.blocks) {
+    const std::size_t count = block.size();
+    const char* type = block.type == VtkCellType::kLine       ? "line"
+                       : block.type == VtkCellType::kTriangle ? "triangle"
+                                                              : "tetra";
+    auto corner = [&block](std::size_t c, std::size_t j) { return block.connectivity[c * block.corners + j]; };
+    cells.append(py::make_tuple(type, array_2d<std::uint32_t>(count, block.corners, corner)));
+    auto slice = [first, count](const auto& v) {
+      return array_1d(std::vector(v.begin() + static_cast<std::ptrdiff_t>(first),
+                                  v.begin() + static_cast<std::ptrdiff_t>(first + count)));
+    };
+    lengths.append(slice(d.subsegment_length));
+    segment_ids.append(slice(d.segment_id));
+    if (d.has_face_id) face_ids.append(slice(d.face_id));
+    first += count;
   }
   py::dict cell_data;
   cell_data["subsegment_length"] = lengths;
   cell_data["segment_id"] = segment_ids;
-  if (r.dimension == 3) cell_data["face_id"] = face_ids;
+  if (d.has_face_id) cell_data["face_id"] = face_ids;
   return meshio.attr("Mesh")(points, cells, py::arg("point_data") = point_data,
                              py::arg("cell_data") = cell_data);
 }

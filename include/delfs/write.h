@@ -171,6 +171,10 @@ VtuData vtu_data_2d(const Plc2& plc, const Estimate2dResult& r, const std::vecto
 /// r.tetrahedra (VTK_TETRA).
 VtuData vtu_data_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector<double>& sizing,
                     bool with_tetrahedra = true);
+/// The same with the local spacing given too (a SizingField already computed).
+VtuData vtu_data_with_field_2d(const Plc2& plc, const Estimate2dResult& r, const SizingField& field);
+VtuData vtu_data_with_field_3d(const Plc3& plc, const Estimate3dResult& r, const SizingField& field,
+                    bool with_tetrahedra);
 /// NAME.vtu: VTK XML UnstructuredGrid of `data`, which ParaView and meshio read.
 void write_vtu(OutputStream& out, const VtuData& data, VtuFormat format);
 /// NAME.vtu of a 2D or 3D run: the arrays of vtu_data_2d / vtu_data_3d, read from the

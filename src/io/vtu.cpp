@@ -430,17 +430,24 @@ std::size_t VtuData::cell_count() const {
   return n;
 }
 
-VtuData vtu_data_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing) {
-  const SizingField f{local_spacing_2d(r), sizing};
+VtuData vtu_data_with_field_2d(const Plc2& plc, const Estimate2dResult& r, const SizingField& f) {
   const VtuField field = [&f]() -> const SizingField& { return f; };
   return collect(Source2d{{r, field, plc.first_id}});
 }
 
-VtuData vtu_data_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector<double>& sizing,
+VtuData vtu_data_with_field_3d(const Plc3& plc, const Estimate3dResult& r, const SizingField& f,
                     bool with_tetrahedra) {
-  const SizingField f{local_spacing_3d(r), sizing};
   const VtuField field = [&f]() -> const SizingField& { return f; };
   return collect(Source3d{{r, field, plc.first_id}, with_tetrahedra});
+}
+
+VtuData vtu_data_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing) {
+  return vtu_data_with_field_2d(plc, r, SizingField{local_spacing_2d(r), sizing});
+}
+
+VtuData vtu_data_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector<double>& sizing,
+                    bool with_tetrahedra) {
+  return vtu_data_with_field_3d(plc, r, SizingField{local_spacing_3d(r), sizing}, with_tetrahedra);
 }
 
 void write_vtu(OutputStream& out, const VtuData& data, VtuFormat format) {
