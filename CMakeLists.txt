@@ -56,6 +56,7 @@ add_library(delfs_core STATIC
   src/refine3d/step2b.cpp
   src/refine3d/estimate_3d.cpp
   src/core/sizing.cpp
+  src/core/sizing_field.cpp
 )
 # The public headers include no CGAL: it is a private dependency (installed consumers still
 # link its libraries, see cmake/delfsConfig.cmake.in).

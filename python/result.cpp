@@ -21,14 +21,14 @@
 namespace delfs::python {
 
 void PyResult::set(Estimate2dResult&& r) {
-  SizingField f = sizing_field_2d(r, plan.outputs.gradation);
+  VertexSizing f = vertex_sizing_2d(r, size_options(plan.outputs));
   spacing = std::move(f.spacing);
   sizing = std::move(f.sizing);
   r2 = std::make_shared<const Estimate2dResult>(std::move(r));
 }
 
 void PyResult::set(Estimate3dResult&& r) {
-  SizingField f = sizing_field_3d(r, plan.outputs.gradation);
+  VertexSizing f = vertex_sizing_3d(r, size_options(plan.outputs));
   spacing = std::move(f.spacing);
   sizing = std::move(f.sizing);
   r3 = std::make_shared<const Estimate3dResult>(std::move(r));
@@ -93,7 +93,7 @@ py::list steps_of(const PyResult& r) {
 /// as the writer makes them (vtu_data_2d/3d), cell data split by cell block.
 py::object to_meshio(const PyResult& r, bool tets) {
   py::module_ meshio = py::module_::import("meshio");
-  const SizingField field{r.spacing, r.sizing};
+  const VertexSizing field{r.spacing, r.sizing};
   const VtuData d = r.dimension == 2 ? vtu_data_with_field_2d(*r.plc2, *r.r2, field)
                                      : vtu_data_with_field_3d(*r.plc3, *r.r3, field, tets);
   auto coordinate_of = [&d](std::size_t i, std::size_t j) { return coordinate(d.points[i], j); };

@@ -57,6 +57,15 @@ constexpr double kUpper3d = 5.0 / 3.0 * (1 + 1e-9);            // h(a) <= |s| <=
 // 0.62-degree apex of spike-1-10.smesh, 0.02 or more elsewhere; no constant is proven.
 constexpr double kLower3d = 5e-4;
 
+// The sizing graded from the spacing itself (size_scale 1 / k: t = s), whose bounds the
+// theorems give; the written sizing is that times size_scale k, clamped and graded again.
+std::vector<double> safe_sizing_2d(const Estimate2dResult& r) {
+  return vertex_sizing_2d(r, SizeOptions{1.0, 0, 0, kDefaultGradation}).sizing;
+}
+std::vector<double> safe_sizing_3d(const Estimate3dResult& r) {
+  return vertex_sizing_3d(r, SizeOptions{1.0 / estimate_factor_3d(r), 0, 0, kDefaultGradation}).sizing;
+}
+
 struct Ratios {
   double lo = 1e300, hi = 0;
   double lo_lfs = 1e300;  // 3D: the smallest h / lfs alone (reported, not bounded)
@@ -75,7 +84,7 @@ Ratios ratios_2d(const std::string& path) {
   Result<Estimate2dResult> r = estimate_2d(*plc);
   EXPECT_TRUE(static_cast<bool>(r)) << path;
   if (!r) return out;
-  const std::vector<double> h = sizing_2d(*r);
+  const std::vector<double> h = safe_sizing_2d(*r);
   const Oracle oracle(*plc);
   for (std::uint32_t i = 0; i < plc->points.size(); ++i) {
     out.add(h[i] / oracle.lfs_at_point(PointId{i}).value);
@@ -90,7 +99,7 @@ Ratios ratios_3d(const Plc3& plc) {
   EXPECT_TRUE(static_cast<bool>(r));
   Ratios out;
   if (!r) return out;
-  const std::vector<double> h = sizing_3d(*r);
+  const std::vector<double> h = safe_sizing_3d(*r);
   const Oracle oracle(plc);
   for (const Subsegment3& s : r->subsegments) {
     const Point3 &a = r->vertices[s.a].p, &b = r->vertices[s.b].p;
@@ -654,7 +663,7 @@ TEST(TriangleFiles, MtrHoldsTheSizingFunctionAtEveryNodeOnRealFiles) {
     ASSERT_EQ(estimate_with_tetgen_sizing(input, sub_dir), 0) << name;
     const fs::path base = sub_dir / name;
     const InProcess2d run = estimate_in_process(input);
-    const std::vector<double> h = sizing_2d(run.r, kDefaultGradation);
+    const std::vector<double> h = vertex_sizing_2d(run.r).sizing;
     const auto mtr = number_rows(base.string() + ".1.mtr");
     const long long nodes = header_count(base.string() + ".1.node");
     ASSERT_EQ(static_cast<long long>(run.r.vertices.size()), nodes) << name;
@@ -1014,7 +1023,7 @@ TEST(WriteOutputFiles, TwoThreadsWriteTheSameFilesAsOneInTheSameOrder) {
   EXPECT_GT(files.size(), 20u);  // mesh, sizing, per-step and per-face files
   // The files are the writers' bytes; NAME.vtu is binary by default.
   EXPECT_EQ(read_text(dir / "one" / "ts.1.node"), node_file_3d(*plc, *r));
-  const std::vector<double> h = sizing_3d(*r, outputs.gradation);
+  const std::vector<double> h = vertex_sizing_3d(*r, size_options(outputs)).sizing;
   EXPECT_TRUE(read_text(dir / "one" / "ts.vtu") == vtu_3d(*plc, *r, h, true, VtuFormat::kBinary));
   EXPECT_EQ(read_text(dir / "one" / "ts.lfs.json"), lfs_json_3d(*plc, *r, info));
   EXPECT_EQ(folder_listing(dir / "one").size(), files.size());  // no temporaries left

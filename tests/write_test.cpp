@@ -600,7 +600,7 @@ TEST(Stream, Every2dWriterStreamsItsStringFormsBytes) {
   const Run2d run = comb_run();
   const Plc2& plc = run.plc;
   const Estimate2dResult& r = run.r;
-  const std::vector<double> h = sizing_2d(r);
+  const std::vector<double> h = vertex_sizing_2d(r).sizing;
   RunInfo info;
   info.input = "comb.poly";
   info.timings = false;
@@ -633,7 +633,7 @@ TEST(Stream, Every3dWriterStreamsItsStringFormsBytes) {
   const Estimate3dResult& r = run.r;
   const Plc3 small_plc = two_face_plc(1);
   const Estimate3dResult small = two_face_result();  // no tetrahedra
-  const std::vector<double> h = sizing_3d(r);
+  const std::vector<double> h = vertex_sizing_3d(r).sizing;
   RunInfo info;
   info.timings = false;
   ASSERT_FALSE(r.steps.empty());
@@ -823,11 +823,11 @@ void expect_same_arrays(const std::string& ascii, const std::string& binary) {
 
 TEST(Vtu, BinaryFileHoldsTheAsciiFilesArraysBitForBit) {
   const Run2d run2 = comb_run();
-  const std::vector<double> h2 = sizing_2d(run2.r);
+  const std::vector<double> h2 = vertex_sizing_2d(run2.r).sizing;
   expect_same_arrays(vtu_2d(run2.plc, run2.r, h2),
                      vtu_2d(run2.plc, run2.r, h2, VtuFormat::kBinary));
   const Run3d run3 = three_squares_run();
-  const std::vector<double> h3 = sizing_3d(run3.r);
+  const std::vector<double> h3 = vertex_sizing_3d(run3.r).sizing;
   for (const bool tets : {false, true}) {
     const std::string ascii = vtu_3d(run3.plc, run3.r, h3, tets);
     const std::string binary = vtu_3d(run3.plc, run3.r, h3, tets, VtuFormat::kBinary);
@@ -840,7 +840,7 @@ TEST(Vtu, BinaryFileHoldsTheAsciiFilesArraysBitForBit) {
 TEST(Vtu, DataHoldsOneValuePerPointAndPerCell) {
   const Run3d run = three_squares_run();
   const Estimate3dResult& r = run.r;
-  const VtuData d = vtu_data_3d(run.plc, r, sizing_3d(r), true);
+  const VtuData d = vtu_data_3d(run.plc, r, vertex_sizing_3d(r).sizing, true);
   ASSERT_EQ(d.points.size(), r.vertices.size());
   EXPECT_EQ(d.estimate.size(), r.vertices.size());
   EXPECT_EQ(d.sizing.size(), r.vertices.size());
@@ -875,7 +875,7 @@ TEST(Vtu, DataHoldsOneValuePerPointAndPerCell) {
 
 // --- The sizing field (sizing.h) against its definition ---
 
-/// h by its definition, the slow way: h = s, then every edge relaxed both ways, with the
+/// h by its definition, the slow way: h = t, then every edge relaxed both ways, with the
 /// formula sizing.cpp rounds, until none lowers anything (Bellman-Ford).
 std::vector<double> lipschitz_by_relaxation(const std::vector<Point3>& p,
                                             const std::vector<std::array<std::uint32_t, 2>>& edges,
@@ -899,7 +899,22 @@ std::vector<double> lipschitz_by_relaxation(const std::vector<Point3>& p,
   return h;
 }
 
-TEST(Sizing, FieldIsTheLargestLipschitzFunctionBelowTheSpacing2d) {
+/// The targets t(v) = clamp(size_scale k s(v), hmin, hmax) (sizing.h, definition 3).
+std::vector<double> targets(const std::vector<double>& s, const SizeOptions& o, double k) {
+  std::vector<double> t;
+  for (const double v : s) {
+    t.push_back(std::clamp(o.size_scale * k * v, o.hmin,
+                           o.hmax > 0 ? o.hmax : std::numeric_limits<double>::infinity()));
+  }
+  return t;
+}
+
+double median_of(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+TEST(Sizing, FieldIsTheLargestLipschitzFunctionBelowTheTargets2d) {
   using testing::Family2d;
   std::size_t checked = 0;
   for (const Family2d family : {Family2d::kFan, Family2d::kNearlyTouching, Family2d::kFreePoints,
@@ -916,20 +931,30 @@ TEST(Sizing, FieldIsTheLargestLipschitzFunctionBelowTheSpacing2d) {
       }
       for (const Subsegment2& e : r->subsegments) edges.push_back({e.a, e.b});
       for (const double g : {0.5, 0.2, 2.0}) {
-        const SizingField f = sizing_field_2d(*r, g);
-        EXPECT_EQ(f.spacing, local_spacing_2d(*r));
-        EXPECT_EQ(f.sizing, sizing_2d(*r, g));
-        // Exactly the relaxation's fixed point, bit for bit, whatever the order.
-        EXPECT_EQ(f.sizing, lipschitz_by_relaxation(p, edges, f.spacing, g))
-            << testing::family_name(family) << " seed " << seed << " g " << g;
-        ++checked;
+        // The knobs: the default, a larger scale with hmax, a smaller one with hmin.
+        const double median = median_of(local_spacing_2d(*r));
+        for (const SizeOptions o : {SizeOptions{kDefaultSizeScale, 0, 0, g},
+                                    SizeOptions{2.0, 0, 3 * median, g},
+                                    SizeOptions{0.25, median / 8, 0, g}}) {
+          const VertexSizing f = vertex_sizing_2d(*r, o);
+          EXPECT_EQ(f.spacing, local_spacing_2d(*r));
+          // Exactly the relaxation's fixed point from the targets, bit for bit, whatever
+          // the order.
+          EXPECT_EQ(f.sizing, lipschitz_by_relaxation(p, edges, targets(f.spacing, o, 1.0), g))
+              << testing::family_name(family) << " seed " << seed << " g " << g;
+          for (const double h : f.sizing) {
+            EXPECT_GE(h, o.hmin);
+            if (o.hmax > 0) EXPECT_LE(h, o.hmax);
+          }
+          ++checked;
+        }
       }
     }
   }
-  EXPECT_EQ(checked, 45u);
+  EXPECT_EQ(checked, 135u);
 }
 
-TEST(Sizing, FieldIsTheLargestLipschitzFunctionBelowTheSpacing3d) {
+TEST(Sizing, FieldIsTheLargestLipschitzFunctionBelowTheTargets3d) {
   using testing::Family3d;
   for (const Family3d family : {Family3d::kDihedral, Family3d::kParallel, Family3d::kNonConvex,
                                 Family3d::kHoles, Family3d::kFreeSegments}) {
@@ -950,11 +975,15 @@ TEST(Sizing, FieldIsTheLargestLipschitzFunctionBelowTheSpacing3d) {
       for (int i = 0; i < 3; ++i) edges.push_back({t.v[i], t.v[(i + 1) % 3]});
     }
     for (const Subsegment3& e : r->subsegments) edges.push_back({e.a, e.b});
-    const SizingField f = sizing_field_3d(*r, 0.5);
-    EXPECT_EQ(f.spacing, local_spacing_3d(*r));
-    EXPECT_EQ(f.sizing, sizing_3d(*r, 0.5));
-    EXPECT_EQ(f.sizing, lipschitz_by_relaxation(p, edges, f.spacing, 0.5))
-        << testing::family_name(family);
+    for (const SizeOptions o : {SizeOptions{}, SizeOptions{0.25, 0, 0, 0.5},
+                                SizeOptions{1.0, 0.01, 0.2, 0.3}}) {
+      const VertexSizing f = vertex_sizing_3d(*r, o);
+      EXPECT_EQ(f.spacing, local_spacing_3d(*r));
+      EXPECT_EQ(f.sizing,
+                lipschitz_by_relaxation(p, edges, targets(f.spacing, o, estimate_factor_3d(*r)),
+                                        o.gradation))
+          << testing::family_name(family);
+    }
   }
 }
 

@@ -53,6 +53,7 @@ enum class PlcError {
   kOpenSurface,          ///< --strict, sizing files for a volume mesher, and an OFF or STL surface that does not close a volume
   // Using a run (algorithm4.h, refinement_2d.h).
   kRunReleased,          ///< finish() or finish_and_release() on a run whose mesh is gone (released, moved from)
+  kBadOption,            ///< options that cannot go together (hmax below hmin; --sizing triangle for a 3D input)
 };
 
 /// Short stable name of an error kind ("segments-cross"), used in tests and JSON.

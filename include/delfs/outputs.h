@@ -42,6 +42,9 @@ struct OutputOptions {
   VtuFormat vtu_format = VtuFormat::kBinary;
   std::string sizing;         ///< "" (none), "tetgen" or "gmsh": a sizing field for a mesher
   double gradation = kDefaultGradation;  ///< g of the sizing function (sizing.h)
+  double size_scale = kDefaultSizeScale;  ///< the target size over the estimated lfs (sizing.h)
+  double hmin = 0;                        ///< the smallest size (0: none)
+  double hmax = 0;                        ///< the largest size (0: none)
   /// 3D: per-face pictures (NAME.step-S.svg, NAME.face-F.step-S.svg) only for inputs of at
   /// most this many faces.
   std::size_t picture_faces = 64;
@@ -50,6 +53,11 @@ struct OutputOptions {
   /// viewer shows legibly, and writing it costs more than the rest of the outputs.
   std::size_t picture_vertices = 50'000;
 };
+
+/// The sizing knobs of the outputs (sizing.h).
+inline SizeOptions size_options(const OutputOptions& o) {
+  return {o.size_scale, o.hmin, o.hmax, o.gradation};
+}
 
 /// What an output file is, so that a front can count or list files without matching names.
 enum class OutputKind {

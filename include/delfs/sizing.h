@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// \file sizing.h
-/// A mesh sizing function derived from an lfs estimate, for meshers (TetGen's .mtr,
-/// gmsh's background mesh) and for ParaView.
+/// Mesh sizes derived from an lfs estimate: the target size written for meshers (TetGen,
+/// Triangle, gmsh; ParaView's "sizing"), and a query of it at any point (SizingField).
 ///
-/// Definition (README, "Sizing function"). Let G be the graph of the final mesh: the edges
+/// Definitions (README, "Sizing function"). Let G be the graph of the final mesh: the edges
 /// of its Delaunay triangles (2D) or tetrahedra (3D), together with every subsegment and
 /// every face-triangle edge (so that G is defined even when the Delaunay mesh is flat).
 /// 1. The local spacing s(v) at every final vertex v:
@@ -12,14 +12,21 @@
 ///    - 3D: for a vertex on an input segment (inside one, or an input point that ends one)
 ///      the length of its shortest incident subsegment (what Theorems 4-5 bound); for any
 ///      other vertex its nearest-neighbour distance in G.
-/// 2. The sizing h(v) = min over all vertices u of s(u) + g d(u, v), with d the
-///    shortest-path distance in G (edge weight = Euclidean length) and g > 0 the
-///    gradation: the largest function that is at most s and g-Lipschitz along G.
+/// 2. The estimated lfs E(v) = k s(v), k undoing the split that Step 2a makes after the
+///    estimate of Step 1: k = 1 in 2D, 4 in 3D (Step 2a in fourths), 2 (in halves).
+/// 3. The target t(v) = clamp(size_scale E(v), hmin, hmax), and the size
+///    h(v) = min over all vertices u of t(u) + g d(u, v), with d the shortest-path distance
+///    in G (edge weight = Euclidean length) and g > 0 the gradation: the largest function
+///    that is at most t and g-Lipschitz along G. h stays within [hmin, hmax].
+/// 4. Anywhere else: h interpolated linearly in the final triangle or tetrahedron holding
+///    the point; outside the mesh, min over vertices u of h(u) + g |u - x|.
 /// Values are distances in model units, never squared.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <span>
 #include <vector>
 
 #include "delfs/estimate_2d.h"
@@ -30,18 +37,33 @@ namespace delfs {
 
 /// Gradation g of the sizing function when none is given.
 inline constexpr double kDefaultGradation = 0.5;
+/// The target size as a multiple of the estimated lfs when none is given.
+inline constexpr double kDefaultSizeScale = 0.5;
 
-/// The local spacing and the sizing of one result, computed from one graph.
-struct SizingField {
+/// The knobs of the size (definition 3 above). hmin = 0 and hmax = 0 mean no bound.
+struct SizeOptions {
+  double size_scale = kDefaultSizeScale;  ///< > 0
+  double hmin = 0;                        ///< >= 0, model units
+  double hmax = 0;                        ///< >= 0 (0: none), model units; >= hmin when set
+  double gradation = kDefaultGradation;   ///< > 0
+};
+
+/// The knobs' error, or an empty string when they are usable: one sentence naming the knob.
+std::string size_options_error(const SizeOptions& o);
+
+/// k of definition 2 for a 3D result (4 after Step 2a's fourths, 2 after its halves).
+double estimate_factor_3d(const Estimate3dResult& r);
+
+/// s and h at every final vertex of one result, computed from one graph.
+struct VertexSizing {
   std::vector<double> spacing;  ///< s(v), index = vertex index
   std::vector<double> sizing;   ///< h(v), index = vertex index
 };
 
-/// s and h of a 2D result (one graph, where local_spacing_2d and sizing_2d build one
-/// each). Precondition: gradation > 0.
-SizingField sizing_field_2d(const Estimate2dResult& r, double gradation = kDefaultGradation);
+/// s and h of a 2D result. Precondition: size_options_error(o) is empty.
+VertexSizing vertex_sizing_2d(const Estimate2dResult& r, const SizeOptions& o = {});
 /// s and h of a 3D result (keep_tetrahedra for the full graph).
-SizingField sizing_field_3d(const Estimate3dResult& r, double gradation = kDefaultGradation);
+VertexSizing vertex_sizing_3d(const Estimate3dResult& r, const SizeOptions& o = {});
 
 /// s(v) for every final vertex of a 2D result (index = vertex index).
 std::vector<double> local_spacing_2d(const Estimate2dResult& r);
@@ -50,15 +72,44 @@ std::vector<double> local_spacing_2d(const Estimate2dResult& r);
 /// segments are taken over the face triangles and subsegments only.
 std::vector<double> local_spacing_3d(const Estimate3dResult& r);
 
-/// h(v) for every final vertex of a 2D result. Precondition: gradation > 0.
-std::vector<double> sizing_2d(const Estimate2dResult& r, double gradation = kDefaultGradation);
-/// h(v) for every final vertex of a 3D result (keep_tetrahedra for the full graph).
-std::vector<double> sizing_3d(const Estimate3dResult& r, double gradation = kDefaultGradation);
-
 /// The g-Lipschitz extension of a sizing to a point x that is not a vertex:
 /// min over vertices u of h(u) + g |u - x| (used for the bounding-box corners of the
 /// TetGen and gmsh files). Linear in the number of vertices.
 double sizing_at(const std::vector<Point3>& vertices, const std::vector<double>& h,
                  double gradation, const Point3& x);
+
+/// h anywhere (definition 4): built once from a result and the knobs, then queried.
+/// Queries are const and thread-safe: any number of threads may call h() at once. The
+/// first query builds a point-location structure (a Delaunay triangulation of the final
+/// vertices, the same mesh as the result's) and later ones reuse it.
+class SizingField {
+ public:
+  /// Preconditions: size_options_error(o) is empty; the result has at least one vertex.
+  static SizingField from_2d(const Estimate2dResult& r, const SizeOptions& o = {});
+  static SizingField from_3d(const Estimate3dResult& r, const SizeOptions& o = {});
+  /// From vertices and h already computed (e.g. read back from NAME.vtu); dimension 2
+  /// ignores z.
+  static SizingField from_vertices(int dimension, std::vector<Point3> vertices,
+                                   std::vector<double> sizing, double gradation);
+  SizingField(SizingField&&) noexcept;
+  SizingField& operator=(SizingField&&) noexcept;
+  ~SizingField();
+
+  int dimension() const;
+  double gradation() const;
+  const std::vector<Point3>& vertices() const;
+  /// h(v) at every final vertex (what the files and NAME.vtu's "sizing" hold).
+  const std::vector<double>& vertex_sizing() const;
+  /// h at a point (2D: z ignored).
+  double h(double x, double y, double z = 0) const;
+  /// h at n points given as n x dimension() coordinates, row after row, into out (n values).
+  /// Precondition: xyz.size() == out.size() * dimension().
+  void h(std::span<const double> xyz, std::span<double> out) const;
+
+ private:
+  struct Impl;
+  explicit SizingField(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace delfs

@@ -171,9 +171,9 @@ VtuData vtu_data_2d(const Plc2& plc, const Estimate2dResult& r, const std::vecto
 /// r.tetrahedra (VTK_TETRA).
 VtuData vtu_data_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector<double>& sizing,
                     bool with_tetrahedra = true);
-/// The same with the local spacing given too (a SizingField already computed).
-VtuData vtu_data_with_field_2d(const Plc2& plc, const Estimate2dResult& r, const SizingField& field);
-VtuData vtu_data_with_field_3d(const Plc3& plc, const Estimate3dResult& r, const SizingField& field,
+/// The same with the local spacing given too (a VertexSizing already computed).
+VtuData vtu_data_with_field_2d(const Plc2& plc, const Estimate2dResult& r, const VertexSizing& field);
+VtuData vtu_data_with_field_3d(const Plc3& plc, const Estimate3dResult& r, const VertexSizing& field,
                     bool with_tetrahedra);
 /// NAME.vtu: VTK XML UnstructuredGrid of `data`, which ParaView and meshio read.
 void write_vtu(OutputStream& out, const VtuData& data, VtuFormat format);
@@ -182,15 +182,15 @@ void write_vtu(OutputStream& out, const VtuData& data, VtuFormat format);
 /// "sizing"; the overloads with `sizing` only compute the local spacing themselves. A
 /// VtuField is called once, when those two arrays are written: in the binary file after
 /// every other array, so that another thread may still be computing them until then.
-using VtuField = std::function<const SizingField&()>;
+using VtuField = std::function<const VertexSizing&()>;
 void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
                   const VtuField& field, VtuFormat format);
 void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
                   const VtuField& field, bool with_tetrahedra, VtuFormat format);
 void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
-                  const SizingField& field, VtuFormat format);
+                  const VertexSizing& field, VtuFormat format);
 void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
-                  const SizingField& field, bool with_tetrahedra, VtuFormat format);
+                  const VertexSizing& field, bool with_tetrahedra, VtuFormat format);
 void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
                   const std::vector<double>& sizing, VtuFormat format);
 void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,

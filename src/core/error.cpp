@@ -35,6 +35,7 @@ const char* error_kind_name(PlcError kind) {
     case PlcError::kFacesIntersect: return "faces-intersect";
     case PlcError::kPointInFace: return "point-in-face";
     case PlcError::kOpenSurface: return "open-surface";
+    case PlcError::kBadOption: return "bad-option";
     case PlcError::kRunReleased: return "run-released";
   }
   return "unknown";

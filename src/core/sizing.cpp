@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The sizing function of sizing.h: local spacing at every vertex, then the largest
-// g-Lipschitz function below it along the mesh graph (every vertex a source at s(v), an
-// edge of length L costing g L), by rounds of relaxations (lipschitz_field).
+// The sizing function of sizing.h: local spacing at every vertex, the target from it and
+// the knobs, then the largest g-Lipschitz function below the target along the mesh graph
+// (every vertex a source at t(v), an edge of length L costing g L), by rounds of
+// relaxations (lipschitz_field).
 #include "delfs/sizing.h"
 
 #include <algorithm>
@@ -11,6 +12,8 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <sstream>
+#include <string>
 #include <utility>
 
 #include "core/assert.h"
@@ -97,10 +100,10 @@ std::vector<double> nearest_neighbour(const Graph& g, const std::vector<Point3>&
   return s;
 }
 
-/// The local spacing s and h(v) = min over u of s(u) + g d(u, v), with
+/// The local spacing s and h(v) = min over u of t(u) + g d(u, v), with
 /// s(v) = spacing_of(v, nearest) for `nearest` v's nearest-neighbour distance in g
-/// (infinite without an edge). A vertex without any edge keeps s(v); an infinite s(v)
-/// stays infinite only if no neighbour reaches it.
+/// (infinite without an edge) and t(v) = target_of(s(v)). A vertex without any edge keeps
+/// t(v); an infinite t(v) stays infinite only if no neighbour reaches it.
 ///
 /// Any order of the relaxations (h(w) = min(h(w), h(v) + g |vw|), rounded) that ends with
 /// none lowering anything, from values at least h and at most s, gives the same values bit
@@ -115,9 +118,9 @@ std::vector<double> nearest_neighbour(const Graph& g, const std::vector<Point3>&
 /// other. Most lowerings reach a few edges (2 to 7 rounds on the inputs measured); after
 /// kRounds rounds the vertices still marked go on in Dijkstra's order, which bounds the
 /// work whatever the mesh.
-template <class SpacingOf>
-SizingField lipschitz_field(const Graph& g, const std::vector<Point3>& p, SpacingOf spacing_of,
-                            double gradation) {
+template <class SpacingOf, class TargetOf>
+VertexSizing lipschitz_field(const Graph& g, const std::vector<Point3>& p, SpacingOf spacing_of,
+                             TargetOf target_of, double gradation) {
   DELFS_ASSERT(gradation > 0);
   constexpr int kRounds = 32;
   const std::size_t n = p.size();
@@ -145,7 +148,7 @@ SizingField lipschitz_field(const Graph& g, const std::vector<Point3>& p, Spacin
       }
     }
   };
-  SizingField f;
+  VertexSizing f;
   f.spacing.resize(n);
   // The next round's vertices are marked, then collected in index order by one scan.
   std::vector<char> marked(n, 0);
@@ -156,7 +159,7 @@ SizingField lipschitz_field(const Graph& g, const std::vector<Point3>& p, Spacin
       nearest = std::min(nearest, length(v, g.adj[k]));
     }
     f.spacing[v] = spacing_of(v, nearest);
-    node[v].h = std::min(node[v].h, f.spacing[v]);
+    node[v].h = std::min(node[v].h, target_of(f.spacing[v]));
     relax(v, [&](std::uint32_t w, double) {
       if (w < v) {
         marked[w] = 1;
@@ -327,6 +330,15 @@ std::vector<double> spacing_by(const Setup& s, SpacingOf spacing_of) {
   return spacing;
 }
 
+/// t(v) = clamp(size_scale k s(v), hmin, hmax) (sizing.h, definition 3); an infinite s
+/// (a vertex without neighbours) gives hmax, or infinity without one.
+auto target_rule(const SizeOptions& o, double k) {
+  const double scale = o.size_scale * k;
+  const double hi = o.hmax > 0 ? o.hmax : kInf;
+  const double lo = o.hmin;
+  return [scale, lo, hi](double s) { return std::clamp(scale * s, lo, hi); };
+}
+
 }  // namespace
 
 std::vector<double> local_spacing_2d(const Estimate2dResult& r) {
@@ -338,22 +350,37 @@ std::vector<double> local_spacing_3d(const Estimate3dResult& r) {
   return spacing_by(s, spacing_rule_3d(r, s));
 }
 
-std::vector<double> sizing_2d(const Estimate2dResult& r, double gradation) {
-  return sizing_field_2d(r, gradation).sizing;
+std::string size_options_error(const SizeOptions& o) {
+  std::ostringstream m;
+  if (!(o.size_scale > 0) || !std::isfinite(o.size_scale)) {
+    m << "the size scale must be a positive number, not " << o.size_scale << ".";
+  } else if (!(o.gradation > 0) || !std::isfinite(o.gradation)) {
+    m << "the gradation must be a positive number, not " << o.gradation << ".";
+  } else if (!(o.hmin >= 0) || !std::isfinite(o.hmin)) {
+    m << "hmin must be a number at least 0, not " << o.hmin << ".";
+  } else if (!(o.hmax >= 0) || !std::isfinite(o.hmax)) {
+    m << "hmax must be a number at least 0 (0: no bound), not " << o.hmax << ".";
+  } else if (o.hmax > 0 && o.hmax < o.hmin) {
+    m << "hmax (" << o.hmax << ") is below hmin (" << o.hmin << ").";
+  }
+  return m.str();
 }
 
-std::vector<double> sizing_3d(const Estimate3dResult& r, double gradation) {
-  return sizing_field_3d(r, gradation).sizing;
+double estimate_factor_3d(const Estimate3dResult& r) {
+  return r.step2a == Step2aSplit::kHalves ? 2.0 : 4.0;
 }
 
-SizingField sizing_field_2d(const Estimate2dResult& r, double gradation) {
+VertexSizing vertex_sizing_2d(const Estimate2dResult& r, const SizeOptions& o) {
+  DELFS_ASSERT(size_options_error(o).empty());
   const Setup s = setup_2d(r);
-  return lipschitz_field(s.graph, s.points, spacing_rule_2d(r), gradation);
+  return lipschitz_field(s.graph, s.points, spacing_rule_2d(r), target_rule(o, 1.0), o.gradation);
 }
 
-SizingField sizing_field_3d(const Estimate3dResult& r, double gradation) {
+VertexSizing vertex_sizing_3d(const Estimate3dResult& r, const SizeOptions& o) {
+  DELFS_ASSERT(size_options_error(o).empty());
   const Setup s = setup_3d(r);
-  return lipschitz_field(s.graph, s.points, spacing_rule_3d(r, s), gradation);
+  return lipschitz_field(s.graph, s.points, spacing_rule_3d(r, s),
+                         target_rule(o, estimate_factor_3d(r)), o.gradation);
 }
 
 double sizing_at(const std::vector<Point3>& vertices, const std::vector<double>& h,

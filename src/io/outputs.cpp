@@ -25,22 +25,22 @@ namespace fs = std::filesystem;
 /// time.
 class SharedRun {
  public:
-  explicit SharedRun(std::function<SizingField()> compute) : compute_(std::move(compute)) {}
-  const SizingField& field() {
+  explicit SharedRun(std::function<VertexSizing()> compute) : compute_(std::move(compute)) {}
+  const VertexSizing& field() {
     std::call_once(once_, [this] { field_ = compute_(); });
     return field_;
   }
 
  private:
-  std::function<SizingField()> compute_;
+  std::function<VertexSizing()> compute_;
   std::once_flag once_;
-  SizingField field_;
+  VertexSizing field_;
 };
 
 /// The files of one run, as they are added.
 class FileList {
  public:
-  explicit FileList(std::function<SizingField()> compute)
+  explicit FileList(std::function<VertexSizing()> compute)
       : shared_(std::make_shared<SharedRun>(std::move(compute))) {}
   void add(std::string suffix, OutputKind kind, std::function<void(OutputStream&)> write) {
     files_.push_back({std::move(suffix), kind, std::move(write)});
@@ -58,7 +58,7 @@ class FileList {
   void add_field(std::string suffix, OutputKind kind, Write write) {
     std::shared_ptr<SharedRun> shared = shared_;
     add(std::move(suffix), kind, [shared, write = std::move(write)](OutputStream& out) {
-      write(out, VtuField([&shared]() -> const SizingField& { return shared->field(); }));
+      write(out, VtuField([&shared]() -> const VertexSizing& { return shared->field(); }));
     });
     if (!prepared_) {
       files_.back().prepare = [shared] { shared->field(); };
@@ -99,7 +99,7 @@ void request_output_data(const Plc3& plc, const OutputOptions& outputs,
 std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& r,
                                        const OutputOptions& outputs, const RunInfo& info) {
   const double g = outputs.gradation;
-  FileList files([&r, g] { return sizing_field_2d(r, g); });
+  FileList files([&r, size = size_options(outputs)] { return vertex_sizing_2d(r, size); });
   files.add(".1.node", OutputKind::kMesh,
             [&](OutputStream& out) { write_node_file_2d(out, plc, r); });
   files.add(".1.ele", OutputKind::kMesh,
@@ -121,7 +121,7 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
     files.add_sized(".geo", OutputKind::kSizing, [&plc, &r, g](OutputStream& out, const auto& h) {
       write_gmsh_geo_2d(out, plc, r, h, g);
     });
-  } else if (outputs.sizing == "tetgen") {
+  } else if (outputs.sizing == "triangle" || outputs.sizing == "tetgen") {
     // TetGen meshes volumes only; the 2D refined PLC and its sizes are for Triangle
     // (`triangle -rpqa NAME.1` reads .poly, .ele and .area) and for .mtr readers.
     files.add(".1.poly", OutputKind::kSizing,
@@ -141,7 +141,7 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
                                        const OutputOptions& outputs, const RunInfo& info) {
   const double g = outputs.gradation;
   const bool pictures = writes_face_pictures(plc, outputs);
-  FileList files([&r, g] { return sizing_field_3d(r, g); });
+  FileList files([&r, size = size_options(outputs)] { return vertex_sizing_3d(r, size); });
   files.add(".1.node", OutputKind::kMesh,
             [&](OutputStream& out) { write_node_file_3d(out, plc, r); });
   files.add(".1.edge", OutputKind::kMesh,

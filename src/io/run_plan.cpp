@@ -98,13 +98,21 @@ std::vector<PlanOption> make_plan_options() {
   o.push_back({"tets", "3D: NAME.vtu also holds the Delaunay tetrahedra", Group::kOutput, 3,
                [](RunPlan& p) -> bool& { return p.outputs.tets; }});
   o.push_back({"sizing",
-               "also write a sizing field for a mesher: tetgen (NAME.1.mtr with the refined PLC, "
-               "3D: NAME.1.smesh; 2D: NAME.1.poly and NAME.1.area for Triangle) or gmsh "
-               "(NAME.geo, NAME.pos)",
+               "also write a sizing field for a mesher: 3D tetgen (NAME.tetgen.poly and its "
+               "background mesh), 2D triangle (NAME.triangle.poly and its sizes; tetgen is its "
+               "old name), or gmsh (NAME.geo, NAME.pos)",
                Group::kOutput, 0,
                Choice{[](const RunPlan& p) { return p.outputs.sizing; },
                       [](RunPlan& p, const std::string& v) { p.outputs.sizing = v; }},
-               {"", "tetgen", "gmsh"}});
+               {"", "tetgen", "triangle", "gmsh"}});
+  o.push_back({"size_scale",
+               "the target mesh size as a multiple of the estimated lfs (README, \"Sizing function\")",
+               Group::kOutput, 0, [](RunPlan& p) -> double& { return p.outputs.size_scale; }, {},
+               Check::kPositive});
+  o.push_back({"hmin", "the smallest mesh size written (model units; 0: no bound)", Group::kOutput, 0,
+               [](RunPlan& p) -> double& { return p.outputs.hmin; }, {}, Check::kNonNegative});
+  o.push_back({"hmax", "the largest mesh size written (model units; 0: no bound)", Group::kOutput, 0,
+               [](RunPlan& p) -> double& { return p.outputs.hmax; }, {}, Check::kNonNegative});
   o.push_back({"gradation", "gradation g of the sizing function (its slope along the mesh)",
                Group::kOutput, 0, [](RunPlan& p) -> double& { return p.outputs.gradation; }, {},
                Check::kPositive});
@@ -269,6 +277,10 @@ Result<RunManifest> execute_2d(const RunPlan& plan, const RunHooks& hooks) {
   if (!input) return input.error();
   const Plc2* plc = *input;
 
+  if (plan.outputs.sizing == "tetgen" && hooks.notice) {
+    hooks.notice("--sizing tetgen is the old name of --sizing triangle for a 2D input (TetGen "
+                 "meshes volumes); it writes Triangle's files.");
+  }
   Estimate2dOptions options = estimate_options_2d(plan);
   options.progress = hooks.progress;
   options.cancel = hooks.cancel;
@@ -450,9 +462,22 @@ Result<RunManifest> execute(const RunPlan& plan, const RunHooks& hooks) {
   return *dim == InputDimension::k3 ? execute_3d(plan, hooks) : execute_2d(plan, hooks);
 }
 
-std::optional<Error> plan_refusal(const RunPlan&, const Plc2&) { return std::nullopt; }
+std::optional<Error> plan_refusal(const RunPlan& plan, const Plc2& plc) {
+  if (std::string e = size_options_error(size_options(plan.outputs)); !e.empty()) {
+    return Error{PlcError::kBadOption, plc.source, 0, {}, e};
+  }
+  return std::nullopt;
+}
 
 std::optional<Error> plan_refusal(const RunPlan& plan, const Plc3& plc) {
+  if (std::string e = size_options_error(size_options(plan.outputs)); !e.empty()) {
+    return Error{PlcError::kBadOption, plc.source, 0, {}, e};
+  }
+  if (plan.outputs.sizing == "triangle") {
+    return Error{PlcError::kBadOption, plc.source, 0, {},
+                 "--sizing triangle writes files for Triangle, a 2D mesher; for a 3D input give "
+                 "--sizing tetgen or --sizing gmsh."};
+  }
   if (!plan.read.strict || plan.outputs.sizing.empty()) return std::nullopt;
   return open_surface_error(plc);
 }

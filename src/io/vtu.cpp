@@ -255,7 +255,7 @@ struct ResultSource {
   const Result& r;
   const VtuField& field;
   int first_id;
-  mutable const SizingField* f = nullptr;
+  mutable const VertexSizing* f = nullptr;
   void need_field() const {
     if (f == nullptr) f = &field();
   }
@@ -430,24 +430,24 @@ std::size_t VtuData::cell_count() const {
   return n;
 }
 
-VtuData vtu_data_with_field_2d(const Plc2& plc, const Estimate2dResult& r, const SizingField& f) {
-  const VtuField field = [&f]() -> const SizingField& { return f; };
+VtuData vtu_data_with_field_2d(const Plc2& plc, const Estimate2dResult& r, const VertexSizing& f) {
+  const VtuField field = [&f]() -> const VertexSizing& { return f; };
   return collect(Source2d{{r, field, plc.first_id}});
 }
 
-VtuData vtu_data_with_field_3d(const Plc3& plc, const Estimate3dResult& r, const SizingField& f,
+VtuData vtu_data_with_field_3d(const Plc3& plc, const Estimate3dResult& r, const VertexSizing& f,
                     bool with_tetrahedra) {
-  const VtuField field = [&f]() -> const SizingField& { return f; };
+  const VtuField field = [&f]() -> const VertexSizing& { return f; };
   return collect(Source3d{{r, field, plc.first_id}, with_tetrahedra});
 }
 
 VtuData vtu_data_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing) {
-  return vtu_data_with_field_2d(plc, r, SizingField{local_spacing_2d(r), sizing});
+  return vtu_data_with_field_2d(plc, r, VertexSizing{local_spacing_2d(r), sizing});
 }
 
 VtuData vtu_data_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector<double>& sizing,
                     bool with_tetrahedra) {
-  return vtu_data_with_field_3d(plc, r, SizingField{local_spacing_3d(r), sizing}, with_tetrahedra);
+  return vtu_data_with_field_3d(plc, r, VertexSizing{local_spacing_3d(r), sizing}, with_tetrahedra);
 }
 
 void write_vtu(OutputStream& out, const VtuData& data, VtuFormat format) {
@@ -465,24 +465,24 @@ void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
 }
 
 void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
-                  const SizingField& field, VtuFormat format) {
-  write_vtu_2d(out, plc, r, VtuField([&field]() -> const SizingField& { return field; }), format);
+                  const VertexSizing& field, VtuFormat format) {
+  write_vtu_2d(out, plc, r, VtuField([&field]() -> const VertexSizing& { return field; }), format);
 }
 
 void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
-                  const SizingField& field, bool with_tetrahedra, VtuFormat format) {
-  write_vtu_3d(out, plc, r, VtuField([&field]() -> const SizingField& { return field; }),
+                  const VertexSizing& field, bool with_tetrahedra, VtuFormat format) {
+  write_vtu_3d(out, plc, r, VtuField([&field]() -> const VertexSizing& { return field; }),
                with_tetrahedra, format);
 }
 
 void write_vtu_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
                   const std::vector<double>& sizing, VtuFormat format) {
-  write_vtu_2d(out, plc, r, SizingField{local_spacing_2d(r), sizing}, format);
+  write_vtu_2d(out, plc, r, VertexSizing{local_spacing_2d(r), sizing}, format);
 }
 
 void write_vtu_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
                   const std::vector<double>& sizing, bool with_tetrahedra, VtuFormat format) {
-  write_vtu_3d(out, plc, r, SizingField{local_spacing_3d(r), sizing}, with_tetrahedra, format);
+  write_vtu_3d(out, plc, r, VertexSizing{local_spacing_3d(r), sizing}, with_tetrahedra, format);
 }
 
 std::string vtu_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector<double>& sizing,

@@ -417,7 +417,7 @@ def test_numpy_scalars_and_none_are_values_of_their_kind(comb):
     ("time_limit", -1.0, "time_limit must be 0 or more, not '-1.0'."),
     ("gradation", math.inf, "gradation takes a number, not 'inf'."),
     ("algorithm", "delaunay", "algorithm must be one of lfs, ruppert, not 'delaunay'."),
-    ("sizing", "triangle", "sizing must be one of tetgen, gmsh, not 'triangle'."),
+    ("sizing", "netgen", "sizing must be one of tetgen, triangle, gmsh, not 'netgen'."),
 ])
 def test_a_bad_value_is_a_value_error_with_the_librarys_sentence(comb, keyword, value, sentence):
     with pytest.raises(ValueError) as caught:

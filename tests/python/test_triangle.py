@@ -44,7 +44,7 @@ CASES = [
 
 @pytest.mark.parametrize("path", CASES)
 def test_triangle_rpqa_on_our_sizing_files_is_graded(tmp_path, triangle_wasm, path):
-    run_cli("estimate", path, "-o", tmp_path, "-q", "--no-svg", "--no-vtu", "--sizing", "tetgen")
+    run_cli("estimate", path, "-o", tmp_path, "-q", "--no-svg", "--no-vtu", "--sizing", "tetgen", "--size-scale", "1")
     base = tmp_path / f"{path.stem}.1"
     p = subprocess.run(["node", str(SCRIPT), str(triangle_wasm), str(base)],
                        capture_output=True, text=True)
