@@ -9,17 +9,23 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "delfs/estimate_3d.h"
 #include "delfs/load.h"
+#include "delfs/oracle.h"
 #include "delfs/plc.h"
+#include "delfs/report.h"
+#include "delfs/validate.h"
 #include "io/text_scanner.h"
 
 namespace delfs {
@@ -1195,6 +1201,288 @@ TEST(OpenSurfaces, ATetgenPlcNeedNotCloseAVolume) {
   EXPECT_TRUE(wheel->warnings.empty());
   EXPECT_TRUE(open_surface_edges(*wheel).empty());
   EXPECT_FALSE(open_surface_error(*wheel).has_value());
+}
+
+// ---------------------------------------------------------------------------------------
+// --merge-coplanar drops the points it leaves bounding nothing: inside a merged face on no
+// segment, or between two collinear segments of a merged face's boundary.
+
+/// The surface of the box [0, size[0]] x [0, size[1]] x [0, size[2]] with each of its six
+/// rectangles cut into triangles, oriented outward: kFan, four around the rectangle's centre
+/// (which the merge leaves on no segment); kGrid, a grid of rectangles of side `cell`, two
+/// triangles each (the merged boundary then passes through the grid's points on the box's
+/// edges, each between two collinear segments). Points are numbered in order of first use,
+/// so a face's centre comes before later corners.
+enum class BoxCut { kFan, kGrid };
+struct TriangleSurface {
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<int, 3>> triangles;
+};
+TriangleSurface cut_box(BoxCut cut, std::array<double, 3> size = {1, 1, 1}, double cell = 0.5) {
+  double corners[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                          {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  for (auto& corner : corners) {
+    for (int k = 0; k < 3; ++k) corner[k] *= size[static_cast<std::size_t>(k)];
+  }
+  const int squares[6][4] = {{0, 3, 2, 1}, {0, 1, 5, 4}, {1, 2, 6, 5},
+                             {2, 3, 7, 6}, {3, 0, 4, 7}, {4, 5, 6, 7}};  // outward
+  TriangleSurface out;
+  auto id = [&](std::array<double, 3> p) {
+    const auto it = std::find(out.points.begin(), out.points.end(), p);
+    if (it != out.points.end()) return static_cast<int>(it - out.points.begin());
+    out.points.push_back(p);
+    return static_cast<int>(out.points.size() - 1);
+  };
+  // The point at (u, v) in [0, 1]^2 of rectangle f, from its first corner along its sides.
+  auto at = [&](int f, double u, double v) {
+    const double* o = corners[squares[f][0]];
+    const double* a = corners[squares[f][1]];
+    const double* b = corners[squares[f][3]];
+    std::array<double, 3> p{};
+    for (int k = 0; k < 3; ++k) p[k] = o[k] + u * (a[k] - o[k]) + v * (b[k] - o[k]);
+    return id(p);
+  };
+  // How many cells of the grid along rectangle f's side from its first corner to `to`.
+  auto cells = [&](int f, int to) {
+    const double* o = corners[squares[f][0]];
+    const double* a = corners[squares[f][to]];
+    double length = 0;
+    for (int k = 0; k < 3; ++k) length += std::abs(a[k] - o[k]);
+    return static_cast<int>(std::lround(length / cell));
+  };
+  for (int f = 0; f < 6; ++f) {
+    if (cut == BoxCut::kFan) {
+      const double uv[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+      for (int k = 0; k < 4; ++k) {
+        out.triangles.push_back({at(f, uv[k][0], uv[k][1]), at(f, uv[k + 1][0], uv[k + 1][1]),
+                                 at(f, 0.5, 0.5)});
+      }
+    } else {
+      const int nu = cells(f, 1), nv = cells(f, 3);
+      for (int i = 0; i < nu; ++i) {
+        for (int j = 0; j < nv; ++j) {
+          const double u0 = double(i) / nu, u1 = double(i + 1) / nu;
+          const double v0 = double(j) / nv, v1 = double(j + 1) / nv;
+          const int p00 = at(f, u0, v0), p10 = at(f, u1, v0), p11 = at(f, u1, v1),
+                    p01 = at(f, u0, v1);
+          out.triangles.push_back({p00, p10, p11});
+          out.triangles.push_back({p00, p11, p01});
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// Shortest text that reads back as the same double ("0", "0.5").
+std::string coordinate_text(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, result.ptr);
+}
+
+std::string off_text(const TriangleSurface& s) {
+  std::string text = "OFF\n" + std::to_string(s.points.size()) + " " +
+                     std::to_string(s.triangles.size()) + " 0\n";
+  for (const auto& p : s.points) {
+    text += coordinate_text(p[0]) + " " + coordinate_text(p[1]) + " " + coordinate_text(p[2]) + "\n";
+  }
+  for (const auto& t : s.triangles) {
+    text += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) +
+            "\n";
+  }
+  return text;
+}
+
+std::string stl_text(const TriangleSurface& s) {
+  std::string text = "solid box\n";
+  for (const auto& t : s.triangles) {
+    text += "facet normal 0 0 0\nouter loop\n";
+    for (int k : t) {
+      const auto& p = s.points[static_cast<std::size_t>(k)];
+      text += "vertex " + coordinate_text(p[0]) + " " + coordinate_text(p[1]) + " " + coordinate_text(p[2]) + "\n";
+    }
+    text += "endloop\nendfacet\n";
+  }
+  return text + "endsolid box\n";
+}
+
+ReadOptions merging() {
+  ReadOptions options;
+  options.merge_coplanar = true;
+  return options;
+}
+
+// How many of a point's coordinates are 0.5: 2 for a face's centre, 1 for an edge's
+// midpoint, 0 for a corner of the box.
+int halves(const Point3& p) { return (p.x == 0.5) + (p.y == 0.5) + (p.z == 0.5); }
+
+/// What --merge-coplanar must make of any cut box: its 8 corners, 12 edges and 6
+/// rectangles (one polygon of 4 corners each, nothing inside), valid, with one warning.
+void expect_bare_box(const Plc3& merged, std::array<double, 3> size = {1, 1, 1}) {
+  EXPECT_EQ(merged.points.size(), 8u);
+  for (const Point3& p : merged.points) {
+    const double c[3] = {p.x, p.y, p.z};
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_TRUE(c[k] == 0 || c[k] == size[k]) << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+    }
+  }
+  EXPECT_EQ(merged.segments.size(), 12u);
+  EXPECT_EQ(merged.faces.size(), 6u);
+  for (const Face3& face : merged.faces) {
+    ASSERT_EQ(face.polygons.size(), 1u);
+    EXPECT_EQ(face.polygons[0].corners.size(), 4u);
+    EXPECT_EQ(face.points.size(), 4u);
+  }
+  EXPECT_EQ(merged.warnings.size(), 1u);  // and no open-surface warning: the box is closed
+  EXPECT_FALSE(validate(merged).has_value());
+}
+
+TEST(MergeCoplanarPoints, AFannedBoxFromOffDropsItsSixFaceCentres) {
+  const TriangleSurface box = cut_box(BoxCut::kFan);
+  ASSERT_EQ(box.points.size(), 14u);
+  const std::string path = write_scratch("fanned-box.off", off_text(box));
+  Result<Plc3> plain = load_plc3(path);
+  ASSERT_TRUE(plain.ok()) << format_error(plain.error());
+  EXPECT_EQ(plain->points.size(), 14u);
+  EXPECT_EQ(plain->faces.size(), 24u);
+  EXPECT_EQ(plain->segments.size(), 36u);  // 12 edges, 24 spokes
+  EXPECT_TRUE(plain->warnings.empty());
+
+  Result<Plc3> merged = load_plc3(path, merging());
+  ASSERT_TRUE(merged.ok()) << format_error(merged.error());
+  expect_bare_box(*merged);
+  ASSERT_EQ(merged->warnings.size(), 1u);
+  // Point 2 (line 5) is the bottom's centre, first used by the bottom's first triangle.
+  EXPECT_EQ(format_warning(merged->warnings[0], merged->source),
+            path + ":5: --merge-coplanar dropped 6 points that lay inside merged faces and ended "
+                   "no segment, the first point 2 (line 5) at (0.5, 0.5, 0): they were corners of "
+                   "the surface's triangles, not features of the part; later points are "
+                   "renumbered to close the gaps in messages and outputs.");
+  // The corners, renumbered in file order, each with its own line.
+  std::vector<std::size_t> lines;
+  for (std::size_t i = 0; i < plain->points.size(); ++i) {
+    if (halves(plain->points[i]) == 0) lines.push_back(plain->point_lines[i]);
+  }
+  EXPECT_EQ(merged->point_lines, lines);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < plain->points.size(); ++i) {
+    if (halves(plain->points[i]) != 0) continue;
+    EXPECT_EQ(merged->points[k].x, plain->points[i].x);
+    EXPECT_EQ(merged->points[k].y, plain->points[i].y);
+    EXPECT_EQ(merged->points[k].z, plain->points[i].z);
+    ++k;
+  }
+}
+
+TEST(MergeCoplanarPoints, AGridBoxDropsItsFaceCentresAndEdgeMidpoints) {
+  // 8 corners, 12 edge midpoints (each between two collinear segments of the merged
+  // boundary, ending no other) and 6 face centres (on no segment once merged).
+  const std::string path = write_scratch("grid-box.off", off_text(cut_box(BoxCut::kGrid)));
+  Result<Plc3> plain = load_plc3(path);
+  ASSERT_TRUE(plain.ok()) << format_error(plain.error());
+  EXPECT_EQ(plain->points.size(), 26u);
+  EXPECT_EQ(plain->faces.size(), 48u);
+  Result<Plc3> merged = load_plc3(path, merging());
+  ASSERT_TRUE(merged.ok()) << format_error(merged.error());
+  expect_bare_box(*merged);
+  ASSERT_EQ(merged->warnings.size(), 1u);
+  EXPECT_TRUE(contains(merged->warnings[0].message,
+                       "--merge-coplanar dropped 6 points that lay inside merged faces and ended "
+                       "no segment, the first point "))
+      << merged->warnings[0].message;
+  EXPECT_TRUE(contains(merged->warnings[0].message,
+                       ", and 12 points that lay between two collinear segments on a merged "
+                       "face's boundary and ended no other, joining each two into one segment, "
+                       "the first point 1 (line 4) at (0, 0.5, 0): they were corners of the "
+                       "surface's triangles, not features of the part; later points are "
+                       "renumbered to close the gaps in messages and outputs."))
+      << merged->warnings[0].message;
+}
+
+// The 128 x 32 x 16 box of issue 20 as an STL cut into 8 x 8 squares: merged, the cut's
+// points stayed, lfs was 8 at each of them and 4 halfway between two, and the thin spots
+// were pairs of them. Now the box has its 8 corners and 12 edges only: lfs is 16 at every
+// point and 8 at the least, halfway up a 16-long edge (its two ends, or the top and the
+// bottom), and so is every thin spot's.
+TEST(MergeCoplanarPoints, AGriddedBoxStlIsThinOnlyWhereTheBoxIs) {
+  const TriangleSurface box = cut_box(BoxCut::kGrid, {128, 32, 16}, 8);
+  ASSERT_EQ(box.points.size(), 210u);
+  ASSERT_EQ(box.triangles.size(), 416u);
+  const std::string path = write_scratch("gridded-box.stl", stl_text(box));
+  Result<Plc3> merged = load_plc3(path, merging());
+  ASSERT_TRUE(merged.ok()) << format_error(merged.error());
+  expect_bare_box(*merged, {128, 32, 16});
+  ASSERT_EQ(merged->warnings.size(), 1u);
+  // 15 x 3 inside each 128 x 32 face, 15 inside each 128 x 16, 3 inside each 32 x 16; 15 on
+  // each long edge, 3 on each 32-long one, 1 on each 16-long one.
+  EXPECT_TRUE(contains(merged->warnings[0].message,
+                       "--merge-coplanar dropped 126 points that lay inside merged faces and "
+                       "ended no segment, the first point "))
+      << merged->warnings[0].message;
+  EXPECT_TRUE(contains(merged->warnings[0].message, ", and 76 points that lay between two "))
+      << merged->warnings[0].message;
+
+  const Oracle oracle(*merged);
+  for (std::uint32_t p = 0; p < 8; ++p) {
+    EXPECT_NEAR(oracle.lfs_at_point(PointId{p}).value, 16, 1e-9) << "point " << p;
+  }
+  double least = std::numeric_limits<double>::infinity();
+  for (const Segment& s : merged->segments) {
+    least = std::min(least, oracle.lfs(merged->points[s.a.value], merged->points[s.b.value]).value);
+  }
+  EXPECT_NEAR(least, 8, 1e-9);
+
+  const Result<Estimate3dResult> r = estimate_3d(*merged);
+  ASSERT_TRUE(r.ok()) << format_error(r.error());
+  const std::vector<ThinSpot> spots = find_thin_spots_3d(*merged, thin_items_3d(*r), 5);
+  ASSERT_FALSE(spots.empty());
+  for (const ThinSpot& spot : spots) {
+    EXPECT_GE(spot.reason.value, 8 - 1e-9) << thin_spot_sentence(spot, 3, 0);
+  }
+}
+
+TEST(MergeCoplanarPoints, APointThatANonCoplanarFaceStillUsesIsKept) {
+  // A square fanned around its centre 4, and a fin standing on 4 (a triangle in the plane
+  // x = 0.5 that meets the square at 4 only): 4 ends the fin's two edges.
+  const std::string path = write_scratch("fin.off",
+                                         "OFF\n7 5 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 0\n"
+                                         "0.5 0.25 1\n0.5 0.75 1\n"
+                                         "3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n3 4 5 6\n");
+  Result<Plc3> merged = load_plc3(path, merging());
+  ASSERT_TRUE(merged.ok()) << format_error(merged.error());
+  EXPECT_EQ(merged->points.size(), 7u);
+  ASSERT_EQ(merged->faces.size(), 2u);
+  EXPECT_EQ(merged->segments.size(), 7u);  // the square's 4 sides and the fin's 3
+  EXPECT_EQ(merged->faces[0].points.size(), 5u);  // the centre stays, a 1-corner polygon
+  for (const InputWarning& w : merged->warnings) {
+    EXPECT_FALSE(contains(w.message, "--merge-coplanar")) << w.message;  // only open-surface
+  }
+}
+
+TEST(MergeCoplanarPoints, AFannedBoxFromStlDropsItsFaceCentresToo) {
+  const std::string path = write_scratch("fanned-box.stl", stl_text(cut_box(BoxCut::kFan)));
+  Result<Plc3> merged = load_plc3(path, merging());
+  ASSERT_TRUE(merged.ok()) << format_error(merged.error());
+  expect_bare_box(*merged);
+  ASSERT_EQ(merged->warnings.size(), 1u);
+  EXPECT_TRUE(contains(merged->warnings[0].message,
+                       "--merge-coplanar dropped 6 points that lay inside merged faces and "
+                       "ended no segment, the first point 2 ("))
+      << merged->warnings[0].message;
+}
+
+TEST(MergeCoplanarPoints, StrictDropsThemWithTheSameWarning) {
+  // --merge-coplanar asks for the merge, drop included; --strict refuses only the readers'
+  // habits (README, "What delfs accepts that Triangle and TetGen accept").
+  const std::string path = write_scratch("fanned-box-strict.off", off_text(cut_box(BoxCut::kFan)));
+  ReadOptions strict = merging();
+  strict.strict = true;
+  Result<Plc3> merged = load_plc3(path, strict);
+  ASSERT_TRUE(merged.ok()) << format_error(merged.error());
+  EXPECT_EQ(merged->points.size(), 8u);
+  ASSERT_EQ(merged->warnings.size(), 1u);
+  EXPECT_TRUE(contains(merged->warnings[0].message, "dropped 6 points that lay inside merged"));
 }
 
 }  // namespace

@@ -722,15 +722,159 @@ TEST(MergeCoplanar, FlatAnnulusGetsAHolePoint) {
   EXPECT_FALSE(validate(plc).has_value());
 }
 
-TEST(MergeCoplanar, InteriorPointStaysAsAFreePointOfTheFace) {
-  // A square fanned around its centre 4.
+TEST(MergeCoplanar, InteriorPointThatEndsNoSegmentIsDropped) {
+  // A square fanned around its centre 4, which the merge leaves on no segment.
   Plc3 plc = make_plc3(with(unit_square(), {{0.5, 0.5, 0}}),
                        {{{0, 1, 4}}, {{1, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}});
   merge_coplanar_faces(plc);
   ASSERT_EQ(plc.faces.size(), 1u);
+  EXPECT_EQ(plc.points.size(), 4u);
+  EXPECT_EQ(plc.point_lines, (std::vector<std::size_t>{10, 11, 12, 13}));
   EXPECT_EQ(plc.segments.size(), 4u);
-  EXPECT_EQ(plc.faces[0].points.size(), 5u);
+  ASSERT_EQ(plc.faces[0].polygons.size(), 1u);
+  EXPECT_EQ(plc.faces[0].points.size(), 4u);
   EXPECT_TRUE(plc.faces[0].holes.empty());
+  ASSERT_EQ(plc.warnings.size(), 1u);
+  EXPECT_EQ(plc.warnings[0].message,
+            "--merge-coplanar dropped 1 point that lay inside a merged face and ended no "
+            "segment, point 4 (line 14) at (0.5, 0.5, 0): it was a corner of the surface's "
+            "triangles, not a feature of the part.");
+  EXPECT_EQ(plc.warnings[0].line, 14u);
+  EXPECT_FALSE(validate(plc).has_value());
+}
+
+TEST(MergeCoplanar, DroppingAPointRenumbersTheLaterOnes) {
+  // The same fan with its centre first: the corners move down by one everywhere.
+  Plc3 plc = make_plc3({{0.5, 0.5, 0}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}},
+                       {{{1, 2, 0}}, {{2, 3, 0}}, {{3, 4, 0}}, {{4, 1, 0}}});
+  merge_coplanar_faces(plc);
+  ASSERT_EQ(plc.points.size(), 4u);
+  EXPECT_EQ(plc.points[0].x, 0);
+  EXPECT_EQ(plc.points[2].y, 1);
+  EXPECT_EQ(plc.point_lines, (std::vector<std::size_t>{11, 12, 13, 14}));
+  for (const Segment& s : plc.segments) {
+    EXPECT_LT(s.a.value, 4u);
+    EXPECT_LT(s.b.value, 4u);
+  }
+  ASSERT_EQ(plc.faces.size(), 1u);
+  EXPECT_EQ(plc.faces[0].polygons[0].corners,
+            (std::vector<PointId>{PointId{0}, PointId{1}, PointId{2}, PointId{3}}));
+  ASSERT_EQ(plc.warnings.size(), 1u);
+  EXPECT_EQ(plc.warnings[0].message,
+            "--merge-coplanar dropped 1 point that lay inside a merged face and ended no "
+            "segment, point 0 (line 10) at (0.5, 0.5, 0): it was a corner of the surface's "
+            "triangles, not a feature of the part; the points after point 0 are numbered one "
+            "lower in messages and outputs.");
+  EXPECT_FALSE(validate(plc).has_value());
+}
+
+// A 2 x 1 rectangle in z = 0 whose top side has extra points at `top_x` (decreasing,
+// strictly between 2 and 0), fanned from its corner 0: points 0 (0, 0), 1 (2, 0), 2 (2, 1),
+// then the top points, then (0, 1).
+Plc3 rectangle_with_top_points(const std::vector<double>& top_x, double top_y = 1) {
+  std::vector<Point3> points{{0, 0, 0}, {2, 0, 0}, {2, 1, 0}};
+  for (double x : top_x) points.push_back({x, top_y, 0});
+  points.push_back({0, 1, 0});
+  std::vector<std::vector<Corners>> faces;
+  for (std::uint32_t i = 1; i + 1 < points.size(); ++i) faces.push_back({{0, i, i + 1}});
+  return make_plc3(std::move(points), faces);
+}
+
+bool has_segment(const Plc3& plc, std::uint32_t a, std::uint32_t b) {
+  return std::any_of(plc.segments.begin(), plc.segments.end(), [&](const Segment& s) {
+    return (s.a.value == a && s.b.value == b) || (s.a.value == b && s.b.value == a);
+  });
+}
+
+TEST(MergeCoplanar, APointBetweenTwoCollinearBoundarySegmentsIsDroppedAndTheyJoin) {
+  // (1, 1) splits the top side into two segments; it bounds nothing of the rectangle.
+  Plc3 plc = rectangle_with_top_points({1});
+  ASSERT_EQ(plc.segments.size(), 7u);
+  merge_coplanar_faces(plc);
+  ASSERT_EQ(plc.faces.size(), 1u);
+  EXPECT_EQ(plc.points.size(), 4u);
+  EXPECT_EQ(plc.point_lines, (std::vector<std::size_t>{10, 11, 12, 14}));
+  EXPECT_EQ(plc.segments.size(), 4u);
+  EXPECT_TRUE(has_segment(plc, 2, 3));  // (2, 1)-(0, 1), in one piece
+  ASSERT_EQ(plc.faces[0].polygons.size(), 1u);
+  EXPECT_EQ(plc.faces[0].polygons[0].corners,
+            (std::vector<PointId>{PointId{0}, PointId{1}, PointId{2}, PointId{3}}));
+  ASSERT_EQ(plc.warnings.size(), 1u);
+  EXPECT_EQ(plc.warnings[0].message,
+            "--merge-coplanar dropped 1 point that lay between two collinear segments on a "
+            "merged face's boundary and ended no other, joining the two into one segment, "
+            "point 3 (line 13) at (1, 1, 0): it was a corner of the surface's triangles, not a "
+            "feature of the part; the points after point 3 are numbered one lower in messages "
+            "and outputs.");
+  EXPECT_EQ(plc.warnings[0].line, 13u);
+  EXPECT_FALSE(validate(plc).has_value());
+}
+
+TEST(MergeCoplanar, AChainOfCollinearBoundaryPointsGoesWhole) {
+  Plc3 plc = rectangle_with_top_points({1.5, 1, 0.5});
+  merge_coplanar_faces(plc);
+  ASSERT_EQ(plc.faces.size(), 1u);
+  EXPECT_EQ(plc.points.size(), 4u);
+  EXPECT_EQ(plc.segments.size(), 4u);
+  EXPECT_TRUE(has_segment(plc, 2, 3));
+  EXPECT_EQ(plc.faces[0].polygons[0].corners.size(), 4u);
+  ASSERT_EQ(plc.warnings.size(), 1u);
+  EXPECT_NE(plc.warnings[0].message.find("dropped 3 points that lay between two collinear "
+                                         "segments on a merged face's boundary and ended no "
+                                         "other, joining each two into one segment, the first "
+                                         "point 3 (line 13) at (1.5, 1, 0): they were"),
+            std::string::npos)
+      << plc.warnings[0].message;
+  EXPECT_FALSE(validate(plc).has_value());
+}
+
+TEST(MergeCoplanar, ABoundaryPointOffTheLineByOneUlpIsKept) {
+  // The top side bends at (1, 1 + 2^-52): a corner of the part, decided exactly.
+  Plc3 plc = rectangle_with_top_points({1}, 1 + 0x1p-52);
+  merge_coplanar_faces(plc);
+  ASSERT_EQ(plc.faces.size(), 1u);
+  EXPECT_EQ(plc.points.size(), 5u);
+  EXPECT_EQ(plc.segments.size(), 5u);
+  EXPECT_EQ(plc.faces[0].polygons[0].corners.size(), 5u);
+  EXPECT_TRUE(plc.warnings.empty());
+}
+
+TEST(MergeCoplanar, ACollinearBoundaryPointThatEndsAThirdSegmentIsKept) {
+  Plc3 plc = rectangle_with_top_points({1});
+  plc.points.push_back({1, 1, 1});
+  plc.point_lines.push_back(15);
+  plc.segments.push_back(Segment{PointId{3}, PointId{5}, 0, 200});
+  for (Face3& face : plc.faces) {
+    face.segments.clear();
+    face.points.clear();
+  }
+  build_topology(plc);
+  merge_coplanar_faces(plc);
+  ASSERT_EQ(plc.faces.size(), 1u);
+  EXPECT_EQ(plc.points.size(), 6u);
+  EXPECT_EQ(plc.segments.size(), 6u);  // the five sides and the free segment
+  EXPECT_TRUE(plc.warnings.empty());
+}
+
+TEST(MergeCoplanar, ACollinearCornerOfAFaceThatWasNotMergedIsKept) {
+  // One pentagon, nothing to merge: --merge-coplanar only cleans up what it merged.
+  Plc3 plc = make_plc3({{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {0, 1, 0}}, {{{0, 1, 2, 3, 4}}});
+  merge_coplanar_faces(plc);
+  EXPECT_EQ(plc.points.size(), 5u);
+  EXPECT_EQ(plc.segments.size(), 5u);
+  EXPECT_TRUE(plc.warnings.empty());
+}
+
+TEST(MergeCoplanar, InteriorPointThatAFreeSegmentEndsIsKept) {
+  // The fanned square, and a free segment standing on its centre.
+  Plc3 plc = make_plc3(with(unit_square(), {{0.5, 0.5, 0}, {0.5, 0.5, 1}}),
+                       {{{0, 1, 4}}, {{1, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}}, {{4, 5}});
+  merge_coplanar_faces(plc);
+  ASSERT_EQ(plc.faces.size(), 1u);
+  EXPECT_EQ(plc.points.size(), 6u);
+  EXPECT_EQ(plc.segments.size(), 5u);
+  EXPECT_EQ(plc.faces[0].points.size(), 5u);  // the centre, as a 1-corner polygon
+  EXPECT_TRUE(plc.warnings.empty());
   EXPECT_FALSE(validate(plc).has_value());
 }
 

@@ -29,8 +29,11 @@ struct ReadOptions {
   /// STL: vertices closer than this (absolute, model units) are welded into one point;
   /// 0 welds only exactly equal coordinates (`--weld-tolerance`).
   double stl_weld_tolerance = 0;
-  /// 3D: merge adjacent exactly coplanar faces into one face before validation
-  /// (`--merge-coplanar`; meant for OFF and STL, which triangulate their faces).
+  /// 3D: merge adjacent coplanar faces (within `planarity_tolerance`) into one face before
+  /// validation, dropping the points left bounding nothing (inside a merged face, or
+  /// between two collinear segments on its boundary), with a warning (`--merge-coplanar`;
+  /// meant for OFF and STL, which triangulate their faces; merge_coplanar_faces in
+  /// validate.h).
   bool merge_coplanar = false;
   /// Refuse what Triangle and TetGen accept and the readers would only warn about
   /// (duplicate points, marker flags other than 0 or 1, facets of free segments...: README,

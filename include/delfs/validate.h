@@ -61,8 +61,14 @@ Planarity planarity(const Plc3& plc);
 /// are removed. Coplanar means: with tolerance 0, exactly; otherwise each face within the
 /// planarity tolerance of the other's plane, and a group is merged only when its merged
 /// face is still within the tolerance of its own plane, so that validation with the same
-/// options accepts what the merge built. Ids of points are unchanged; faces and segments
-/// are renumbered; rebuilds topology. Used by `--merge-coplanar` for OFF and STL input.
+/// options accepts what the merge built. Then the points that bound nothing any more are
+/// dropped: those strictly inside a merged face that end no segment and lie on no other
+/// face, and those on a merged face's boundary that end exactly two segments, collinear
+/// with the point strictly between their other ends (exact predicates), the two segments
+/// becoming one. One warning in `plc.warnings` gives their number and the first of each
+/// kind, in the file's numbering; the points after them are renumbered to close the gaps
+/// (the kept points stay in file order). Faces and segments are renumbered; rebuilds
+/// topology. Used by `--merge-coplanar` for OFF and STL input.
 void merge_coplanar_faces(Plc3& plc, const ValidateOptions& options = {});
 
 }  // namespace delfs

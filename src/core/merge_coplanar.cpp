@@ -9,16 +9,26 @@
 // exactly, with planarity tolerance 0; otherwise each face's points within tolerance x
 // size of the other's plane (`face_plane`), and a group is merged only when the merged
 // face is itself within the tolerance of its plane, so that a chain of faces each nearly
-// coplanar with the next cannot bend into a merged face that validation would refuse. The merged face is described the way TetGen describes a facet: its
-// boundary loops, the segments inside it that other features still need (as 2-corner
-// polygons), the points inside it that no longer lie on any of its segments (as 1-corner
-// polygons: point ids never change), and a hole point in each bounded region of the
-// plane that its segments cut out but that none of the merged faces covered.
+// coplanar with the next cannot bend into a merged face that validation would refuse.
+// The merged face is described the way TetGen describes a facet: its boundary loops, the
+// segments inside it that other features still need (as 2-corner polygons), the points
+// inside it that no longer lie on any of its segments (as 1-corner polygons), and a hole
+// point in each bounded region of the plane that its segments cut out but that none of
+// the merged faces covered. Last, the points that the merge left bounding nothing are
+// dropped, with a warning, and the points after them renumbered: those inside a merged face
+// that no feature uses any more (no segment ends at them, no other face has them), and
+// those on a straight stretch of a merged face's boundary that end just the two collinear
+// segments there, which become one. They were corners of the surface's triangles, and as
+// input points they would set lfs a triangle's size apart on a flat part of the model.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <limits>
 #include <numeric>
 #include <optional>
+#include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -26,6 +36,7 @@
 #include "core/face_cdt.h"
 #include "core/face_geometry.h"
 #include "core/predicates.h"
+#include "core/validate_common.h"
 #include "delfs/validate.h"
 
 namespace delfs {
@@ -381,6 +392,289 @@ bool within_tolerance(const Plc3& plc, const Face3& merged, double tolerance) {
   return plane.exact || plane.deviation <= tolerance;
 }
 
+// The points that the merge left strictly inside a merged face, on none of its segments
+// (its 1-corner polygons), that no other feature uses: no segment ends at them and no other
+// face has them. They were corners of the triangles the merge removed, artefacts of how
+// the surface was triangulated rather than features of the part, and as input points they
+// would set lfs (two of them, or one and a segment, a triangle's size apart). Sorted;
+// empty when some id is out of range (broken input keeps its ids for validation to name).
+std::vector<std::uint32_t> points_inside_merged_faces(const Plc3& plc,
+                                                      const std::vector<char>& is_merged) {
+  const std::size_t n = plc.points.size();
+  std::vector<char> used(n, 0);  // ends a segment, or lies on two faces or more
+  std::vector<char> on_a_face(n, 0);
+  for (const Segment& s : plc.segments) {
+    if (s.a.value >= n || s.b.value >= n) return {};
+    used[s.a.value] = 1;
+    used[s.b.value] = 1;
+  }
+  for (const Face3& face : plc.faces) {
+    for (PointId p : face.points) {
+      if (p.value >= n) return {};
+      if (on_a_face[p.value]) used[p.value] = 1;
+      on_a_face[p.value] = 1;
+    }
+  }
+  std::vector<std::uint32_t> inside;
+  for (std::size_t f = 0; f < plc.faces.size(); ++f) {
+    if (!is_merged[f]) continue;
+    for (const Polygon3& polygon : plc.faces[f].polygons) {
+      if (polygon.corners.size() == 1 && !used[polygon.corners[0].value]) {
+        inside.push_back(polygon.corners[0].value);
+      }
+    }
+  }
+  std::sort(inside.begin(), inside.end());
+  return inside;
+}
+
+// At each point that the merge left on a straight stretch of a merged face's boundary,
+// takes the point out of its polygons and joins its two segments into one. Such a point
+// ends exactly two segments, a-p and p-c, with p strictly between a and c on one line
+// (exact predicates), lies on a merged face, and every polygon that has it as a corner
+// (four corners or more) runs a, p, c there, either way. It was a corner of the surface's
+// triangles where they met a straight edge of the part (a T-vertex, or one of the points
+// that cut an edge finely): it bounds nothing of the part, yet it splits the edge into
+// segments a cut's length apart, and lfs would be that length. The joined PLC covers the
+// same point set, so it describes the same part. A point with a third segment (a curved
+// surface's triangles meeting the edge there) stays. Returns the points taken out, sorted;
+// their segments are gone from plc.segments, the joined one in the place of the earlier of
+// the two; the points themselves keep their ids until drop_points. Empty, changing nothing,
+// when some id is out of range.
+std::vector<std::uint32_t> join_at_straight_boundary_points(Plc3& plc,
+                                                            const std::vector<char>& is_merged) {
+  const std::size_t n = plc.points.size();
+  for (const Segment& s : plc.segments) {
+    if (s.a.value >= n || s.b.value >= n) return {};
+  }
+  for (const Face3& face : plc.faces) {
+    for (const Polygon3& polygon : face.polygons) {
+      for (PointId c : polygon.corners) {
+        if (c.value >= n) return {};
+      }
+    }
+  }
+  std::vector<std::vector<std::uint32_t>> ends_of(n);  // the segments that end at a point
+  std::vector<char> may_join(n, 1);  // 0: ends a degenerate segment, or a short polygon has it
+  for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
+    const Segment& seg = plc.segments[s];
+    if (seg.a == seg.b) {
+      may_join[seg.a.value] = 0;
+      continue;
+    }
+    ends_of[seg.a.value].push_back(s);
+    ends_of[seg.b.value].push_back(s);
+  }
+  // Each polygon of three corners or more as a ring from which corners are unlinked, so
+  // that a corner's neighbours are found again after its old neighbours were taken out.
+  struct Ring {
+    const std::vector<PointId>* corners;
+    std::vector<std::uint32_t> prev, next;
+    std::size_t live;
+  };
+  struct Corner {
+    std::uint32_t ring, position;
+  };
+  std::vector<Ring> rings;
+  std::vector<std::vector<Corner>> corners_of(n);
+  std::vector<char> on_merged(n, 0);
+  for (std::size_t f = 0; f < plc.faces.size(); ++f) {
+    for (const Polygon3& polygon : plc.faces[f].polygons) {
+      const auto k = static_cast<std::uint32_t>(polygon.corners.size());
+      if (k < 3) {
+        for (PointId c : polygon.corners) may_join[c.value] = 0;
+        continue;
+      }
+      Ring ring{&polygon.corners, std::vector<std::uint32_t>(k), std::vector<std::uint32_t>(k), k};
+      for (std::uint32_t j = 0; j < k; ++j) {
+        ring.prev[j] = (j + k - 1) % k;
+        ring.next[j] = (j + 1) % k;
+        const std::uint32_t c = polygon.corners[j].value;
+        corners_of[c].push_back({static_cast<std::uint32_t>(rings.size()), j});
+        if (is_merged[f]) on_merged[c] = 1;
+      }
+      rings.push_back(std::move(ring));
+    }
+  }
+
+  std::vector<char> gone(n, 0);
+  std::vector<char> segment_gone(plc.segments.size(), 0);
+  const auto other_end = [&](std::uint32_t s, std::uint32_t p) {
+    const Segment& seg = plc.segments[s];
+    return seg.a.value == p ? seg.b.value : seg.a.value;
+  };
+  const auto joinable = [&](std::uint32_t p) {
+    if (gone[p] || !may_join[p] || !on_merged[p] || ends_of[p].size() != 2) return false;
+    const std::uint32_t a = other_end(ends_of[p][0], p), c = other_end(ends_of[p][1], p);
+    if (a == c) return false;
+    for (std::size_t i = 0; i < corners_of[p].size(); ++i) {
+      const Corner corner = corners_of[p][i];
+      const Ring& ring = rings[corner.ring];
+      if (ring.live < 4) return false;
+      if (i > 0 && corners_of[p][i - 1].ring == corner.ring) return false;  // twice in one polygon
+      const std::uint32_t before = (*ring.corners)[ring.prev[corner.position]].value;
+      const std::uint32_t after = (*ring.corners)[ring.next[corner.position]].value;
+      if (!((before == a && after == c) || (before == c && after == a))) return false;
+    }
+    for (std::uint32_t s : ends_of[a]) {
+      if (other_end(s, a) == c) return false;  // a-c is a segment already: broken input
+    }
+    const CPoint3 pa = to_cgal(plc.points[a]), pp = to_cgal(plc.points[p]),
+                  pc = to_cgal(plc.points[c]);
+    return CGAL::collinear(pa, pp, pc) && CGAL::collinear_are_strictly_ordered_along_line(pa, pp, pc);
+  };
+  const auto join = [&](std::uint32_t p) {
+    const std::uint32_t kept = std::min(ends_of[p][0], ends_of[p][1]);
+    const std::uint32_t joined = std::max(ends_of[p][0], ends_of[p][1]);
+    const std::uint32_t a = other_end(kept, p), c = other_end(joined, p);
+    Segment& seg = plc.segments[kept];
+    (seg.a.value == p ? seg.a : seg.b) = PointId{c};
+    segment_gone[joined] = 1;
+    std::replace(ends_of[c].begin(), ends_of[c].end(), joined, kept);
+    for (const Corner corner : corners_of[p]) {
+      Ring& ring = rings[corner.ring];
+      const std::uint32_t before = ring.prev[corner.position], after = ring.next[corner.position];
+      ring.next[before] = after;
+      ring.prev[after] = before;
+      --ring.live;
+    }
+    gone[p] = 1;
+    return std::array<std::uint32_t, 2>{a, c};
+  };
+
+  // Joining at p can make its neighbours joinable (a-p-q-c along one edge), so they are
+  // looked at again; which points go does not depend on the order.
+  std::vector<std::uint32_t> taken, pending;
+  for (std::uint32_t p = 0; p < n; ++p) {
+    pending.push_back(p);
+    while (!pending.empty()) {
+      const std::uint32_t q = pending.back();
+      pending.pop_back();
+      if (!joinable(q)) continue;
+      taken.push_back(q);
+      for (std::uint32_t neighbour : join(q)) pending.push_back(neighbour);
+    }
+  }
+  if (taken.empty()) return taken;
+  std::sort(taken.begin(), taken.end());
+  for (Face3& face : plc.faces) {
+    for (Polygon3& polygon : face.polygons) {
+      std::erase_if(polygon.corners, [&](PointId c) { return gone[c.value] != 0; });
+    }
+  }
+  std::vector<Segment> segments;
+  segments.reserve(plc.segments.size());
+  for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
+    if (!segment_gone[s]) segments.push_back(plc.segments[s]);
+  }
+  plc.segments = std::move(segments);
+  return taken;
+}
+
+// "point 2 (line 5) at (0.5, 0.5, 0)", in the file's numbering.
+std::string point_in_file(const Plc3& plc, std::uint32_t p) {
+  const std::string line = p < plc.point_lines.size() && plc.point_lines[p] > 0
+                               ? " (line " + std::to_string(plc.point_lines[p]) + ")"
+                               : std::string();
+  return "point " + std::to_string(static_cast<std::int64_t>(p) + plc.first_id) + line + " at " +
+         validate_detail::point_text(plc.points[p]);
+}
+
+// "--merge-coplanar dropped 6 points that lay inside merged faces and ended no segment, the
+// first point 2 (line 5) at (0.5, 0.5, 0), and ...", in the file's numbering, with the
+// renumbering said as the readers' merge of duplicate points says it (README, "What delfs
+// accepts that Triangle and TetGen accept").
+std::string dropped_points_sentence(const Plc3& plc, const std::vector<std::uint32_t>& inside,
+                                    const std::vector<std::uint32_t>& straight,
+                                    std::uint32_t first, std::size_t total) {
+  std::string text = "--merge-coplanar dropped ";
+  if (!inside.empty()) {
+    text += inside.size() == 1
+                ? "1 point that lay inside a merged face and ended no segment, "
+                : std::to_string(inside.size()) +
+                      " points that lay inside merged faces and ended no segment, the first ";
+    text += point_in_file(plc, inside.front());
+  }
+  if (!straight.empty()) {
+    if (!inside.empty()) text += ", and ";
+    text += straight.size() == 1
+                ? "1 point that lay between two collinear segments on a merged face's boundary "
+                  "and ended no other, joining the two into one segment, "
+                : std::to_string(straight.size()) +
+                      " points that lay between two collinear segments on a merged face's "
+                      "boundary and ended no other, joining each two into one segment, the first ";
+    text += point_in_file(plc, straight.front());
+  }
+  text += total == 1 ? ": it was a corner of the surface's triangles, not a feature of the part"
+                     : ": they were corners of the surface's triangles, not features of the part";
+  // Renumbered unless the dropped points were the file's last ones.
+  if (first + total < plc.points.size()) {
+    text += total == 1 ? "; the points after point " +
+                             std::to_string(static_cast<std::int64_t>(first) + plc.first_id) +
+                             " are numbered one lower in messages and outputs"
+                       : "; later points are renumbered to close the gaps in messages and outputs";
+  }
+  return text + ".";
+}
+
+// Removes `dropped` (sorted) from the points and their 1-corner polygons from the faces,
+// and renumbers every point id after them: segments, polygons and the faces' point lists.
+// No segment and no polygon of two corners or more may have a dropped point.
+void drop_points(Plc3& plc, const std::vector<std::uint32_t>& dropped) {
+  constexpr std::uint32_t kGone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> remap(plc.points.size());
+  std::size_t next_dropped = 0;
+  std::uint32_t kept = 0;
+  for (std::uint32_t p = 0; p < plc.points.size(); ++p) {
+    if (next_dropped < dropped.size() && dropped[next_dropped] == p) {
+      remap[p] = kGone;
+      ++next_dropped;
+      continue;
+    }
+    remap[p] = kept;
+    plc.points[kept] = plc.points[p];
+    if (p < plc.point_lines.size()) plc.point_lines[kept] = plc.point_lines[p];
+    ++kept;
+  }
+  plc.points.resize(kept);
+  if (plc.point_lines.size() > kept) plc.point_lines.resize(kept);
+  for (Segment& s : plc.segments) {
+    s.a = PointId{remap[s.a.value]};
+    s.b = PointId{remap[s.b.value]};
+  }
+  const auto gone = [&](PointId p) { return remap[p.value] == kGone; };
+  for (Face3& face : plc.faces) {
+    std::erase_if(face.polygons, [&](const Polygon3& polygon) {
+      return polygon.corners.size() == 1 && gone(polygon.corners[0]);
+    });
+    for (Polygon3& polygon : face.polygons) {
+      for (PointId& c : polygon.corners) c = PointId{remap[c.value]};
+    }
+  }
+}
+
+// The points that the merge left bounding nothing (inside a merged face, or on a straight
+// stretch of its boundary) are dropped, with one warning (README, "--merge-coplanar"), and
+// the topology is rebuilt.
+void drop_points_that_bound_nothing(Plc3& plc, const std::vector<char>& is_merged) {
+  const std::vector<std::uint32_t> inside = points_inside_merged_faces(plc, is_merged);
+  const std::vector<std::uint32_t> straight = join_at_straight_boundary_points(plc, is_merged);
+  if (inside.empty() && straight.empty()) return;
+  std::vector<std::uint32_t> dropped;
+  std::merge(inside.begin(), inside.end(), straight.begin(), straight.end(),
+             std::back_inserter(dropped));
+  const std::uint32_t first = dropped.front();
+  InputWarning warning{dropped_points_sentence(plc, inside, straight, first, dropped.size()),
+                       first < plc.point_lines.size() ? plc.point_lines[first] : 0, {}};
+  drop_points(plc, dropped);
+  for (Face3& face : plc.faces) {
+    face.segments.clear();
+    face.points.clear();
+  }
+  build_topology(plc);
+  plc.warnings.push_back(std::move(warning));
+}
+
 }  // namespace
 
 void merge_coplanar_faces(Plc3& plc, const ValidateOptions& options) {
@@ -446,12 +740,15 @@ void merge_coplanar_faces(Plc3& plc, const ValidateOptions& options) {
     merged.emplace(f, std::move(result.face));
   }
   std::vector<Face3> faces;
+  std::vector<char> is_merged;  // per face of `faces`: built by merge_group
   for (std::uint32_t f = 0; f < face_count; ++f) {
     const auto it = merged.find(group_of[f]);
     if (it == merged.end()) {
       faces.push_back(std::move(plc.faces[f]));
+      is_merged.push_back(0);
     } else if (group_of[f] == f) {
       faces.push_back(std::move(it->second));  // a merged face takes its first face's place
+      is_merged.push_back(1);
     }
   }
 
@@ -467,6 +764,7 @@ void merge_coplanar_faces(Plc3& plc, const ValidateOptions& options) {
     face.points.clear();
   }
   build_topology(plc);
+  drop_points_that_bound_nothing(plc, is_merged);
 }
 
 }  // namespace delfs

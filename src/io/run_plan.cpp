@@ -60,7 +60,7 @@ std::vector<PlanOption> make_plan_options() {
   // Reading.
   o.push_back({"merge_coplanar",
                "3D: merge adjacent coplanar faces (OFF, STL) into one face (coplanar within "
-               "--planarity-tolerance)",
+               "--planarity-tolerance), dropping the points then left bounding nothing",
                Group::kRead, 3, [](RunPlan& p) -> bool& { return p.read.merge_coplanar; }});
   o.push_back({"planarity_tolerance",
                "3D: accept faces whose points are within this distance of their plane, relative "

@@ -113,6 +113,31 @@ def test_merge_coplanar_merges_the_two_triangles_of_a_square(tmp_path):
     assert len(merged.faces) == 5 and len(merged.segments) == 8
 
 
+def test_merge_coplanar_drops_the_points_that_bound_nothing(tmp_path):
+    # A tetrahedron A (0, 0, 0), C (3, 0, 0), D (0, 3, 0), B (0, 0, 3) whose base is fanned
+    # around its centroid G and whose faces at y = 0 and x = 0 are cut at M, the midpoint of
+    # AB. Merged, G lies inside the base on no segment and M between two collinear segments:
+    # both go, with one warning, and the corners keep their file order.
+    path = tmp_path / "cut-tetrahedron.off"
+    path.write_text("OFF\n6 8 0\n1 1 0\n0 0 0\n3 0 0\n0 0 1.5\n0 3 0\n0 0 3\n"
+                    "3 0 1 4\n3 0 4 2\n3 0 2 1\n3 1 2 3\n3 3 2 5\n3 1 3 4\n3 3 5 4\n3 5 2 4\n")
+    plain = delfs.read(path)
+    assert len(plain.points) == 6 and len(plain.faces) == 8 and plain.warnings == []
+    merged = delfs.read(path, merge_coplanar=True)
+    np.testing.assert_array_equal(merged.points, [[0, 0, 0], [3, 0, 0], [0, 3, 0], [0, 0, 3]])
+    assert len(merged.faces) == 4 and len(merged.segments) == 6
+    assert merged.warnings == [
+        f"{path}:3: --merge-coplanar dropped 1 point that lay inside a merged face and ended no "
+        "segment, point 0 (line 3) at (1, 1, 0), and 1 point that lay between two collinear "
+        "segments on a merged face's boundary and ended no other, joining the two into one "
+        "segment, point 3 (line 6) at (0, 0, 1.5): they were corners of the surface's triangles, "
+        "not features of the part; later points are renumbered to close the gaps in messages and "
+        "outputs."]
+    # The result numbers its input points as the merged PLC does.
+    r = delfs.estimate(merged)
+    assert r.input_points == 4 and r.vertices[:4].tolist() == merged.points.tolist()
+
+
 def test_builds_a_2d_plc_from_arrays():
     points = np.array([[0, 0], [4, 0], [4, 3], [0, 3], [1, 1]], dtype=float)
     segments = np.array([[0, 1], [1, 2], [2, 3], [3, 0]])
