@@ -3,7 +3,8 @@
 // (report.h).
 #include <pybind11/stl.h>
 
-#include <cstdint>
+#include <algorithm>
+#include <string>
 #include <vector>
 
 #include "bindings.h"
@@ -14,60 +15,35 @@ namespace delfs::python {
 
 namespace {
 
-py::dict feature_dict(const FeatureRef& f, int first_id) {
-  py::dict d;
-  d["kind"] = f.kind == FeatureRef::Kind::kPoint ? "point" : f.kind == FeatureRef::Kind::kSegment ? "segment" : "face";
-  d["id"] = static_cast<std::int64_t>(f.id) + first_id;
-  return d;
-}
-
-py::dict oracle_dict(const OracleValue& v, int first_id) {
-  py::dict d;
-  d["value"] = v.value;
-  d["first"] = feature_dict(v.first, first_id);
-  d["second"] = feature_dict(v.second, first_id);
-  d["where"] = py::make_tuple(v.where.x, v.where.y, v.where.z);
-  return d;
-}
-
-py::list report_result(const py::object& plc_obj, const PyResult& r, std::size_t top) {
-  std::vector<ThinSpot> spots;
-  int first_id = 0;
+/// The spots as `delfs report` writes them in NAME.report.json (thin_report_json): one
+/// shape for the command line, the JSON and Python.
+py::list report_result(const py::object& plc_obj, const PyResult& r, std::size_t top,
+                       ThinRanking ranking) {
+  ThinReport report;
+  report.dimension = r.dimension;
+  report.ranking = ranking;
+  ThinOptions options;
+  options.ranking = ranking;
   if (r.dimension == 2) {
     const PyPlc2& plc = plc_obj.cast<const PyPlc2&>();
     expect_same_plc(*plc.plc, *r.plc2);
-    first_id = plc.plc->first_id;
+    report.first_id = plc.plc->first_id;
+    report.items = std::min(r.r2->nearest_distance.size(), plc.plc->points.size());
+    options.complete = r.r2->status == RunStatus::kComplete && !r.unfinished;
     py::gil_scoped_release nogil;
-    spots = find_thin_spots_2d(*plc.plc, r.r2->nearest_distance, top);
+    report.spots = find_thin_spots_2d(*plc.plc, r.r2->nearest_distance, top, options);
   } else {
     const PyPlc3& plc = plc_obj.cast<const PyPlc3&>();
     expect_same_plc(*plc.plc, *r.plc3);
-    first_id = plc.plc->first_id;
+    report.first_id = plc.plc->first_id;
+    report.items = r.r3->subsegments.size();
+    options.complete = r.r3->status == RunStatus::kComplete && !r.unfinished;
     py::gil_scoped_release nogil;
-    spots = find_thin_spots_3d(*plc.plc, thin_items_3d(*r.r3), top);
+    report.spots = find_thin_spots_3d(*plc.plc, thin_items_3d(*r.r3), top, options);
   }
-  py::list out;
-  std::size_t rank = 1;
-  for (const ThinSpot& s : spots) {
-    py::dict d;
-    d["rank"] = rank++;
-    d["item"] = s.item;
-    d["location"] = r.dimension == 2 ? py::make_tuple(s.location.x, s.location.y)
-                                     : py::make_tuple(s.location.x, s.location.y, s.location.z);
-    d["estimate"] = s.estimate;
-    d["measure"] = s.measure == ThinMeasure::kLfs ? "lfs" : "fs_1";
-    d["feature_size"] = s.measure == ThinMeasure::kLfs ? s.reason.value : s.fs_1.value;
-    d["lfs"] = oracle_dict(s.reason, first_id);
-    if (r.dimension == 3) {
-      d["fs_1"] = oracle_dict(s.fs_1, first_id);
-      d["segment"] = static_cast<std::int64_t>(s.segment.value) + first_id;
-      d["end_segment"] = s.end_segment;
-    }
-    d["merged"] = s.merged;
-    d["sentence"] = thin_spot_sentence(s, r.dimension, first_id);
-    out.append(d);
-  }
-  return out;
+  report.input = r.plan.input;
+  const py::object parsed = py::module_::import("json").attr("loads")(thin_report_json(report));
+  return parsed["spots"].cast<py::list>();
 }
 
 }  // namespace
@@ -75,13 +51,19 @@ py::list report_result(const py::object& plc_obj, const PyResult& r, std::size_t
 void bind_report(py::module_& m) {
   m.def(
       "report",
-      [](const py::object& plc, const PyResult& result, std::size_t top) {
+      [](const py::object& plc, const PyResult& result, std::size_t top, const std::string& by) {
         if (top == 0) throw py::value_error("top must be positive");
-        return report_result(plc, result, top);
+        if (by != "lfs" && by != "estimate") {
+          throw py::value_error("by must be one of lfs, estimate, not '" + by + "'.");
+        }
+        return report_result(plc, result, top, by == "lfs" ? ThinRanking::kLfs : ThinRanking::kEstimate);
       },
-      // 10 as `delfs report --top` (the command line's own default; no library struct has it).
-      py::arg("plc"), py::arg("result"), py::arg("top") = 10,
-      "The top thinnest spots (list of dicts, thinnest first) and the features that make them thin.");
+      // 10 and "lfs" as `delfs report --top --by` (the command line's defaults).
+      py::arg("plc"), py::arg("result"), py::arg("top") = 10, py::arg("by") = "lfs",
+      "The top thinnest spots, thinnest first, as the \"spots\" of NAME.report.json (delfs report): "
+      "by=\"lfs\" ranks walls and gaps by lfs, grouped (rank, location, estimate, lfs, between, "
+      "width, extent, sentence, ...); by=\"estimate\" ranks the smallest estimates, fs_1-driven "
+      "spots last (with fs_1 in 3D).");
 }
 
 }  // namespace delfs::python

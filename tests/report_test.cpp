@@ -6,6 +6,8 @@
 
 #include "test_files.h"
 #include "test_data.h"
+#include "random_plc.h"
+#include "random_plc_3d.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,6 +22,9 @@
 #include <string>
 
 #include "delfs/check.h"
+#include "delfs/estimate_2d.h"
+#include "delfs/estimate_3d.h"
+#include "delfs/oracle.h"
 #include "delfs/io.h"
 #include "delfs/report.h"
 #include "delfs/validate.h"
@@ -129,7 +134,7 @@ TEST(Report, NamesTheTwoSquaresOfAThinGap) {
   ASSERT_EQ(est.code, 0) << est.err;
   // The summary after estimate: a heading and the smallest estimates (report explains them).
   EXPECT_NE(est.out.find("smallest estimates"), std::string::npos) << est.out;
-  const CliRun r = run_delfs("report " + (d / "gap.lfs.json").string() + " --top 3 --json " +
+  const CliRun r = run_delfs("report " + (d / "gap.lfs.json").string() + " --by estimate --top 3 --json " +
                                  (d / "r.json").string(), d);
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(slurp(d / "r.json"));
@@ -166,7 +171,7 @@ TEST(Report, NamesAFanEndAndItsNeighbouringRay) {
   const fs::path d = fresh_dir("fan");
   write(d / "fan.poly", fan_poly());
   ASSERT_EQ(run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg -q", d).code, 0);
-  const CliRun r = run_delfs("report " + (d / "fan.lfs.json").string(), d);
+  const CliRun r = run_delfs("report " + (d / "fan.lfs.json").string() + " --by estimate", d);
   ASSERT_EQ(r.code, 0) << r.err;
   // Default JSON: NAME.report.json beside the result.
   const json j = json::parse(slurp(d / "fan.report.json"));
@@ -205,12 +210,29 @@ TEST(Report, TopIsHonouredAndDefaultsToTen) {
   EXPECT_EQ(json::parse(slurp(d / "3.json")).at("spots").size(), 3u);
   ASSERT_EQ(run_delfs("report " + result + " -q --json " + (d / "10.json").string(), d).code, 0);
   const json ten = json::parse(slurp(d / "10.json"));
-  EXPECT_EQ(ten.at("spots").size(), 10u);
-  // Ranked by estimate, smallest first.
+  EXPECT_EQ(ten.at("ranked_by"), "lfs");
+  // The three squares have fewer than ten walls and gaps: at most ten spots.
+  EXPECT_LE(ten.at("spots").size(), 10u);
+  EXPECT_GE(ten.at("spots").size(), 3u);
+  // Ranked by lfs, thinnest first.
   for (std::size_t k = 1; k < ten.at("spots").size(); ++k) {
-    EXPECT_LE(ten.at("spots")[k - 1].at("estimate").get<double>(),
-              ten.at("spots")[k].at("estimate").get<double>());
+    EXPECT_LE(ten.at("spots")[k - 1].at("width").get<double>(),
+              ten.at("spots")[k].at("width").get<double>());
   }
+  ASSERT_EQ(run_delfs("report " + result + " -q --by estimate --json " + (d / "e.json").string(), d).code, 0);
+  const json by_estimate = json::parse(slurp(d / "e.json"));
+  EXPECT_EQ(by_estimate.at("ranked_by"), "estimate");
+  // Ranked by estimate, smallest first, the spots that fs_1 explains after the others.
+  const json& e = by_estimate.at("spots");
+  EXPECT_EQ(e.size(), 10u);
+  for (std::size_t k = 1; k < e.size(); ++k) {
+    if (e[k - 1].at("measure") == e[k].at("measure")) {
+      EXPECT_LE(e[k - 1].at("estimate").get<double>(), e[k].at("estimate").get<double>());
+    } else {
+      EXPECT_EQ(e[k - 1].at("measure"), "lfs");
+    }
+  }
+  EXPECT_EQ(run_delfs("report " + result + " --by size", d).code, 2);
   EXPECT_EQ(run_delfs("report " + result + " --top 0", d).code, 2);
 }
 
@@ -231,12 +253,13 @@ TEST(Report, FoldsItemsCloserThanTheirEstimate) {
   // the apex (1 away, estimate 0.6) and the four corners are spots of their own.
   std::vector<double> estimates(10, 0.6);
   for (int k = 1; k <= 5; ++k) estimates[k] = 0.5;
-  const std::vector<ThinSpot> spots = find_thin_spots_2d(*plc, estimates, 10);
+  const ThinOptions by_estimate{ThinRanking::kEstimate, true};
+  const std::vector<ThinSpot> spots = find_thin_spots_2d(*plc, estimates, 10, by_estimate);
   ASSERT_EQ(spots.size(), 6u);
   EXPECT_EQ(spots[0].item, 1u);
   EXPECT_EQ(spots[0].merged, 4u);
   EXPECT_EQ(spots[1].item, 0u);
-  EXPECT_EQ(find_thin_spots_2d(*plc, estimates, 2).size(), 2u);
+  EXPECT_EQ(find_thin_spots_2d(*plc, estimates, 2, by_estimate).size(), 2u);
 }
 
 TEST(Report, EstimateSummaryListsTheSmallestEstimatesWithoutTheOracleAndQuietNone) {
@@ -270,6 +293,180 @@ TEST(Report, EstimateSummaryListsTheSmallestEstimatesWithoutTheOracleAndQuietNon
   const CliRun q = run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg -q", d);
   EXPECT_EQ(q.code, 0);
   EXPECT_TRUE(q.out.empty()) << q.out;
+}
+
+namespace {
+
+/// The brute-force minimum of lfs over a 2D PLC's input points (where, in 2D, the minimum
+/// over the segments is attained too).
+double smallest_lfs_at_points(const Plc2& plc) {
+  const Oracle oracle(plc);
+  double smallest = INFINITY;
+  for (std::uint32_t p = 0; p < plc.points.size(); ++p) {
+    smallest = std::min(smallest, oracle.lfs_at_point(PointId{p}).value);
+  }
+  return smallest;
+}
+
+/// A 10 x 2 plate with a closed slot 0.05 wide from x = 3 to x = 6 (a hole): points 1-4 the
+/// plate, 5-8 the slot; segments 5 (bottom side, 5-6), 6 (closed end at x = 6), 7 (top side)
+/// and 8 (end at x = 3), 1-based.
+std::string slot_plate_poly() {
+  return "# a 10 x 2 plate with a slot 0.05 wide along x = 3..6\n8 2 0 0\n"
+         "1 0 0\n2 10 0\n3 10 2\n4 0 2\n5 3 0.975\n6 6 0.975\n7 6 1.025\n8 3 1.025\n"
+         "8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 4.5 1\n";
+}
+
+}  // namespace
+
+TEST(Report, ASlotIsOneSpotWithItsWidthAndExtent) {
+  const fs::path d = fresh_dir("slot");
+  write(d / "slot.poly", slot_plate_poly());
+  ASSERT_EQ(run_delfs("estimate " + (d / "slot.poly").string() + " --no-svg --no-vtu -q", d).code, 0);
+  const CliRun r = run_delfs("report " + (d / "slot.lfs.json").string() + " --top 3", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(slurp(d / "slot.report.json"));
+  ASSERT_GE(j.at("spots").size(), 2u);
+  const json& top = j.at("spots")[0];
+  // The slot's four corners are one spot, between its two long sides, 0.05 wide, over
+  // x = 3..6: the global minimum of lfs, brute force over the input points (in 2D the
+  // minimum over the segments is attained at an input point).
+  Result<Plc2> plc = read_plc2((d / "slot.poly").string());
+  ASSERT_TRUE(plc.ok());
+  const double smallest = smallest_lfs_at_points(*plc);
+  EXPECT_EQ(top.at("width").get<double>(), smallest);
+  EXPECT_NEAR(smallest, 0.05, 1e-12);
+  EXPECT_EQ(top.at("merged"), 3) << top.dump();
+  const json& between = top.at("between");
+  EXPECT_EQ(between[0].at("kind"), "segment");
+  EXPECT_EQ(between[1].at("kind"), "segment");
+  EXPECT_EQ(std::min(between[0].at("id").get<int>(), between[1].at("id").get<int>()), 5);
+  EXPECT_EQ(std::max(between[0].at("id").get<int>(), between[1].at("id").get<int>()), 7);
+  EXPECT_NEAR(top.at("extent").at("from")[0].get<double>(), 3, 1e-12);
+  EXPECT_NEAR(top.at("extent").at("to")[0].get<double>(), 6, 1e-12);
+  const std::string sentence = top.at("sentence");
+  EXPECT_NE(sentence.find("between segment"), std::string::npos) << sentence;
+  EXPECT_NE(sentence.find("width 0.05"), std::string::npos) << sentence;
+  EXPECT_NE(sentence.find("over 3 along x"), std::string::npos) << sentence;
+  // The next spot is the plate around the slot, far wider.
+  EXPECT_GT(j.at("spots")[1].at("width").get<double>(), 0.5);
+  EXPECT_NE(r.out.find("over 3 along x"), std::string::npos) << r.out;
+}
+
+TEST(Report, AThinGapIn3dIsOneSpotBetweenItsTwoFaces) {
+  const fs::path d = fresh_dir("gap-lfs");
+  write(d / "gap.poly", gap_poly());
+  ASSERT_EQ(run_delfs("estimate " + (d / "gap.poly").string() + " --no-svg --no-vtu -q", d).code, 0);
+  ASSERT_EQ(run_delfs("report " + (d / "gap.lfs.json").string() + " -q --top 3", d).code, 0);
+  const json j = json::parse(slurp(d / "gap.report.json"));
+  ASSERT_FALSE(j.at("spots").empty());
+  const json& top = j.at("spots")[0];
+  EXPECT_NEAR(top.at("width").get<double>(), 1e-3, 1e-12);
+  const json& between = top.at("between");
+  EXPECT_EQ(between[0], (json{{"kind", "face"}, {"id", 7}})) << top.dump();
+  EXPECT_EQ(between[1], (json{{"kind", "face"}, {"id", 8}})) << top.dump();
+  EXPECT_GT(top.at("merged").get<int>(), 0);
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_GE(top.at("extent").at("from")[c].get<double>(), 5 - 1e-12);
+    EXPECT_LE(top.at("extent").at("to")[c].get<double>(), 5.05 + 1e-12);
+  }
+  // No other spot is the same gap.
+  for (std::size_t k = 1; k < j.at("spots").size(); ++k) {
+    EXPECT_NE(j.at("spots")[k].at("between"), between);
+    EXPECT_GT(j.at("spots")[k].at("width").get<double>(), 1e-2);
+  }
+}
+
+namespace {
+
+/// The lfs ranking's top spots against the same ranking with no pruning (every item
+/// queried) and against the brute-force minimum of lfs over all items.
+void expect_exact_ranking(const std::vector<ThinSpot>& pruned, const std::vector<ThinSpot>& all,
+                          double brute_minimum, const std::string& what) {
+  ASSERT_FALSE(pruned.empty()) << what;
+  EXPECT_EQ(pruned[0].reason.value, brute_minimum) << what;
+  ASSERT_EQ(pruned.size(), all.size()) << what;
+  for (std::size_t k = 0; k < pruned.size(); ++k) {
+    EXPECT_EQ(pruned[k].item, all[k].item) << what << " spot " << k;
+    EXPECT_EQ(pruned[k].reason.value, all[k].reason.value) << what << " spot " << k;
+    EXPECT_EQ(pruned[k].merged, all[k].merged) << what << " spot " << k;
+    EXPECT_EQ(pruned[k].between_first, all[k].between_first) << what << " spot " << k;
+    EXPECT_EQ(pruned[k].between_second, all[k].between_second) << what << " spot " << k;
+    if (k > 0) EXPECT_LE(pruned[k - 1].reason.value, pruned[k].reason.value) << what;
+  }
+}
+
+}  // namespace
+
+TEST(Report, RankingByLfsIsExactOnSeededRandomInputs2d) {
+  using namespace delfs::testing;
+  for (const Family2d family : {Family2d::kFan, Family2d::kNearlyTouching, Family2d::kFreePoints,
+                                Family2d::kGrid, Family2d::kRandomSegments, Family2d::kRectilinear}) {
+    for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+      const Plc2 plc = random_plc_2d(family, seed);
+      const Result<Estimate2dResult> r = estimate_2d(plc);
+      ASSERT_TRUE(r.ok());
+      const std::string what = fmt::format("{} seed {}", family_name(family), seed);
+      const double smallest = smallest_lfs_at_points(plc);
+      expect_exact_ranking(find_thin_spots_2d(plc, r->nearest_distance, 5),
+                           find_thin_spots_2d(plc, r->nearest_distance, 5, {ThinRanking::kLfs, false}),
+                           smallest, what);
+    }
+  }
+}
+
+TEST(Report, RankingByLfsIsExactOnSeededRandomInputs3d) {
+  using namespace delfs::testing;
+  for (const Family3d family : {Family3d::kDihedral, Family3d::kParallel, Family3d::kNonConvex,
+                                Family3d::kHoles, Family3d::kFreeSegments}) {
+    for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+      Plc3 plc = random_plc_3d(family, seed);
+      build_topology(plc);
+      const Result<Estimate3dResult> r = estimate_3d(plc);
+      ASSERT_TRUE(r.ok());
+      const std::string what = fmt::format("{} seed {}", family_name(family), seed);
+      const std::vector<ThinItem3> items = thin_items_3d(*r);
+      const Oracle oracle(plc);
+      double smallest = INFINITY;
+      for (const ThinItem3& s : items) smallest = std::min(smallest, oracle.lfs(s.a, s.b).value);
+      expect_exact_ranking(find_thin_spots_3d(plc, items, 5),
+                           find_thin_spots_3d(plc, items, 5, {ThinRanking::kLfs, false}), smallest, what);
+    }
+  }
+}
+
+/// The top spot of every real 2D file and of the small real 3D files is the brute-force
+/// global minimum of lfs (3D: over the subsegments; 2D: over the input points, where the
+/// minimum over the segments is attained).
+TEST(ReportRealFiles, TopSpotIsTheGlobalMinimumOfLfs) {
+  DELFS_NEEDS_REAL_FILES();
+  for (const char* name : {"A.poly", "box.poly", "double_hex.poly", "double_hex3.poly", "face.poly",
+                           "fish-and-rectangle.poly", "la.poly", "spiral.node", "square_circle_hole.poly"}) {
+    Result<Plc2> plc = read_plc2(kData + "/2d/" + name);
+    ASSERT_TRUE(plc.ok()) << name;
+    const Result<Estimate2dResult> r = estimate_2d(*plc);
+    ASSERT_TRUE(r.ok()) << name;
+    const double smallest = smallest_lfs_at_points(*plc);
+    const std::vector<ThinSpot> spots = find_thin_spots_2d(*plc, r->nearest_distance, 5);
+    ASSERT_FALSE(spots.empty()) << name;
+    EXPECT_EQ(spots[0].reason.value, smallest) << name;
+  }
+  // (Not step.off: its near-duplicate vertices take Algorithm 4 to millions of vertices.)
+  for (const char* name : {"cube.off", "cubes.off", "L.smesh", "bar2.poly", "schoenhardt.poly",
+                           "example.poly"}) {
+    Result<Plc3> plc = read_plc3(kData + "/3d/" + name);
+    ASSERT_TRUE(plc.ok()) << name;
+    build_topology(*plc);
+    const Result<Estimate3dResult> r = estimate_3d(*plc);
+    ASSERT_TRUE(r.ok()) << name;
+    const std::vector<ThinItem3> items = thin_items_3d(*r);
+    const Oracle oracle(*plc);
+    double smallest = INFINITY;
+    for (const ThinItem3& s : items) smallest = std::min(smallest, oracle.lfs(s.a, s.b).value);
+    const std::vector<ThinSpot> spots = find_thin_spots_3d(*plc, items, 5);
+    ASSERT_FALSE(spots.empty()) << name;
+    EXPECT_EQ(spots[0].reason.value, smallest) << name;
+  }
 }
 
 TEST(Plot, TwoDimensionalPlotHasAMarkerPerPointAndBothBounds) {

@@ -385,9 +385,10 @@ std::string default_report_path(const std::string& json_path) {
   return base + ".report.json";
 }
 
-int run_report(const std::string& json_path, std::size_t top, const std::string& out_path,
+int run_report(const std::string& json_path, std::size_t top, ThinRanking ranking,
+               const std::string& out_path,
                bool quiet) {
-  Result<ThinReport> report = thin_report_from_json(json_path, top);
+  Result<ThinReport> report = thin_report_from_json(json_path, top, ranking);
   if (!report) return fail(report.error());
   const std::string path = out_path.empty() ? default_report_path(json_path) : out_path;
   const std::string err = write_text_file(path, thin_report_json(*report));
@@ -396,8 +397,9 @@ int run_report(const std::string& json_path, std::size_t top, const std::string&
     return kExitWrite;
   }
   if (!quiet) {
-    std::printf("%s (input %s): the %zu thinnest of %zu %s\n%s  wrote %s\n", json_path.c_str(),
-                report->input.c_str(), report->spots.size(), report->items,
+    std::printf("%s (input %s): the %zu thinnest spots by %s, of %zu %s\n%s  wrote %s\n", json_path.c_str(),
+                report->input.c_str(), report->spots.size(),
+                ranking == ThinRanking::kLfs ? "lfs" : "estimate", report->items,
                 report->dimension == 2 ? "input points" : "subsegments",
                 thin_spots_table(report->spots, report->dimension, report->first_id).c_str(),
                 path.c_str());
@@ -480,6 +482,12 @@ int main(int argc, char** argv) {
   report->add_option("--json", report_out,
                      "write the report as JSON here (default: NAME.report.json beside the result)");
   report->add_flag("-q,--quiet", report_quiet, "print nothing; write the JSON only");
+  std::string report_by = "lfs";
+  report->add_option("--by", report_by,
+                     "rank by lfs (walls and gaps, grouped, the default) or by the estimate "
+                     "(angle-driven spots listed apart)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"lfs", "estimate"}));
 
   std::string example_name, example_dir;
   bool example_quiet = false;
@@ -506,7 +514,11 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) command_line += (i > 1 ? " " : "") + std::string(argv[i]);
   if (*estimate) return run_estimate(est, command_line);
   if (*check) return run_check(check_input, check_node, check_plan.read, check_quiet, check_plot);
-  if (*report) return run_report(report_json, report_top, report_out, report_quiet);
+  if (*report) {
+    return run_report(report_json, report_top,
+                      report_by == "estimate" ? ThinRanking::kEstimate : ThinRanking::kLfs, report_out,
+                      report_quiet);
+  }
   if (*example) return run_example(example_name, example_dir, example_quiet);
   return kExitBadInput;
 }

@@ -1,15 +1,29 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// \file report.h
 /// The thin-feature report (`delfs report`, and the summary after `delfs estimate`): where a
-/// model is thin and why. The smallest estimates (2D: N(q0) per input point; 3D: |s| per
-/// subsegment) are taken in increasing order; items closer to an already examined item
-/// than the larger of their two estimates are folded into it (one thin gap is one spot, not
-/// fifty), and for each remaining item the oracle names the pair of input features that
-/// realizes lfs there (2D: lfs at the point; 3D: lfs on the subsegment). In 3D fs_1 of the
-/// subsegment (Definition 3) is computed too and reported beside lfs when it is the smaller
-/// one, i.e. when the subsegment is short because of an input angle rather than a gap.
-/// Spots whose lfs is realized by the same pair of features are reported once, at their
-/// smallest estimate.
+/// model is thin and why (README, "The thin-spot report").
+///
+/// Ranked by lfs (the default, ThinRanking::kLfs): a thin spot is a wall or gap, a place
+/// where two disjoint input features come close; its width is lfs there. Every item (2D:
+/// input point; 3D: subsegment) is a candidate, and an item's lfs is an oracle query. The
+/// theorems bound lfs from below by the estimate (2D: lfs(q0) >= N(q0)/sqrt(2), Theorems
+/// 1-3; 3D: lfs(s) >= 3/5 |s|, Theorem 5), so the items are queried in increasing order of
+/// that bound and the search stops when the bound passes the lfs of the `top`-th spot (times
+/// the grouping factor): the unqueried items cannot be thinner. A partial result (a budget
+/// stop) has no such bound and every item is queried. The queried items are grouped into
+/// spots: each feature of an item's pair is lifted to the faces containing it (3D), else the
+/// segments containing it, else itself, and two items whose lifted pairs share a pair of
+/// features and whose lfs are within kThinGroupFactor of each other are one spot (union of
+/// all such). A spot is described by its smallest lfs (the width), the lifted pair shared by
+/// most of its items ("between face 12 and face 40") and the box of the points attaining
+/// lfs on its items (its extent: "over 3 along x").
+///
+/// Ranked by the estimate (ThinRanking::kEstimate, `--by estimate`): the smallest estimates
+/// are taken in increasing order; items closer to an already examined item than the larger
+/// of their two estimates are folded into it, and for each remaining item the oracle names
+/// the pair of input features that realizes lfs there and, in 3D, fs_1 of the subsegment
+/// (Definition 3). Spots where fs_1 is the smaller (the subsegment is short because of an
+/// input angle, not a gap) are listed after the others, apart: thin walls and gaps first.
 ///
 /// The finding (`find_thin_spots_*`) is in delfs::core; reading a result file back and the
 /// table and JSON texts are in delfs::io.
@@ -29,6 +43,15 @@ namespace delfs {
 /// Which feature size explains a thin spot.
 enum class ThinMeasure { kLfs, kFs1 };
 
+/// What the report ranks by.
+enum class ThinRanking {
+  kLfs,       ///< lfs of the items, grouped into walls and gaps (the default)
+  kEstimate,  ///< the estimates, fs_1-driven spots apart
+};
+
+/// Items whose lfs differ by more than this factor are never one spot.
+inline constexpr double kThinGroupFactor = 1.5;
+
 /// One thin spot of a model.
 struct ThinSpot {
   std::size_t item = 0;      ///< 2D: input point (PointId value); 3D: subsegment index (0-based)
@@ -42,6 +65,12 @@ struct ThinSpot {
   SegmentId segment;         ///< 3D: the input segment the subsegment lies on
   bool end_segment = false;  ///< 3D: the subsegment has an input point as an end
   std::size_t merged = 0;    ///< other items folded into this spot
+  // Ranked by lfs only (ThinRanking::kLfs):
+  bool grouped = false;      ///< the fields below are set
+  FeatureRef between_first;  ///< the lifted pair shared by most of the spot's items
+  FeatureRef between_second;
+  Point3 extent_lo;          ///< the box of the points attaining lfs on the spot's items
+  Point3 extent_hi;
 };
 
 /// A subsegment as the report sees it: its ends and the input segment it lies on.
@@ -55,15 +84,23 @@ struct ThinItem3 {
 /// by feature pair may need more than `top` candidates, but never an unbounded number.
 std::size_t thin_spot_query_budget(std::size_t top);
 
+/// How a report is made.
+struct ThinOptions {
+  ThinRanking ranking = ThinRanking::kLfs;
+  /// The result is complete, so the theorems' bounds hold and prune the lfs queries; false
+  /// for a partial result: every item is queried.
+  bool complete = true;
+};
+
 /// The `top` thinnest spots of a 2D result: `estimates[i]` is N(q0) of input point i.
 /// Precondition: `plc` is valid; estimates.size() <= plc.points.size().
 std::vector<ThinSpot> find_thin_spots_2d(const Plc2& plc, const std::vector<double>& estimates,
-                                         std::size_t top);
+                                         std::size_t top, const ThinOptions& options = {});
 
 /// The `top` thinnest spots of a 3D result given its subsegments.
 /// Precondition: `plc` is valid and its topology built.
 std::vector<ThinSpot> find_thin_spots_3d(const Plc3& plc, const std::vector<ThinItem3>& items,
-                                         std::size_t top);
+                                         std::size_t top, const ThinOptions& options = {});
 
 /// The `top` smallest estimates of a result, folded by nearness as the thin spots are (an
 /// item closer to a smaller one than the larger of their estimates joins its spot; in 3D a
@@ -92,6 +129,7 @@ struct ThinReport {
   int dimension = 2;
   int first_id = 0;
   std::size_t items = 0;     ///< input points (2D) or subsegments (3D) in the result
+  ThinRanking ranking = ThinRanking::kLfs;
   std::vector<ThinSpot> spots;
 };
 
@@ -101,7 +139,8 @@ struct ThinReport {
 /// finds the `top` thinnest
 /// spots. 3D subsegment ends are the vertices of NAME.1.node beside the JSON. Errors: the JSON is missing or malformed (kCannotOpen,
 /// kSyntax), or the input cannot be read, is invalid, or does not match the result.
-Result<ThinReport> thin_report_from_json(const std::string& json_path, std::size_t top);
+Result<ThinReport> thin_report_from_json(const std::string& json_path, std::size_t top,
+                                         ThinRanking ranking = ThinRanking::kLfs);
 
 /// smallest_estimates_2d/3d as a table (rank, estimate, where, on which input point or
 /// segment), preceded by a heading line.

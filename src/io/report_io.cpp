@@ -3,6 +3,7 @@
 // (report.h). The finding itself is in src/oracle/report.cpp.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -138,6 +139,15 @@ bool read_id(const json& record, const char* key, std::int64_t& out) {
   return true;
 }
 
+/// What the report's search may assume of the result: complete unless it says it is partial.
+ThinOptions thin_options(const json& j, ThinRanking ranking) {
+  ThinOptions o;
+  o.ranking = ranking;
+  const auto partial = j.find("partial");
+  o.complete = !(partial != j.end() && partial->is_boolean() && partial->get<bool>());
+  return o;
+}
+
 Result<ThinReport> report_2d(ThinReport report, const json& j, std::size_t top,
                              const ReadOptions& read) {
   Result<Plc2> plc = load_plc2(report.input, read);
@@ -156,7 +166,7 @@ Result<ThinReport> report_2d(ThinReport report, const json& j, std::size_t top,
   }
   report.first_id = plc->first_id;
   report.items = points.size();
-  report.spots = find_thin_spots_2d(*plc, estimates, top);
+  report.spots = find_thin_spots_2d(*plc, estimates, top, thin_options(j, report.ranking));
   return report;
 }
 
@@ -203,7 +213,7 @@ Result<ThinReport> report_3d(ThinReport report, const json& j, std::size_t top,
   }
   report.first_id = plc->first_id;
   report.items = items.size();
-  report.spots = find_thin_spots_3d(*plc, items, top);
+  report.spots = find_thin_spots_3d(*plc, items, top, thin_options(j, report.ranking));
   return report;
 }
 
@@ -221,7 +231,25 @@ std::string fs_1_note(const ThinSpot& spot, int first_id) {
                      feature_name(spot.fs_1.second, first_id));
 }
 
+/// "over 3 along x" for a spot whose attaining points spread over more than its width,
+/// else nothing.
+std::string extent_words(const ThinSpot& spot, int dimension) {
+  const double dx = spot.extent_hi.x - spot.extent_lo.x, dy = spot.extent_hi.y - spot.extent_lo.y,
+               dz = dimension == 3 ? spot.extent_hi.z - spot.extent_lo.z : 0.0;
+  const double longest = std::max({dx, dy, dz});
+  if (!(longest > spot.reason.value)) return {};
+  const char* axis = longest == dx ? "x" : longest == dy ? "y" : "z";
+  return fmt::format(", over {:.6g} along {} (from {} to {})", longest, axis,
+                     coordinates(spot.extent_lo, dimension), coordinates(spot.extent_hi, dimension));
+}
+
 std::string thin_spot_sentence(const ThinSpot& spot, int dimension, int first_id) {
+  if (spot.grouped) {
+    return fmt::format("between {} and {}, width {:.6g} near {}{}",
+                       feature_name(spot.between_first, first_id),
+                       feature_name(spot.between_second, first_id), spot.reason.value,
+                       coordinates(spot.reason.where, dimension), extent_words(spot, dimension));
+  }
   return fmt::format("{} and {}, lfs {:.6g} near {}{}", feature_name(spot.reason.first, first_id),
                      feature_name(spot.reason.second, first_id), spot.reason.value,
                      coordinates(spot.reason.where, dimension), fs_1_note(spot, first_id));
@@ -243,10 +271,31 @@ std::string smallest_estimates_table(const std::vector<ThinSpot>& spots, int dim
 }
 
 std::string thin_spots_table(const std::vector<ThinSpot>& spots, int dimension, int first_id) {
+  if (!spots.empty() && spots.front().grouped) {
+    // Ranked by lfs: one row per wall or gap.
+    std::string out = fmt::format("  {:>4}  {:<12} {:<30} {:<34} {}\n", "rank", "width (lfs)",
+                                  "between", "near", "extent");
+    for (std::size_t k = 0; k < spots.size(); ++k) {
+      const ThinSpot& s = spots[k];
+      const std::string pair = fmt::format("{} and {}", feature_name(s.between_first, first_id),
+                                           feature_name(s.between_second, first_id));
+      std::string extent = extent_words(s, dimension);
+      extent = extent.empty() ? "-" : extent.substr(2);
+      out += fmt::format("  {:>4}  {:<12.6g} {:<30} {:<34} {} ({} item{})\n", k + 1, s.reason.value,
+                         pair, coordinates(s.reason.where, dimension), extent, s.merged + 1,
+                         s.merged == 0 ? "" : "s");
+    }
+    return out;
+  }
   std::string out = fmt::format("  {:>4}  {:<12} {:<12} {:<30} {}\n", "rank",
                                 dimension == 2 ? "N(q0)" : "|s|", "lfs", "input features", "near");
+  bool angles = false;
   for (std::size_t k = 0; k < spots.size(); ++k) {
     const ThinSpot& s = spots[k];
+    if (s.measure == ThinMeasure::kFs1 && !angles) {
+      angles = true;
+      out += "  short because of an input angle (fs_1 below lfs), not a wall or gap:\n";
+    }
     const std::string pair = fmt::format("{} and {}", feature_name(s.reason.first, first_id),
                                          feature_name(s.reason.second, first_id));
     const std::string item =
@@ -269,6 +318,7 @@ std::string thin_report_json(const ThinReport& report) {
   j["dimension"] = report.dimension;
   j["first_id"] = report.first_id;
   j["items"] = report.items;
+  j["ranked_by"] = report.ranking == ThinRanking::kLfs ? "lfs" : "estimate";
   j["estimate"] = report.dimension == 2 ? "N(q0) at an input point" : "|s| of a subsegment";
   auto point = [&](const Point3& p) {
     ordered_json a = ordered_json::array({p.x, p.y});
@@ -298,7 +348,12 @@ std::string thin_report_json(const ThinReport& report) {
     o["first"] = feature(s.reason.first);
     o["second"] = feature(s.reason.second);
     o["where"] = point(s.reason.where);
-    if (report.dimension == 3) {
+    if (s.grouped) {
+      o["between"] = ordered_json::array({feature(s.between_first), feature(s.between_second)});
+      o["width"] = s.reason.value;
+      o["extent"] = {{"from", point(s.extent_lo)}, {"to", point(s.extent_hi)}};
+    }
+    if (report.dimension == 3 && !s.grouped) {
       o["fs_1"] = {{"value", s.fs_1.value},
                    {"first", feature(s.fs_1.first)},
                    {"second", feature(s.fs_1.second)},
@@ -312,7 +367,8 @@ std::string thin_report_json(const ThinReport& report) {
   return j.dump(1) + "\n";
 }
 
-Result<ThinReport> thin_report_from_json(const std::string& json_path, std::size_t top) {
+Result<ThinReport> thin_report_from_json(const std::string& json_path, std::size_t top,
+                                         ThinRanking ranking) {
   Result<std::string> text = read_file(json_path);
   if (!text) return text.error();
   const json j = json::parse(*text, nullptr, false);
@@ -332,6 +388,7 @@ Result<ThinReport> thin_report_from_json(const std::string& json_path, std::size
   report.json_path = json_path;
   report.input = locate_input(input->get<std::string>(), json_path);
   report.dimension = dimension->get<int>();
+  report.ranking = ranking;
   const Result<ReadOptions> read = recorded_read_options(j, json_path);
   if (!read) return read.error();
   try {

@@ -3,6 +3,11 @@
 // each explained by the oracle's attaining pair of input features (report.h).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <unordered_map>
 #include <utility>
 
 #include "delfs/report.h"
@@ -153,21 +158,271 @@ std::vector<ThinSpot> smallest_estimates_3d(const Estimate3dResult& r, std::size
   return spots;
 }
 
+namespace {
+
+/// An item as the lfs ranking sees it: where it is, its estimate, and the lower bound on its
+/// lfs that the theorems give (0 when none holds).
+struct LfsCandidate {
+  std::size_t item = 0;
+  Point3 location;
+  double estimate = 0;
+  double lower_bound = 0;
+};
+
+/// The lifted features of a feature (report.h): the faces containing it, else the segments
+/// containing it, else itself.
+class Lifting {
+ public:
+  explicit Lifting(const Plc2& plc) {
+    point_segments_.resize(plc.points.size());
+    for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
+      point_segments_[plc.segments[s].a.value].push_back(s);
+      point_segments_[plc.segments[s].b.value].push_back(s);
+    }
+  }
+  explicit Lifting(const Plc3& plc) {
+    point_segments_.resize(plc.points.size());
+    point_faces_.resize(plc.points.size());
+    segment_faces_.resize(plc.segments.size());
+    for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
+      point_segments_[plc.segments[s].a.value].push_back(s);
+      point_segments_[plc.segments[s].b.value].push_back(s);
+    }
+    for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
+      for (const PointId p : plc.faces[f].points) point_faces_[p.value].push_back(f);
+      for (const SegmentId s : plc.faces[f].segments) segment_faces_[s.value].push_back(f);
+    }
+  }
+
+  std::vector<FeatureRef> lift(const FeatureRef& f) const {
+    using Kind = FeatureRef::Kind;
+    auto as = [](Kind kind, const std::vector<std::uint32_t>& ids) {
+      std::vector<FeatureRef> out;
+      out.reserve(ids.size());
+      for (const std::uint32_t id : ids) out.push_back({kind, id});
+      return out;
+    };
+    if (f.kind == Kind::kFace) return {f};
+    if (f.kind == Kind::kSegment) {
+      if (f.id < segment_faces_.size() && !segment_faces_[f.id].empty()) {
+        return as(Kind::kFace, segment_faces_[f.id]);
+      }
+      return {f};
+    }
+    if (f.id < point_faces_.size() && !point_faces_[f.id].empty()) return as(Kind::kFace, point_faces_[f.id]);
+    if (f.id < point_segments_.size() && !point_segments_[f.id].empty()) {
+      return as(Kind::kSegment, point_segments_[f.id]);
+    }
+    return {f};
+  }
+
+ private:
+  std::vector<std::vector<std::uint32_t>> point_segments_;
+  std::vector<std::vector<std::uint32_t>> point_faces_;
+  std::vector<std::vector<std::uint32_t>> segment_faces_;
+};
+
+using FeatureKey = std::pair<FeatureRef, FeatureRef>;
+
+std::uint64_t feature_code(const FeatureRef& f) {
+  return (static_cast<std::uint64_t>(f.kind) << 32) | f.id;
+}
+
+/// The unordered lifted pairs of an item's explaining pair.
+std::vector<FeatureKey> lifted_pairs(const Lifting& lifting, const OracleValue& v) {
+  std::vector<FeatureKey> keys;
+  for (const FeatureRef& a : lifting.lift(v.first)) {
+    for (const FeatureRef& b : lifting.lift(v.second)) {
+      keys.push_back(feature_code(b) < feature_code(a) ? FeatureKey{b, a} : FeatureKey{a, b});
+    }
+  }
+  std::sort(keys.begin(), keys.end(), [](const FeatureKey& p, const FeatureKey& q) {
+    return std::pair(feature_code(p.first), feature_code(p.second)) <
+           std::pair(feature_code(q.first), feature_code(q.second));
+  });
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
+
+struct KeyHash {
+  std::size_t operator()(const FeatureKey& k) const {
+    return std::hash<std::uint64_t>()(feature_code(k.first) * 0x9E3779B97F4A7C15ULL ^ feature_code(k.second));
+  }
+};
+
+/// An item whose lfs the oracle gave, with its lifted pairs.
+struct Queried {
+  const LfsCandidate* candidate;
+  OracleValue value;
+  std::vector<FeatureKey> keys;
+};
+
+/// One spot of the lfs ranking: its members (indices into the queried items) and the
+/// smallest lfs among them.
+struct LfsGroup {
+  std::size_t best = 0;
+  double lfs = 0;
+  std::vector<std::size_t> members;
+};
+
+bool thinner(const Queried& p, const Queried& q) {
+  return p.value.value < q.value.value ||
+         (p.value.value == q.value.value && p.candidate->item < q.candidate->item);
+}
+
+/// The grouping (report.h), greedy in increasing lfs: each item joins the thinnest spot
+/// that shares a lifted pair with it and whose lfs is at least 1/kThinGroupFactor of its
+/// own, or starts a spot. Spots come out thinnest first. Deterministic, and an item can only
+/// join spots thinner than it: items left unqueried (lfs above the search's threshold) could
+/// not have joined or formed any of the top spots.
+std::vector<LfsGroup> group_by_pairs(const std::vector<Queried>& queried) {
+  std::vector<std::size_t> order(queried.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t i, std::size_t j) { return thinner(queried[i], queried[j]); });
+  std::vector<LfsGroup> groups;
+  std::unordered_map<FeatureKey, std::vector<std::size_t>, KeyHash> groups_of_key;
+  for (const std::size_t i : order) {
+    const double v = queried[i].value.value;
+    std::size_t chosen = groups.size();
+    for (const FeatureKey& k : queried[i].keys) {
+      const auto it = groups_of_key.find(k);
+      if (it == groups_of_key.end()) continue;
+      for (const std::size_t g : it->second) {
+        if (v <= kThinGroupFactor * groups[g].lfs && g < chosen) chosen = g;
+      }
+    }
+    if (chosen == groups.size()) groups.push_back({i, v, {}});
+    groups[chosen].members.push_back(i);
+    for (const FeatureKey& k : queried[i].keys) {
+      std::vector<std::size_t>& list = groups_of_key[k];
+      if (std::find(list.begin(), list.end(), chosen) == list.end()) list.push_back(chosen);
+    }
+  }
+  return groups;
+}
+
+FeatureRef decode_feature(std::uint64_t code) {
+  return FeatureRef{static_cast<FeatureRef::Kind>(code >> 32), static_cast<std::uint32_t>(code & 0xffffffffu)};
+}
+
+ThinSpot spot_of_group(const LfsGroup& g, const std::vector<Queried>& queried) {
+  const Queried& q = queried[g.best];
+  ThinSpot spot;
+  spot.item = q.candidate->item;
+  spot.location = q.candidate->location;
+  spot.estimate = q.candidate->estimate;
+  spot.measure = ThinMeasure::kLfs;
+  spot.reason = q.value;
+  spot.merged = g.members.size() - 1;
+  spot.grouped = true;
+  // The lifted pair most of the members share (ties: the smallest codes).
+  std::map<std::pair<std::uint64_t, std::uint64_t>, std::size_t> count;
+  for (const std::size_t i : g.members) {
+    for (const FeatureKey& k : queried[i].keys) ++count[{feature_code(k.first), feature_code(k.second)}];
+  }
+  std::pair<std::uint64_t, std::uint64_t> key{};
+  std::size_t most = 0;
+  for (const auto& [k, n] : count) {
+    if (n > most) {
+      most = n;
+      key = k;
+    }
+  }
+  spot.between_first = decode_feature(key.first);
+  spot.between_second = decode_feature(key.second);
+  spot.extent_lo = spot.extent_hi = q.value.where;
+  for (const std::size_t i : g.members) {
+    const Point3& w = queried[i].value.where;
+    spot.extent_lo = {std::min(spot.extent_lo.x, w.x), std::min(spot.extent_lo.y, w.y),
+                      std::min(spot.extent_lo.z, w.z)};
+    spot.extent_hi = {std::max(spot.extent_hi.x, w.x), std::max(spot.extent_hi.y, w.y),
+                      std::max(spot.extent_hi.z, w.z)};
+  }
+  return spot;
+}
+
+/// The lfs ranking (report.h): query in increasing lower bound, stop when no unqueried item
+/// can be in, or join, the top spots; then group.
+template <class Query>
+std::vector<ThinSpot> rank_by_lfs(std::vector<LfsCandidate> candidates, std::size_t top,
+                                  const Lifting& lifting, Query&& query) {
+  if (candidates.empty() || top == 0) return {};
+  std::sort(candidates.begin(), candidates.end(), [](const LfsCandidate& p, const LfsCandidate& q) {
+    return p.lower_bound < q.lower_bound || (p.lower_bound == q.lower_bound && p.item < q.item);
+  });
+  std::vector<Queried> queried;
+  // The lfs of the top-th spot times the grouping factor (infinite while there are fewer
+  // spots): an item whose lfs is above it can neither be one of the top spots nor join one.
+  // An item added can lower it (a new spot) or raise it (it links two spots that were apart),
+  // so the search stops only on a value computed from every item queried so far. Grouping
+  // costs a sort of the queried items: while the value is infinite it is redone each time
+  // the queried items have doubled.
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  double limit = kNone;
+  std::size_t grouped_at = 0;
+  auto regroup = [&] {
+    grouped_at = queried.size();
+    const std::vector<LfsGroup> groups = group_by_pairs(queried);
+    limit = groups.size() < top ? kNone : groups[top - 1].lfs * kThinGroupFactor;
+  };
+  for (const LfsCandidate& c : candidates) {
+    if (limit == kNone && queried.size() >= std::max<std::size_t>(64, 2 * grouped_at)) regroup();
+    if (c.lower_bound > limit) {
+      if (queried.size() > grouped_at) regroup();
+      if (c.lower_bound > limit) break;
+    }
+    Queried q{&c, query(c), {}};
+    q.keys = lifted_pairs(lifting, q.value);
+    queried.push_back(std::move(q));
+  }
+  const std::vector<LfsGroup> groups = group_by_pairs(queried);
+  std::vector<ThinSpot> spots;
+  for (std::size_t g = 0; g < groups.size() && g < top; ++g) spots.push_back(spot_of_group(groups[g], queried));
+  return spots;
+}
+
+/// Thin walls and gaps first, then the spots that fs_1 explains, each in the order found.
+void walls_before_angles(std::vector<ThinSpot>& spots) {
+  std::stable_partition(spots.begin(), spots.end(),
+                        [](const ThinSpot& s) { return s.measure == ThinMeasure::kLfs; });
+}
+
+// The bounds' factors, shrunk by a few ulps-worth so that rounding in the estimate or the
+// oracle never prunes an item whose lfs equals the bound.
+constexpr double kSlack = 1 - 1e-9;
+
+}  // namespace
+
 std::vector<ThinSpot> find_thin_spots_2d(const Plc2& plc, const std::vector<double>& estimates,
-                                         std::size_t top) {
+                                         std::size_t top, const ThinOptions& options) {
   std::vector<Candidate> candidates = point_candidates(plc, estimates);
   if (candidates.empty() || top == 0) return {};
   const Oracle oracle(plc);
-  return fold_candidates(std::move(candidates), top, [&](ThinSpot& spot) {
+  auto at_point = [&](std::size_t item) {
     // In 2D lfs = lfs_1 (no faces), so lfs at the point is the whole story (Theorems 1-3).
+    return oracle.lfs_at_point(PointId{static_cast<std::uint32_t>(item)});
+  };
+  if (options.ranking == ThinRanking::kLfs) {
+    std::vector<LfsCandidate> lfs_candidates;
+    lfs_candidates.reserve(candidates.size());
+    for (const Candidate& c : candidates) {
+      // Theorem 3: N(q0) <= sqrt(2) lfs(q0).
+      const double bound = options.complete ? c.estimate / std::numbers::sqrt2 * kSlack : 0.0;
+      lfs_candidates.push_back({c.item, c.location, c.estimate, bound});
+    }
+    return rank_by_lfs(std::move(lfs_candidates), top, Lifting(plc),
+                       [&](const LfsCandidate& c) { return at_point(c.item); });
+  }
+  return fold_candidates(std::move(candidates), top, [&](ThinSpot& spot) {
     spot.measure = ThinMeasure::kLfs;
-    spot.reason = oracle.lfs_at_point(PointId{static_cast<std::uint32_t>(spot.item)});
+    spot.reason = at_point(spot.item);
     return true;
   });
 }
 
 std::vector<ThinSpot> find_thin_spots_3d(const Plc3& plc, const std::vector<ThinItem3>& items,
-                                         std::size_t top) {
+                                         std::size_t top, const ThinOptions& options) {
   std::vector<Candidate> candidates;
   candidates.reserve(items.size());
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -177,7 +432,25 @@ std::vector<ThinSpot> find_thin_spots_3d(const Plc3& plc, const std::vector<Thin
   }
   if (candidates.empty() || top == 0) return {};
   const Oracle oracle(plc);
-  return fold_candidates(std::move(candidates), top, [&](ThinSpot& spot) {
+  if (options.ranking == ThinRanking::kLfs) {
+    std::vector<LfsCandidate> lfs_candidates;
+    lfs_candidates.reserve(candidates.size());
+    for (const Candidate& c : candidates) {
+      // Theorem 5: |s| <= 5/3 lfs(s).
+      const double bound = options.complete ? c.estimate * 0.6 * kSlack : 0.0;
+      lfs_candidates.push_back({c.item, c.location, c.estimate, bound});
+    }
+    std::vector<ThinSpot> spots =
+        rank_by_lfs(std::move(lfs_candidates), top, Lifting(plc), [&](const LfsCandidate& c) {
+          return oracle.lfs(items[c.item].a, items[c.item].b);
+        });
+    for (ThinSpot& spot : spots) {
+      spot.segment = items[spot.item].segment;
+      spot.end_segment = items[spot.item].end_segment;
+    }
+    return spots;
+  }
+  std::vector<ThinSpot> spots = fold_candidates(std::move(candidates), top, [&](ThinSpot& spot) {
     const ThinItem3& s = items[spot.item];
     spot.segment = s.segment;
     spot.end_segment = s.end_segment;
@@ -190,6 +463,8 @@ std::vector<ThinSpot> find_thin_spots_3d(const Plc3& plc, const std::vector<Thin
     spot.measure = spot.fs_1.value < spot.reason.value ? ThinMeasure::kFs1 : ThinMeasure::kLfs;
     return true;
   });
+  walls_before_angles(spots);
+  return spots;
 }
 
 std::vector<ThinItem3> thin_items_3d(const Estimate3dResult& r) {

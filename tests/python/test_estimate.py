@@ -216,14 +216,17 @@ def test_write_writes_the_cli_files_3d(tmp_path, three_squares):
 def test_the_json_written_by_write_is_read_back_by_delfs_report(tmp_path, three_squares):
     plc, r = three_squares
     r.write(tmp_path, svg=False, vtu=False)
-    out = tmp_path / "report.json"
-    run_cli("report", tmp_path / "three-squares.lfs.json", "--top", 5, "--json", out, "-q")
-    cli_spots = json.load(open(out))["spots"]
-    spots = delfs.report(plc, r, top=5)
-    assert [s["sentence"] for s in spots] == [s["sentence"] for s in cli_spots]
-    assert [s["estimate"] for s in spots] == [s["estimate"] for s in cli_spots]
-    assert spots[0]["estimate"] == min(np.linalg.norm(
+    for by in ("lfs", "estimate"):
+        out = tmp_path / f"report-{by}.json"
+        run_cli("report", tmp_path / "three-squares.lfs.json", "--top", 5, "--by", by, "--json", out, "-q")
+        cli_spots = json.load(open(out))["spots"]
+        # One shape: Python's records are NAME.report.json's, field for field.
+        assert delfs.report(plc, r, top=5, by=by) == cli_spots
+    spots = delfs.report(plc, r, top=5, by="estimate")
+    assert min(s["estimate"] for s in spots) == min(np.linalg.norm(
         r.vertices[r.subsegments[:, 0]] - r.vertices[r.subsegments[:, 1]], axis=1))
+    with pytest.raises(ValueError, match="by must be one of lfs, estimate"):
+        delfs.report(plc, r, by="size")
 
 
 def test_report_2d_names_the_features(comb):
@@ -231,9 +234,13 @@ def test_report_2d_names_the_features(comb):
     spots = delfs.report(plc, r, top=3)
     assert 1 <= len(spots) <= 3
     assert spots[0]["rank"] == 1 and spots[0]["measure"] == "lfs"
-    assert spots[0]["estimate"] == r.estimates.min()
-    assert {spots[0]["lfs"]["first"]["kind"], spots[0]["lfs"]["second"]["kind"]} <= {"point", "segment"}
-    assert isinstance(spots[0]["sentence"], str) and "lfs" in spots[0]["sentence"]
+    # Ranked by lfs: the width is lfs, a number, as in the JSON; the pair lifted to segments.
+    assert spots[0]["width"] == spots[0]["lfs"] == min(s["lfs"] for s in spots)
+    assert {spots[0]["first"]["kind"], spots[0]["second"]["kind"]} <= {"point", "segment"}
+    assert {b["kind"] for b in spots[0]["between"]} <= {"point", "segment"}
+    assert isinstance(spots[0]["sentence"], str) and "width" in spots[0]["sentence"]
+    by_estimate = delfs.report(plc, r, top=3, by="estimate")
+    assert by_estimate[0]["estimate"] == r.estimates.min()
 
 
 def mesh_equal(a, b):
