@@ -55,6 +55,7 @@ add_library(delfs_core STATIC
   src/refine3d/step2a.cpp
   src/refine3d/step2b.cpp
   src/refine3d/estimate_3d.cpp
+  src/core/domain_2d.cpp
   src/core/sizing.cpp
   src/core/sizing_field.cpp
 )

@@ -437,34 +437,10 @@ TEST(TetGen, MeshesOurSizingFilesGradedToTheSmallFeaturesOnRealFiles) {
   }
 }
 
-TEST(Gmsh, MeshesOurBackgroundMeshGradedIn2dAnd3dOnRealFiles) {
+// The 2D .geo and its gmsh meshes: the Gmsh2d tests below.
+TEST(Gmsh, MeshesOurBackgroundMeshGradedIn3dOnRealFiles) {
   DELFS_NEEDS_REAL_FILES();
   const fs::path dir = temp_dir("gmsh");
-  // 2D: la.poly's 4.1-degree angle at point (its smallest feature) against a far corner.
-  ASSERT_EQ(run(delfs_binary() + " estimate " + kData + "/2d/la.poly -o " + dir.string() +
-                " -q --no-svg --no-vtu --sizing gmsh"),
-            0);
-  ASSERT_EQ(run("gmsh -2 " + (dir / "la.geo").string() + " -bgm " + (dir / "la.pos").string() +
-                " -format msh2 -o " + (dir / "la.msh").string()),
-            0);
-  const std::vector<Element> mesh2 = read_msh2(dir / "la.msh", 2);
-  Result<Plc2> la = read_plc2(kData + "/2d/la.poly");
-  ASSERT_TRUE(static_cast<bool>(la));
-  Result<Estimate2dResult> r = estimate_2d(*la);
-  ASSERT_TRUE(static_cast<bool>(r));
-  // Near: the input point of smallest estimate; far: a corner of the enclosing rectangle
-  // (the input's bounding box grown by a tenth of its diagonal).
-  const std::size_t q = std::min_element(r->nearest_distance.begin(), r->nearest_distance.end()) -
-                        r->nearest_distance.begin();
-  Point2 lo = la->points[0], hi = lo;
-  for (const Point2& p : la->points) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  }
-  const double diagonal = std::hypot(hi.x - lo.x, hi.y - lo.y);
-  expect_graded(mesh2, 2, {la->points[q].x, la->points[q].y, 0},
-                {hi.x + 0.08 * diagonal, hi.y + 0.08 * diagonal, 0}, 4 * r->nearest_distance[q],
-                0.05 * diagonal, "gmsh la.poly");
   ASSERT_EQ(run(delfs_binary() + " example three-squares -o " + dir.string()), 0);
   const Case3d c = tetgen_cases(dir)[0];
   ASSERT_EQ(run(delfs_binary() + " estimate " + c.input + " -o " + dir.string() +
@@ -478,9 +454,174 @@ TEST(Gmsh, MeshesOurBackgroundMeshGradedIn2dAnd3dOnRealFiles) {
                 "gmsh three-squares");
 }
 
-// --- `--sizing tetgen` on a 2D input: NAME.1.poly, NAME.1.mtr, NAME.1.area ---
-// Triangle is not packaged in Debian, so these tests check the files' content against
-// delfs's own reader and the in-process estimate rather than a Triangle run.
+// --- the 2D .geo: the domain Triangle's -p meshes, as gmsh plane surfaces ---
+
+namespace {
+
+/// A 2D input written as a Triangle .poly (1-based), for the shapes below.
+struct Shape2d {
+  std::string name;
+  std::vector<Point2> points;
+  std::vector<std::pair<int, int>> segments;  ///< 1-based point ids
+  std::vector<Point2> holes;
+  double area;        ///< the domain's, worked out by hand
+  int surfaces;       ///< plane surfaces expected in NAME.geo
+  int embedded;       ///< "In Surface" lines expected (dangling segments and free points)
+};
+
+fs::path write_shape(const Shape2d& s, const fs::path& dir) {
+  fs::create_directories(dir);
+  const fs::path path = dir / (s.name + ".poly");
+  std::ofstream out(path);
+  out.precision(17);
+  out << s.points.size() << " 2 0 0\n";
+  for (std::size_t i = 0; i < s.points.size(); ++i) out << i + 1 << ' ' << s.points[i].x << ' ' << s.points[i].y << '\n';
+  out << s.segments.size() << " 0\n";
+  for (std::size_t i = 0; i < s.segments.size(); ++i) out << i + 1 << ' ' << s.segments[i].first << ' ' << s.segments[i].second << '\n';
+  out << s.holes.size() << '\n';
+  for (std::size_t i = 0; i < s.holes.size(); ++i) out << i + 1 << ' ' << s.holes[i].x << ' ' << s.holes[i].y << '\n';
+  return path;
+}
+
+/// The closed loop first, first + 1, ..., first + n - 1 (1-based ids).
+std::vector<std::pair<int, int>> loop(int first, int n) {
+  std::vector<std::pair<int, int>> out;
+  for (int i = 0; i < n; ++i) out.push_back({first + i, first + (i + 1) % n});
+  return out;
+}
+
+std::vector<std::pair<int, int>> joined(std::vector<std::vector<std::pair<int, int>>> parts) {
+  std::vector<std::pair<int, int>> out;
+  for (auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
+
+/// Runs delfs --sizing gmsh then `gmsh -2 NAME.geo -bgm NAME.pos` on `input`; returns the
+/// triangles (empty if a step failed) and delfs's stderr in `err` (quiet: with -q, which
+/// silences notices).
+std::vector<Element> gmsh_2d(const fs::path& input, const fs::path& dir, std::string& err,
+                             bool quiet = true) {
+  const std::string name = input.stem().string();
+  const fs::path stderr_path = dir / (name + ".stderr");
+  if (std::system((delfs_binary() + " estimate " + input.string() + " -o " + dir.string() +
+                   (quiet ? " -q" : "") + " --no-svg --no-vtu --sizing gmsh >/dev/null 2>" +
+                   stderr_path.string()).c_str()) != 0) {
+    return {};
+  }
+  err = read_text(stderr_path);
+  const fs::path base = dir / name;
+  if (run("gmsh -2 " + base.string() + ".geo -bgm " + base.string() + ".pos -format msh2 -o " +
+          base.string() + ".msh") != 0) {
+    return {};
+  }
+  return read_msh2(base.string() + ".msh", 2);
+}
+
+long long count_of(const std::string& text, const std::string& what) {
+  long long n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(Gmsh2d, GeoMeshesExactlyTheDomainOfFacesHolesPinchesAndDanglingSegments) {
+  const fs::path dir = temp_dir("gmsh2d_shapes");
+  const std::vector<Point2> square = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  auto with = [&](std::vector<Point2> more) {
+    std::vector<Point2> p = square;
+    p.insert(p.end(), more.begin(), more.end());
+    return p;
+  };
+  const std::vector<Point2> nested = {{0, 0}, {6, 0}, {6, 6}, {0, 6}, {1, 1}, {5, 1},
+                                      {5, 5}, {1, 5}, {2, 2}, {4, 2}, {4, 4}, {2, 4}};
+  const std::vector<Shape2d> shapes = {
+      // Two squares across a shared segment: two faces, both domain.
+      {"adjacent", with({{4, 0}, {4, 2}}), joined({loop(1, 4), {{2, 5}, {5, 6}, {6, 3}}}), {}, 8, 2, 0},
+      // A triangle inside the square touching it at a corner: the face between them touches
+      // itself there; the triangle is a second face.
+      {"pinch", with({{1, 0.5}, {0.5, 1}}), joined({loop(1, 4), {{1, 5}, {5, 6}, {6, 1}}}), {}, 4, 2, 0},
+      // A segment hanging from the boundary, a free two-segment path, a free point.
+      {"dangling", with({{1, 0.5}, {0.5, 1.5}, {1.5, 1.5}, {1.5, 1}, {0.3, 0.3}}),
+       joined({loop(1, 4), {{2, 5}, {6, 7}, {7, 8}}}), {}, 4, 1, 4},
+      // A square hole (hole point) with a square island in it: 36 - 16 + 4.
+      {"nested", nested, joined({loop(1, 4), loop(5, 4), loop(9, 4)}), {{1.5, 1.5}}, 24, 2, 0},
+      // The same with a hole point in the island too, and one outside everything.
+      {"nested-island-hole", nested, joined({loop(1, 4), loop(5, 4), loop(9, 4)}),
+       {{1.5, 1.5}, {3, 3}, {7, 7}}, 20, 1, 0},
+      // Two square holes joined by a segment (dangling in the plate): 40 - 4 - 4.
+      {"dumbbell", {{0, 0}, {10, 0}, {10, 4}, {0, 4}, {1, 1}, {3, 1}, {3, 3}, {1, 3}, {6, 1}, {8, 1}, {8, 3}, {6, 3}},
+       joined({loop(1, 4), loop(5, 4), loop(9, 4), {{6, 12}}}), {{2, 2}, {7, 2}}, 32, 1, 1},
+      // Two triangular holes touching at a point: 16 - 1 - 1.
+      {"touching-holes", {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}, {2, 2}, {1, 3}, {3, 1}, {3, 3}},
+       joined({loop(1, 4), {{5, 6}, {6, 7}, {7, 5}, {6, 8}, {8, 9}, {9, 6}}}), {{1.3, 2}, {2.7, 2}}, 14, 1, 0},
+  };
+  for (const Shape2d& shape : shapes) {
+    std::string err;
+    const std::vector<Element> mesh = gmsh_2d(write_shape(shape, dir), dir, err);
+    ASSERT_FALSE(mesh.empty()) << shape.name;
+    EXPECT_EQ(err, "") << shape.name;
+    double area = 0;
+    for (const Element& e : mesh) area += e.measure;
+    EXPECT_NEAR(area, shape.area, 1e-12 * shape.area) << shape.name;
+    const std::string geo = read_text(dir / (shape.name + ".geo"));
+    EXPECT_EQ(count_of(geo, "Plane Surface("), shape.surfaces) << shape.name << "\n" << geo;
+    EXPECT_EQ(count_of(geo, "In Surface"), shape.embedded) << shape.name << "\n" << geo;
+  }
+}
+
+TEST(Gmsh2d, SlotPlateIsMeshedWithItsSlotAndHoleEmptyAndGraded) {
+  const fs::path dir = temp_dir("gmsh2d_slot");
+  std::string err;
+  const std::vector<Element> mesh =
+      gmsh_2d(std::string(DELFS_SOURCE_DIR) + "/examples/2d/slot-plate.poly", dir, err);
+  ASSERT_FALSE(mesh.empty());
+  EXPECT_EQ(err, "");
+  // The plate minus the 0.6 x 0.05 slot and the 24-gon of radius 0.12 around (0.3, 0.7).
+  const double pi = std::acos(-1.0);
+  const double domain = 1 - 0.6 * 0.05 - 12 * 0.12 * 0.12 * std::sin(pi / 12);
+  double area = 0;
+  std::vector<double> near, far;
+  for (const Element& e : mesh) {
+    area += e.measure;
+    const Point3& c = e.centroid;
+    EXPECT_FALSE(c.x > 0.4 && c.y > 0.475 && c.y < 0.525) << "centroid in the slot: " << c.x << " " << c.y;
+    EXPECT_GT(std::hypot(c.x - 0.3, c.y - 0.7), 0.12 * std::cos(pi / 24)) << "centroid in the hole";
+    // Near: around the slot's closed end; far: around the plate's corner (0, 0).
+    if (std::hypot(c.x - 0.4, c.y - 0.5) < 0.06) near.push_back(e.size);
+    if (std::hypot(c.x, c.y) < 0.2) far.push_back(e.size);
+  }
+  EXPECT_NEAR(area, domain, 1e-12);
+  ASSERT_FALSE(near.empty());
+  ASSERT_FALSE(far.empty());
+  std::printf("gmsh slot-plate: %zu triangles, near size %.4g, far %.4g\n", mesh.size(), median(near),
+              median(far));
+  // Two elements or more across the 0.05 slot, and coarser far from it (the ratio depends
+  // on the gradation, not on the size scale).
+  EXPECT_LE(median(near), 0.05 / 2 * (1 + 1e-6));
+  EXPECT_GE(median(far), 4 * median(near));
+}
+
+TEST(Gmsh2d, SegmentsBoundingNoRegionKeepTheRectangleWithAWarning) {
+  const fs::path dir = temp_dir("gmsh2d_polyline");
+  const Shape2d polyline = {"polyline", {{0, 0}, {1, 0}, {1, 1}, {2, 1}}, {{1, 2}, {2, 3}, {3, 4}}, {}, 0, 1, 0};
+  std::string err;
+  const std::vector<Element> mesh = gmsh_2d(write_shape(polyline, dir), dir, err, false);
+  ASSERT_FALSE(mesh.empty());
+  EXPECT_NE(err.find("delfs: warning: the input's segments bound no region"), std::string::npos) << err;
+  EXPECT_NE(err.find("polyline.geo meshes a rectangle"), std::string::npos) << err;
+  // The bounding box [0, 2] x [0, 1] grown by a tenth of its diagonal on every side.
+  const double margin = 0.1 * std::sqrt(5.0);
+  double area = 0;
+  for (const Element& e : mesh) area += e.measure;
+  EXPECT_NEAR(area, (2 + 2 * margin) * (1 + 2 * margin), 1e-12);
+}
+
+// --- `--sizing triangle` (and its old name tetgen) on a 2D input: NAME.1.poly, NAME.1.mtr,
+// NAME.1.area ---
+// These check the files' content against delfs's own reader and the in-process estimate;
+// Triangle itself (npm triangle-wasm, scripts/delfs-triangle) runs on them in
+// tests/python/test_triangle.py.
 
 namespace {
 

@@ -238,8 +238,17 @@ std::string gmsh_pos_2d(const Estimate2dResult& r, const std::vector<double>& si
 void write_gmsh_pos_3d(OutputStream& out, const Estimate3dResult& r,
                        const std::vector<double>& sizing);
 std::string gmsh_pos_3d(const Estimate3dResult& r, const std::vector<double>& sizing);
-/// NAME.geo (2D): a rectangle around the input with every input point and segment
-/// embedded; point sizes from `sizing` (box corners: its g-Lipschitz extension).
+/// True when the input's segments bound a region that Triangle's -p meshes (a bounded
+/// face holding no hole point); otherwise NAME.geo falls back to a rectangle.
+bool plc_bounds_region_2d(const Plc2& plc);
+/// NAME.geo (2D): the domain Triangle's -p meshes for this input (the bounded faces of
+/// the input segments that hold no hole point), one Plane Surface per face with its holes
+/// as curve loops, dangling segments and free points embedded; points and lines keep the
+/// input ids (+1). The points carry no size and the .geo sets Mesh.MeshSizeFromPoints and
+/// Mesh.MeshSizeExtendFromBoundary to 0: NAME.pos (-bgm) alone sets the size, and gmsh
+/// without it makes its default mesh of the domain. An input whose segments bound no region gets a
+/// rectangle around it with every point and segment embedded (box corners: the sizing's
+/// g-Lipschitz extension).
 void write_gmsh_geo_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r,
                        const std::vector<double>& sizing, double gradation);
 std::string gmsh_geo_2d(const Plc2& plc, const Estimate2dResult& r,

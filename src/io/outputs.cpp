@@ -122,8 +122,13 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
       write_gmsh_geo_2d(out, plc, r, h, g);
     });
   } else if (outputs.sizing == "triangle" || outputs.sizing == "tetgen") {
-    // TetGen meshes volumes only; the 2D refined PLC and its sizes are for Triangle
-    // (`triangle -rpqa NAME.1` reads .poly, .ele and .area) and for .mtr readers.
+    // TetGen meshes volumes only; the 2D files are for Triangle. scripts/delfs-triangle
+    // takes the input PLC out of NAME.1.poly (its first vertices are the input points, its
+    // segments carry their input segment's id, its holes are the input's), meshes it with
+    // -pq and refines that mesh in rounds to the sizing on the background mesh NAME.1.node,
+    // NAME.1.ele, NAME.1.mtr (delfs's final vertices, Delaunay triangles and h).
+    // NAME.1.area is for the one-shot `triangle -rpqa NAME.1` of delfs's own mesh, which
+    // neither grades well nor carves holes (README, "Sizing function").
     files.add(".1.poly", OutputKind::kSizing,
               [&](OutputStream& out) { write_triangle_poly_2d(out, plc, r); });
     files.add_sized(".1.mtr", OutputKind::kSizing,

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "core/clock.h"
+#include "delfs/write.h"
 #include "read_record.h"
 
 namespace delfs {
@@ -280,6 +281,15 @@ Result<RunManifest> execute_2d(const RunPlan& plan, const RunHooks& hooks) {
   if (plan.outputs.sizing == "tetgen" && hooks.notice) {
     hooks.notice("--sizing tetgen is the old name of --sizing triangle for a 2D input (TetGen "
                  "meshes volumes); it writes Triangle's files.");
+  }
+  if (plan.write && !plan.outputs.sizing.empty() && hooks.notice && !plc_bounds_region_2d(*plc)) {
+    const std::string base = base_of(plan);
+    hooks.notice(plan.outputs.sizing == "gmsh"
+                     ? "the input's segments bound no region: " + base +
+                           ".geo meshes a rectangle around the input with its points and "
+                           "segments embedded."
+                     : "the input's segments bound no region: Triangle's -p (scripts/delfs-triangle " +
+                           base + ") meshes nothing.");
   }
   Estimate2dOptions options = estimate_options_2d(plan);
   options.progress = hooks.progress;

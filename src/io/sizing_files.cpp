@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Sizing files for meshers: TetGen's .smesh + .mtr, Triangle's .poly + .area (with a 2D
-// .mtr) and gmsh's .geo + .pos background mesh, all carrying the sizing function of
-// sizing.h (README, "Sizing function").
+// Sizing files for meshers: TetGen's .smesh + .mtr, Triangle's .poly + .area with a 2D
+// .mtr (scripts/delfs-triangle grades Triangle's mesh to it), and gmsh's
+// .geo + .pos background mesh, all carrying the sizing function of sizing.h (README,
+// "Sizing function"). The 2D .geo describes the domain Triangle's -p meshes
+// (core/domain_2d.h).
 //
 // TetGen's -p removes every tetrahedron it can reach from the convex hull without crossing
 // a facet, and gmsh needs a closed surface loop to make a volume; an input whose faces do
@@ -16,6 +18,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/domain_2d.h"
 #include "core/vec3.h"
 #include "delfs/sizing.h"
 #include "delfs/write.h"
@@ -252,13 +255,15 @@ void write_gmsh_pos_3d(OutputStream& stream, const Estimate3dResult& r,
   out += "};\n";
 }
 
-void write_gmsh_geo_2d(OutputStream& stream, const Plc2& plc, const Estimate2dResult& r,
-                       const std::vector<double>& sizing, double gradation) {
-  // The domain is a rectangle around the input with every input point and segment
-  // embedded: a Triangle .poly need not bound a region, and this meshes any PLC.
+namespace {
+
+/// The old 2D .geo, for an input whose segments bound no region: a rectangle around the
+/// input with every input point and segment embedded.
+void write_gmsh_geo_rectangle_2d(TextStream& out, const Plc2& plc, const Estimate2dResult& r,
+                                 const std::vector<double>& sizing, double gradation) {
   const std::size_t n = plc.points.size();
-  TextStream out(stream);
-  out += "// delfs: the input's points and segments, embedded in an enclosing rectangle\n";
+  out += "// delfs: the input's segments bound no region: its points and segments, embedded "
+         "in an enclosing rectangle\n";
   for (std::size_t i = 0; i < n; ++i) {
     out.format("Point({}) = {{{}, {}, 0, {}}};\n", i + 1, real(plc.points[i].x),
                real(plc.points[i].y), real(sizing[i]));
@@ -283,6 +288,76 @@ void write_gmsh_geo_2d(OutputStream& stream, const Plc2& plc, const Estimate2dRe
              m + 2, m + 3, m + 4);
   if (m > 0) out.format("Curve{{1:{}}} In Surface{{1}};\n", m);
   out.format("Point{{1:{}}} In Surface{{1}};\n", n);
+}
+
+}  // namespace
+
+bool plc_bounds_region_2d(const Plc2& plc) { return !domain_2d(plc).faces.empty(); }
+
+void write_gmsh_geo_2d(OutputStream& stream, const Plc2& plc, const Estimate2dResult& r,
+                       const std::vector<double>& sizing, double gradation) {
+  TextStream out(stream);
+  const Domain2d domain = domain_2d(plc);
+  if (domain.faces.empty()) {
+    write_gmsh_geo_rectangle_2d(out, plc, r, sizing, gradation);
+    return;
+  }
+  // The domain Triangle's -p meshes (domain_2d.h): one plane surface per face, numbered
+  // from 1; points and lines keep the input's ids (id + 1), and only those the faces use
+  // are written (a segment outside the domain would be meshed as a lone curve).
+  out.format("// delfs: the domain Triangle's -p meshes: {} plane surface{} bounded by the "
+             "input segments (holes carved, dangling segments and free points embedded)\n",
+             domain.faces.size(), domain.faces.size() == 1 ? "" : "s");
+  std::vector<bool> point_used(plc.points.size(), false), line_used(plc.segments.size(), false);
+  auto use = [&](SegmentId s) {
+    line_used[s.value] = true;
+    point_used[plc.segments[s.value].a.value] = true;
+    point_used[plc.segments[s.value].b.value] = true;
+  };
+  for (const DomainFace2d& f : domain.faces) {
+    for (SegmentId s : f.outer.segments) use(s);
+    for (const DomainLoop2d& hole : f.holes) {
+      for (SegmentId s : hole.segments) use(s);
+    }
+    for (SegmentId s : f.embedded) use(s);
+    for (PointId p : f.points) point_used[p.value] = true;
+  }
+  // The background mesh alone sets the size: gmsh's sizes from points, interpolated
+  // linearly along each line and extended from the boundary into the surface, would carry
+  // the small h of a thin spot along a long segment and inward (1,498 triangles instead
+  // of 628 on A.poly). Without -bgm, gmsh makes its own default mesh of the domain.
+  out += "Mesh.MeshSizeFromPoints = 0;\nMesh.MeshSizeExtendFromBoundary = 0;\n";
+  for (std::size_t i = 0; i < plc.points.size(); ++i) {
+    if (point_used[i]) {
+      out.format("Point({}) = {{{}, {}, 0}};\n", i + 1, real(plc.points[i].x), real(plc.points[i].y));
+    }
+  }
+  for (std::size_t s = 0; s < plc.segments.size(); ++s) {
+    if (line_used[s]) {
+      out.format("Line({}) = {{{}, {}}};\n", s + 1, plc.segments[s].a.value + 1,
+                 plc.segments[s].b.value + 1);
+    }
+  }
+  std::size_t loop_id = 0;
+  auto write_loop = [&](const DomainLoop2d& loop) {
+    out.format("Curve Loop({}) = {{", ++loop_id);
+    for (std::size_t i = 0; i < loop.segments.size(); ++i) {
+      // Gmsh's line ids are signed by direction along the loop.
+      const Segment& s = plc.segments[loop.segments[i].value];
+      const long long id = static_cast<long long>(loop.segments[i].value) + 1;
+      out.format("{}{}", i ? ", " : "", s.a.value == loop.corners[i].value ? id : -id);
+    }
+    out += "};\n";
+    return loop_id;
+  };
+  for (std::size_t f = 0; f < domain.faces.size(); ++f) {
+    const DomainFace2d& face = domain.faces[f];
+    std::string loops = std::to_string(write_loop(face.outer));
+    for (const DomainLoop2d& hole : face.holes) loops += ", " + std::to_string(write_loop(hole));
+    out.format("Plane Surface({}) = {{{}}};\n", f + 1, loops);
+    for (SegmentId s : face.embedded) out.format("Curve{{{}}} In Surface{{{}}};\n", s.value + 1, f + 1);
+    for (PointId p : face.points) out.format("Point{{{}}} In Surface{{{}}};\n", p.value + 1, f + 1);
+  }
 }
 
 void write_gmsh_geo_3d(OutputStream& stream, const Plc3& plc, const Estimate3dResult& r,
