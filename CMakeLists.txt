@@ -115,10 +115,15 @@ if(DELFS_BUILD_BENCH)
   target_include_directories(delfs-bench PRIVATE src)
   target_link_libraries(delfs-bench PRIVATE delfs_io delfs_core CGAL::CGAL fmt::fmt
                         nlohmann_json::nlohmann_json)
+  # CGAL Mesh_3 with a constant size against delfs's field (bench/mesh3_bench.cpp).
+  add_executable(mesh3-bench bench/mesh3_bench.cpp)
+  target_include_directories(mesh3-bench PRIVATE tests)
+  target_link_libraries(mesh3-bench PRIVATE delfs_io delfs_core CGAL::CGAL)
 endif()
 
 # --- the installable package: cmake --install build/release --prefix PREFIX ---
-# PREFIX/include/delfs/*.h, PREFIX/lib/libdelfs_{core,io}.a, PREFIX/bin/delfs and
+# PREFIX/include/delfs/*.h (cgal_sizing.h among them: the one that includes CGAL, for CGAL
+# Mesh_3 users), PREFIX/lib/libdelfs_{core,io}.a, PREFIX/bin/delfs and
 # PREFIX/lib/cmake/delfs/ (delfsConfig.cmake, its version file, targets delfs::core, delfs::io).
 option(DELFS_INSTALL "Generate the install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
 if(DELFS_INSTALL)
@@ -191,6 +196,9 @@ if(DELFS_BUILD_TESTS)
   add_dependencies(package_test delfs)
   delfs_test(planar_test tests/planar_test.cpp tests/random_plc_3d.cpp)
   add_dependencies(planar_test delfs)
+  # CGAL Mesh_3 sized by include/delfs/cgal_sizing.h on a real part (label needs-data).
+  # One translation unit: Mesh_3 takes a minute or two to compile.
+  delfs_test(mesh3_test tests/mesh3_test.cpp)
   # The fuzz targets replayed (fuzz/replay_main.cpp): each libFuzzer target compiled with a
   # plain main() and run once on every input of the repository (tests/data, examples), so
   # a target that no longer compiles, or an input that trips its assertions, fails here and

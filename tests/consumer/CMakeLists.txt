@@ -16,3 +16,9 @@ if(DEFINED DELFS_EXPECTED_VERSION)
   target_compile_definitions(delfs_consumer PRIVATE
     DELFS_EXPECTED_VERSION="${DELFS_EXPECTED_VERSION}" DELFS_PACKAGE_VERSION="${delfs_VERSION}")
 endif()
+
+# The optional CGAL header (delfs/cgal_sizing.h): the package's CGAL (found by
+# find_package(delfs)) is the one its user links.
+add_executable(delfs_cgal_consumer cgal_consumer.cpp)
+target_compile_features(delfs_cgal_consumer PRIVATE cxx_std_20)
+target_link_libraries(delfs_cgal_consumer PRIVATE delfs::core CGAL::CGAL)

@@ -43,6 +43,7 @@ foreach(file
     "${CMAKE_INSTALL_INCLUDEDIR}/delfs/load.h"
     "${CMAKE_INSTALL_INCLUDEDIR}/delfs/outputs.h"
     "${CMAKE_INSTALL_INCLUDEDIR}/delfs/version.h"
+    "${CMAKE_INSTALL_INCLUDEDIR}/delfs/cgal_sizing.h"
     "${CMAKE_INSTALL_LIBDIR}/libdelfs_core.a"
     "${CMAKE_INSTALL_LIBDIR}/libdelfs_io.a"
     "${CMAKE_INSTALL_BINDIR}/delfs"
@@ -53,9 +54,15 @@ foreach(file
     message(FATAL_ERROR "package_consumer: the install did not write ${file}")
   endif()
 endforeach()
-# The public headers must not need CGAL (it is a private dependency).
+# The public headers must not need CGAL (it is a private dependency), except the optional
+# cgal_sizing.h (CGAL Mesh_3's sizing functor), which no other header includes.
 file(GLOB headers "${prefix}/${CMAKE_INSTALL_INCLUDEDIR}/delfs/*.h")
+list(FILTER headers EXCLUDE REGEX "/cgal_sizing\\.h$")
 foreach(header IN LISTS headers)
+  file(STRINGS "${header}" sizing REGEX "#include[ \t]*[<\"]delfs/cgal_sizing\\.h")
+  if(sizing)
+    message(FATAL_ERROR "package_consumer: ${header} includes the optional cgal_sizing.h")
+  endif()
   file(STRINGS "${header}" cgal REGEX "#include[ \t]*[<\"]CGAL/")
   if(cgal)
     message(FATAL_ERROR "package_consumer: ${header} includes CGAL: ${cgal}")
@@ -82,4 +89,6 @@ endif()
 run_step("configure the consumer" ${configure})
 run_step("build the consumer" "${CMAKE_COMMAND}" --build "${build}")
 run_step("run the consumer" "${build}/delfs_consumer" "${DELFS_WORK_DIR}")
+message(STATUS "${step_output}")
+run_step("run the CGAL consumer" "${build}/delfs_cgal_consumer")
 message(STATUS "${step_output}")
