@@ -191,6 +191,7 @@ if(DELFS_BUILD_TESTS)
   add_dependencies(package_test delfs)
   delfs_test(planar_test tests/planar_test.cpp tests/random_plc_3d.cpp)
   add_dependencies(planar_test delfs)
+  delfs_test(sizing_field_test tests/sizing_field_test.cpp tests/random_plc.cpp tests/random_plc_3d.cpp)
   # The fuzz targets replayed (fuzz/replay_main.cpp): each libFuzzer target compiled with a
   # plain main() and run once on every input of the repository (tests/data, examples), so
   # a target that no longer compiles, or an input that trips its assertions, fails here and
@@ -268,14 +269,14 @@ if(DELFS_BUILD_PYTHON)
         "PYTHONDONTWRITEBYTECODE=1")
     # The tests marked needs_data (they read the real input files, DELFS_DATA_DIR as for
     # the C++ tests) are a CTest test of their own per file, with the label needs-data.
-    foreach(file plc estimate examples triangle steps cancel)
+    foreach(file plc estimate examples triangle steps cancel sizing_at gmsh_callback)
       add_test(NAME python.${file}
                COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                        -m "not needs_data" "${CMAKE_SOURCE_DIR}/tests/python/test_${file}.py"
                WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
       set_tests_properties(python.${file} PROPERTIES ENVIRONMENT "${delfs_pytest_env}" TIMEOUT 600)
     endforeach()
-    foreach(file plc estimate triangle)
+    foreach(file plc estimate triangle gmsh_callback)
       add_test(NAME python.${file}.real_files
                COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                        -m needs_data "${CMAKE_SOURCE_DIR}/tests/python/test_${file}.py"

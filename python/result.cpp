@@ -6,8 +6,12 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
+#include <mutex>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -20,11 +24,25 @@
 
 namespace delfs::python {
 
+/// The fields sizing_at built, the most recent last: at most kKept knob sets, the oldest
+/// dropped (a field of a large 3D result is tens of megabytes). Threads that ask for a
+/// knob set not there yet may each build it; the first one stored is kept.
+struct SizingFields {
+  static constexpr std::size_t kKept = 4;
+  struct Entry {
+    SizeOptions options;
+    std::shared_ptr<const SizingField> field;
+  };
+  std::mutex mutex;
+  std::vector<Entry> entries;
+};
+
 void PyResult::set(Estimate2dResult&& r) {
   VertexSizing f = vertex_sizing_2d(r, size_options(plan.outputs));
   spacing = std::move(f.spacing);
   sizing = std::move(f.sizing);
   r2 = std::make_shared<const Estimate2dResult>(std::move(r));
+  fields = std::make_shared<SizingFields>();
 }
 
 void PyResult::set(Estimate3dResult&& r) {
@@ -32,6 +50,7 @@ void PyResult::set(Estimate3dResult&& r) {
   spacing = std::move(f.spacing);
   sizing = std::move(f.sizing);
   r3 = std::make_shared<const Estimate3dResult>(std::move(r));
+  fields = std::make_shared<SizingFields>();
 }
 
 namespace {
@@ -130,6 +149,100 @@ py::object to_meshio(const PyResult& r, bool tets) {
                              py::arg("cell_data") = cell_data);
 }
 
+bool same_knobs(const SizeOptions& a, const SizeOptions& b) {
+  return a.size_scale == b.size_scale && a.hmin == b.hmin && a.hmax == b.hmax && a.gradation == b.gradation;
+}
+
+/// The field of knob set `o`, built on first use. Without the GIL. The run's own knobs
+/// take the h the result holds (Result.sizing, what the files hold), so that the field is
+/// exactly it at the vertices; other knobs compute h again (vertex_sizing_2d/3d).
+std::shared_ptr<const SizingField> field_for(const PyResult& r, const SizeOptions& o) {
+  SizingFields& cache = *r.fields;
+  {
+    std::lock_guard lock(cache.mutex);
+    for (const SizingFields::Entry& e : cache.entries) {
+      if (same_knobs(e.options, o)) return e.field;
+    }
+  }
+  std::shared_ptr<const SizingField> field;
+  if (same_knobs(o, size_options(r.plan.outputs))) {
+    std::vector<Point3> p;
+    p.reserve(r.vertex_count());
+    if (r.dimension == 2) {
+      for (const MeshVertex2& v : r.r2->vertices) p.push_back({v.p.x, v.p.y, 0});
+    } else {
+      for (const MeshVertex3& v : r.r3->vertices) p.push_back(v.p);
+    }
+    field = std::make_shared<const SizingField>(SizingField::from_vertices(r.dimension, std::move(p), r.sizing, o.gradation));
+  } else {
+    field = std::make_shared<const SizingField>(r.dimension == 2 ? SizingField::from_2d(*r.r2, o)
+                                                                 : SizingField::from_3d(*r.r3, o));
+  }
+  std::lock_guard lock(cache.mutex);
+  for (const SizingFields::Entry& e : cache.entries) {
+    if (same_knobs(e.options, o)) return e.field;
+  }
+  if (cache.entries.size() == SizingFields::kKept) cache.entries.erase(cache.entries.begin());
+  cache.entries.push_back({o, field});
+  return field;
+}
+
+constexpr const char* kKnobs[] = {"size_scale", "hmin", "hmax", "gradation"};
+
+/// Result.sizing_at: h at (n, 2) or (n, 3) points. The knobs given (None: the run's) go
+/// through the run plan's table, so that a bad value gets delfs.estimate's sentence.
+py::array_t<double> sizing_at(const PyResult& r, const py::object& points, const py::kwargs& keywords) {
+  SizeOptions o = size_options(r.plan.outputs);
+  if (!keywords.empty()) {
+    py::kwargs given;
+    for (auto [key, value] : keywords) {
+      const std::string name = py::str(key);
+      if (std::find_if(std::begin(kKnobs), std::end(kKnobs), [&](const char* k) { return name == k; }) ==
+          std::end(kKnobs)) {
+        throw py::type_error("sizing_at() got an unexpected keyword argument '" + name +
+                             "'; its keywords are size_scale, hmin, hmax, gradation");
+      }
+      if (!value.is_none()) given[key] = value;
+    }
+    RunPlan plan = r.plan;
+    set_keyword_options(plan, given, "sizing_at()", {{PlanOption::Group::kOutput}, 0});
+    o = size_options(plan.outputs);
+  }
+  if (const std::string e = size_options_error(o); !e.empty()) throw py::value_error(e);
+  if (r.vertex_count() == 0) {
+    throw py::value_error("this result has no vertices (its run stopped before inserting the input points), "
+                          "so it has no sizing.");
+  }
+  const Float2d a = Float2d::ensure(points);
+  const std::string want = r.dimension == 2 ? "an (n, 2) or (n, 3) array of numbers for a 2D result (z is ignored)"
+                                            : "an (n, 3) array of numbers for a 3D result";
+  if (!a) {
+    PyErr_Clear();
+    throw py::value_error("points must be " + want + ".");
+  }
+  const py::ssize_t columns = a.ndim() == 2 ? a.shape(1) : -1;
+  if (a.ndim() != 2 || !(columns == 3 || (columns == 2 && r.dimension == 2))) {
+    std::string shape = "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
+    shape += a.ndim() == 1 ? ",)" : ")";
+    throw py::value_error("points must be " + want + ", not an array of shape " + shape + ".");
+  }
+  // The coordinates copied with the GIL held (another thread may change the array later).
+  const std::size_t n = static_cast<std::size_t>(a.shape(0));
+  const std::size_t d = static_cast<std::size_t>(r.dimension);
+  std::vector<double> xyz(n * d);
+  const auto view = a.unchecked<2>();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < d; ++j) xyz[i * d + j] = view(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j));
+  }
+  std::vector<double> h(n);
+  {
+    py::gil_scoped_release nogil;
+    field_for(r, o)->h(xyz, h);
+  }
+  return array_1d(h);
+}
+
 }  // namespace
 
 void bind_result(py::module_& m) {
@@ -201,6 +314,25 @@ void bind_result(py::module_& m) {
   // write's options are the table's outputs (options.h), its signature in the doc.
   py::options signatures;
   signatures.disable_function_signatures();
+  const auto number = [](double v) { return py::repr(py::float_(v)).cast<std::string>(); };
+  const std::string sizing_at_doc =
+      "sizing_at(self, points, *, size_scale=None, hmin=None, hmax=None, gradation=None)\n--\n\n"
+      "The mesh size h at any points (README, \"Sizing function\"): an (n,) float array for points "
+      "given as an (n, 3) array, or (n, 2) for a 2D result (a 2D result ignores z).\n\n"
+      "h is located in the result's final Delaunay triangulation (tetrahedralization) and "
+      "interpolated linearly; outside it, it is the gradation rule min over vertices u of "
+      "h(u) + g |u - x|; NaN at points with a NaN or infinite coordinate. At the result's vertices "
+      "with the run's knobs it is exactly Result.sizing, what the sizing files hold.\n\n"
+      "Knobs (None: the run's own, delfs.estimate's keywords of the same names, whose defaults are "
+      "size_scale=" + number(out.size_scale) + ", hmin=" + number(out.hmin) + ", hmax=" + number(out.hmax) +
+      ", gradation=" + number(out.gradation) + "): size_scale, the target size as a multiple of the "
+      "estimated lfs; hmin and hmax, bounds on h (0: none); gradation g, h's slope. A bad value or "
+      "shape raises ValueError (a bad value with delfs.estimate's sentence).\n\n"
+      "The field of a knob set is built on its first call and kept on the Result (the last 4 knob "
+      "sets), so later calls only locate points; the query runs without the GIL, and threads may "
+      "call it at once. Each call costs a few microseconds besides its points: give many points "
+      "per call where the caller allows it.";
+  result.def("sizing_at", &sizing_at, py::arg("points"), sizing_at_doc.c_str());
   result.def("write", &write_result, py::arg("folder"), py::kw_only(), py::arg("name") = py::none(),
            keyword_doc("write(self, folder, *, name=None", {{PlanOption::Group::kOutput}, 0},
                        "Write the files `delfs estimate` writes for the same options into folder "

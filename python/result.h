@@ -20,6 +20,9 @@ namespace delfs::python {
 
 namespace py = pybind11;
 
+/// The SizingFields that Result.sizing_at built, one per knob set (result.cpp).
+struct SizingFields;
+
 struct PyResult {
   int dimension = 2;
   std::shared_ptr<const Plc2> plc2;
@@ -36,6 +39,8 @@ struct PyResult {
   bool kept_snapshots = false;
   /// A snapshot of a step run not finished yet: partial whatever its status.
   bool unfinished = false;
+  /// Result.sizing_at's fields, made by set(); shared by the copies of one result.
+  std::shared_ptr<SizingFields> fields;
 
   PyResult() = default;
   PyResult(const PyPlc2& plc, const RunPlan& p) : dimension(2), plc2(plc.plc), plan(p) { run.dimension = 2; }

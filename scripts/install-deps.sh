@@ -2,11 +2,12 @@
 # Installs the Debian 12 packages delfs needs to build and test, if any is missing.
 # Idempotent: does nothing (and needs no network) when everything is there.
 # Usage: scripts/install-deps.sh [--fuzz | --bench]
-# tetgen, gmsh and python3-meshio are the real tools the output tests run on our files.
+# tetgen, gmsh and python3-meshio are the real tools the output tests run on our files;
+# python3-gmsh is gmsh's Python API (Result.sizing_at as gmsh's size callback).
 set -euo pipefail
 pkgs=(build-essential cmake ninja-build libcgal-dev libgmp-dev libmpfr-dev libboost-dev
       libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev python3
-      tetgen gmsh python3-meshio
+      tetgen gmsh python3-meshio python3-gmsh
       pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib nodejs)
 # The Python module (pybind11, numpy) and its tests (pytest, matplotlib for the example);
 # nodejs and npm run Triangle compiled to WebAssembly (scripts/install-triangle-wasm.sh).

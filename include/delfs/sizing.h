@@ -81,14 +81,22 @@ double sizing_at(const std::vector<Point3>& vertices, const std::vector<double>&
 /// h anywhere (definition 4): built once from a result and the knobs, then queried.
 /// Queries are const and thread-safe: any number of threads may call h() at once. The
 /// first query builds a point-location structure (a Delaunay triangulation of the final
-/// vertices, the same mesh as the result's) and later ones reuse it.
+/// vertices, the same mesh as the result's) and later ones reuse it. A query point with a
+/// coordinate that is NaN or infinite gives NaN. When the vertices span no triangle (2D)
+/// or tetrahedron (3D), the mesh is theirs of lower dimension (collinear vertices: the
+/// segments between them; coplanar ones in 3D: their triangles in the plane): h is the
+/// vertices' at the vertices, interpolated on that mesh, and the rule everywhere else.
+/// Errors: bad arguments throw std::invalid_argument (one sentence); any call on a
+/// moved-from field throws std::logic_error.
 class SizingField {
  public:
-  /// Preconditions: size_options_error(o) is empty; the result has at least one vertex.
+  /// Throws std::invalid_argument when size_options_error(o) is not empty or the result
+  /// has no vertex.
   static SizingField from_2d(const Estimate2dResult& r, const SizeOptions& o = {});
   static SizingField from_3d(const Estimate3dResult& r, const SizeOptions& o = {});
   /// From vertices and h already computed (e.g. read back from NAME.vtu); dimension 2
-  /// ignores z.
+  /// ignores z. Throws std::invalid_argument unless dimension is 2 or 3, there is at least
+  /// one vertex, one finite size >= 0 per vertex, finite coordinates and gradation > 0.
   static SizingField from_vertices(int dimension, std::vector<Point3> vertices,
                                    std::vector<double> sizing, double gradation);
   SizingField(SizingField&&) noexcept;
@@ -103,7 +111,7 @@ class SizingField {
   /// h at a point (2D: z ignored).
   double h(double x, double y, double z = 0) const;
   /// h at n points given as n x dimension() coordinates, row after row, into out (n values).
-  /// Precondition: xyz.size() == out.size() * dimension().
+  /// Throws std::invalid_argument unless xyz.size() == out.size() * dimension().
   void h(std::span<const double> xyz, std::span<double> out) const;
 
  private:

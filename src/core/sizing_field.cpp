@@ -25,6 +25,9 @@
 #include <deque>
 #include <limits>
 #include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -56,16 +59,41 @@ class HintGrid {
       lo_ = {std::min(lo_.x, q.x), std::min(lo_.y, q.y), std::min(lo_.z, q.z)};
       hi_ = {std::max(hi_.x, q.x), std::max(hi_.y, q.y), std::max(hi_.z, q.z)};
     }
-    // About 4 vertices a cell, at most 2^21 cells.
+    // About 4 vertices a cell, at most 2^21 cells. An axis along which the vertices extend
+    // less than a cell's side (all of it for one vertex, z for a flat set) gets one cell
+    // and no say in the side, so that a flat or collinear set does not get a cell count
+    // set by an arbitrary thickness; an extent that overflows, or none, gives one cell.
     const double cells = std::clamp(static_cast<double>(p.size()) / 4.0, 1.0, 2097152.0);
-    const double ex = hi_.x - lo_.x, ey = hi_.y - lo_.y, ez = dimension == 3 ? hi_.z - lo_.z : 0;
-    const double extent = std::max({ex, ey, ez, 1e-300});
-    const double volume = std::max(ex, extent * 1e-6) * std::max(ey, extent * 1e-6) *
-                          (dimension == 3 ? std::max(ez, extent * 1e-6) : 1.0);
-    const double side = std::pow(volume / cells, 1.0 / dimension);
-    auto count = [&](double e) { return static_cast<int>(std::clamp(std::ceil(e / side), 1.0, 4096.0)); };
-    n_ = {count(ex), count(ey), dimension == 3 ? count(ez) : 1};
-    cell_ = {ex / n_[0], ey / n_[1], dimension == 3 ? ez / n_[2] : 1.0};
+    const std::array<double, 3> extent = {hi_.x - lo_.x, hi_.y - lo_.y, dimension == 3 ? hi_.z - lo_.z : 0.0};
+    std::array<bool, 3> spread{};
+    for (int i = 0; i < 3; ++i) spread[i] = extent[i] > 0 && std::isfinite(extent[i]);
+    double side = kInf;
+    for (bool dropped = true; dropped;) {
+      double volume = 1;
+      int axes = 0;
+      for (int i = 0; i < 3; ++i) {
+        if (spread[i]) {
+          volume *= extent[i];
+          ++axes;
+        }
+      }
+      side = axes == 0 ? kInf : std::pow(volume / cells, 1.0 / axes);
+      if (!(side > 0) || !std::isfinite(side)) {
+        side = kInf;
+        break;
+      }
+      dropped = false;
+      for (int i = 0; i < 3; ++i) {
+        if (spread[i] && extent[i] < side) {
+          spread[i] = false;
+          dropped = true;
+        }
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      n_[i] = spread[i] ? static_cast<int>(std::clamp(std::ceil(extent[i] / side), 1.0, 4096.0)) : 1;
+      cell_[i] = spread[i] ? extent[i] / n_[i] : 0.0;
+    }
     const std::size_t total = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
     hint_.assign(total, kNone);
     std::deque<std::size_t> queue;
@@ -141,6 +169,10 @@ class OutsideRule {
       if (h_min_ + g_ * d >= best) break;
       best = std::min(best, h_[it->first] + g_ * d);
     }
+    if (best < kInf) return best;
+    // Every squared distance overflowed (x farther than about 1e154 from every vertex):
+    // the distances again, scaled, over all vertices.
+    for (std::size_t v = 0; v < points_.size(); ++v) best = std::min(best, h_[v] + g_ * far_distance(points_[v], x));
     return best;
   }
 
@@ -153,6 +185,12 @@ class OutsideRule {
   using Splitter = Search::Splitter;
   using Distance = Search::Distance;
   Map map() const { return CGAL::make_property_map(std::as_const(points_)); }
+  static double far_distance(const K::Point_3& p, const Point3& x) {
+    const double dx = std::abs(p.x() - x.x), dy = std::abs(p.y() - x.y), dz = std::abs(p.z() - x.z);
+    const double m = std::max({dx, dy, dz});
+    if (!(m > 0) || !std::isfinite(m)) return m;
+    return m * std::sqrt((dx / m) * (dx / m) + (dy / m) * (dy / m) + (dz / m) * (dz / m));
+  }
   const std::vector<double>& h_;
   double g_;
   std::vector<K::Point_3> points_;
@@ -160,37 +198,63 @@ class OutsideRule {
   double h_min_ = 0;
 };
 
-/// Barycentric weights of x in the simplex of `corners` (2 to 4 of them, in the simplex's
-/// own dimension), clamped at 0 and normalised: x is inside up to rounding.
+/// Barycentric weights of x in the simplex of `c`: a triangle in the plane z = 0 (N = 3),
+/// or in space when `in_space` (a triangle of coplanar vertices; x is taken into its
+/// plane), or a tetrahedron (N = 4). Each is the signed area (volume) with x in the
+/// corner's place over the whole one (so either orientation will do), clamped at 0 and
+/// normalised: x is inside up to rounding. None when the whole area (volume) rounds to 0
+/// or the weights are not finite: the simplex is flat in doubles.
 template <int N>
-std::array<double, N> weights(const std::array<Point3, N>& c, const Point3& x) {
+std::optional<std::array<double, N>> weights(const std::array<Point3, N>& c, const Point3& x,
+                                             bool in_space = false) {
   std::array<double, N> w{};
   if constexpr (N == 3) {
-    auto area = [](const Point3& a, const Point3& b, const Point3& q) {
-      return (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x);
-    };
-    w = {area(c[1], c[2], x), area(c[2], c[0], x), area(c[0], c[1], x)};
+    if (!in_space) {
+      auto area = [](const Point3& a, const Point3& b, const Point3& q) {
+        return (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x);
+      };
+      const double whole = area(c[0], c[1], c[2]);
+      w = {area(c[1], c[2], x) / whole, area(c[2], c[0], x) / whole, area(c[0], c[1], x) / whole};
+    } else {
+      // Twice the signed areas as the cross products' components along the normal n.
+      const Point3 u{c[1].x - c[0].x, c[1].y - c[0].y, c[1].z - c[0].z};
+      const Point3 v{c[2].x - c[0].x, c[2].y - c[0].y, c[2].z - c[0].z};
+      const Point3 n{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+      auto along_normal = [&n](const Point3& a, const Point3& b, const Point3& q) {
+        const double ax = b.x - a.x, ay = b.y - a.y, az = b.z - a.z;
+        const double bx = q.x - a.x, by = q.y - a.y, bz = q.z - a.z;
+        return n.x * (ay * bz - az * by) + n.y * (az * bx - ax * bz) + n.z * (ax * by - ay * bx);
+      };
+      const double whole = n.x * n.x + n.y * n.y + n.z * n.z;
+      w = {along_normal(c[1], c[2], x) / whole, along_normal(c[2], c[0], x) / whole,
+           along_normal(c[0], c[1], x) / whole};
+    }
   } else {
-    auto volume = [](const Point3& a, const Point3& b, const Point3& d, const Point3& q) {
+    // Six times the signed volume of (a, b, c, d): positive when d is on the side of the
+    // plane abc that (b - a) x (c - a) points to, as CGAL's orientation.
+    auto volume = [](const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
       const double ax = b.x - a.x, ay = b.y - a.y, az = b.z - a.z;
-      const double bx = d.x - a.x, by = d.y - a.y, bz = d.z - a.z;
-      const double cx = q.x - a.x, cy = q.y - a.y, cz = q.z - a.z;
+      const double bx = c.x - a.x, by = c.y - a.y, bz = c.z - a.z;
+      const double cx = d.x - a.x, cy = d.y - a.y, cz = d.z - a.z;
       return ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
     };
-    w = {volume(c[1], c[2], c[3], x), volume(c[0], c[3], c[2], x), volume(c[0], c[1], c[3], x),
-         volume(c[0], c[2], c[1], x)};
+    const double whole = volume(c[0], c[1], c[2], c[3]);
+    w = {volume(x, c[1], c[2], c[3]) / whole, volume(c[0], x, c[2], c[3]) / whole,
+         volume(c[0], c[1], x, c[3]) / whole, volume(c[0], c[1], c[2], x) / whole};
   }
   double sum = 0;
   for (double& v : w) {
+    if (!std::isfinite(v)) return std::nullopt;
     v = std::max(v, 0.0);
     sum += v;
   }
-  if (!(sum > 0)) {
-    for (double& v : w) v = 1.0 / N;
-  } else {
-    for (double& v : w) v /= sum;
-  }
+  if (!(sum > 0)) return std::nullopt;
+  for (double& v : w) v /= sum;
   return w;
+}
+
+double squared_distance(const Point3& p, const Point3& q) {
+  return (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z);
 }
 
 }  // namespace
@@ -231,51 +295,117 @@ struct SizingField::Impl {
     }
   }
 
-  double at(const Point3& x) const {
+  /// h linear along the segment from vertex a to vertex b, at x's projection on it.
+  double along(std::uint32_t a, std::uint32_t b, const Point3& x) const {
+    const Point3& p = vertices[a];
+    const Point3& q = vertices[b];
+    const double ex = q.x - p.x, ey = q.y - p.y, ez = q.z - p.z;
+    const double squared_length = ex * ex + ey * ey + ez * ez;
+    const double t = squared_length > 0
+                         ? std::clamp(((x.x - p.x) * ex + (x.y - p.y) * ey + (x.z - p.z) * ez) / squared_length, 0.0, 1.0)
+                         : 0.0;
+    return (1 - t) * sizing[a] + t * sizing[b];
+  }
+
+  /// h interpolated linearly in the simplex of vertices `id` (a triangle in the plane in
+  /// 2D, in space for coplanar 3D vertices, or a tetrahedron). A simplex that is flat in
+  /// doubles (its exact orientation is not, or Delaunay would not have it) has no
+  /// weights: its largest facet, or its longest edge, holds x up to rounding instead.
+  template <int N>
+  double interpolate(const std::array<std::uint32_t, N>& id, const Point3& x) const {
+    std::array<Point3, N> c;
+    for (int i = 0; i < N; ++i) c[i] = vertices[id[i]];
+    if (const auto w = weights<N>(c, x, N == 3 && dimension == 3)) {
+      double value = 0;
+      for (int i = 0; i < N; ++i) value += (*w)[i] * sizing[id[i]];
+      return value;
+    }
+    if constexpr (N == 4) {
+      int best = 0;
+      double best_area = -1;
+      for (int skip = 0; skip < 4; ++skip) {
+        const Point3& a = c[(skip + 1) % 4];
+        const Point3& b = c[(skip + 2) % 4];
+        const Point3& d = c[(skip + 3) % 4];
+        const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+        const double vx = d.x - a.x, vy = d.y - a.y, vz = d.z - a.z;
+        const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+        const double area = nx * nx + ny * ny + nz * nz;
+        if (area > best_area) {
+          best = skip;
+          best_area = area;
+        }
+      }
+      return interpolate<3>({id[(best + 1) % 4], id[(best + 2) % 4], id[(best + 3) % 4]}, x);
+    }
+    int a = 0, b = 1;
+    for (int i = 0; i < N; ++i) {
+      for (int j = i + 1; j < N; ++j) {
+        if (squared_distance(c[i], c[j]) > squared_distance(c[a], c[b])) {
+          a = i;
+          b = j;
+        }
+      }
+    }
+    return along(id[a], id[b], x);
+  }
+
+  double at(Point3 x) const {
     std::call_once(built, [this] { build(); });
-    if (!std::isfinite(x.x) || !std::isfinite(x.y) || (dimension == 3 && !std::isfinite(x.z))) {
+    if (dimension == 2) x.z = 0;  // z is ignored, in the gradation rule too
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) {
       return std::numeric_limits<double>::quiet_NaN();
     }
     const std::uint32_t near = grid->near(x);
-    if (dimension == 2) {
-      if (dt2->dimension() < 2) return outside->at(x);
-      // A duplicate point (a vertex CGAL merged with an earlier one) has no handle of its own.
-      Dt2::Vertex_handle start = handle2[near];
-      Dt2::Locate_type lt;
-      int li = 0;
-      const Dt2::Face_handle f =
-          dt2->locate(K::Point_2(x.x, x.y), lt, li, start == Dt2::Vertex_handle() ? Dt2::Face_handle() : start->face());
-      if (lt == Dt2::VERTEX) return sizing[f->vertex(li)->info()];
-      if (lt == Dt2::OUTSIDE_CONVEX_HULL || lt == Dt2::OUTSIDE_AFFINE_HULL || dt2->is_infinite(f)) {
-        return outside->at(x);
-      }
-      std::array<Point3, 3> c;
-      std::array<std::uint32_t, 3> id;
-      for (int i = 0; i < 3; ++i) {
-        id[i] = f->vertex(i)->info();
-        c[i] = {vertices[id[i]].x, vertices[id[i]].y, 0};
-      }
-      const auto w = weights<3>(c, {x.x, x.y, 0});
-      return w[0] * sizing[id[0]] + w[1] * sizing[id[1]] + w[2] * sizing[id[2]];
+    return dimension == 2 ? at_2d(x, near) : at_3d(x, near);
+  }
+
+  // Located in the Delaunay mesh. A point on the hull's boundary may be named with an
+  // infinite face or cell beside it: it is in the mesh all the same, and h there is
+  // linear along the hull edge (or in the hull facet) whichever is named. When the
+  // vertices are collinear (or, in 3D, coplanar), the mesh is their lower-dimensional
+  // Delaunay mesh: points on its edges (triangles) are interpolated, all others are
+  // outside it.
+  double at_2d(const Point3& x, std::uint32_t near) const {
+    // A duplicate point (a vertex CGAL merged with an earlier one) has no handle of its own.
+    if (dt2->dimension() == 0) {  // one point (CGAL's locate names no face then)
+      const std::uint32_t v = dt2->finite_vertices_begin()->info();
+      return x.x == vertices[v].x && x.y == vertices[v].y ? sizing[v] : outside->at(x);
     }
-    if (dt3->dimension() < 3) return outside->at(x);
-    Dt3::Vertex_handle start = handle3[near];
+    const Dt2::Vertex_handle start = handle2[near];
+    Dt2::Locate_type lt;
+    int li = 0;
+    const Dt2::Face_handle f =
+        dt2->locate(K::Point_2(x.x, x.y), lt, li, start == Dt2::Vertex_handle() ? Dt2::Face_handle() : start->face());
+    if (lt == Dt2::VERTEX) return sizing[f->vertex(li)->info()];
+    if (lt == Dt2::OUTSIDE_CONVEX_HULL || lt == Dt2::OUTSIDE_AFFINE_HULL) return outside->at(x);
+    if (lt == Dt2::EDGE && (dt2->dimension() == 1 || dt2->is_infinite(f))) {
+      return along(f->vertex(Dt2::ccw(li))->info(), f->vertex(Dt2::cw(li))->info(), x);
+    }
+    return interpolate<3>({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()}, x);
+  }
+
+  double at_3d(const Point3& x, std::uint32_t near) const {
+    const Dt3::Vertex_handle start = handle3[near];
     Dt3::Locate_type lt;
     int li = 0, lj = 0;
-    const Dt3::Cell_handle c = dt3->locate(K::Point_3(x.x, x.y, x.z), lt, li, lj,
-                                           start == Dt3::Vertex_handle() ? Dt3::Cell_handle() : start->cell());
+    Dt3::Cell_handle c = dt3->locate(K::Point_3(x.x, x.y, x.z), lt, li, lj,
+                                     start == Dt3::Vertex_handle() ? Dt3::Cell_handle() : start->cell());
     if (lt == Dt3::VERTEX) return sizing[c->vertex(li)->info()];
-    if (lt == Dt3::OUTSIDE_CONVEX_HULL || lt == Dt3::OUTSIDE_AFFINE_HULL || dt3->is_infinite(c)) {
-      return outside->at(x);
+    if (lt == Dt3::OUTSIDE_CONVEX_HULL || lt == Dt3::OUTSIDE_AFFINE_HULL) return outside->at(x);
+    if (lt == Dt3::EDGE && (dt3->dimension() < 3 || dt3->is_infinite(c))) {
+      return along(c->vertex(li)->info(), c->vertex(lj)->info(), x);
     }
-    std::array<Point3, 4> p;
-    std::array<std::uint32_t, 4> id;
-    for (int i = 0; i < 4; ++i) {
-      id[i] = c->vertex(i)->info();
-      p[i] = vertices[id[i]];
+    if (dt3->dimension() == 2) {
+      // A point in a triangle of coplanar vertices (a 2D cell: vertices 0, 1, 2).
+      DELFS_ASSERT(lt == Dt3::FACET && !dt3->is_infinite(c));
+      return interpolate<3>({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info()}, x);
     }
-    const auto w = weights<4>(p, x);
-    return w[0] * sizing[id[0]] + w[1] * sizing[id[1]] + w[2] * sizing[id[2]] + w[3] * sizing[id[3]];
+    if (dt3->is_infinite(c)) {
+      DELFS_ASSERT(lt == Dt3::FACET);
+      c = c->neighbor(li);  // the hull facet's finite cell
+    }
+    return interpolate<4>({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()}, x);
   }
 };
 
@@ -284,11 +414,44 @@ SizingField::SizingField(SizingField&&) noexcept = default;
 SizingField& SizingField::operator=(SizingField&&) noexcept = default;
 SizingField::~SizingField() = default;
 
+namespace {
+
+// The moved-from state is an error of the caller's, not a crash (every public call in any
+// order gives a result or an error).
+// (A template so that the private Impl need not be named.)
+template <class Impl>
+const Impl& checked(const std::unique_ptr<Impl>& impl) {
+  if (!impl) throw std::logic_error("delfs::SizingField: this field was moved from; build a new one.");
+  return *impl;
+}
+
+}  // namespace
+
 SizingField SizingField::from_vertices(int dimension, std::vector<Point3> vertices,
                                        std::vector<double> sizing, double gradation) {
-  DELFS_ASSERT(dimension == 2 || dimension == 3);
-  DELFS_ASSERT(!vertices.empty() && vertices.size() == sizing.size());
-  DELFS_ASSERT(gradation > 0);
+  if (dimension != 2 && dimension != 3) {
+    throw std::invalid_argument("delfs::SizingField: the dimension must be 2 or 3, not " +
+                                std::to_string(dimension) + ".");
+  }
+  if (vertices.empty()) throw std::invalid_argument("delfs::SizingField: there are no vertices.");
+  if (vertices.size() != sizing.size()) {
+    throw std::invalid_argument("delfs::SizingField: " + std::to_string(vertices.size()) + " vertices but " +
+                                std::to_string(sizing.size()) + " sizes.");
+  }
+  if (!(gradation > 0) || !std::isfinite(gradation)) {
+    throw std::invalid_argument("delfs::SizingField: " + size_options_error({.gradation = gradation}));
+  }
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    const Point3& p = vertices[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || (dimension == 3 && !std::isfinite(p.z))) {
+      throw std::invalid_argument("delfs::SizingField: vertex " + std::to_string(v) +
+                                  " has a coordinate that is not a finite number.");
+    }
+    if (!(sizing[v] >= 0) || !std::isfinite(sizing[v])) {
+      throw std::invalid_argument("delfs::SizingField: the size at vertex " + std::to_string(v) +
+                                  " is not a finite number at least 0.");
+    }
+  }
   auto impl = std::make_unique<Impl>();
   impl->dimension = dimension;
   impl->gradation = gradation;
@@ -300,7 +463,18 @@ SizingField SizingField::from_vertices(int dimension, std::vector<Point3> vertic
   return SizingField(std::move(impl));
 }
 
+namespace {
+
+void check_options(const SizeOptions& o, std::size_t vertices) {
+  const std::string e = size_options_error(o);
+  if (!e.empty()) throw std::invalid_argument("delfs::SizingField: " + e);
+  if (vertices == 0) throw std::invalid_argument("delfs::SizingField: the result has no vertices.");
+}
+
+}  // namespace
+
 SizingField SizingField::from_2d(const Estimate2dResult& r, const SizeOptions& o) {
+  check_options(o, r.vertices.size());
   std::vector<Point3> p;
   p.reserve(r.vertices.size());
   for (const MeshVertex2& v : r.vertices) p.push_back({v.p.x, v.p.y, 0});
@@ -308,24 +482,29 @@ SizingField SizingField::from_2d(const Estimate2dResult& r, const SizeOptions& o
 }
 
 SizingField SizingField::from_3d(const Estimate3dResult& r, const SizeOptions& o) {
+  check_options(o, r.vertices.size());
   std::vector<Point3> p;
   p.reserve(r.vertices.size());
   for (const MeshVertex3& v : r.vertices) p.push_back(v.p);
   return from_vertices(3, std::move(p), vertex_sizing_3d(r, o).sizing, o.gradation);
 }
 
-int SizingField::dimension() const { return impl_->dimension; }
-double SizingField::gradation() const { return impl_->gradation; }
-const std::vector<Point3>& SizingField::vertices() const { return impl_->vertices; }
-const std::vector<double>& SizingField::vertex_sizing() const { return impl_->sizing; }
+int SizingField::dimension() const { return checked(impl_).dimension; }
+double SizingField::gradation() const { return checked(impl_).gradation; }
+const std::vector<Point3>& SizingField::vertices() const { return checked(impl_).vertices; }
+const std::vector<double>& SizingField::vertex_sizing() const { return checked(impl_).sizing; }
 
-double SizingField::h(double x, double y, double z) const { return impl_->at({x, y, z}); }
+double SizingField::h(double x, double y, double z) const { return checked(impl_).at({x, y, z}); }
 
 void SizingField::h(std::span<const double> xyz, std::span<double> out) const {
-  const std::size_t d = static_cast<std::size_t>(impl_->dimension);
-  DELFS_ASSERT(xyz.size() == out.size() * d);
+  const Impl& impl = checked(impl_);
+  const std::size_t d = static_cast<std::size_t>(impl.dimension);
+  if (xyz.size() != out.size() * d) {
+    throw std::invalid_argument("delfs::SizingField: " + std::to_string(xyz.size()) + " coordinates for " +
+                                std::to_string(out.size()) + " points in " + std::to_string(d) + "D.");
+  }
   for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i] = impl_->at({xyz[i * d], xyz[i * d + 1], d == 3 ? xyz[i * d + 2] : 0.0});
+    out[i] = impl.at({xyz[i * d], xyz[i * d + 1], d == 3 ? xyz[i * d + 2] : 0.0});
   }
 }
 
