@@ -434,47 +434,40 @@ TEST(SizingField, KnobsBoundTheField) {
   EXPECT_GT(lowered, 0u);
 }
 
-TEST(SizingField, InsideTheMeshTheInterpolationOutsideTheRule2d) {
+/// check_points over every result, with two of its knob sets; the counts summed and
+/// printed.
+template <class Result>
+Sampled check_all(const std::vector<Result>& results, int dimension, std::size_t count) {
   Sampled total;
   std::uint32_t seed = 1;
-  for (const Estimate2dResult& r : all_2d()) {
-    const std::vector<SizeOptions> knobs = knob_sets(vertex_sizing_2d(r).sizing);
+  for (const Result& r : results) {
+    EXPECT_FALSE(cells_of(r).empty());
+    const std::vector<SizeOptions> knobs = knob_sets(sizing_of(r, {}));
     for (std::size_t k = 0; k < knobs.size(); k += 2) {
-      const Sampled s = check_points(r, 2, knobs[k], 150, seed++);
+      const Sampled s = check_points(r, dimension, knobs[k], count, seed++);
       total.inside += s.inside;
       total.cocircular += s.cocircular;
       total.outside += s.outside;
       total.flat += s.flat;
     }
   }
-  std::printf("2D points: %zu interpolated as in the result's triangle, %zu in a co-circular cavity, %zu in a "
-              "triangle flat in doubles, %zu outside\n",
-              total.inside, total.cocircular, total.flat, total.outside);
+  std::printf("%dD points: %zu interpolated as in the result's own cell, %zu in a co-circular (co-spherical) "
+              "cavity, %zu in a cell flat in doubles, %zu outside\n",
+              dimension, total.inside, total.cocircular, total.flat, total.outside);
+  EXPECT_LT((total.cocircular + total.flat) * 10, total.inside);
+  return total;
+}
+
+TEST(SizingField, InsideTheMeshTheInterpolationOutsideTheRule2d) {
+  const Sampled total = check_all(all_2d(), 2, 150);
   EXPECT_GT(total.inside, 3000u);
   EXPECT_GT(total.outside, 1500u);
-  EXPECT_LT((total.cocircular + total.flat) * 10, total.inside);
 }
 
 TEST(SizingField, InsideTheMeshTheInterpolationOutsideTheRule3d) {
-  Sampled total;
-  std::uint32_t seed = 1;
-  for (const Estimate3dResult& r : all_3d()) {
-    ASSERT_FALSE(r.tetrahedra.empty());
-    const std::vector<SizeOptions> knobs = knob_sets(vertex_sizing_3d(r).sizing);
-    for (std::size_t k = 0; k < knobs.size(); k += 2) {
-      const Sampled s = check_points(r, 3, knobs[k], 100, seed++);
-      total.inside += s.inside;
-      total.cocircular += s.cocircular;
-      total.outside += s.outside;
-      total.flat += s.flat;
-    }
-  }
-  std::printf("3D points: %zu interpolated as in the result's tetrahedron, %zu in a co-spherical cavity, %zu in a "
-              "tetrahedron flat in doubles, %zu outside\n",
-              total.inside, total.cocircular, total.flat, total.outside);
+  const Sampled total = check_all(all_3d(), 3, 100);
   EXPECT_GT(total.inside, 1200u);
   EXPECT_GT(total.outside, 1000u);
-  EXPECT_LT((total.cocircular + total.flat) * 10, total.inside);
 }
 
 // Far away the rule's squared distances overflow: h is still g times the distance, about.

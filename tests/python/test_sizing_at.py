@@ -163,9 +163,9 @@ def test_the_gil_is_released(pyramid):
     import time
     # Points inside the hull (random convex combinations of vertices): a few microseconds each.
     rng = np.random.default_rng(1)
-    w = rng.exponential(size=(200000, 4))
+    w = rng.exponential(size=(400000, 4))
     w /= w.sum(axis=1, keepdims=True)
-    points = np.einsum("ij,ijk->ik", w, pyramid.vertices[rng.integers(len(pyramid.vertices), size=(200000, 4))])
+    points = np.einsum("ij,ijk->ik", w, pyramid.vertices[rng.integers(len(pyramid.vertices), size=(400000, 4))])
     ticks = []
     done = threading.Event()
 
@@ -185,5 +185,8 @@ def test_the_gil_is_released(pyramid):
     finally:
         done.set()
         helper.join()
-    assert end - start > 0.02, "the call was too short to see another thread"
-    assert sum(start < t < end for t in ticks) >= 2, "no other thread ran during the call: the GIL was held"
+    # The other thread ticks about every millisecond when it can run; with the GIL held it
+    # gets at most a tick or two at the call's ends. (Checked by building the module
+    # without the gil_scoped_release: 1 tick in 77 ms against some 70 with it.)
+    assert end - start > 0.05, "the call was too short to see another thread"
+    assert sum(start < t < end for t in ticks) >= 10, "no other thread ran during the call: the GIL was held"
