@@ -57,6 +57,7 @@ add_library(delfs_core STATIC
   src/refine3d/estimate_3d.cpp
   src/core/sizing.cpp
   src/core/sizing_field.cpp
+  src/core/mesh_count.cpp
 )
 # The public headers include no CGAL: it is a private dependency (installed consumers still
 # link its libraries, see cmake/delfsConfig.cmake.in).
@@ -91,6 +92,7 @@ add_library(delfs_io STATIC
   src/io/output_stream.cpp
   src/io/run_plan.cpp
   src/io/write_tetgen_poly.cpp
+  src/io/write_tetgen_sizing.cpp
 )
 # The generated delfs/version.h (build tree; installed beside the other headers). The core
 # does not use it, which keeps the core's compile lines, and so the compiler cache, as they were.

@@ -634,6 +634,7 @@ TEST(Stream, Every3dWriterStreamsItsStringFormsBytes) {
   const Plc3 small_plc = two_face_plc(1);
   const Estimate3dResult small = two_face_result();  // no tetrahedra
   const std::vector<double> h = vertex_sizing_3d(r).sizing;
+  const BackgroundMesh3 background = background_mesh_3d(plc, r, h, 0.5);
   RunInfo info;
   info.timings = false;
   ASSERT_FALSE(r.steps.empty());
@@ -664,9 +665,13 @@ TEST(Stream, Every3dWriterStreamsItsStringFormsBytes) {
       {vtu_3d(small_plc, small, {}, true, VtuFormat::kBinary),
        [&](OutputStream& o) { write_vtu_3d(o, small_plc, small, std::vector<double>{}, true,
                                                      VtuFormat::kBinary); }},
-      {tetgen_smesh_3d(plc, r), [&](OutputStream& o) { write_tetgen_smesh_3d(o, plc, r); }},
-      {tetgen_mtr_3d(plc, r, h, 0.5),
-       [&](OutputStream& o) { write_tetgen_mtr_3d(o, plc, r, h, 0.5); }},
+      {tetgen_sizing_poly_3d(plc), [&](OutputStream& o) { write_tetgen_sizing_poly_3d(o, plc); }},
+      {tetgen_background_node_3d(background),
+       [&](OutputStream& o) { write_tetgen_background_node_3d(o, background); }},
+      {tetgen_background_ele_3d(background),
+       [&](OutputStream& o) { write_tetgen_background_ele_3d(o, background); }},
+      {tetgen_background_mtr_3d(background),
+       [&](OutputStream& o) { write_tetgen_background_mtr_3d(o, background); }},
       {gmsh_pos_3d(r, h), [&](OutputStream& o) { write_gmsh_pos_3d(o, r, h); }},
       {gmsh_geo_3d(plc, r, h, 0.5), [&](OutputStream& o) { write_gmsh_geo_3d(o, plc, r, h, 0.5); }},
   };

@@ -188,6 +188,13 @@ void print_summary(const RunManifest& m, const RunPlan& plan) {
                   "--picture-faces)\n", plan.outputs.picture_faces);
     }
   }
+  if (m.expected_elements >= 0) {
+    const char* mesher = plan.outputs.sizing == "gmsh" ? "gmsh" : m.dimension == 3 ? "TetGen" : "Triangle";
+    std::printf("  expected mesh with these sizes: about %.0f %s from %s (sum over the domain of "
+                "the %s's measure over a regular %s of edge h)\n",
+                m.expected_elements, m.dimension == 3 ? "tetrahedra" : "triangles", mesher,
+                m.dimension == 3 ? "tetrahedron" : "triangle", m.dimension == 3 ? "tetrahedron" : "triangle");
+  }
   if (!m.thin_spots.empty()) {
     std::printf("  smallest estimates (delfs report %s.lfs.json names the features that make "
                 "them thin):\n%s",

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Estimate lfs of a 3D PLC, write TetGen's sizing files (NAME.1.smesh, NAME.1.mtr) and
-mesh them with `tetgen -pqm` (README, "Sizing function" and "Using delfs from Python").
+"""Estimate lfs of a 3D PLC, write TetGen's sizing files (NAME.tetgen.poly and its
+background mesh NAME.tetgen.b.node/.b.ele/.b.mtr) and mesh them with `tetgen -pqm` (README, "Sizing function" and "Using delfs from Python").
 
 Usage: mesh_3d_tetgen.py [INPUT] [FOLDER]
   (default: examples/3d/three-squares.poly, files in ./three-squares-tetgen)
@@ -25,9 +25,9 @@ print(f"{path.name}: {len(result.vertices)} vertices, {len(result.subsegments)} 
 for w in written:
     print(f"  wrote {w}")
 
-# TetGen names its output after its input: NAME.1.smesh gives NAME.2.node and NAME.2.ele.
-smesh = f"{path.stem}.1.smesh"
-subprocess.run(["tetgen", "-pqmQ", smesh], cwd=folder, check=True)
+# TetGen names its output after its input: NAME.tetgen.poly gives NAME.tetgen.1.node and
+# NAME.tetgen.1.ele; -m reads the sizes from NAME.tetgen.b.*.
+subprocess.run(["tetgen", "-pqmQ", f"{path.stem}.tetgen.poly"], cwd=folder, check=True)
 
 
 def table(file):
@@ -36,9 +36,9 @@ def table(file):
     return rows[1:1 + int(rows[0][0])]
 
 
-nodes = np.array([[float(x) for x in r[1:4]] for r in table(folder / f"{path.stem}.2.node")])
-first = int(table(folder / f"{path.stem}.2.node")[0][0])
-tets = np.array([[int(x) - first for x in r[1:5]] for r in table(folder / f"{path.stem}.2.ele")])
+nodes = np.array([[float(x) for x in r[1:4]] for r in table(folder / f"{path.stem}.tetgen.1.node")])
+first = int(table(folder / f"{path.stem}.tetgen.1.node")[0][0])
+tets = np.array([[int(x) - first for x in r[1:5]] for r in table(folder / f"{path.stem}.tetgen.1.ele")])
 edges = np.linalg.norm(nodes[tets[:, [0, 0, 0, 1, 1, 2]]] - nodes[tets[:, [1, 2, 3, 2, 3, 3]]], axis=2)
 size = edges.mean(axis=1)
 print(f"tetgen -pqm: {len(nodes)} nodes, {len(tets)} tetrahedra; mean edge length per "

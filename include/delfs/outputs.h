@@ -68,7 +68,7 @@ enum class OutputKind {
   kStepPicture,     ///< NAME.step-S.svg: all faces after one step (3D)
   kFacePicture,     ///< NAME.face-F.step-S.svg (3D)
   kSnapshot,        ///< NAME.step-S.node/.edge/.face (3D --snapshots)
-  kSizing,          ///< mesher files: .1.mtr, .1.smesh, .1.poly, .1.area, .pos, .geo
+  kSizing,          ///< mesher files: .tetgen.poly, .tetgen.b.*, .1.poly, .1.area, .pos, .geo
 };
 
 /// One output file, not yet formatted: its name is DIR/NAME + suffix (e.g. ".1.node"), and
@@ -106,9 +106,11 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
                                        const OutputOptions& outputs, const RunInfo& info);
 /// Every file of a 3D run, as run_outputs_2d. Per-step files need r.steps' snapshots and
 /// NAME.vtu and the sizing files r.tetrahedra: run estimate_3d with options from
-/// request_output_data.
+/// request_output_data. `field`, when given, is the sizing already computed from r and the
+/// outputs' knobs (vertex_sizing_3d); it must outlive the files' writes.
 std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& r,
-                                       const OutputOptions& outputs, const RunInfo& info);
+                                       const OutputOptions& outputs, const RunInfo& info,
+                                       const VertexSizing* field = nullptr);
 
 /// DIR/NAME for an input: NAME is the input's file name without its extension, DIR is
 /// `out_dir`, or when that is empty the input's folder (as Triangle does), or ".".

@@ -161,6 +161,9 @@ struct RunManifest {
   std::vector<StepRecord> steps;
   Planarity planarity;               ///< 3D
   std::vector<ThinSpot> thin_spots;  ///< the plan's summary_spots smallest estimates
+  /// With --sizing: the elements a quality mesher that follows h is expected to make in
+  /// the domain (expected_elements_2d/3d); negative without sizing files.
+  double expected_elements = -1;
   int first_id = 0;                  ///< the input's numbering base
   double seconds_read = 0, seconds_validate = 0, seconds_refine = 0, seconds_write = 0;
   /// Every file written, in order, NAME.lfs.json last.

@@ -82,6 +82,51 @@ double sizing_at(const std::vector<Point3>& vertices, const std::vector<double>&
 /// Queries are const and thread-safe: any number of threads may call h() at once. The
 /// first query builds a point-location structure (a Delaunay triangulation of the final
 /// vertices, the same mesh as the result's) and later ones reuse it.
+/// True when the input has a face and every input segment borders two faces or more (free
+/// segments and the rim of an open surface do not). The mesher files of any other input
+/// put it in a box (mesher_box_corners), since TetGen's -p and gmsh's volume need a closed
+/// surface.
+bool plc_encloses_volume(const Plc3& plc);
+/// The box of the mesher files: the bounding box of the input points grown by a tenth of
+/// its diagonal on every side (a flat input: z grown by a tenth of the grown x side). The
+/// eight corners, x fastest: corner k has x = hi when bit 0 of k is set, y bit 1, z bit 2.
+std::array<Point3, 8> mesher_box_corners(const Plc3& plc);
+/// The six sides of that box as corner indices, counter-clockwise seen from outside.
+inline constexpr std::array<std::array<int, 4>, 6> kMesherBoxSides = {
+    {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}};
+
+/// What the 3D mesher files carry as background mesh (NAME.tetgen.b.*): points, h at
+/// each, and tetrahedra covering the domain the mesher fills.
+struct BackgroundMesh3 {
+  std::vector<Point3> points;   ///< the final vertices, then the 8 box corners when boxed
+  std::vector<double> sizing;   ///< h at every point (corners: sizing_at's extension)
+  std::vector<std::array<std::uint32_t, 4>> tetrahedra;  ///< indices into points
+  bool boxed = false;           ///< the input does not close a volume (plc_encloses_volume)
+};
+/// The background mesh of a 3D result: delfs's tetrahedra (r.tetrahedra, keep_tetrahedra)
+/// for an input that closes a volume (they cover the hull of the input points, which holds
+/// the domain); otherwise the Delaunay tetrahedra of the vertices and the box corners.
+/// Precondition: sizing has one value per final vertex.
+BackgroundMesh3 background_mesh_3d(const Plc3& plc, const Estimate3dResult& r,
+                                   const std::vector<double>& sizing, double gradation);
+
+/// The number of elements a quality mesher that follows h is expected to make: the sum,
+/// over the background tetrahedra inside the domain, of volume / (h^3 / (6 sqrt 2)) (the
+/// volume of the regular tetrahedron of edge h), h = the mean of the four corners' sizes.
+/// Inside: not reached from the hull without crossing a side whose three corners lie on
+/// one input face, by their labels (what TetGen's -p keeps); every tetrahedron when the
+/// input is boxed. Where a Delaunay tetrahedron crosses a face (unsafe face triangles) the
+/// fill can leak: the count is then low.
+double expected_elements_3d(const Plc3& plc, const Estimate3dResult& r, const BackgroundMesh3& b);
+/// The same from the knobs (computes the sizing; keep_tetrahedra).
+double expected_elements_3d(const Plc3& plc, const Estimate3dResult& r, const SizeOptions& o = {});
+/// 2D: the sum over the Delaunay triangles inside the domain (Triangle's -p: not reached
+/// from the hull across a subsegment, nor from a hole point) of area / ((sqrt 3 / 4) h^2),
+/// h = the mean of the three corners' sizes.
+double expected_elements_2d(const Plc2& plc, const Estimate2dResult& r,
+                            const std::vector<double>& sizing);
+double expected_elements_2d(const Plc2& plc, const Estimate2dResult& r, const SizeOptions& o = {});
+
 class SizingField {
  public:
   /// Preconditions: size_options_error(o) is empty; the result has at least one vertex.

@@ -21,6 +21,7 @@
 #include "delfs/estimate_3d.h"
 #include "delfs/load.h"
 #include "delfs/output_stream.h"
+#include "delfs/sizing.h"
 #include "delfs/plc.h"
 #include "delfs/sizing.h"
 #include "delfs/validate.h"
@@ -199,19 +200,20 @@ std::string vtu_2d(const Plc2& plc, const Estimate2dResult& r, const std::vector
                    VtuFormat format = VtuFormat::kAscii);
 std::string vtu_3d(const Plc3& plc, const Estimate3dResult& r, const std::vector<double>& sizing,
                    bool with_tetrahedra = true, VtuFormat format = VtuFormat::kAscii);
-/// True when the input has a face and every input segment borders two faces or more; the
-/// TetGen and gmsh files of other inputs add an enclosing box (README, "Sizing function").
-bool plc_encloses_volume(const Plc3& plc);
-/// NAME.1.smesh for TetGen: nodes = every final vertex (then the 8 box corners when the
-/// input is not closed), facets = the final face triangles (marker = face id, file
-/// numbering), the subsegments of free segments, and the box sides (marker -1).
-void write_tetgen_smesh_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r);
-std::string tetgen_smesh_3d(const Plc3& plc, const Estimate3dResult& r);
-/// NAME.1.mtr for TetGen (-m): "<n> 1" then the size at every node of the .smesh.
-void write_tetgen_mtr_3d(OutputStream& out, const Plc3& plc, const Estimate3dResult& r,
-                         const std::vector<double>& sizing, double gradation);
-std::string tetgen_mtr_3d(const Plc3& plc, const Estimate3dResult& r,
-                          const std::vector<double>& sizing, double gradation);
+/// NAME.tetgen.poly (3D `--sizing tetgen`): the input PLC as TetGen .poly
+/// (tetgen_poly_text), each free segment as a facet of its own, and for an input that does
+/// not close a volume (plc_encloses_volume) the 8 box corners (mesher_box_corners) after
+/// the input points and the box's 6 sides as facets of marker -1.
+void write_tetgen_sizing_poly_3d(OutputStream& out, const Plc3& plc);
+std::string tetgen_sizing_poly_3d(const Plc3& plc);
+/// NAME.tetgen.b.node, .b.ele, .b.mtr: the background mesh of `tetgen -pqm` (1-based):
+/// "<n> 3 0 0" and "id x y z"; "<t> 4 0" and "id a b c d"; "<n> 1" and h at every node.
+void write_tetgen_background_node_3d(OutputStream& out, const BackgroundMesh3& b);
+std::string tetgen_background_node_3d(const BackgroundMesh3& b);
+void write_tetgen_background_ele_3d(OutputStream& out, const BackgroundMesh3& b);
+std::string tetgen_background_ele_3d(const BackgroundMesh3& b);
+void write_tetgen_background_mtr_3d(OutputStream& out, const BackgroundMesh3& b);
+std::string tetgen_background_mtr_3d(const BackgroundMesh3& b);
 /// NAME.1.poly (2D), Triangle's format: the refined PLC. Vertices = every final vertex, as
 /// in NAME.1.node (same text: "<n> 2 0 1", "id x y marker"); segments = the subsegments,
 /// "id a b marker" with marker = the input segment's id (file numbering, as NAME.1.edge);

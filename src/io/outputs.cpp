@@ -138,10 +138,13 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
 }
 
 std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& r,
-                                       const OutputOptions& outputs, const RunInfo& info) {
+                                       const OutputOptions& outputs, const RunInfo& info,
+                                       const VertexSizing* field) {
   const double g = outputs.gradation;
   const bool pictures = writes_face_pictures(plc, outputs);
-  FileList files([&r, size = size_options(outputs)] { return vertex_sizing_3d(r, size); });
+  FileList files([&r, size = size_options(outputs), field] {
+    return field != nullptr ? *field : vertex_sizing_3d(r, size);
+  });
   files.add(".1.node", OutputKind::kMesh,
             [&](OutputStream& out) { write_node_file_3d(out, plc, r); });
   files.add(".1.edge", OutputKind::kMesh,
@@ -159,10 +162,32 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
             OutputStream& out, const auto& f) { write_vtu_3d(out, plc, r, f, tets, format); });
   }
   if (outputs.sizing == "tetgen") {
-    files.add(".1.smesh", OutputKind::kSizing,
-              [&](OutputStream& out) { write_tetgen_smesh_3d(out, plc, r); });
-    files.add_sized(".1.mtr", OutputKind::kSizing, [&plc, &r, g](OutputStream& out, const auto& h) {
-      write_tetgen_mtr_3d(out, plc, r, h, g);
+    // `tetgen -pqm NAME.tetgen.poly` meshes the input with its own vertices and takes the
+    // sizes from NAME.tetgen.b.*: the background mesh, made once for the three files.
+    files.add(".tetgen.poly", OutputKind::kSizing,
+              [&plc](OutputStream& out) { write_tetgen_sizing_poly_3d(out, plc); });
+    struct Background {
+      std::once_flag once;
+      BackgroundMesh3 mesh;
+    };
+    auto background = std::make_shared<Background>();
+    auto add_background = [&](std::string suffix, auto write) {
+      files.add_sized(std::move(suffix), OutputKind::kSizing,
+                      [&plc, &r, g, background, write](OutputStream& out, const auto& h) {
+                        std::call_once(background->once, [&] {
+                          background->mesh = background_mesh_3d(plc, r, h, g);
+                        });
+                        write(out, background->mesh);
+                      });
+    };
+    add_background(".tetgen.b.node", [](OutputStream& out, const BackgroundMesh3& b) {
+      write_tetgen_background_node_3d(out, b);
+    });
+    add_background(".tetgen.b.ele", [](OutputStream& out, const BackgroundMesh3& b) {
+      write_tetgen_background_ele_3d(out, b);
+    });
+    add_background(".tetgen.b.mtr", [](OutputStream& out, const BackgroundMesh3& b) {
+      write_tetgen_background_mtr_3d(out, b);
     });
   } else if (outputs.sizing == "gmsh") {
     files.add_sized(".pos", OutputKind::kSizing,

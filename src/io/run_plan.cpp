@@ -485,6 +485,9 @@ std::optional<Error> plan_refusal(const RunPlan& plan, const Plc3& plc) {
 void write_outputs(const RunPlan& plan, const Plc2& plc, const Estimate2dResult& result,
                    RunManifest& manifest, const std::atomic<bool>* stop) {
   if (manifest.base.empty()) manifest.base = base_of(plan);
+  if (!plan.outputs.sizing.empty()) {
+    manifest.expected_elements = expected_elements_2d(plc, result, size_options(plan.outputs));
+  }
   write_files(
       plan, run_outputs_2d(plc, result, plan.outputs, run_info(plan, manifest)), manifest, stop);
 }
@@ -492,8 +495,17 @@ void write_outputs(const RunPlan& plan, const Plc2& plc, const Estimate2dResult&
 void write_outputs(const RunPlan& plan, const Plc3& plc, const Estimate3dResult& result,
                    RunManifest& manifest, const std::atomic<bool>* stop) {
   if (manifest.base.empty()) manifest.base = base_of(plan);
-  write_files(
-      plan, run_outputs_3d(plc, result, plan.outputs, run_info(plan, manifest)), manifest, stop);
+  // The sizing files and the summary's expected count share one sizing computation.
+  std::optional<VertexSizing> field;
+  if (!plan.outputs.sizing.empty()) {
+    field = vertex_sizing_3d(result, size_options(plan.outputs));
+    manifest.expected_elements = expected_elements_3d(
+        plc, result, background_mesh_3d(plc, result, field->sizing, plan.outputs.gradation));
+  }
+  write_files(plan,
+              run_outputs_3d(plc, result, plan.outputs, run_info(plan, manifest),
+                             field ? &*field : nullptr),
+              manifest, stop);
 }
 
 std::string plan_json(const RunPlan& plan) {

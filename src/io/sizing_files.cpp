@@ -1,15 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Sizing files for meshers: TetGen's .smesh + .mtr, Triangle's .poly + .area (with a 2D
-// .mtr) and gmsh's .geo + .pos background mesh, all carrying the sizing function of
-// sizing.h (README, "Sizing function").
+// Sizing files for meshers: Triangle's .poly + .area (with a 2D .mtr) and gmsh's .geo +
+// .pos background mesh, all carrying the sizing function of sizing.h (README, "Sizing
+// function"); TetGen's 3D files are in write_tetgen_sizing.cpp.
 //
-// TetGen's -p removes every tetrahedron it can reach from the convex hull without crossing
-// a facet, and gmsh needs a closed surface loop to make a volume; an input whose faces do
-// not close a volume (three separate squares) would mesh to nothing. Such an input is
-// therefore put inside a box, the bounding box of its points enlarged by 10% of its
-// diagonal on every side, whose size at the corners is the sizing function's g-Lipschitz
-// extension. An input is taken as closed when it has a face and every input segment
-// borders at least two faces (free segments and the rim of an open surface do not).
+// gmsh needs a closed surface loop to make a volume (as TetGen's -p removes every
+// tetrahedron it can reach from the convex hull without crossing a facet); an input whose
+// faces do not close a volume (three separate squares) would mesh to nothing. Such an
+// input is therefore put inside a box (mesher_box_corners, plc_encloses_volume), whose
+// size at the corners is the sizing function's g-Lipschitz extension.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -49,35 +47,6 @@ Box enlarged_box(const std::vector<P>& points, double z_lo, double z_hi) {
   return b;
 }
 
-Box box_3d(const Plc3& plc) {
-  double z_lo = plc.points[0].z, z_hi = z_lo;
-  for (const Point3& p : plc.points) {
-    z_lo = std::min(z_lo, p.z);
-    z_hi = std::max(z_hi, p.z);
-  }
-  Box b = enlarged_box(plc.points, z_lo, z_hi);
-  if (!(z_hi > z_lo)) {
-    // A flat input still needs a box with volume: the margin of the other two sides.
-    const double margin = plc.points.empty() ? 1 : (b.hi.x - b.lo.x) * 0.1;
-    b.lo.z -= margin;
-    b.hi.z += margin;
-  }
-  return b;
-}
-
-/// The eight corners, x fastest: corner k has x = hi when bit 0 of k is set, y bit 1, z bit 2.
-std::array<Point3, 8> corners(const Box& b) {
-  std::array<Point3, 8> c;
-  for (int k = 0; k < 8; ++k) {
-    c[k] = {(k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z};
-  }
-  return c;
-}
-
-/// The six box sides as corner indices, counter-clockwise seen from outside.
-constexpr std::array<std::array<int, 4>, 6> kBoxSides = {{
-    {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}};
-
 std::vector<Point3> vertex_points(const Estimate3dResult& r) {
   std::vector<Point3> p;
   p.reserve(r.vertices.size());
@@ -92,84 +61,7 @@ std::vector<Point3> vertex_points(const Estimate2dResult& r) {
   return p;
 }
 
-/// Segments that are on no face (free segments), by id.
-std::vector<bool> free_segments(const Plc3& plc) {
-  std::vector<int> faces_at(plc.segments.size(), 0);
-  for (const Face3& f : plc.faces) {
-    for (SegmentId s : f.segments) ++faces_at[s.value];
-  }
-  std::vector<bool> out(plc.segments.size());
-  for (std::size_t s = 0; s < out.size(); ++s) out[s] = faces_at[s] == 0;
-  return out;
-}
-
 }  // namespace
-
-bool plc_encloses_volume(const Plc3& plc) {
-  if (plc.faces.empty()) return false;
-  std::vector<int> faces_at(plc.segments.size(), 0);
-  for (const Face3& f : plc.faces) {
-    for (SegmentId s : f.segments) ++faces_at[s.value];
-  }
-  return std::all_of(faces_at.begin(), faces_at.end(), [](int k) { return k >= 2; });
-}
-
-void write_tetgen_smesh_3d(OutputStream& stream, const Plc3& plc, const Estimate3dResult& r) {
-  const bool boxed = !plc_encloses_volume(plc);
-  const std::vector<bool> free = free_segments(plc);
-  std::size_t free_pieces = 0;
-  for (const Subsegment3& s : r.subsegments) free_pieces += free[s.segment.value] ? 1 : 0;
-  const std::size_t n = r.vertices.size() + (boxed ? 8 : 0);
-  const int base = plc.first_id;
-  TextStream out(stream);
-  out.format(
-      "# delfs: the refined PLC; facets = the final face triangles (marker = face id){}\n",
-      boxed ? ", free subsegments, and an enclosing box (marker -1: the input does not close a "
-              "volume)"
-            : " and free subsegments");
-  out.format("{} 3 0 0\n", n);
-  for (std::size_t i = 0; i < r.vertices.size(); ++i) {
-    const Point3& p = r.vertices[i].p;
-    out.format("{} {} {} {}\n", i + base, real(p.x), real(p.y), real(p.z));
-  }
-  if (boxed) {
-    const auto c = corners(box_3d(plc));
-    for (int k = 0; k < 8; ++k) {
-      out.format("{} {} {} {}\n", r.vertices.size() + k + base, real(c[k].x),
-                 real(c[k].y), real(c[k].z));
-    }
-  }
-  out.format("{} 1\n", r.face_triangles.size() + free_pieces + (boxed ? 6 : 0));
-  for (const FaceTriangle& t : r.face_triangles) {
-    out.format("3 {} {} {} {}\n", t.v[0] + base, t.v[1] + base, t.v[2] + base,
-               t.face.value + base);
-  }
-  for (const Subsegment3& s : r.subsegments) {
-    if (free[s.segment.value]) out.format("2 {} {} 0\n", s.a + base, s.b + base);
-  }
-  if (boxed) {
-    for (const auto& side : kBoxSides) {
-      out += "4";
-      for (int k : side) out.format(" {}", r.vertices.size() + k + base);
-      out += " -1\n";
-    }
-  }
-  out += "0\n0\n";
-}
-
-void write_tetgen_mtr_3d(OutputStream& stream, const Plc3& plc, const Estimate3dResult& r,
-                         const std::vector<double>& sizing, double gradation) {
-  const bool boxed = !plc_encloses_volume(plc);
-  TextStream out(stream);
-  out.format("{} 1\n", r.vertices.size() + (boxed ? 8 : 0));
-  for (std::size_t i = 0; i < r.vertices.size(); ++i) out.format("{}\n", real(sizing[i]));
-  if (boxed) {
-    const std::vector<Point3> points = vertex_points(r);
-    for (const Point3& c : corners(box_3d(plc))) {
-      out.format("{}\n", real(sizing_at(points, sizing, gradation, c)));
-    }
-  }
-}
 
 void write_triangle_poly_2d(OutputStream& stream, const Plc2& plc, const Estimate2dResult& r) {
   const int base = plc.first_id;
@@ -384,7 +276,7 @@ void write_gmsh_geo_3d(OutputStream& stream, const Plc3& plc, const Estimate3dRe
     out += volume_embeds;
     return;
   }
-  const auto c = corners(box_3d(plc));
+  const auto c = mesher_box_corners(plc);
   const std::vector<Point3> points = vertex_points(r);
   const std::size_t p0 = n + 1, l0 = plc.segments.size() + 1;
   for (int k = 0; k < 8; ++k) {
@@ -395,10 +287,10 @@ void write_gmsh_geo_3d(OutputStream& stream, const Plc3& plc, const Estimate3dRe
   std::map<std::pair<int, int>, std::size_t> edge_id;
   std::size_t next_line = l0;
   std::string loops_text;
-  for (std::size_t s = 0; s < kBoxSides.size(); ++s) {
+  for (std::size_t s = 0; s < kMesherBoxSides.size(); ++s) {
     std::string loop;
     for (int i = 0; i < 4; ++i) {
-      const int a = kBoxSides[s][i], b = kBoxSides[s][(i + 1) % 4];
+      const int a = kMesherBoxSides[s][i], b = kMesherBoxSides[s][(i + 1) % 4];
       long long id;
       if (auto it = edge_id.find({b, a}); it != edge_id.end()) {
         id = -static_cast<long long>(it->second);
@@ -418,14 +310,6 @@ void write_gmsh_geo_3d(OutputStream& stream, const Plc3& plc, const Estimate3dRe
   out += volume_embeds;
 }
 
-std::string tetgen_smesh_3d(const Plc3& plc, const Estimate3dResult& r) {
-  return collect_text([&](OutputStream& out) { write_tetgen_smesh_3d(out, plc, r); });
-}
-std::string tetgen_mtr_3d(const Plc3& plc, const Estimate3dResult& r,
-                          const std::vector<double>& sizing, double gradation) {
-  return collect_text(
-      [&](OutputStream& out) { write_tetgen_mtr_3d(out, plc, r, sizing, gradation); });
-}
 std::string triangle_poly_2d(const Plc2& plc, const Estimate2dResult& r) {
   return collect_text([&](OutputStream& out) { write_triangle_poly_2d(out, plc, r); });
 }

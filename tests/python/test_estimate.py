@@ -520,7 +520,7 @@ def test_estimate_of_a_path_writes_the_cli_files_3d(tmp_path):
          "gradation": 0.7, "planarity_tolerance": 1e-6, "picture_vertices": 100},
         ["--picture-faces", "2", "--snapshots", "--step2a", "halves", "--tets", "--sizing", "tetgen",
          "--gradation", "0.7", "--planarity-tolerance", "1e-6", "--picture-vertices", "100"])
-    assert "three-squares.1.mtr" in names and "three-squares.step-2b.node" in names
+    assert "three-squares.tetgen.b.mtr" in names and "three-squares.step-2b.node" in names
     assert not any(".face-" in n for n in names)  # 3 faces > picture_faces
     assert "three-squares.overview.svg" not in names and len(r.vertices) > 100
 

@@ -33,7 +33,8 @@ def test_the_2d_plot_example_writes_a_png(tmp_path):
 def test_the_3d_tetgen_example_meshes_the_sizing_files(tmp_path):
     out = run("mesh_3d_tetgen.py", cwd=tmp_path)
     folder = tmp_path / "three-squares-tetgen"
-    for suffix in (".1.smesh", ".1.mtr", ".2.node", ".2.ele", ".lfs.json"):
+    for suffix in (".tetgen.poly", ".tetgen.b.node", ".tetgen.b.ele", ".tetgen.b.mtr", ".tetgen.1.node",
+                   ".tetgen.1.ele", ".lfs.json"):
         assert (folder / f"three-squares{suffix}").is_file(), suffix
     assert "tetgen -pqm:" in out
     ratio = float(out.rsplit("(ratio ", 1)[1].split(")")[0])
