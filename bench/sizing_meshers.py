@@ -38,12 +38,13 @@ import time
 import numpy as np
 
 HERE = pathlib.Path(__file__).resolve().parent
-PARTS = {  # name: extra options of delfs estimate
+PARTS = {  # name: extra options of delfs estimate (the triangulated parts merged, as the
+    # README tells users of faceted parts to do; --no-merge leaves them as triangles)
     "fandisk": ["--merge-coplanar"],
-    "joint": [],
-    "casting": [],
-    "anchor": [],
-    "mpi": [],
+    "joint": ["--merge-coplanar"],
+    "casting": ["--merge-coplanar"],
+    "anchor": ["--merge-coplanar"],
+    "mpi": ["--planarity-tolerance", "1e-5"],
     "step": [],
 }
 
@@ -149,7 +150,8 @@ def part_row(name, options, work):
            "delfs_s": seconds, "expected": expected_count(p.stdout)}
     spots = thin_spots(folder / f"{name}.lfs.json")
     row["lfs"] = min(s[1] for s in spots)
-    tg, row["tetgen_s"] = run(["tetgen", "-pqm", f"{name}.tetgen.poly"], cwd=folder)
+    tg, row["tetgen_s"] = run(["tetgen", "-pqm", f"{name}.tetgen.poly"], cwd=folder,
+                              timeout=ARGS.tetgen_timeout)
     row["bg_misses"] = (tg.stdout + tg.stderr).count("Failed to locate")
     points, tets = read_tetgen(folder / f"{name}.tetgen.1.node", folder / f"{name}.tetgen.1.ele")
     row["tets"] = len(tets)
@@ -181,8 +183,9 @@ def main():
     ap.add_argument("--scale", type=float, default=None, help="--size-scale (default: delfs's)")
     ap.add_argument("--gmsh", action="store_true", help="also the gmsh route")
     ap.add_argument("--gmsh-timeout", type=float, default=600)
+    ap.add_argument("--tetgen-timeout", type=float, default=600)
     ap.add_argument("--parts", default=",".join(PARTS))
-    ap.add_argument("--no-merge", action="store_true", help="fandisk without --merge-coplanar")
+    ap.add_argument("--no-merge", action="store_true", help="the parts without --merge-coplanar")
     ap.add_argument("--work", type=pathlib.Path, default=pathlib.Path("sizing-meshers"))
     ARGS = ap.parse_args()
     rows = []

@@ -111,6 +111,24 @@ TEST(Cli, MissingFileAndBadUsageExitTwo) {
   EXPECT_EQ(run_delfs("estimate " + kData + "/2d/A.poly --algorithm fast").code, 2);
 }
 
+TEST(Cli, BadSizeKnobsAreOneSentenceExitTwo) {
+  const fs::path d = fresh_dir("knobs");
+  const std::string comb = std::string(DELFS_SOURCE_DIR) + "/examples/2d/comb.poly -q -o " + d.string();
+  // A number below its range: the run plan's wording, not a range up to the largest double.
+  const CliRun negative = run_delfs("estimate " + comb + " --hmin -1");
+  EXPECT_EQ(negative.code, 2);
+  EXPECT_NE(negative.err.find("--hmin: must be 0 or more, not '-1'"), std::string::npos) << negative.err;
+  EXPECT_EQ(negative.err.find("179769"), std::string::npos) << negative.err;
+  const CliRun zero = run_delfs("estimate " + comb + " --size-scale 0");
+  EXPECT_EQ(zero.code, 2);
+  EXPECT_NE(zero.err.find("--size-scale: must be positive, not '0'"), std::string::npos) << zero.err;
+  // Each knob fine on its own, wrong together: error bad-option, naming both.
+  const CliRun crossed = run_delfs("estimate " + comb + " --hmin 0.2 --hmax 0.1");
+  EXPECT_EQ(crossed.code, 2);
+  EXPECT_NE(crossed.err.find("hmax (0.1) is below hmin (0.2)"), std::string::npos) << crossed.err;
+  EXPECT_FALSE(fs::exists(d / "comb.lfs.json"));
+}
+
 TEST(Cli, RuppertRefusesAcuteInputWithClearMessageOnRealFiles) {
   DELFS_NEEDS_REAL_FILES();
   const fs::path d = fresh_dir("ruppert");

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <csignal>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -237,6 +238,25 @@ int run_estimate(EstimateArgs& args, const std::string& command_line) {
   return kExitOk;
 }
 
+/// A number option's rule as a CLI11 check whose sentence reads like the run plan's
+/// ("must be 0 or more, not '-1'"), not CLI11's range with the largest double spelled out.
+CLI::Validator number_rule(PlanOption::Check check) {
+  const bool positive = check == PlanOption::Check::kPositive;
+  return CLI::Validator(
+      [positive](std::string& text) -> std::string {
+        double x = 0;
+        if (!CLI::detail::lexical_cast(text, x) || !std::isfinite(x)) {
+          return "must be a number, not '" + text + "'";
+        }
+        if (positive ? !(x > 0) : !(x >= 0)) {
+          return std::string(positive ? "must be positive" : "must be 0 or more") + ", not '" +
+                 text + "'";
+        }
+        return {};
+      },
+      positive ? "NUMBER > 0" : "NUMBER >= 0");
+}
+
 /// Declares `delfs estimate`'s plan options from the plan's table (run_plan.h), so that the
 /// command line, Python and the JSON record name and default them alike. `groups`: which
 /// ones (check takes the reading options only).
@@ -266,8 +286,7 @@ void add_plan_options(CLI::App& app, RunPlan& plan, std::initializer_list<PlanOp
             }
           } else {
             CLI::Option* opt = app.add_option(flag, field(plan), o.help)->capture_default_str();
-            if (o.check == PlanOption::Check::kPositive) opt->check(CLI::PositiveNumber);
-            if (o.check == PlanOption::Check::kNonNegative) opt->check(CLI::NonNegativeNumber);
+            if (o.check != PlanOption::Check::kNone) opt->check(number_rule(o.check));
           }
         },
         o.field);
