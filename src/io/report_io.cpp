@@ -243,12 +243,21 @@ std::string extent_words(const ThinSpot& spot, int dimension) {
                      coordinates(spot.extent_lo, dimension), coordinates(spot.extent_hi, dimension));
 }
 
+/// "between face 12 and face 40", or "within face 12" when both of the lifted pair are one
+/// feature (two parts of one non-convex face, or the ends of one short segment).
+std::string between_words(const ThinSpot& spot, int first_id) {
+  if (spot.between_first == spot.between_second) {
+    return "within " + feature_name(spot.between_first, first_id);
+  }
+  return fmt::format("between {} and {}", feature_name(spot.between_first, first_id),
+                     feature_name(spot.between_second, first_id));
+}
+
 std::string thin_spot_sentence(const ThinSpot& spot, int dimension, int first_id) {
   if (spot.grouped) {
-    return fmt::format("between {} and {}, width {:.6g} near {}{}",
-                       feature_name(spot.between_first, first_id),
-                       feature_name(spot.between_second, first_id), spot.reason.value,
-                       coordinates(spot.reason.where, dimension), extent_words(spot, dimension));
+    return fmt::format("{}, width {:.6g} near {}{}", between_words(spot, first_id),
+                       spot.reason.value, coordinates(spot.reason.where, dimension),
+                       extent_words(spot, dimension));
   }
   return fmt::format("{} and {}, lfs {:.6g} near {}{}", feature_name(spot.reason.first, first_id),
                      feature_name(spot.reason.second, first_id), spot.reason.value,
@@ -273,15 +282,14 @@ std::string smallest_estimates_table(const std::vector<ThinSpot>& spots, int dim
 std::string thin_spots_table(const std::vector<ThinSpot>& spots, int dimension, int first_id) {
   if (!spots.empty() && spots.front().grouped) {
     // Ranked by lfs: one row per wall or gap.
-    std::string out = fmt::format("  {:>4}  {:<12} {:<30} {:<34} {}\n", "rank", "width (lfs)",
-                                  "between", "near", "extent");
+    std::string out = fmt::format("  {:>4}  {:<12} {:<38} {:<34} {}\n", "rank", "width (lfs)",
+                                  "features", "near", "extent");
     for (std::size_t k = 0; k < spots.size(); ++k) {
       const ThinSpot& s = spots[k];
-      const std::string pair = fmt::format("{} and {}", feature_name(s.between_first, first_id),
-                                           feature_name(s.between_second, first_id));
+      const std::string pair = between_words(s, first_id);
       std::string extent = extent_words(s, dimension);
       extent = extent.empty() ? "-" : extent.substr(2);
-      out += fmt::format("  {:>4}  {:<12.6g} {:<30} {:<34} {} ({} item{})\n", k + 1, s.reason.value,
+      out += fmt::format("  {:>4}  {:<12.6g} {:<38} {:<34} {} ({} item{})\n", k + 1, s.reason.value,
                          pair, coordinates(s.reason.where, dimension), extent, s.merged + 1,
                          s.merged == 0 ? "" : "s");
     }
