@@ -118,8 +118,10 @@ if(DELFS_BUILD_BENCH)
   target_include_directories(delfs-bench PRIVATE src)
   target_link_libraries(delfs-bench PRIVATE delfs_io delfs_core CGAL::CGAL fmt::fmt
                         nlohmann_json::nlohmann_json)
-  # CGAL Mesh_3 with a constant size against delfs's field (bench/mesh3_bench.cpp).
-  add_executable(mesh3-bench bench/mesh3_bench.cpp)
+  # CGAL Mesh_3 with a constant size against delfs's field (bench/mesh3_bench.cpp). Built
+  # only when asked for (--target mesh3-bench): Mesh_3 takes minutes and gigabytes to
+  # compile, and the suite's mesh3_test already compiles it once.
+  add_executable(mesh3-bench EXCLUDE_FROM_ALL bench/mesh3_bench.cpp)
   target_include_directories(mesh3-bench PRIVATE tests)
   target_link_libraries(mesh3-bench PRIVATE delfs_io delfs_core CGAL::CGAL)
 endif()
