@@ -353,6 +353,25 @@ TEST(Report, ASlotIsOneSpotWithItsWidthAndExtent) {
   EXPECT_NE(r.out.find("over 3 along x"), std::string::npos) << r.out;
 }
 
+TEST(Report, AShortSegmentIsASpotWithinIt) {
+  // A free segment 0.01 long inside a unit square: its two ends are the closest disjoint
+  // features, and both lift to the segment itself.
+  Result<Plc2> plc = parse_triangle_poly(
+      "6 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.5 0.5\n6 0.51 0.5\n"
+      "5 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n0\n", "short.poly");
+  ASSERT_TRUE(plc.ok());
+  ASSERT_FALSE(validate(*plc).has_value());
+  const Result<Estimate2dResult> r = estimate_2d(*plc);
+  ASSERT_TRUE(r.ok());
+  const std::vector<ThinSpot> spots = find_thin_spots_2d(*plc, r->nearest_distance, 3);
+  ASSERT_FALSE(spots.empty());
+  EXPECT_NEAR(spots[0].reason.value, 0.01, 1e-12);
+  EXPECT_EQ(spots[0].between_first, (FeatureRef{FeatureRef::Kind::kSegment, 4}));
+  EXPECT_EQ(spots[0].between_second, spots[0].between_first);
+  const std::string sentence = thin_spot_sentence(spots[0], 2, plc->first_id);
+  EXPECT_EQ(sentence.rfind("within segment 5, width 0.01 near", 0), 0u) << sentence;
+}
+
 TEST(Report, AThinGapIn3dIsOneSpotBetweenItsTwoFaces) {
   const fs::path d = fresh_dir("gap-lfs");
   write(d / "gap.poly", gap_poly());
