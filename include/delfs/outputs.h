@@ -101,16 +101,22 @@ void request_output_data(const Plc3& plc, const OutputOptions& outputs,
 
 /// Every file of a 2D run, in the order the command line lists them, NAME.lfs.json last;
 /// nothing is formatted until the files are written. `info` (copied) is recorded in the
-/// JSON. `plc` and `r` must outlive the files' writes (OutputFile).
+/// JSON. `plc` and `r` must outlive the files' writes (OutputFile). `field`, when given,
+/// is the sizing already computed from r and the outputs' knobs (vertex_sizing_2d); it must
+/// outlive the files' writes.
 std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& r,
-                                       const OutputOptions& outputs, const RunInfo& info);
+                                       const OutputOptions& outputs, const RunInfo& info,
+                                       const VertexSizing* field = nullptr);
 /// Every file of a 3D run, as run_outputs_2d. Per-step files need r.steps' snapshots and
 /// NAME.vtu and the sizing files r.tetrahedra: run estimate_3d with options from
 /// request_output_data. `field`, when given, is the sizing already computed from r and the
-/// outputs' knobs (vertex_sizing_3d); it must outlive the files' writes.
+/// outputs' knobs (vertex_sizing_3d), and `background` the background mesh made from it
+/// (background_mesh_3d, for --sizing tetgen's NAME.tetgen.b.*); both must outlive the
+/// files' writes.
 std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& r,
                                        const OutputOptions& outputs, const RunInfo& info,
-                                       const VertexSizing* field = nullptr);
+                                       const VertexSizing* field = nullptr,
+                                       const BackgroundMesh3* background = nullptr);
 
 /// DIR/NAME for an input: NAME is the input's file name without its extension, DIR is
 /// `out_dir`, or when that is empty the input's folder (as Triangle does), or ".".

@@ -21,7 +21,9 @@
 #include <vector>
 
 #include "core/assert.h"
+#include "core/face_incidence.h"
 #include "core/predicates.h"
+#include "core/vec3.h"
 #include "delfs/sizing.h"
 
 namespace delfs {
@@ -125,11 +127,9 @@ const double kEquilateralTriangle = std::sqrt(3.0) / 4;
 
 bool plc_encloses_volume(const Plc3& plc) {
   if (plc.faces.empty()) return false;
-  std::vector<int> faces_at(plc.segments.size(), 0);
-  for (const Face3& f : plc.faces) {
-    for (SegmentId s : f.segments) ++faces_at[s.value];
-  }
-  return std::all_of(faces_at.begin(), faces_at.end(), [](int k) { return k >= 2; });
+  const FaceIncidence faces = face_incidence(plc);
+  return std::all_of(faces.of_segment.begin(), faces.of_segment.end(),
+                     [](const std::vector<std::uint32_t>& f) { return f.size() >= 2; });
 }
 
 std::array<Point3, 8> mesher_box_corners(const Plc3& plc) {
@@ -180,20 +180,15 @@ namespace {
 /// The input faces each final vertex lies on, by its label (a face-interior vertex: its
 /// face; on a segment: the segment's faces; an input point: the faces holding it).
 std::vector<std::vector<std::uint32_t>> faces_of_vertices(const Plc3& plc, const Estimate3dResult& r) {
-  std::vector<std::vector<std::uint32_t>> of_segment(plc.segments.size()), of_point(plc.points.size());
-  for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
-    for (SegmentId s : plc.faces[f].segments) of_segment[s.value].push_back(f);
-    for (PointId p : plc.faces[f].points) of_point[p.value].push_back(f);
-  }
+  const FaceIncidence faces = face_incidence(plc);
   std::vector<std::vector<std::uint32_t>> out(r.vertices.size());
   for (std::size_t v = 0; v < r.vertices.size(); ++v) {
     const MeshVertex3& m = r.vertices[v];
     switch (m.kind) {
       case VertexKind3::kFaceInterior: out[v] = {m.feature}; break;
-      case VertexKind3::kSegmentInterior: out[v] = of_segment[m.feature]; break;
-      case VertexKind3::kInputPoint: out[v] = of_point[m.feature]; break;
+      case VertexKind3::kSegmentInterior: out[v] = faces.of_segment[m.feature]; break;
+      case VertexKind3::kInputPoint: out[v] = faces.of_point[m.feature]; break;
     }
-    std::sort(out[v].begin(), out[v].end());
   }
   return out;
 }
@@ -235,12 +230,10 @@ double expected_elements_3d(const Plc3& plc, const Estimate3dResult& r, const Ba
   for (std::size_t c = 0; c < b.tetrahedra.size(); ++c) {
     if (!inside[c]) continue;
     const auto& t = b.tetrahedra[c];
-    const Point3 &p = b.points[t[0]], &q = b.points[t[1]], &s = b.points[t[2]], &u = b.points[t[3]];
-    const double ax = q.x - p.x, ay = q.y - p.y, az = q.z - p.z;
-    const double bx = s.x - p.x, by = s.y - p.y, bz = s.z - p.z;
-    const double cx = u.x - p.x, cy = u.y - p.y, cz = u.z - p.z;
-    const double volume =
-        std::abs(ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx)) / 6;
+    const Point3& p = b.points[t[0]];
+    const double volume = std::abs(vec3::dot(vec3::sub(b.points[t[1]], p),
+                                             vec3::cross(vec3::sub(b.points[t[2]], p), vec3::sub(b.points[t[3]], p)))) /
+                          6;
     const double h = (b.sizing[t[0]] + b.sizing[t[1]] + b.sizing[t[2]] + b.sizing[t[3]]) / 4;
     count += volume / (kRegularTetrahedron * h * h * h);
   }

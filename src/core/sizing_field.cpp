@@ -32,11 +32,18 @@
 #include <vector>
 
 #include "core/assert.h"
+#include "core/vec3.h"
 #include "delfs/sizing.h"
 
 namespace delfs {
 
 namespace {
+
+using vec3::cross;
+using vec3::dot;
+using vec3::squared_distance;
+using vec3::squared_norm;
+using vec3::sub;
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Vb2 = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
@@ -217,15 +224,11 @@ std::optional<std::array<double, N>> weights(const std::array<Point3, N>& c, con
       w = {area(c[1], c[2], x) / whole, area(c[2], c[0], x) / whole, area(c[0], c[1], x) / whole};
     } else {
       // Twice the signed areas as the cross products' components along the normal n.
-      const Point3 u{c[1].x - c[0].x, c[1].y - c[0].y, c[1].z - c[0].z};
-      const Point3 v{c[2].x - c[0].x, c[2].y - c[0].y, c[2].z - c[0].z};
-      const Point3 n{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+      const Point3 n = cross(sub(c[1], c[0]), sub(c[2], c[0]));
       auto along_normal = [&n](const Point3& a, const Point3& b, const Point3& q) {
-        const double ax = b.x - a.x, ay = b.y - a.y, az = b.z - a.z;
-        const double bx = q.x - a.x, by = q.y - a.y, bz = q.z - a.z;
-        return n.x * (ay * bz - az * by) + n.y * (az * bx - ax * bz) + n.z * (ax * by - ay * bx);
+        return dot(n, cross(sub(b, a), sub(q, a)));
       };
-      const double whole = n.x * n.x + n.y * n.y + n.z * n.z;
+      const double whole = squared_norm(n);
       w = {along_normal(c[1], c[2], x) / whole, along_normal(c[2], c[0], x) / whole,
            along_normal(c[0], c[1], x) / whole};
     }
@@ -233,10 +236,7 @@ std::optional<std::array<double, N>> weights(const std::array<Point3, N>& c, con
     // Six times the signed volume of (a, b, c, d): positive when d is on the side of the
     // plane abc that (b - a) x (c - a) points to, as CGAL's orientation.
     auto volume = [](const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-      const double ax = b.x - a.x, ay = b.y - a.y, az = b.z - a.z;
-      const double bx = c.x - a.x, by = c.y - a.y, bz = c.z - a.z;
-      const double cx = d.x - a.x, cy = d.y - a.y, cz = d.z - a.z;
-      return ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
+      return dot(sub(b, a), cross(sub(c, a), sub(d, a)));
     };
     const double whole = volume(c[0], c[1], c[2], c[3]);
     w = {volume(x, c[1], c[2], c[3]) / whole, volume(c[0], x, c[2], c[3]) / whole,
@@ -251,10 +251,6 @@ std::optional<std::array<double, N>> weights(const std::array<Point3, N>& c, con
   if (!(sum > 0)) return std::nullopt;
   for (double& v : w) v /= sum;
   return w;
-}
-
-double squared_distance(const Point3& p, const Point3& q) {
-  return (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z);
 }
 
 }  // namespace
@@ -298,12 +294,9 @@ struct SizingField::Impl {
   /// h linear along the segment from vertex a to vertex b, at x's projection on it.
   double along(std::uint32_t a, std::uint32_t b, const Point3& x) const {
     const Point3& p = vertices[a];
-    const Point3& q = vertices[b];
-    const double ex = q.x - p.x, ey = q.y - p.y, ez = q.z - p.z;
-    const double squared_length = ex * ex + ey * ey + ez * ez;
-    const double t = squared_length > 0
-                         ? std::clamp(((x.x - p.x) * ex + (x.y - p.y) * ey + (x.z - p.z) * ez) / squared_length, 0.0, 1.0)
-                         : 0.0;
+    const Point3 e = sub(vertices[b], p);
+    const double squared_length = squared_norm(e);
+    const double t = squared_length > 0 ? std::clamp(dot(sub(x, p), e) / squared_length, 0.0, 1.0) : 0.0;
     return (1 - t) * sizing[a] + t * sizing[b];
   }
 
@@ -325,12 +318,7 @@ struct SizingField::Impl {
       double best_area = -1;
       for (int skip = 0; skip < 4; ++skip) {
         const Point3& a = c[(skip + 1) % 4];
-        const Point3& b = c[(skip + 2) % 4];
-        const Point3& d = c[(skip + 3) % 4];
-        const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-        const double vx = d.x - a.x, vy = d.y - a.y, vz = d.z - a.z;
-        const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-        const double area = nx * nx + ny * ny + nz * nz;
+        const double area = squared_norm(cross(sub(c[(skip + 2) % 4], a), sub(c[(skip + 3) % 4], a)));
         if (area > best_area) {
           best = skip;
           best_area = area;

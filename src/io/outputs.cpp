@@ -97,9 +97,12 @@ void request_output_data(const Plc3& plc, const OutputOptions& outputs,
 }
 
 std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& r,
-                                       const OutputOptions& outputs, const RunInfo& info) {
+                                       const OutputOptions& outputs, const RunInfo& info,
+                                       const VertexSizing* field) {
   const double g = outputs.gradation;
-  FileList files([&r, size = size_options(outputs)] { return vertex_sizing_2d(r, size); });
+  FileList files([&r, size = size_options(outputs), field] {
+    return field != nullptr ? *field : vertex_sizing_2d(r, size);
+  });
   files.add(".1.node", OutputKind::kMesh,
             [&](OutputStream& out) { write_node_file_2d(out, plc, r); });
   files.add(".1.ele", OutputKind::kMesh,
@@ -144,7 +147,7 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
 
 std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& r,
                                        const OutputOptions& outputs, const RunInfo& info,
-                                       const VertexSizing* field) {
+                                       const VertexSizing* field, const BackgroundMesh3* given) {
   const double g = outputs.gradation;
   const bool pictures = writes_face_pictures(plc, outputs);
   FileList files([&r, size = size_options(outputs), field] {
@@ -168,17 +171,24 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
   }
   if (outputs.sizing == "tetgen") {
     // `tetgen -pqm NAME.tetgen.poly` meshes the input with its own vertices and takes the
-    // sizes from NAME.tetgen.b.*: the background mesh, made once for the three files.
+    // sizes from NAME.tetgen.b.*: the background mesh, the one given or made once for the
+    // three files.
     files.add(".tetgen.poly", OutputKind::kSizing,
               [&plc](OutputStream& out) { write_tetgen_sizing_poly_3d(out, plc); });
     struct Background {
       std::once_flag once;
       BackgroundMesh3 mesh;
+      const BackgroundMesh3* given = nullptr;
     };
     auto background = std::make_shared<Background>();
+    background->given = given;
     auto add_background = [&](std::string suffix, auto write) {
       files.add_sized(std::move(suffix), OutputKind::kSizing,
                       [&plc, &r, g, background, write](OutputStream& out, const auto& h) {
+                        if (background->given != nullptr) {
+                          write(out, *background->given);
+                          return;
+                        }
                         std::call_once(background->once, [&] {
                           background->mesh = background_mesh_3d(plc, r, h, g);
                         });

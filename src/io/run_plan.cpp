@@ -495,26 +495,33 @@ std::optional<Error> plan_refusal(const RunPlan& plan, const Plc3& plc) {
 void write_outputs(const RunPlan& plan, const Plc2& plc, const Estimate2dResult& result,
                    RunManifest& manifest, const std::atomic<bool>* stop) {
   if (manifest.base.empty()) manifest.base = base_of(plan);
+  // The sizing files and the summary's expected count share one sizing computation.
+  std::optional<VertexSizing> field;
   if (!plan.outputs.sizing.empty()) {
-    manifest.expected_elements = expected_elements_2d(plc, result, size_options(plan.outputs));
+    field = vertex_sizing_2d(result, size_options(plan.outputs));
+    manifest.expected_elements = expected_elements_2d(plc, result, field->sizing);
   }
-  write_files(
-      plan, run_outputs_2d(plc, result, plan.outputs, run_info(plan, manifest)), manifest, stop);
+  write_files(plan,
+              run_outputs_2d(plc, result, plan.outputs, run_info(plan, manifest),
+                             field ? &*field : nullptr),
+              manifest, stop);
 }
 
 void write_outputs(const RunPlan& plan, const Plc3& plc, const Estimate3dResult& result,
                    RunManifest& manifest, const std::atomic<bool>* stop) {
   if (manifest.base.empty()) manifest.base = base_of(plan);
-  // The sizing files and the summary's expected count share one sizing computation.
+  // The sizing files and the summary's expected count share one sizing computation and
+  // one background mesh (for a boxed input, a Delaunay tetrahedralization of its own).
   std::optional<VertexSizing> field;
+  std::optional<BackgroundMesh3> background;
   if (!plan.outputs.sizing.empty()) {
     field = vertex_sizing_3d(result, size_options(plan.outputs));
-    manifest.expected_elements = expected_elements_3d(
-        plc, result, background_mesh_3d(plc, result, field->sizing, plan.outputs.gradation));
+    background = background_mesh_3d(plc, result, field->sizing, plan.outputs.gradation);
+    manifest.expected_elements = expected_elements_3d(plc, result, *background);
   }
   write_files(plan,
               run_outputs_3d(plc, result, plan.outputs, run_info(plan, manifest),
-                             field ? &*field : nullptr),
+                             field ? &*field : nullptr, background ? &*background : nullptr),
               manifest, stop);
 }
 

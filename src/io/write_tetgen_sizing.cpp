@@ -9,6 +9,7 @@
 // meshes with a few thousand.
 #include <fmt/format.h>
 
+#include "core/face_incidence.h"
 #include "delfs/sizing.h"
 #include "delfs/write.h"
 #include "io/text_stream.h"
@@ -21,12 +22,9 @@ void write_tetgen_sizing_poly_3d(OutputStream& stream, const Plc3& plc) {
   // facet may be a 2-corner polygon), and, for an input that does not close a volume, the
   // box's six sides (marker -1).
   Plc3 mesh = plc;
-  std::vector<bool> on_face(plc.segments.size(), false);
-  for (const Face3& f : plc.faces) {
-    for (SegmentId s : f.segments) on_face[s.value] = true;
-  }
+  const FaceIncidence faces = face_incidence(plc);
   for (std::size_t s = 0; s < plc.segments.size(); ++s) {
-    if (on_face[s]) continue;
+    if (!faces.of_segment[s].empty()) continue;
     Face3 f;
     f.polygons.push_back({{plc.segments[s].a, plc.segments[s].b}});
     f.segments.push_back(SegmentId{static_cast<std::uint32_t>(s)});

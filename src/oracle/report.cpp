@@ -12,6 +12,8 @@
 
 #include "delfs/report.h"
 
+#include "core/face_incidence.h"
+
 namespace delfs {
 namespace {
 
@@ -173,25 +175,11 @@ struct LfsCandidate {
 /// containing it, else itself.
 class Lifting {
  public:
-  explicit Lifting(const Plc2& plc) {
-    point_segments_.resize(plc.points.size());
-    for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
-      point_segments_[plc.segments[s].a.value].push_back(s);
-      point_segments_[plc.segments[s].b.value].push_back(s);
-    }
-  }
-  explicit Lifting(const Plc3& plc) {
-    point_segments_.resize(plc.points.size());
-    point_faces_.resize(plc.points.size());
-    segment_faces_.resize(plc.segments.size());
-    for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
-      point_segments_[plc.segments[s].a.value].push_back(s);
-      point_segments_[plc.segments[s].b.value].push_back(s);
-    }
-    for (std::uint32_t f = 0; f < plc.faces.size(); ++f) {
-      for (const PointId p : plc.faces[f].points) point_faces_[p.value].push_back(f);
-      for (const SegmentId s : plc.faces[f].segments) segment_faces_[s.value].push_back(f);
-    }
+  explicit Lifting(const Plc2& plc) : point_segments_(segments_at_points(plc)) {}
+  explicit Lifting(const Plc3& plc) : point_segments_(segments_at_points(plc)) {
+    FaceIncidence faces = face_incidence(plc);
+    point_faces_ = std::move(faces.of_point);
+    segment_faces_ = std::move(faces.of_segment);
   }
 
   std::vector<FeatureRef> lift(const FeatureRef& f) const {
@@ -217,6 +205,17 @@ class Lifting {
   }
 
  private:
+  /// The segments ending at each input point.
+  template <class Plc>
+  static std::vector<std::vector<std::uint32_t>> segments_at_points(const Plc& plc) {
+    std::vector<std::vector<std::uint32_t>> out(plc.points.size());
+    for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
+      out[plc.segments[s].a.value].push_back(s);
+      out[plc.segments[s].b.value].push_back(s);
+    }
+    return out;
+  }
+
   std::vector<std::vector<std::uint32_t>> point_segments_;
   std::vector<std::vector<std::uint32_t>> point_faces_;
   std::vector<std::vector<std::uint32_t>> segment_faces_;
