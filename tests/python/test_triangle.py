@@ -185,3 +185,25 @@ def test_triangle_runner_says_what_is_missing(tmp_path):
     assert "triangle-wasm is not installed" in p.stderr and "install-triangle-wasm.sh" in p.stderr
     p = subprocess.run(["node", str(RUNNER)], capture_output=True, text=True)
     assert p.returncode == 2 and p.stderr.startswith("delfs-triangle: usage:")
+
+
+def test_triangle_runner_writes_each_file_whole_or_not_at_all(tmp_path, triangle_wasm):
+    # Each mesh file is written to a temporary name and renamed into place: a failed write
+    # (here NAME.2.ele cannot be replaced, a folder stands there) says so, leaves no
+    # temporary file, and leaves what stood there before; a good run replaces a previous
+    # result whole.
+    path = SOURCE_DIR / "examples" / "2d" / "slot-plate.poly"
+    run_cli("estimate", path, "-o", tmp_path, "-q", "--no-svg", "--no-vtu", "--sizing", "triangle")
+    base = tmp_path / "slot-plate"
+    (tmp_path / "slot-plate.2.node").write_text("old\n")
+    (tmp_path / "slot-plate.2.ele").mkdir()
+    p = subprocess.run(["node", str(RUNNER), "--triangle-wasm", str(NODE_DIR), str(base)],
+                       capture_output=True, text=True)
+    assert p.returncode == 1 and "cannot write" in p.stderr and "slot-plate.2.ele" in p.stderr
+    assert (tmp_path / "slot-plate.2.ele").is_dir()
+    assert not list(tmp_path.glob("*.tmp-*"))
+    (tmp_path / "slot-plate.2.ele").rmdir()
+    out = run_triangle(base)
+    points, tris = triangle_mesh(f"{base}.2")
+    assert len(points) == out["points"] and len(tris) == out["triangles"]
+    assert not list(tmp_path.glob("*.tmp-*"))
