@@ -94,6 +94,7 @@ add_library(delfs_io STATIC
   src/io/run_plan.cpp
   src/io/write_tetgen_poly.cpp
   src/io/write_tetgen_sizing.cpp
+  src/io/picture_scene.cpp
 )
 # The generated delfs/version.h (build tree; installed beside the other headers). The core
 # does not use it, which keeps the core's compile lines, and so the compiler cache, as they were.
@@ -205,6 +206,7 @@ if(DELFS_BUILD_TESTS)
   # One translation unit: Mesh_3 takes a minute or two to compile.
   delfs_test(mesh3_test tests/mesh3_test.cpp)
   delfs_test(sizing_field_test tests/sizing_field_test.cpp tests/random_plc.cpp tests/random_plc_3d.cpp)
+  delfs_test(picture_scene_test tests/picture_scene_test.cpp)
   # The fuzz targets replayed (fuzz/replay_main.cpp): each libFuzzer target compiled with a
   # plain main() and run once on every input of the repository (tests/data, examples), so
   # a target that no longer compiles, or an input that trips its assertions, fails here and

@@ -116,9 +116,12 @@ BackgroundMesh3 background_mesh_3d(const Plc3& plc, const Estimate3dResult& r,
 double expected_elements_3d(const Plc3& plc, const Estimate3dResult& r, const BackgroundMesh3& b);
 /// The same from the knobs (computes the sizing; keep_tetrahedra).
 double expected_elements_3d(const Plc3& plc, const Estimate3dResult& r, const SizeOptions& o = {});
-/// 2D: the sum over the Delaunay triangles inside the domain (Triangle's -p: not reached
-/// from the hull across a subsegment, nor from a hole point) of area / ((sqrt 3 / 4) h^2),
-/// h = the mean of the three corners' sizes.
+/// Which of r.triangles lie inside the domain Triangle's -p meshes: not reached from the
+/// hull across a subsegment, nor from a triangle holding a hole point (exact orientation
+/// tests). One flag per triangle.
+std::vector<char> domain_triangles_2d(const Plc2& plc, const Estimate2dResult& r);
+/// 2D: the sum over the Delaunay triangles inside the domain (domain_triangles_2d) of
+/// area / ((sqrt 3 / 4) h^2), h = the mean of the three corners' sizes.
 double expected_elements_2d(const Plc2& plc, const Estimate2dResult& r,
                             const std::vector<double>& sizing);
 double expected_elements_2d(const Plc2& plc, const Estimate2dResult& r, const SizeOptions& o = {});

@@ -245,9 +245,7 @@ double expected_elements_3d(const Plc3& plc, const Estimate3dResult& r, const Si
   return expected_elements_3d(plc, r, background_mesh_3d(plc, r, f.sizing, o.gradation));
 }
 
-double expected_elements_2d(const Plc2& plc, const Estimate2dResult& r,
-                            const std::vector<double>& sizing) {
-  DELFS_ASSERT(sizing.size() == r.vertices.size());
+std::vector<char> domain_triangles_2d(const Plc2& plc, const Estimate2dResult& r) {
   const auto& tris = r.triangles;
   // Sides are vertex pairs; the third entry of the key is a constant that no vertex has.
   constexpr std::uint32_t kNone = 0xffffffffu;
@@ -273,10 +271,17 @@ double expected_elements_2d(const Plc2& plc, const Estimate2dResult& r,
       }
     }
   }
-  const std::vector<char> inside = inside_cells<3>(
+  return inside_cells<3>(
       tris.size(),
       [&](std::size_t c, std::size_t i) { return side(tris[c][i], tris[c][(i + 1) % 3]); }, walls,
       hole_seeds);
+}
+
+double expected_elements_2d(const Plc2& plc, const Estimate2dResult& r,
+                            const std::vector<double>& sizing) {
+  DELFS_ASSERT(sizing.size() == r.vertices.size());
+  const auto& tris = r.triangles;
+  const std::vector<char> inside = domain_triangles_2d(plc, r);
   double count = 0;
   for (std::size_t c = 0; c < tris.size(); ++c) {
     if (!inside[c]) continue;
