@@ -337,7 +337,10 @@ void bind_result(py::module_& m) {
            keyword_doc("write(self, folder, *, name=None", {{PlanOption::Group::kOutput}, 0},
                        "Write the files `delfs estimate` writes for the same options into folder "
                        "(NAME: name, or the input file's, or \"plc\"); returns their paths. The "
-                       "outputs are the estimate's unless given here.")
+                       "outputs are the estimate's unless given here. A PLC built from arrays "
+                       "is saved first as NAME.poly (Triangle's format in 2D, TetGen's in 3D), "
+                       "the input that NAME.lfs.json names and delfs report reads back; a "
+                       "different file already there raises FileExistsError.")
                .c_str());
 }
 

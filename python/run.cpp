@@ -146,6 +146,34 @@ Estimate3dOptions options_3d(const RunPlan& plan, const Plc3& plc) {
   return out;
 }
 
+/// FOLDER/NAME.poly for a PLC built from arrays: written atomically, or left as it is
+/// when it already holds this text. Raises FileExistsError rather than replace a file with
+/// other content (it may be the user's own input), OSError when it cannot be written.
+std::string save_array_plc(const PyResult& r, const std::string& folder, const std::string& stem) {
+  const std::string path = output_base(stem + ".poly", folder.empty() ? "." : folder) + ".poly";
+  const std::string title = "delfs: the PLC that Result.write() wrote " + stem + ".* from (built from arrays)";
+  const std::string text = r.dimension == 2 ? triangle_poly_text(*r.plc2, title)
+                                            : tetgen_poly_text(*r.plc3, title, r.plc3->first_id);
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) {
+    Result<std::string> old = read_file(path);
+    if (old && *old == text) return path;
+    PyErr_SetString(PyExc_FileExistsError,
+                    (path + " exists and is not this PLC; Result.write() saves a PLC built "
+                            "from arrays there so that delfs report can read it, and does not "
+                            "replace another file: give another name= or folder.")
+                        .c_str());
+    throw py::error_already_set();
+  }
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+  const std::string err = write_text_file(path, text);
+  if (!err.empty()) {
+    PyErr_SetString(PyExc_OSError, err.c_str());
+    throw py::error_already_set();
+  }
+  return path;
+}
+
 py::list write_result(const PyResult& r, const std::filesystem::path& folder_path,
                       const std::optional<std::string>& name, const py::kwargs& outputs) {
   RunPlan plan = r.plan;
@@ -166,15 +194,17 @@ py::list write_result(const PyResult& r, const std::filesystem::path& folder_pat
   const std::string folder = folder_path.string();
   plan.out_dir = folder;
   plan.name = stem;
-  // A PLC without a file is named by NAME in the recorded command line, as execute names a
-  // PLC in memory; a file's PLC by its path.
+  // A PLC built from arrays is saved beside its results as NAME.poly (Triangle's format in
+  // 2D, TetGen's in 3D), so that the recorded command line is one that can be run and
+  // `delfs report` can read the input back; a file's PLC is named by its path.
+  std::string saved_plc;
   if (plan.input.empty()) {
-    plan.plc2 = r.plc2.get();
-    plan.plc3 = r.plc3.get();
+    saved_plc = save_array_plc(r, folder, stem);
+    plan.input = saved_plc;
   }
   plan.command_line = plan_command_line(plan);
   RunManifest m = r.run;
-  m.input = plan.input.empty() ? stem : plan.input;
+  m.input = plan.input;
   m.base = output_base(stem + ".plc", folder.empty() ? "." : folder);
   {
     py::gil_scoped_release nogil;
@@ -189,6 +219,7 @@ py::list write_result(const PyResult& r, const std::filesystem::path& folder_pat
     throw py::error_already_set();
   }
   py::list paths;
+  if (!saved_plc.empty()) paths.append(saved_plc);
   for (const WrittenOutput& w : m.files) paths.append(w.path);
   return paths;
 }

@@ -414,14 +414,49 @@ TEST(Examples, PolyTextKeepsHolesMarkersAndRegions) {
   EXPECT_EQ(back->regions[0].y, 0.125);
 }
 
-TEST(Examples, PolyTextNamesSegmentsItCannotHold) {
+TEST(Examples, PolyTextWritesAFreeSegmentAsTetGenDoes) {
+  // As a facet of one two-corner polygon after the faces, which reads back as the same
+  // free segment (with the reader's warning), the faces keeping their numbers.
   const Plc3 plc = segment_above_face();
   const std::string text = tetgen_poly_text(plc, "free segment");
-  EXPECT_NE(text.find("# segment 1 (points 5 and 6) lies in no face"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n2 0\n1\n4 1 2 3 4\n1\n2 5 6\n"), std::string::npos) << text;
   const Result<Plc3> back = parse_tetgen_poly(text, "free.poly");
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(back->points.size(), 6u);
-  EXPECT_EQ(back->segments.size(), 4u);
+  EXPECT_EQ(back->faces.size(), 1u);
+  ASSERT_EQ(back->segments.size(), 5u);
+  ASSERT_EQ(back->warnings.size(), 1u);
+  EXPECT_NE(back->warnings[0].message.find("read as 1 free segment"), std::string::npos)
+      << back->warnings[0].message;
+  // 0-based on request, for a PLC numbered from 0.
+  const std::string zero = tetgen_poly_text(plc, "free segment", 0);
+  EXPECT_NE(zero.find("\n1\n2 4 5\n"), std::string::npos) << zero;
+  const Result<Plc3> back0 = parse_tetgen_poly(zero, "free0.poly");
+  ASSERT_TRUE(back0.ok()) << back0.error().message;
+  EXPECT_EQ(back0->first_id, 0);
+  EXPECT_EQ(back0->segments.size(), 5u);
+}
+
+TEST(Examples, TrianglePolyTextReadsBackAsThePlc) {
+  Result<Plc2> plc = parse_triangle_poly(
+      "5 2 1 1\n1 0 0 0.5 1\n2 1 0 0.25 0\n3 1 1 0 2\n4 0 1 0 0\n5 0.1 0.30000000000000004 0 0\n"
+      "4 1\n1 1 2 5\n2 2 3 0\n3 3 4 0\n4 4 1 0\n1\n1 0.5 0.5\n1\n1 0.2 0.2 3 0.01\n", "in.poly");
+  ASSERT_TRUE(plc.ok()) << plc.error().message;
+  const std::string text = triangle_poly_text(*plc, "round trip");
+  const Result<Plc2> back = parse_triangle_poly(text, "back.poly");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->first_id, 1);
+  ASSERT_EQ(back->points.size(), 5u);
+  EXPECT_EQ(back->points[4].y, 0.30000000000000004);  // 17 digits: exact
+  EXPECT_EQ(back->point_markers, plc->point_markers);
+  EXPECT_EQ(back->point_attributes, plc->point_attributes);
+  ASSERT_EQ(back->segments.size(), 4u);
+  EXPECT_EQ(back->segments[0].marker, 5);
+  EXPECT_EQ(back->segments[2].a.value, 2u);
+  ASSERT_EQ(back->holes.size(), 1u);
+  ASSERT_EQ(back->regions.size(), 1u);
+  EXPECT_EQ(back->regions[0].max_area, 0.01);
+  EXPECT_EQ(triangle_poly_text(*back, "round trip"), text);
 }
 
 TEST(Examples, CommittedPolyFilesAreCurrent) {

@@ -67,11 +67,17 @@ void write_svg_2d(OutputStream& out, const Plc2& plc, const Estimate2dResult& r)
 std::string svg_2d(const Plc2& plc, const Estimate2dResult& r);
 
 // --- 3D (Algorithm 4) ---
-/// A 3D PLC as TetGen .poly text (1-based), with `title` as a comment header (one comment
+/// A 3D PLC as TetGen .poly text, with `title` as a comment header (one comment
 /// line per line of it): how `delfs example` writes the paper's examples (examples.h).
-/// Coordinates with 17 significant digits; a segment that lies in no face cannot be
-/// written in a .poly and is named in a comment instead.
-std::string tetgen_poly_text(const Plc3& plc, const std::string& title);
+/// Coordinates with 17 significant digits; a segment that lies in no face is written as
+/// TetGen writes one, a facet of one two-corner polygon, after the faces. Numbered from
+/// `first_id` (0 or 1).
+std::string tetgen_poly_text(const Plc3& plc, const std::string& title, int first_id = 1);
+/// A 2D PLC as Triangle .poly text in its own numbering (first_id), with `title` as a
+/// comment header: points (17 significant digits, attributes and markers as read),
+/// segments with their markers, holes and regions. How Python's Result.write() saves a PLC
+/// built from arrays, so that `delfs report` can read it back.
+std::string triangle_poly_text(const Plc2& plc, const std::string& title);
 /// NAME.1.node: "<n> 3 0 1", then "id x y z marker" for every vertex in [0, count) (count 0:
 /// all vertices). The marker says where the vertex lives: 0 an input point, 1 inside an
 /// input segment, 2 inside an input face (the JSON names which one).

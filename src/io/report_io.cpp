@@ -395,6 +395,16 @@ Result<ThinReport> thin_report_from_json(const std::string& json_path, std::size
   ThinReport report;
   report.json_path = json_path;
   report.input = locate_input(input->get<std::string>(), json_path);
+  {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(report.input, ec)) {
+      return Error{PlcError::kCannotOpen, json_path, 0, {},
+                   fmt::format("names its input {}, which is not a file here nor beside the "
+                               "result; the report re-reads the input, so put it back (or "
+                               "estimate again from a file).",
+                               input->get<std::string>())};
+    }
+  }
   report.dimension = dimension->get<int>();
   report.ranking = ranking;
   const Result<ReadOptions> read = recorded_read_options(j, json_path);

@@ -229,6 +229,59 @@ def test_the_json_written_by_write_is_read_back_by_delfs_report(tmp_path, three_
         delfs.report(plc, r, by="size")
 
 
+def array_plc(dimension):
+    """A PLC built from arrays: 2D a 10 x 2 plate with a slot 0.1 wide inside (a second
+    loop); 3D a unit cube with a free segment inside."""
+    if dimension == 2:
+        return delfs.Plc2([[0, 0], [10, 0], [10, 2], [0, 2], [3, 0.95], [6, 0.95], [6, 1.05], [3, 1.05]],
+                          [[0, 1], [1, 2], [2, 3], [3, 0], [4, 5], [5, 6], [6, 7], [7, 4]])
+    cube = np.array([[x, y, z] for z in (0, 1) for y in (0, 1) for x in (0, 1)], dtype=float)
+    quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]]
+    points = np.vstack([cube, [[0.25, 0.25, 0.5], [0.75, 0.75, 0.5]]])
+    return delfs.Plc3(points, quads, segments=[[8, 9]])
+
+
+@pytest.mark.parametrize("dimension", [2, 3])
+def test_write_saves_an_array_plc_beside_its_results_for_delfs_report(tmp_path, dimension):
+    plc = array_plc(dimension)
+    r = delfs.estimate(plc)
+    paths = r.write(tmp_path, name="part", svg=False, vtu=False)
+    saved = tmp_path / "part.poly"
+    assert str(saved) in paths and saved.is_file()
+    record = json.load(open(tmp_path / "part.lfs.json"))
+    assert record["input"] == str(saved)
+    # The recorded command line is one that runs, on the saved file, and gives this result.
+    words = shlex.split(record["options"])
+    assert words[:4] == ["estimate", str(saved), "-o", str(tmp_path)]
+    again = tmp_path / "again"
+    run_cli(*words[:3], again, *words[4:], "--no-svg", "--no-vtu", "-q")
+    key = "points" if dimension == 2 else "subsegments"
+    assert json.load(open(again / "part.lfs.json"))[key] == record[key]
+    # delfs report reads it back, and gives Python's records.
+    out = tmp_path / "report.json"
+    p = run_cli("report", tmp_path / "part.lfs.json", "--json", out, "-q", check=False)
+    assert p.returncode == 0 and p.stderr == "", p.stderr
+    assert json.load(open(out))["spots"] == delfs.report(plc, r)
+    # Writing again is the same file; another PLC under the name is refused, the file kept.
+    assert str(saved) in r.write(tmp_path, name="part", svg=False, vtu=False)
+    text = saved.read_text()
+    other = delfs.estimate(delfs.Plc2([[0, 0], [1, 0], [1, 1]], [[0, 1], [1, 2], [2, 0]]))
+    with pytest.raises(FileExistsError, match="part.poly exists and is not this PLC"):
+        other.write(tmp_path, name="part", svg=False, vtu=False)
+    assert saved.read_text() == text
+
+
+def test_report_says_when_the_input_it_names_is_gone(tmp_path):
+    r = delfs.estimate(array_plc(2))
+    r.write(tmp_path, name="part", svg=False, vtu=False)
+    (tmp_path / "part.poly").unlink()
+    p = run_cli("report", tmp_path / "part.lfs.json", check=False)
+    assert p.returncode != 0
+    assert re.search(r"part\.lfs\.json: names its input .*part\.poly, which is not a file here nor "
+                     r"beside the result", p.stderr), p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1
+
+
 def test_report_2d_names_the_features(comb):
     plc, r = comb
     spots = delfs.report(plc, r, top=3)
