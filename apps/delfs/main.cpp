@@ -196,7 +196,15 @@ void print_summary(const RunManifest& m, const RunPlan& plan) {
                 m.expected_elements, m.dimension == 3 ? "tetrahedra" : "triangles", mesher,
                 m.dimension == 3 ? "tetrahedron" : "triangle", m.dimension == 3 ? "tetrahedron" : "triangle");
   }
-  if (!m.thin_spots.empty()) {
+  if (!m.picture_spots.empty()) {
+    // The spots the picture and the viewer number, as `delfs report` ranks them.
+    const bool png = m.count(OutputKind::kThinPicture) > 0;
+    std::printf("  thinnest spots (numbered as in %s.%s; delfs report %s.lfs.json lists more):\n",
+                m.base.c_str(), png ? "png" : "html", m.base.c_str());
+    for (std::size_t k = 0; k < m.picture_spots.size() && k < kSummarySpots; ++k) {
+      std::printf("  %4d  %s\n", m.picture_spots[k].rank, m.picture_spots[k].sentence.c_str());
+    }
+  } else if (!m.thin_spots.empty()) {
     std::printf("  smallest estimates (delfs report %s.lfs.json names the features that make "
                 "them thin):\n%s",
                 m.base.c_str(), smallest_estimates_table(m.thin_spots, m.dimension, m.first_id).c_str());

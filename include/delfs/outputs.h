@@ -24,6 +24,7 @@
 
 #include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
+#include "delfs/picture.h"
 #include "delfs/plc.h"
 #include "delfs/sizing.h"
 #include "delfs/write.h"
@@ -34,6 +35,8 @@ namespace delfs {
 /// NAME.lfs.json, which are always written. The defaults are the command line's.
 struct OutputOptions {
   bool svg = true;            ///< NAME.svg (2D); NAME.overview.svg and per-face pictures (3D)
+  bool png = true;            ///< NAME.png: the thin-spot picture (picture.h)
+  bool html = true;           ///< NAME.html: the viewer (picture.h)
   bool vtu = true;            ///< NAME.vtu
   bool tets = false;          ///< 3D: NAME.vtu also holds the Delaunay tetrahedra
   bool snapshots = false;     ///< 3D: NAME.step-S.node/.edge/.face after every step
@@ -69,6 +72,8 @@ enum class OutputKind {
   kFacePicture,     ///< NAME.face-F.step-S.svg (3D)
   kSnapshot,        ///< NAME.step-S.node/.edge/.face (3D --snapshots)
   kSizing,          ///< mesher files: .tetgen.poly, .tetgen.b.*, .1.poly, .1.area, .pos, .geo
+  kThinPicture,     ///< NAME.png: the surface coloured by the estimate, the thin spots numbered
+  kViewer,          ///< NAME.html: the same in a browser
 };
 
 /// One output file, not yet formatted: its name is DIR/NAME + suffix (e.g. ".1.node"), and
@@ -103,20 +108,23 @@ void request_output_data(const Plc3& plc, const OutputOptions& outputs,
 /// nothing is formatted until the files are written. `info` (copied) is recorded in the
 /// JSON. `plc` and `r` must outlive the files' writes (OutputFile). `field`, when given,
 /// is the sizing already computed from r and the outputs' knobs (vertex_sizing_2d); it must
-/// outlive the files' writes.
+/// outlive the files' writes. `spots`, when given, receives the thin spots NAME.png and
+/// NAME.html number (picture.h) once either is written; it must outlive the writes.
 std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& r,
                                        const OutputOptions& outputs, const RunInfo& info,
-                                       const VertexSizing* field = nullptr);
+                                       const VertexSizing* field = nullptr,
+                                       std::vector<PictureSpot>* spots = nullptr);
 /// Every file of a 3D run, as run_outputs_2d. Per-step files need r.steps' snapshots and
 /// NAME.vtu and the sizing files r.tetrahedra: run estimate_3d with options from
 /// request_output_data. `field`, when given, is the sizing already computed from r and the
 /// outputs' knobs (vertex_sizing_3d), and `background` the background mesh made from it
 /// (background_mesh_3d, for --sizing tetgen's NAME.tetgen.b.*); both must outlive the
-/// files' writes.
+/// files' writes; `spots` as in run_outputs_2d.
 std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& r,
                                        const OutputOptions& outputs, const RunInfo& info,
                                        const VertexSizing* field = nullptr,
-                                       const BackgroundMesh3* background = nullptr);
+                                       const BackgroundMesh3* background = nullptr,
+                                       std::vector<PictureSpot>* spots = nullptr);
 
 /// DIR/NAME for an input: NAME is the input's file name without its extension, DIR is
 /// `out_dir`, or when that is empty the input's folder (as Triangle does), or ".".

@@ -161,6 +161,9 @@ struct RunManifest {
   std::vector<StepRecord> steps;
   Planarity planarity;               ///< 3D
   std::vector<ThinSpot> thin_spots;  ///< the plan's summary_spots smallest estimates
+  /// The thin spots that NAME.png and NAME.html number (the report's, ranked by lfs);
+  /// empty when neither was written.
+  std::vector<PictureSpot> picture_spots;
   /// With --sizing: the elements a quality mesher that follows h is expected to make in
   /// the domain (expected_elements_2d/3d); negative without sizing files.
   double expected_elements = -1;

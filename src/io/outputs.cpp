@@ -14,7 +14,6 @@
 #include <thread>
 #include <utility>
 
-
 namespace delfs {
 namespace {
 
@@ -79,6 +78,42 @@ class FileList {
   bool prepared_ = false;  // a file has the prepare that computes the field
 };
 
+/// The thin-spot picture and the viewer of a run (picture.h): NAME.png and NAME.html draw
+/// one scene, built once (with the report's spots) by the first of the two written.
+template <class Build>
+void add_thin_spot_files(FileList& files, const OutputOptions& outputs, Build build,
+                         std::vector<PictureSpot>* spots) {
+  struct Shared {
+    std::once_flag once;
+    PictureScene scene;
+  };
+  auto shared = std::make_shared<Shared>();
+  auto add = [&](std::string suffix, OutputKind kind, auto write) {
+    files.add_field(std::move(suffix), kind, [shared, build, write, spots](OutputStream& out, const auto& f) {
+      std::call_once(shared->once, [&] {
+        shared->scene = build(f().spacing);
+        if (spots != nullptr) *spots = shared->scene.spots;
+      });
+      write(out, shared->scene);
+    });
+  };
+  if (outputs.png) {
+    add(".png", OutputKind::kThinPicture,
+        [](OutputStream& out, const PictureScene& scene) { write_png_picture(out, scene); });
+  }
+  if (outputs.html) {
+    add(".html", OutputKind::kViewer,
+        [](OutputStream& out, const PictureScene& scene) { write_html_viewer(out, scene); });
+  }
+}
+
+/// The input's file name for a picture's title ("in memory" for a PLC without one).
+std::string picture_title(const RunInfo& info, const std::string& source) {
+  const std::string path = info.input.empty() ? source : info.input;
+  const std::string name = fs::path(path).filename().string();
+  return name.empty() ? std::string("PLC in memory") : name;
+}
+
 }  // namespace
 
 bool writes_overall_picture(std::size_t vertices, const OutputOptions& outputs) {
@@ -98,7 +133,7 @@ void request_output_data(const Plc3& plc, const OutputOptions& outputs,
 
 std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& r,
                                        const OutputOptions& outputs, const RunInfo& info,
-                                       const VertexSizing* field) {
+                                       const VertexSizing* field, std::vector<PictureSpot>* spots) {
   const double g = outputs.gradation;
   FileList files([&r, size = size_options(outputs), field] {
     return field != nullptr ? *field : vertex_sizing_2d(r, size);
@@ -112,6 +147,10 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
   if (writes_overall_picture(r.vertices.size(), outputs)) {
     files.add(".svg", OutputKind::kPicture, [&](OutputStream& out) { write_svg_2d(out, plc, r); });
   }
+  add_thin_spot_files(files, outputs, [&plc, &r, title = picture_title(info, plc.source)](
+                                          const std::vector<double>& spacing) {
+    return build_picture_scene_2d(plc, r, spacing, title);
+  }, spots);
   if (outputs.vtu) {
     files.add_field(".vtu", OutputKind::kVtu,
                     [&plc, &r, format = outputs.vtu_format](OutputStream& out, const auto& f) {
@@ -147,7 +186,8 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
 
 std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& r,
                                        const OutputOptions& outputs, const RunInfo& info,
-                                       const VertexSizing* field, const BackgroundMesh3* given) {
+                                       const VertexSizing* field, const BackgroundMesh3* given,
+                                       std::vector<PictureSpot>* spots) {
   const double g = outputs.gradation;
   const bool pictures = writes_face_pictures(plc, outputs);
   FileList files([&r, size = size_options(outputs), field] {
@@ -163,6 +203,10 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
     files.add(".overview.svg", OutputKind::kPicture,
               [&](OutputStream& out) { write_svg_overview_3d(out, plc, r); });
   }
+  add_thin_spot_files(files, outputs, [&plc, &r, title = picture_title(info, plc.source)](
+                                          const std::vector<double>& spacing) {
+    return build_picture_scene_3d(plc, r, spacing, title);
+  }, spots);
   if (outputs.vtu) {
     files.add_field(
         ".vtu", OutputKind::kVtu,

@@ -82,6 +82,12 @@ std::vector<PlanOption> make_plan_options() {
   o.push_back({"svg", "write the SVG pictures", Group::kOutput, 0,
                [](RunPlan& p) -> bool& { return p.outputs.svg; }, {}, Check::kNone,
                "do not write the SVG pictures"});
+  o.push_back({"png", "write NAME.png, the picture of where the part is thin", Group::kOutput, 0,
+               [](RunPlan& p) -> bool& { return p.outputs.png; }, {}, Check::kNone,
+               "do not write NAME.png (the picture coloured by the estimate, thin spots numbered)"});
+  o.push_back({"html", "write NAME.html, the viewer of where the part is thin", Group::kOutput, 0,
+               [](RunPlan& p) -> bool& { return p.outputs.html; }, {}, Check::kNone,
+               "do not write NAME.html (the viewer: the result in a browser, offline)"});
   o.push_back({"vtu", "write NAME.vtu (ParaView, meshio)", Group::kOutput, 0,
                [](RunPlan& p) -> bool& { return p.outputs.vtu; }, {}, Check::kNone,
                "do not write NAME.vtu (ParaView, meshio)"});
@@ -503,7 +509,7 @@ void write_outputs(const RunPlan& plan, const Plc2& plc, const Estimate2dResult&
   }
   write_files(plan,
               run_outputs_2d(plc, result, plan.outputs, run_info(plan, manifest),
-                             field ? &*field : nullptr),
+                             field ? &*field : nullptr, &manifest.picture_spots),
               manifest, stop);
 }
 
@@ -521,7 +527,8 @@ void write_outputs(const RunPlan& plan, const Plc3& plc, const Estimate3dResult&
   }
   write_files(plan,
               run_outputs_3d(plc, result, plan.outputs, run_info(plan, manifest),
-                             field ? &*field : nullptr, background ? &*background : nullptr),
+                             field ? &*field : nullptr, background ? &*background : nullptr,
+                             &manifest.picture_spots),
               manifest, stop);
 }
 
