@@ -21,6 +21,9 @@ find_package(CGAL ${DELFS_CGAL_VERSION_REQUIRED} REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+# cairo draws the PNG pictures' text and overlays and encodes them (src/io/png_picture.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 include(GNUInstallDirs)
 
 add_compile_options(-Wall -Wextra)
@@ -94,6 +97,7 @@ add_library(delfs_io STATIC
   src/io/run_plan.cpp
   src/io/write_tetgen_poly.cpp
   src/io/write_tetgen_sizing.cpp
+  src/io/png_picture.cpp
 )
 # The generated delfs/version.h (build tree; installed beside the other headers). The core
 # does not use it, which keeps the core's compile lines, and so the compiler cache, as they were.
@@ -102,7 +106,7 @@ target_include_directories(delfs_io PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>"
   PRIVATE src)
 target_link_libraries(delfs_io PUBLIC delfs_core
-                      PRIVATE CGAL::CGAL fmt::fmt nlohmann_json::nlohmann_json)
+                      PRIVATE CGAL::CGAL fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 set_target_properties(delfs_io PROPERTIES EXPORT_NAME io)
 add_library(delfs::io ALIAS delfs_io)
 
@@ -204,6 +208,8 @@ if(DELFS_BUILD_TESTS)
   # CGAL Mesh_3 sized by include/delfs/cgal_sizing.h on a real part (label needs-data).
   # One translation unit: Mesh_3 takes a minute or two to compile.
   delfs_test(mesh3_test tests/mesh3_test.cpp)
+  delfs_test(png_picture_test tests/png_picture_test.cpp)
+  target_link_libraries(png_picture_test PRIVATE PkgConfig::CAIRO)
   delfs_test(sizing_field_test tests/sizing_field_test.cpp tests/random_plc.cpp tests/random_plc_3d.cpp)
   # The fuzz targets replayed (fuzz/replay_main.cpp): each libFuzzer target compiled with a
   # plain main() and run once on every input of the repository (tests/data, examples), so

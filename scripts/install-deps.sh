@@ -8,7 +8,9 @@ set -euo pipefail
 pkgs=(build-essential cmake ninja-build libcgal-dev libgmp-dev libmpfr-dev libboost-dev
       libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev python3
       tetgen gmsh python3-meshio python3-gmsh
-      pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib nodejs)
+      pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib nodejs
+      libcairo2-dev pkg-config fonts-dejavu-core)
+# libcairo2-dev draws and encodes the PNG pictures (src/io/png_picture.cpp), in DejaVu Sans.
 # The Python module (pybind11, numpy) and its tests (pytest, matplotlib for the example);
 # nodejs and npm run Triangle compiled to WebAssembly (scripts/install-triangle-wasm.sh).
 # npm only when no npm is there: some nodejs builds (NodeSource's) bundle their own, and
