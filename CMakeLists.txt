@@ -72,6 +72,35 @@ target_compile_features(delfs_core PUBLIC cxx_std_20)
 set_target_properties(delfs_core PROPERTIES EXPORT_NAME core)
 add_library(delfs::core ALIAS delfs_core)
 
+# --- the viewer's page (NAME.html, src/io/html_viewer.cpp) ---
+# three.js and its OrbitControls from Debian (libjs-three, r111), inlined into the page at
+# build time with the template, style sheet and script of src/io/viewer/
+# (cmake/embed_viewer.cmake), so that the page opens offline.
+set(DELFS_THREE_DIR "/usr/share/javascript/three" CACHE PATH "Where Debian's libjs-three put three.js")
+set(delfs_three_js "${DELFS_THREE_DIR}/three.min.js")
+set(delfs_orbit_controls_js "${DELFS_THREE_DIR}/examples/js/controls/OrbitControls.js")
+if(NOT EXISTS "${delfs_three_js}" OR NOT EXISTS "${delfs_orbit_controls_js}")
+  message(FATAL_ERROR "three.js (Debian's libjs-three) is not in ${DELFS_THREE_DIR}: run scripts/install-deps.sh.")
+endif()
+set(delfs_viewer_sources
+    "${PROJECT_SOURCE_DIR}/src/io/viewer/viewer.html"
+    "${PROJECT_SOURCE_DIR}/src/io/viewer/viewer.css"
+    "${PROJECT_SOURCE_DIR}/src/io/viewer/viewer.js")
+add_custom_command(
+  OUTPUT "${PROJECT_BINARY_DIR}/generated/viewer_page.cpp"
+  COMMAND "${CMAKE_COMMAND}"
+          "-DTEMPLATE=${PROJECT_SOURCE_DIR}/src/io/viewer/viewer.html"
+          "-DCSS=${PROJECT_SOURCE_DIR}/src/io/viewer/viewer.css"
+          "-DSCRIPT=${PROJECT_SOURCE_DIR}/src/io/viewer/viewer.js"
+          "-DTHREE_JS=${delfs_three_js}"
+          "-DORBIT_CONTROLS_JS=${delfs_orbit_controls_js}"
+          "-DOUTPUT=${PROJECT_BINARY_DIR}/generated/viewer_page.cpp"
+          -P "${PROJECT_SOURCE_DIR}/cmake/embed_viewer.cmake"
+  DEPENDS ${delfs_viewer_sources} "${delfs_three_js}" "${delfs_orbit_controls_js}"
+          "${PROJECT_SOURCE_DIR}/cmake/embed_viewer.cmake"
+  COMMENT "Embedding the viewer's page (src/io/viewer, three.js)"
+  VERBATIM)
+
 # --- delfs::io: readers and writers ---
 add_library(delfs_io STATIC
   src/io/text_scanner.cpp
@@ -94,6 +123,8 @@ add_library(delfs_io STATIC
   src/io/run_plan.cpp
   src/io/write_tetgen_poly.cpp
   src/io/write_tetgen_sizing.cpp
+  src/io/html_viewer.cpp
+  "${PROJECT_BINARY_DIR}/generated/viewer_page.cpp"
 )
 # The generated delfs/version.h (build tree; installed beside the other headers). The core
 # does not use it, which keeps the core's compile lines, and so the compiler cache, as they were.
@@ -205,6 +236,12 @@ if(DELFS_BUILD_TESTS)
   # One translation unit: Mesh_3 takes a minute or two to compile.
   delfs_test(mesh3_test tests/mesh3_test.cpp)
   delfs_test(sizing_field_test tests/sizing_field_test.cpp tests/random_plc.cpp tests/random_plc_3d.cpp)
+  # The viewer (NAME.html): its data (viewer_test) and the page in a headless browser
+  # (viewer.browser, below: Debian's chromium draws the pages viewer-pages writes).
+  delfs_test(viewer_test tests/viewer_test.cpp)
+  add_executable(viewer-pages tests/viewer_pages.cpp)
+  target_include_directories(viewer-pages PRIVATE src tests)
+  target_link_libraries(viewer-pages PRIVATE delfs_io delfs_core)
   # The fuzz targets replayed (fuzz/replay_main.cpp): each libFuzzer target compiled with a
   # plain main() and run once on every input of the repository (tests/data, examples), so
   # a target that no longer compiles, or an input that trips its assertions, fails here and
@@ -321,6 +358,19 @@ if(DELFS_BUILD_PYTHON)
       set_tests_properties(python.package PROPERTIES TIMEOUT 900)
     endif()
   endif()
+endif()
+
+# --- the viewer in a headless browser (tests/viewer/test_browser.py) ---
+# Debian's chromium draws the pages viewer-pages writes; the test reads the screenshots and
+# the browser's log. Without chromium it is skipped, and fails under CI=true.
+if(DELFS_BUILD_TESTS AND EXISTS "${DELFS_PYTHON_EXECUTABLE}")
+  add_test(NAME viewer.browser
+           COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                   "${CMAKE_SOURCE_DIR}/tests/viewer/test_browser.py"
+           WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(viewer.browser PROPERTIES
+                       ENVIRONMENT "DELFS_VIEWER_PAGES=$<TARGET_FILE:viewer-pages>;PYTHONDONTWRITEBYTECODE=1"
+                       TIMEOUT 300)
 endif()
 
 # --- the benchmark driver's tests (bench/delfsbench, tests/bench) ---

@@ -8,9 +8,12 @@ set -euo pipefail
 pkgs=(build-essential cmake ninja-build libcgal-dev libgmp-dev libmpfr-dev libboost-dev
       libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev python3
       tetgen gmsh python3-meshio python3-gmsh
-      pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib nodejs)
+      pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib nodejs
+      libjs-three chromium)
 # The Python module (pybind11, numpy) and its tests (pytest, matplotlib for the example);
 # nodejs and npm run Triangle compiled to WebAssembly (scripts/install-triangle-wasm.sh).
+# libjs-three: three.js (r111), inlined into the viewer's page NAME.html at build time;
+# chromium draws that page headless in its test (tests/viewer/test_browser.py).
 # npm only when no npm is there: some nodejs builds (NodeSource's) bundle their own, and
 # Debian's npm package conflicts with them.
 if ! command -v npm >/dev/null; then pkgs+=(npm); fi
