@@ -123,6 +123,7 @@ add_library(delfs_io STATIC
   src/io/run_plan.cpp
   src/io/write_tetgen_poly.cpp
   src/io/write_tetgen_sizing.cpp
+  src/io/picture_scene.cpp
   src/io/html_viewer.cpp
   "${PROJECT_BINARY_DIR}/generated/viewer_page.cpp"
 )
@@ -236,6 +237,7 @@ if(DELFS_BUILD_TESTS)
   # One translation unit: Mesh_3 takes a minute or two to compile.
   delfs_test(mesh3_test tests/mesh3_test.cpp)
   delfs_test(sizing_field_test tests/sizing_field_test.cpp tests/random_plc.cpp tests/random_plc_3d.cpp)
+  delfs_test(picture_scene_test tests/picture_scene_test.cpp)
   # The viewer (NAME.html): its data (viewer_test) and the page in a headless browser
   # (viewer.browser, below: Debian's chromium draws the pages viewer-pages writes).
   delfs_test(viewer_test tests/viewer_test.cpp)
