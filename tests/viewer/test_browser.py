@@ -98,10 +98,14 @@ def shots(tmp_path_factory):
     cube = (work / "cube-3d.html").read_text()
     assert '"positions":"' in cube
     (work / "broken.html").write_text(cube.replace('"positions":"', '"positions":"!', 1))
-    names = ["three-squares-2d", "cube-3d", "cube-far-3d", "one-triangle-3d", "empty", "broken"]
-    # The pointer at the middle of the drawing (viewer.js: "#pointer=X,Y").
+    (work / "spot-2d.html").write_bytes((work / "three-squares-2d.html").read_bytes())
+    names = ["three-squares-2d", "cube-3d", "cube-far-3d", "one-triangle-3d", "empty", "broken", "spot-2d"]
+    # The pointer at the middle of the drawing (viewer.js: "#pointer=X,Y"); spot-2d centred
+    # on spot 1 as a click in the list does ("#spot=1").
     with ThreadPoolExecutor(max_workers=2) as pool:
-        done = list(pool.map(lambda n: Shot(work / f"{n}.html", work, "#pointer=0.5,0.5"), names))
+        done = list(pool.map(lambda n: Shot(work / f"{n}.html", work,
+                                            ("#spot=1&" if n == "spot-2d" else "#") + "pointer=0.5,0.5"),
+                             names))
     expect = json.loads((work / "expect.json").read_text())
     return dict(zip(names, done)), expect
 
@@ -185,3 +189,16 @@ def test_value_under_the_pointer(shots):
     for k in (2, 3, 4):
         assert abs(float(far.group(k)) - 1e9 - float(m.group(k))) < 1e-3, (text, far.group(0))
     assert far.group(5) == m.group(5)
+
+
+def test_spot_in_the_list_centres_the_view(shots):
+    """Spot 1 of the squares is at (0.5, 0.5), in the thin square: centred on it, the middle
+    of the drawing reads the thin square's value there, and its colour fills the drawing's
+    middle."""
+    shot, expect = shots[0]["spot-2d"], shots[1]
+    assert shot.errors() == [] and shot.state == "ready", "\n".join(shot.console)
+    assert shot.text_of("readout") == "estimated lfs 0.01 at (0.5, 0.5)"
+    assert "the first square, width 0.01" in shot.dom
+    h, w = shot.view().shape[:2]
+    middle = shot.view()[h // 2 - 40: h // 2 + 40, w // 2 - 60: w // 2 - 20]
+    assert count(middle, expect["thin"], 3) == middle.shape[0] * middle.shape[1]

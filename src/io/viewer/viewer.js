@@ -1,10 +1,12 @@
 // delfs viewer (viewer.html): draws the scene that write_html_viewer embedded in this page
 // (the JSON element "delfs-scene", its shape in src/io/html_viewer.cpp) with three.js.
 //
-// - The surface is coloured per vertex by the estimate on a log scale, with the colours of
-//   src/io/colour_map.h (the writer puts its table in the scene): thin is warm (red).
-//   Vertices without a positive finite value are grey. WebGL blends the vertex colours
-//   linearly across a triangle.
+// - The surface is coloured by the estimate on a log scale, with the colours of
+//   src/io/colour_map.h (the writer puts its table in the scene): thin is warm (red). Each
+//   vertex carries its place t on the scale; WebGL blends t linearly across a triangle and
+//   looks the colour up in a texture of the map, so that every pixel has a colour of the
+//   map (blending the vertices' colours would give purples between red and blue). Vertices
+//   without a positive finite value are grey.
 // - 3D: orbit (left drag), zoom (wheel), pan (right drag); 2D: top view, pan and zoom only.
 // - The value under the pointer is the barycentric blend of the triangle's vertex values.
 // - Toggles for the subsegments, the face mesh (triangle edges) and the thin spots; a click
@@ -71,9 +73,36 @@
     return Math.min(1, Math.max(0, Math.log(value / lo) / Math.log(hi / lo)));
   }
   const range = scene.value_range;  // [lo, hi] over the drawn vertices, or null
-  function colourOf(value) {
-    if (!range || !hasValue(value)) return scene.no_value_colour;
-    return thinColour(logScalePosition(value, range[0], range[1]));
+  /// The colour map as a texture: row 0 holds thin_colour(i / 256) at texel i (257 texels,
+  /// so that t = k / 8, the map's control colours, fall on texel centres), row 1 the grey of
+  /// the vertices without a value. A vertex is at (t, row 0) or (0, row 1), so a triangle
+  /// between a vertex with a value and one without blends towards grey.
+  const kTexels = 257;
+  function colourMapTexture() {
+    const texels = new Uint8Array(4 * kTexels * 2);
+    for (let i = 0; i < kTexels; ++i) {
+      const c = thinColour(i / (kTexels - 1));
+      texels.set([c[0], c[1], c[2], 255], 4 * i);
+      const g = scene.no_value_colour;
+      texels.set([g[0], g[1], g[2], 255], 4 * (kTexels + i));
+    }
+    const texture = new THREE.DataTexture(texels, kTexels, 2, THREE.RGBAFormat);
+    texture.magFilter = THREE.LinearFilter;
+    texture.minFilter = THREE.LinearFilter;
+    texture.generateMipmaps = false;
+    texture.needsUpdate = true;
+    return texture;
+  }
+  /// The texture coordinates of a vertex valued `value`.
+  function scalePlace(value, uv, k) {
+    if (range && hasValue(value)) {
+      const t = logScalePosition(value, range[0], range[1]);
+      uv[k] = (0.5 + t * (kTexels - 1)) / kTexels;
+      uv[k + 1] = 0.25;
+    } else {
+      uv[k] = 0.5 / kTexels;
+      uv[k + 1] = 0.75;
+    }
   }
 
   /// Numbers as people read them: three significant digits, no trailing zeros.
@@ -187,21 +216,16 @@
 
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute("position", new THREE.BufferAttribute(positions, 3));
-  const colours = new Uint8Array(3 * vertexCount);
-  for (let v = 0; v < vertexCount; ++v) {
-    const c = colourOf(valueAt(v));
-    colours[3 * v] = c[0];
-    colours[3 * v + 1] = c[1];
-    colours[3 * v + 2] = c[2];
-  }
-  geometry.setAttribute("color", new THREE.BufferAttribute(colours, 3, true));
+  const uv = new Float32Array(2 * vertexCount);
+  for (let v = 0; v < vertexCount; ++v) scalePlace(valueAt(v), uv, 2 * v);
+  geometry.setAttribute("uv", new THREE.BufferAttribute(uv, 2));
   geometry.setIndex(new THREE.BufferAttribute(triangles, 1));
 
   // The surface, pushed back in depth a little so that the lines on it are drawn on top.
   // Both sides are drawn. 3D: flat shading, lit from the camera (a face turned to the viewer
   // shows nearly its colour); 2D: unlit, the colours as they are.
   const surfaceOptions = {
-    vertexColors: THREE.VertexColors,
+    map: colourMapTexture(),
     side: THREE.DoubleSide,
     polygonOffset: true,
     polygonOffsetFactor: 1,
@@ -348,6 +372,7 @@
   const spotMarks = scene.spots.map((spot) => {
     const element = document.createElement("div");
     element.className = "spot-label";
+    element.style.zIndex = String(1000 - spot.rank);  // spot 1 over the others
     const number = document.createElement("span");
     number.textContent = String(spot.rank);
     element.appendChild(number);
@@ -356,20 +381,22 @@
   });
   const spotList = document.getElementById("spot-list");
   if (!scene.spots.length) document.getElementById("spots").hidden = true;
+  /// Centres the view on a spot, showing a region some times its width (or its extent)
+  /// around it.
+  function centreOn(mark) {
+    const lo = toLocal(mark.spot.extent_lo);
+    const hi = toLocal(mark.spot.extent_hi);
+    const extent = Number.isFinite(lo.distanceTo(hi)) ? lo.distanceTo(hi) : 0;
+    const size = Math.min(radius, Math.max(extent, 8 * mark.spot.width / scene.scale, radius * 0.02));
+    lookAt(mark.local, size);
+    render();
+  }
   for (const mark of spotMarks) {
     const item = document.createElement("li");
     item.value = mark.spot.rank;
     item.textContent = mark.spot.sentence;
     item.title = "Centre the view on spot " + mark.spot.rank;
-    item.addEventListener("click", () => {
-      // Centre on the spot and show a region some times its width (or its extent) around it.
-      const lo = toLocal(mark.spot.extent_lo);
-      const hi = toLocal(mark.spot.extent_hi);
-      const extent = Number.isFinite(lo.distanceTo(hi)) ? lo.distanceTo(hi) : 0;
-      const size = Math.min(radius, Math.max(extent, 8 * mark.spot.width / scene.scale, radius * 0.02));
-      lookAt(mark.local, size);
-      render();
-    });
+    item.addEventListener("click", () => centreOn(mark));
     spotList.appendChild(item);
   }
 
@@ -486,9 +513,13 @@
   if (triangleCount === 0 && edges.length === 0 && lonePoints.length === 0) {
     readout.textContent = "This scene is empty: nothing to draw.";
   }
-  // "#pointer=X,Y" in the address (fractions of the drawing's width and height) reads the
-  // value there once drawn, as if the pointer were on it: a link can show a point's value,
-  // and the headless test checks the readout this way.
+  // The address may say what to show, so that a link can point at a spot (and the headless
+  // test can check the list and the readout): "#spot=N" centres the view on spot N as a
+  // click on it in the list does; "pointer=X,Y" (fractions of the drawing's width and
+  // height) reads the value there as if the pointer were on it. E.g. "NAME.html#spot=1".
+  const spotAt = /spot=([0-9]+)/.exec(window.location.hash);
+  const spotMark = spotAt && spotMarks.find((mark) => mark.spot.rank === Number(spotAt[1]));
+  if (spotMark) centreOn(spotMark);
   const pointerAt = /pointer=([0-9.]+),([0-9.]+)/.exec(window.location.hash);
   let readTime = 0;
   if (pointerAt) {
