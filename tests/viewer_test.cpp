@@ -231,3 +231,18 @@ TEST(HtmlViewer, DropsTrianglesWithIndicesOutOfRange) {
 
 }  // namespace
 }  // namespace delfs
+
+namespace delfs {
+namespace {
+
+// A file name that is not UTF-8 still gives a page (U+FFFD in its place), not an exception.
+TEST(HtmlViewer, TitleThatIsNotUtf8IsReplaced) {
+  PictureScene s = viewer_test::one_triangle_3d();
+  s.title = "part\xff.off";
+  const std::string page = page_of(s);
+  EXPECT_NE(page.find("<title>part\xef\xbf\xbd.off</title>"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(scene_text(page)).at("title").get<std::string>(), "part\xef\xbf\xbd.off");
+}
+
+}  // namespace
+}  // namespace delfs

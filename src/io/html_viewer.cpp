@@ -29,6 +29,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/assert.h"
 #include "delfs/picture.h"
 #include "io/colour_map.h"
 #include "io/viewer_page.h"
@@ -247,11 +248,14 @@ void write_html_viewer(OutputStream& out, const PictureScene& scene) {
   constexpr std::string_view kSceneMark = "<!--delfs:scene-->";
   const std::size_t title_at = page.find(kTitleMark);
   const std::size_t scene_at = page.find(kSceneMark);
+  // The template has both marks, the title's first (cmake/embed_viewer.cmake builds it).
+  DELFS_ASSERT(title_at != std::string::npos && scene_at != std::string::npos && title_at < scene_at);
   const std::string_view text(page);
   out.write(text.substr(0, title_at));
-  std::string title = scene.title;
-  title = nlohmann::json(title).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  out.write(html_escaped(nlohmann::json::parse(title).get<std::string>()));
+  // The title as the JSON has it (invalid UTF-8 replaced), escaped for HTML.
+  const std::string title = nlohmann::json::parse(
+      nlohmann::json(scene.title).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)).get<std::string>();
+  out.write(html_escaped(title));
   out.write(text.substr(title_at + kTitleMark.size(), scene_at - title_at - kTitleMark.size()));
   out.write("<script id=\"delfs-scene\" type=\"application/json\">");
   out.write(script_safe(meta_text));

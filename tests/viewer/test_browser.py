@@ -20,6 +20,7 @@ import os
 import pathlib
 import re
 import shutil
+import signal
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
 
@@ -49,19 +50,35 @@ class Shot:
         self.page = page
         profile = work / (page.stem + ".profile")
         self.png = work / (page.stem + ".png")
-        # --virtual-time-budget lets the page's scripts run to the end before the
-        # screenshot; --use-angle=swiftshader: WebGL in software, no GPU needed.
+        # The page draws its first picture while it loads (viewer.js runs in the page, not
+        # later), so the screenshot chromium takes once the page has loaded shows it (no
+        # --virtual-time-budget, which made chromium hang now and then on a busy machine).
+        # --use-angle=swiftshader: WebGL in software, no GPU needed.
         command = [CHROMIUM, "--headless", "--no-sandbox", "--no-first-run",
                    "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
                    "--force-device-scale-factor=1", "--hide-scrollbars",
                    f"--user-data-dir={profile}", f"--window-size={WIDTH},{HEIGHT}",
-                   f"--screenshot={self.png}", "--dump-dom", "--virtual-time-budget=1000",
+                   f"--screenshot={self.png}", "--dump-dom",
                    "--enable-logging=stderr", "--v=0", page.as_uri() + hash]
-        p = subprocess.run(command, capture_output=True, text=True, timeout=120)
+        # A browser that hangs (seen once, with the whole suite running beside it) is
+        # stopped with its child processes and tried once more; a page that fails fails
+        # both times.
+        for attempt in (1, 2):
+            p = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                 text=True, start_new_session=True)
+            try:
+                out, err = p.communicate(timeout=60)
+                break
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.communicate()
+                shutil.rmtree(profile, ignore_errors=True)
+                if attempt == 2:
+                    raise
         shutil.rmtree(profile, ignore_errors=True)
-        assert p.returncode == 0, f"chromium failed on {page.name}: {p.stderr[-2000:]}"
-        self.dom = p.stdout
-        self.console = [line for line in p.stderr.splitlines() if ":CONSOLE" in line]
+        assert p.returncode == 0, f"chromium failed on {page.name}: {err[-2000:]}"
+        self.dom = out
+        self.console = [line for line in err.splitlines() if ":CONSOLE" in line]
         state = re.search(r'<html[^>]*\bdata-delfs-viewer="([a-z]+)"', self.dom)
         self.state = state.group(1) if state else None
         self.image = np.asarray(Image.open(self.png).convert("RGB")).astype(int)
