@@ -20,6 +20,7 @@ import os
 import pathlib
 import re
 import shutil
+import signal
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
 
@@ -49,19 +50,35 @@ class Shot:
         self.page = page
         profile = work / (page.stem + ".profile")
         self.png = work / (page.stem + ".png")
-        # --virtual-time-budget lets the page's scripts run to the end before the
-        # screenshot; --use-angle=swiftshader: WebGL in software, no GPU needed.
+        # The page draws its first picture while it loads (viewer.js runs in the page, not
+        # later), so the screenshot chromium takes once the page has loaded shows it (no
+        # --virtual-time-budget, which made chromium hang now and then on a busy machine).
+        # --use-angle=swiftshader: WebGL in software, no GPU needed.
         command = [CHROMIUM, "--headless", "--no-sandbox", "--no-first-run",
                    "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
                    "--force-device-scale-factor=1", "--hide-scrollbars",
                    f"--user-data-dir={profile}", f"--window-size={WIDTH},{HEIGHT}",
-                   f"--screenshot={self.png}", "--dump-dom", "--virtual-time-budget=1000",
+                   f"--screenshot={self.png}", "--dump-dom",
                    "--enable-logging=stderr", "--v=0", page.as_uri() + hash]
-        p = subprocess.run(command, capture_output=True, text=True, timeout=120)
+        # A browser that hangs (seen once, with the whole suite running beside it) is
+        # stopped with its child processes and tried once more; a page that fails fails
+        # both times.
+        for attempt in (1, 2):
+            p = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                 text=True, start_new_session=True)
+            try:
+                out, err = p.communicate(timeout=60)
+                break
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.communicate()
+                shutil.rmtree(profile, ignore_errors=True)
+                if attempt == 2:
+                    raise
         shutil.rmtree(profile, ignore_errors=True)
-        assert p.returncode == 0, f"chromium failed on {page.name}: {p.stderr[-2000:]}"
-        self.dom = p.stdout
-        self.console = [line for line in p.stderr.splitlines() if ":CONSOLE" in line]
+        assert p.returncode == 0, f"chromium failed on {page.name}: {err[-2000:]}"
+        self.dom = out
+        self.console = [line for line in err.splitlines() if ":CONSOLE" in line]
         state = re.search(r'<html[^>]*\bdata-delfs-viewer="([a-z]+)"', self.dom)
         self.state = state.group(1) if state else None
         self.image = np.asarray(Image.open(self.png).convert("RGB")).astype(int)
@@ -98,10 +115,14 @@ def shots(tmp_path_factory):
     cube = (work / "cube-3d.html").read_text()
     assert '"positions":"' in cube
     (work / "broken.html").write_text(cube.replace('"positions":"', '"positions":"!', 1))
-    names = ["three-squares-2d", "cube-3d", "cube-far-3d", "one-triangle-3d", "empty", "broken"]
-    # The pointer at the middle of the drawing (viewer.js: "#pointer=X,Y").
+    (work / "spot-2d.html").write_bytes((work / "three-squares-2d.html").read_bytes())
+    names = ["three-squares-2d", "cube-3d", "cube-far-3d", "one-triangle-3d", "empty", "broken", "spot-2d"]
+    # The pointer at the middle of the drawing (viewer.js: "#pointer=X,Y"); spot-2d centred
+    # on spot 1 as a click in the list does ("#spot=1").
     with ThreadPoolExecutor(max_workers=2) as pool:
-        done = list(pool.map(lambda n: Shot(work / f"{n}.html", work, "#pointer=0.5,0.5"), names))
+        done = list(pool.map(lambda n: Shot(work / f"{n}.html", work,
+                                            ("#spot=1&" if n == "spot-2d" else "#") + "pointer=0.5,0.5"),
+                             names))
     expect = json.loads((work / "expect.json").read_text())
     return dict(zip(names, done)), expect
 
@@ -185,3 +206,16 @@ def test_value_under_the_pointer(shots):
     for k in (2, 3, 4):
         assert abs(float(far.group(k)) - 1e9 - float(m.group(k))) < 1e-3, (text, far.group(0))
     assert far.group(5) == m.group(5)
+
+
+def test_spot_in_the_list_centres_the_view(shots):
+    """Spot 1 of the squares is at (0.5, 0.5), in the thin square: centred on it, the middle
+    of the drawing reads the thin square's value there, and its colour fills the drawing's
+    middle."""
+    shot, expect = shots[0]["spot-2d"], shots[1]
+    assert shot.errors() == [] and shot.state == "ready", "\n".join(shot.console)
+    assert shot.text_of("readout") == "estimated lfs 0.01 at (0.5, 0.5)"
+    assert "the first square, width 0.01" in shot.dom
+    h, w = shot.view().shape[:2]
+    middle = shot.view()[h // 2 - 40: h // 2 + 40, w // 2 - 60: w // 2 - 20]
+    assert count(middle, expect["thin"], 3) == middle.shape[0] * middle.shape[1]
