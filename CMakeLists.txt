@@ -119,6 +119,10 @@ if(DELFS_BUILD_BENCH)
   target_include_directories(delfs-bench PRIVATE src)
   target_link_libraries(delfs-bench PRIVATE delfs_io delfs_core CGAL::CGAL fmt::fmt
                         nlohmann_json::nlohmann_json)
+  # The report's spot 1 against the global minimum of lfs on real files
+  # (bench/report_oracle.cpp; --target report-oracle).
+  add_executable(report-oracle EXCLUDE_FROM_ALL bench/report_oracle.cpp)
+  target_link_libraries(report-oracle PRIVATE delfs_io delfs_core)
   # CGAL Mesh_3 with a constant size against delfs's field (bench/mesh3_bench.cpp). Built
   # only when asked for (--target mesh3-bench): Mesh_3 takes minutes and gigabytes to
   # compile, and the suite's mesh3_test already compiles it once.

@@ -372,6 +372,119 @@ TEST(Report, AShortSegmentIsASpotWithinIt) {
   EXPECT_EQ(sentence.rfind("within segment 5, width 0.01 near", 0), 0u) << sentence;
 }
 
+namespace {
+
+/// A prism over a regular n-gon of radius 1, `height` tall: n strips (the facets of a
+/// cylinder, joined at gentle folds of 360/n degrees) and two n-gon caps.
+/// With `square`, also a square 1 across, 0.01 below the bottom cap.
+std::string prism_poly(int n, double height, bool square = false) {
+  std::string t = fmt::format("{} 3 0 0\n", 2 * n + (square ? 4 : 0));
+  for (int k = 0; k < 2; ++k) {
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * std::numbers::pi * i / n;
+      t += fmt::format("{} {:.17g} {:.17g} {:.17g}\n", k * n + i + 1, std::cos(a), std::sin(a), k * height);
+    }
+  }
+  if (square) {
+    t += fmt::format("{} -0.5 -0.5 -0.01\n{} 0.5 -0.5 -0.01\n{} 0.5 0.5 -0.01\n{} -0.5 0.5 -0.01\n",
+                     2 * n + 1, 2 * n + 2, 2 * n + 3, 2 * n + 4);
+  }
+  t += fmt::format("{} 0\n", n + 2 + (square ? 1 : 0));
+  if (square) t += fmt::format("1\n4 {} {} {} {}\n", 2 * n + 1, 2 * n + 2, 2 * n + 3, 2 * n + 4);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    t += fmt::format("1\n4 {} {} {} {}\n", i + 1, j + 1, n + j + 1, n + i + 1);
+  }
+  for (int k = 0; k < 2; ++k) {
+    t += fmt::format("1\n{}", n);
+    for (int i = 0; i < n; ++i) t += fmt::format(" {}", k * n + i + 1);
+    t += "\n";
+  }
+  return t + "0\n0\n";
+}
+
+}  // namespace
+
+TEST(Report, TheFacetsOfACurveComeAfterTheWallsAndGaps2d) {
+  // The slot plate of examples/2d: a slot 0.05 wide and a round hole drawn as a 24-gon
+  // whose vertices are 0.0313 from their neighbours. The polygon's edges are lfs there, but
+  // the slot is what a person calls thin: it is spot 1, and the hole's facets come after
+  // every wall and gap, marked.
+  Result<Plc2> plc = read_plc2(std::string(DELFS_SOURCE_DIR) + "/examples/2d/slot-plate.poly");
+  ASSERT_TRUE(plc.ok());
+  const Result<Estimate2dResult> r = estimate_2d(*plc);
+  ASSERT_TRUE(r.ok());
+  const std::vector<ThinSpot> spots = find_thin_spots_2d(*plc, r->nearest_distance, 10);
+  ASSERT_EQ(spots.size(), 10u);
+  EXPECT_NEAR(spots[0].reason.value, 0.05, 1e-12);
+  EXPECT_FALSE(spots[0].facets);
+  const std::string sentence = thin_spot_sentence(spots[0], 2, plc->first_id);
+  EXPECT_NE(sentence.find("over 0.6 along x"), std::string::npos) << sentence;
+  bool seen_facets = false;
+  for (const ThinSpot& s : spots) {
+    if (s.facets) {
+      seen_facets = true;
+      // A hole's edge: both lifted features are among the hole's segments (9-32, 1-based).
+      EXPECT_GE(s.between_first.id + 1, 9u);
+      EXPECT_GE(s.between_second.id + 1, 9u);
+      EXPECT_NEAR(s.reason.value, 0.0313263, 1e-6);
+      EXPECT_NE(thin_spot_sentence(s, 2, 1).find("facets of one curve"), std::string::npos);
+    } else {
+      EXPECT_FALSE(seen_facets) << "a wall after a facet spot";
+    }
+  }
+  EXPECT_TRUE(seen_facets);
+  // Pruned as the complete result allows, or every item queried: the same spots.
+  ThinOptions every;
+  every.complete = false;
+  const std::vector<ThinSpot> all = find_thin_spots_2d(*plc, r->nearest_distance, 10, every);
+  ASSERT_EQ(all.size(), spots.size());
+  for (std::size_t k = 0; k < spots.size(); ++k) {
+    EXPECT_EQ(all[k].item, spots[k].item) << k;
+    EXPECT_EQ(all[k].facets, spots[k].facets) << k;
+  }
+}
+
+TEST(Report, TheStripsOfACylinderAreFacetsNotWalls3d) {
+  // A 24-gon prism, 2 across and 6 tall: lfs everywhere on it is about a strip's width or
+  // a cap edge's length (0.13 to 0.26), the facets of a cylinder and of its two circles,
+  // never its thickness. Every such spot is marked as facets, and the pruned search finds
+  // what querying every item finds.
+  Result<Plc3> plc = parse_tetgen_poly(prism_poly(24, 6), "prism.poly");
+  ASSERT_TRUE(plc.ok()) << plc.error().message;
+  ASSERT_FALSE(validate(*plc).has_value());
+  build_topology(*plc);
+  const Result<Estimate3dResult> r = estimate_3d(*plc);
+  ASSERT_TRUE(r.ok());
+  const std::vector<ThinItem3> items = thin_items_3d(*r);
+  const std::vector<ThinSpot> spots = find_thin_spots_3d(*plc, items, 30);
+  ASSERT_GE(spots.size(), 10u);
+  for (const ThinSpot& s : spots) {
+    EXPECT_LT(s.reason.value, 0.3);
+    EXPECT_TRUE(s.facets) << thin_spot_sentence(s, 3, 1);
+    EXPECT_NE(thin_spot_sentence(s, 3, 1).find("facets of one curved surface"), std::string::npos);
+  }
+  // The same prism with a square 0.01 below its bottom cap: a gap, listed first, not facets.
+  Result<Plc3> with_gap = parse_tetgen_poly(prism_poly(24, 6, true), "gap.poly");
+  ASSERT_TRUE(with_gap.ok()) << with_gap.error().message;
+  ASSERT_FALSE(validate(*with_gap).has_value());
+  build_topology(*with_gap);
+  const Result<Estimate3dResult> g = estimate_3d(*with_gap);
+  ASSERT_TRUE(g.ok());
+  const std::vector<ThinSpot> gap_spots = find_thin_spots_3d(*with_gap, thin_items_3d(*g), 5);
+  ASSERT_FALSE(gap_spots.empty());
+  EXPECT_NEAR(gap_spots[0].reason.value, 0.01, 1e-9);
+  EXPECT_FALSE(gap_spots[0].facets);
+  ThinOptions every;
+  every.complete = false;
+  const std::vector<ThinSpot> all = find_thin_spots_3d(*plc, items, 30, every);
+  ASSERT_EQ(all.size(), spots.size());
+  for (std::size_t k = 0; k < spots.size(); ++k) {
+    EXPECT_EQ(all[k].reason.value, spots[k].reason.value) << k;
+    EXPECT_EQ(all[k].facets, spots[k].facets) << k;
+  }
+}
+
 TEST(Report, AThinGapIn3dIsOneSpotBetweenItsTwoFaces) {
   const fs::path d = fresh_dir("gap-lfs");
   write(d / "gap.poly", gap_poly());
@@ -403,7 +516,14 @@ namespace {
 void expect_exact_ranking(const std::vector<ThinSpot>& pruned, const std::vector<ThinSpot>& all,
                           double brute_minimum, const std::string& what) {
   ASSERT_FALSE(pruned.empty()) << what;
-  EXPECT_EQ(pruned[0].reason.value, brute_minimum) << what;
+  // The smallest lfs of all is listed: spot 1, or (between facets of a curve or curved
+  // surface) after the walls and gaps.
+  double smallest = INFINITY;
+  for (const ThinSpot& s : pruned) smallest = std::min(smallest, s.reason.value);
+  EXPECT_EQ(smallest, brute_minimum) << what;
+  if (!pruned[0].facets && pruned[0].reason.value != brute_minimum) {
+    EXPECT_TRUE(pruned.back().facets && pruned.back().reason.value == brute_minimum) << what;
+  }
   ASSERT_EQ(pruned.size(), all.size()) << what;
   for (std::size_t k = 0; k < pruned.size(); ++k) {
     EXPECT_EQ(pruned[k].item, all[k].item) << what << " spot " << k;
@@ -411,7 +531,12 @@ void expect_exact_ranking(const std::vector<ThinSpot>& pruned, const std::vector
     EXPECT_EQ(pruned[k].merged, all[k].merged) << what << " spot " << k;
     EXPECT_EQ(pruned[k].between_first, all[k].between_first) << what << " spot " << k;
     EXPECT_EQ(pruned[k].between_second, all[k].between_second) << what << " spot " << k;
-    if (k > 0) EXPECT_LE(pruned[k - 1].reason.value, pruned[k].reason.value) << what;
+    EXPECT_EQ(pruned[k].facets, all[k].facets) << what << " spot " << k;
+    // Walls and gaps thinnest first, then the facets, thinnest first.
+    if (k > 0 && pruned[k - 1].facets == pruned[k].facets) {
+      EXPECT_LE(pruned[k - 1].reason.value, pruned[k].reason.value) << what;
+    }
+    if (k > 0) EXPECT_FALSE(pruned[k - 1].facets && !pruned[k].facets) << what;
   }
 }
 
@@ -457,7 +582,15 @@ TEST(Report, RankingByLfsIsExactOnSeededRandomInputs3d) {
 /// The top spot of every real 2D file and of the small real 3D files is the brute-force
 /// global minimum of lfs (3D: over the subsegments; 2D: over the input points, where the
 /// minimum over the segments is attained).
-TEST(ReportRealFiles, TopSpotIsTheGlobalMinimumOfLfs) {
+TEST(ReportRealFiles, TheGlobalMinimumOfLfsIsListedAndWallsComeFirst) {
+  // Spot 1 is the thinnest wall or gap; the smallest lfs of all is spot 1 too, unless it
+  // lies between facets of a curve, when it is the last spot (report.h).
+  auto listed = [](const std::vector<ThinSpot>& spots, double smallest) {
+    double least = INFINITY;
+    for (const ThinSpot& s : spots) least = std::min(least, s.reason.value);
+    return least == smallest &&
+           (spots[0].reason.value == smallest || (spots.back().facets && spots.back().reason.value == smallest));
+  };
   DELFS_NEEDS_REAL_FILES();
   for (const char* name : {"A.poly", "box.poly", "double_hex.poly", "double_hex3.poly", "face.poly",
                            "fish-and-rectangle.poly", "la.poly", "spiral.node", "square_circle_hole.poly"}) {
@@ -468,7 +601,7 @@ TEST(ReportRealFiles, TopSpotIsTheGlobalMinimumOfLfs) {
     const double smallest = smallest_lfs_at_points(*plc);
     const std::vector<ThinSpot> spots = find_thin_spots_2d(*plc, r->nearest_distance, 5);
     ASSERT_FALSE(spots.empty()) << name;
-    EXPECT_EQ(spots[0].reason.value, smallest) << name;
+    EXPECT_TRUE(listed(spots, smallest)) << name << ": smallest lfs " << smallest;
   }
   // (Not step.off: its near-duplicate vertices take Algorithm 4 to millions of vertices.)
   for (const char* name : {"cube.off", "cubes.off", "L.smesh", "bar2.poly", "schoenhardt.poly",
@@ -484,7 +617,7 @@ TEST(ReportRealFiles, TopSpotIsTheGlobalMinimumOfLfs) {
     for (const ThinItem3& s : items) smallest = std::min(smallest, oracle.lfs(s.a, s.b).value);
     const std::vector<ThinSpot> spots = find_thin_spots_3d(*plc, items, 5);
     ASSERT_FALSE(spots.empty()) << name;
-    EXPECT_EQ(spots[0].reason.value, smallest) << name;
+    EXPECT_TRUE(listed(spots, smallest)) << name << ": smallest lfs " << smallest;
   }
 }
 

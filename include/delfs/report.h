@@ -16,7 +16,9 @@
 /// features and whose lfs are within kThinGroupFactor of each other are one spot (union of
 /// all such). A spot is described by its smallest lfs (the width), the lifted pair shared by
 /// most of its items ("between face 12 and face 40") and the box of the points attaining
-/// lfs on its items (its extent: "over 3 along x").
+/// lfs on its items (its extent: "over 3 along x"). Spots whose features are facets of one
+/// smooth curve or surface (kGentleDegrees) come after the walls and gaps; the smallest lfs
+/// of all is always among the spots (ThinSpot::facets).
 ///
 /// Ranked by the estimate (ThinRanking::kEstimate, `--by estimate`): the smallest estimates
 /// are taken in increasing order; items closer to an already examined item than the larger
@@ -52,6 +54,14 @@ enum class ThinRanking {
 /// Items whose lfs differ by more than this factor are never one spot.
 inline constexpr double kThinGroupFactor = 1.5;
 
+/// A joint where a curve (2D: two segments at a point of exactly two) or a surface (3D: two
+/// faces at a segment of exactly two) turns by at most this many degrees is gentle: the
+/// features on its two sides are facets of one smooth curve or surface (a circle drawn as
+/// a polygon, a cylinder as strips). lfs between two facets next to each other, or with
+/// one between them, is the facets' size, not a wall or gap, so such spots are listed
+/// after the walls and gaps (ThinSpot::facets).
+inline constexpr double kGentleDegrees = 30;
+
 /// One thin spot of a model.
 struct ThinSpot {
   std::size_t item = 0;      ///< 2D: input point (PointId value); 3D: subsegment index (0-based)
@@ -67,6 +77,10 @@ struct ThinSpot {
   std::size_t merged = 0;    ///< other items folded into this spot
   // Ranked by lfs only (ThinRanking::kLfs):
   bool grouped = false;      ///< the fields below are set
+  /// The spot's pair of features are facets of one curve or curved surface (kGentleDegrees):
+  /// listed after every wall and gap, and only when there are fewer than `top` of those,
+  /// but for the smallest lfs of all, which is always listed (last, one beyond `top`).
+  bool facets = false;
   FeatureRef between_first;  ///< the lifted pair shared by most of the spot's items
   FeatureRef between_second;
   Point3 extent_lo;          ///< the box of the points attaining lfs on the spot's items

@@ -243,6 +243,13 @@ std::string extent_words(const ThinSpot& spot, int dimension) {
                      coordinates(spot.extent_lo, dimension), coordinates(spot.extent_hi, dimension));
 }
 
+/// "; facets of one curve, not a wall or gap" for a spot between facets (ThinSpot::facets).
+std::string facets_note(const ThinSpot& spot, int dimension) {
+  if (!spot.facets) return {};
+  return dimension == 2 ? "; facets of one curve, not a wall or gap"
+                        : "; facets of one curved surface, not a wall or gap";
+}
+
 /// "between face 12 and face 40", or "within face 12" when both of the lifted pair are one
 /// feature (two parts of one non-convex face, or the ends of one short segment).
 std::string between_words(const ThinSpot& spot, int first_id) {
@@ -255,9 +262,9 @@ std::string between_words(const ThinSpot& spot, int first_id) {
 
 std::string thin_spot_sentence(const ThinSpot& spot, int dimension, int first_id) {
   if (spot.grouped) {
-    return fmt::format("{}, width {:.6g} near {}{}", between_words(spot, first_id),
+    return fmt::format("{}, width {:.6g} near {}{}{}", between_words(spot, first_id),
                        spot.reason.value, coordinates(spot.reason.where, dimension),
-                       extent_words(spot, dimension));
+                       extent_words(spot, dimension), facets_note(spot, dimension));
   }
   return fmt::format("{} and {}, lfs {:.6g} near {}{}", feature_name(spot.reason.first, first_id),
                      feature_name(spot.reason.second, first_id), spot.reason.value,
@@ -289,9 +296,9 @@ std::string thin_spots_table(const std::vector<ThinSpot>& spots, int dimension, 
       const std::string pair = between_words(s, first_id);
       std::string extent = extent_words(s, dimension);
       extent = extent.empty() ? "-" : extent.substr(2);
-      out += fmt::format("  {:>4}  {:<12.6g} {:<38} {:<34} {} ({} item{})\n", k + 1, s.reason.value,
+      out += fmt::format("  {:>4}  {:<12.6g} {:<38} {:<34} {} ({} item{}{})\n", k + 1, s.reason.value,
                          pair, coordinates(s.reason.where, dimension), extent, s.merged + 1,
-                         s.merged == 0 ? "" : "s");
+                         s.merged == 0 ? "" : "s", s.facets ? "; facets, not a wall" : "");
     }
     return out;
   }
@@ -360,6 +367,7 @@ std::string thin_report_json(const ThinReport& report) {
       o["between"] = ordered_json::array({feature(s.between_first), feature(s.between_second)});
       o["width"] = s.reason.value;
       o["extent"] = {{"from", point(s.extent_lo)}, {"to", point(s.extent_hi)}};
+      o["facets"] = s.facets;
     }
     if (report.dimension == 3 && !s.grouped) {
       o["fs_1"] = {{"value", s.fs_1.value},

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 
@@ -171,15 +172,58 @@ struct LfsCandidate {
   double lower_bound = 0;
 };
 
+using FeatureKey = std::pair<FeatureRef, FeatureRef>;
+
 /// The lifted features of a feature (report.h): the faces containing it, else the segments
 /// containing it, else itself.
 class Lifting {
  public:
-  explicit Lifting(const Plc2& plc) : point_segments_(segments_at_points(plc)) {}
+  explicit Lifting(const Plc2& plc) : point_segments_(segments_at_points(plc)) {
+    std::vector<Point3> points;
+    points.reserve(plc.points.size());
+    for (const Point2& p : plc.points) points.push_back({p.x, p.y, 0});
+    segment_gentle_ = gentle_segments(points, plc.segments, point_segments_);
+  }
   explicit Lifting(const Plc3& plc) : point_segments_(segments_at_points(plc)) {
     FaceIncidence faces = face_incidence(plc);
     point_faces_ = std::move(faces.of_point);
     segment_faces_ = std::move(faces.of_segment);
+    segment_gentle_ = gentle_segments(plc.points, plc.segments, point_segments_);
+    gentle_.resize(plc.faces.size());
+    for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
+      const std::vector<std::uint32_t>& at = segment_faces_[s];
+      if (at.size() != 2) continue;
+      const std::optional<Point3> d1 = inward(plc, at[0], plc.segments[s]);
+      const std::optional<Point3> d2 = inward(plc, at[1], plc.segments[s]);
+      if (d1 && d2 && gentle_angle(*d1, *d2)) {
+        gentle_[at[0]].push_back(at[1]);
+        gentle_[at[1]].push_back(at[0]);
+      }
+    }
+    sort_gentle(gentle_);
+  }
+
+  /// The item whose lfs is `v` lies between facets of one smooth curve or surface: some
+  /// reading of its pair of features, as segments (a point as any segment ending at it) or
+  /// as the faces they lift to (3D), is two facets next to each other or with one between
+  /// them, each joint gentle (kGentleDegrees), or one facet twice (the two ends of one
+  /// edge of a polygon that draws a curve). There lfs is the facets' size, no wall or gap.
+  bool facets(const OracleValue& v, const std::vector<FeatureKey>& lifted) const {
+    const std::vector<std::uint32_t> a = as_segments(v.first), b = as_segments(v.second);
+    for (const std::uint32_t x : a) {
+      for (const std::uint32_t y : b) {
+        if (near_on_one_curve(segment_gentle_, x, y)) return true;
+      }
+    }
+    if (point_faces_.empty()) return false;  // 2D: the segments were the lifted features
+    for (const FeatureKey& k : lifted) {
+      using Kind = FeatureRef::Kind;
+      if (k.first.kind == Kind::kFace && k.second.kind == Kind::kFace &&
+          near_on_one_curve(gentle_, k.first.id, k.second.id)) {
+        return true;
+      }
+    }
+    return false;
   }
 
   std::vector<FeatureRef> lift(const FeatureRef& f) const {
@@ -216,12 +260,104 @@ class Lifting {
     return out;
   }
 
+  /// Two directions from a joint at least 180 - kGentleDegrees degrees apart: the curve or
+  /// surface turns by at most kGentleDegrees there.
+  static bool gentle_angle(const Point3& u, const Point3& v) {
+    const double dot = u.x * v.x + u.y * v.y + u.z * v.z;
+    const double nu = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+    const double nv = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    if (!(nu > 0 && nv > 0)) return false;
+    return dot <= -std::cos(kGentleDegrees * std::numbers::pi / 180) * nu * nv;
+  }
+
+  /// The direction into face f from its segment, in the face's plane, when f is one
+  /// polygon with that segment as an edge (the polygon's Newell normal, its winding, and
+  /// the face to the edge's left); nullopt otherwise.
+  static std::optional<Point3> inward(const Plc3& plc, std::uint32_t f, const Segment& seg) {
+    const Face3& face = plc.faces[f];
+    if (face.polygons.size() != 1) return std::nullopt;
+    const std::vector<PointId>& c = face.polygons[0].corners;
+    Point3 n{0, 0, 0};
+    std::optional<std::pair<std::uint32_t, std::uint32_t>> edge;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const Point3 &p = plc.points[c[i].value], &q = plc.points[c[(i + 1) % c.size()].value];
+      n.x += (p.y - q.y) * (p.z + q.z);
+      n.y += (p.z - q.z) * (p.x + q.x);
+      n.z += (p.x - q.x) * (p.y + q.y);
+      const std::uint32_t a = c[i].value, b = c[(i + 1) % c.size()].value;
+      if ((a == seg.a.value && b == seg.b.value) || (a == seg.b.value && b == seg.a.value)) edge = {a, b};
+    }
+    if (!edge) return std::nullopt;
+    const Point3 &a = plc.points[edge->first], &b = plc.points[edge->second];
+    const Point3 t{b.x - a.x, b.y - a.y, b.z - a.z};
+    return Point3{n.y * t.z - n.z * t.y, n.z * t.x - n.x * t.z, n.x * t.y - n.y * t.x};
+  }
+
+  static void sort_gentle(std::vector<std::vector<std::uint32_t>>& gentle) {
+    for (std::vector<std::uint32_t>& g : gentle) {
+      std::sort(g.begin(), g.end());
+      g.erase(std::unique(g.begin(), g.end()), g.end());
+    }
+  }
+
+  /// Per segment, the segments that share an end with it and turn by at most
+  /// kGentleDegrees there.
+  static std::vector<std::vector<std::uint32_t>> gentle_segments(
+      const std::vector<Point3>& points, const std::vector<Segment>& segments,
+      const std::vector<std::vector<std::uint32_t>>& at_points) {
+    std::vector<std::vector<std::uint32_t>> gentle(segments.size());
+    for (std::uint32_t p = 0; p < at_points.size(); ++p) {
+      const std::vector<std::uint32_t>& at = at_points[p];
+      auto away = [&](std::uint32_t s) {
+        const Point3& q = points[segments[s].a.value == p ? segments[s].b.value : segments[s].a.value];
+        return Point3{q.x - points[p].x, q.y - points[p].y, q.z - points[p].z};
+      };
+      for (std::size_t i = 0; i < at.size(); ++i) {
+        for (std::size_t j = i + 1; j < at.size(); ++j) {
+          if (gentle_angle(away(at[i]), away(at[j]))) {
+            gentle[at[i]].push_back(at[j]);
+            gentle[at[j]].push_back(at[i]);
+          }
+        }
+      }
+    }
+    sort_gentle(gentle);
+    return gentle;
+  }
+
+  /// The segments a feature reads as: a segment itself, a point any segment ending at it,
+  /// a face none.
+  std::vector<std::uint32_t> as_segments(const FeatureRef& f) const {
+    if (f.kind == FeatureRef::Kind::kSegment) return {f.id};
+    if (f.kind == FeatureRef::Kind::kPoint && f.id < point_segments_.size()) return point_segments_[f.id];
+    return {};
+  }
+
+  /// x and y (one facet twice, with a gentle neighbour) are next to each other or have one
+  /// facet between them, in the gentle adjacency `gentle`.
+  static bool near_on_one_curve(const std::vector<std::vector<std::uint32_t>>& gentle,
+                                std::uint32_t x, std::uint32_t y) {
+    if (x >= gentle.size() || y >= gentle.size()) return false;
+    const std::vector<std::uint32_t>&gx = gentle[x], &gy = gentle[y];
+    if (x == y) return !gx.empty();
+    if (std::binary_search(gx.begin(), gx.end(), y)) return true;
+    std::size_t i = 0, j = 0;
+    while (i < gx.size() && j < gy.size()) {
+      if (gx[i] == gy[j]) return true;
+      if (gx[i] < gy[j]) ++i; else ++j;
+    }
+    return false;
+  }
+
   std::vector<std::vector<std::uint32_t>> point_segments_;
   std::vector<std::vector<std::uint32_t>> point_faces_;
   std::vector<std::vector<std::uint32_t>> segment_faces_;
+  /// Per segment, the segments it meets at a gentle joint (gentle_segments). Sorted.
+  std::vector<std::vector<std::uint32_t>> segment_gentle_;
+  /// 3D: per face, the faces it meets at a gentle fold (a segment of exactly two faces,
+  /// both single polygons). Sorted.
+  std::vector<std::vector<std::uint32_t>> gentle_;
 };
-
-using FeatureKey = std::pair<FeatureRef, FeatureRef>;
 
 std::uint64_t feature_code(const FeatureRef& f) {
   return (static_cast<std::uint64_t>(f.kind) << 32) | f.id;
@@ -254,6 +390,7 @@ struct Queried {
   const LfsCandidate* candidate;
   OracleValue value;
   std::vector<FeatureKey> keys;
+  bool facets = false;  ///< every lifted pair is the facets of one curve or surface
 };
 
 /// One spot of the lfs ranking: its members (indices into the queried items) and the
@@ -315,6 +452,7 @@ ThinSpot spot_of_group(const LfsGroup& g, const std::vector<Queried>& queried) {
   spot.reason = q.value;
   spot.merged = g.members.size() - 1;
   spot.grouped = true;
+  spot.facets = q.facets;
   // The lifted pair most of the members share (ties: the smallest codes).
   std::map<std::pair<std::uint64_t, std::uint64_t>, std::size_t> count;
   for (const std::size_t i : g.members) {
@@ -360,10 +498,18 @@ std::vector<ThinSpot> rank_by_lfs(std::vector<LfsCandidate> candidates, std::siz
   constexpr double kNone = std::numeric_limits<double>::infinity();
   double limit = kNone;
   std::size_t grouped_at = 0;
+  // Walls and gaps come first and the facets of curves and curved surfaces after them, so
+  // the limit is the top-th wall's: with `top` walls found, no facet spot is listed.
+  auto top_walls_lfs = [&](const std::vector<LfsGroup>& groups) {
+    std::size_t walls = 0;
+    for (const LfsGroup& g : groups) {
+      if (!queried[g.best].facets && ++walls == top) return g.lfs * kThinGroupFactor;
+    }
+    return kNone;
+  };
   auto regroup = [&] {
     grouped_at = queried.size();
-    const std::vector<LfsGroup> groups = group_by_pairs(queried);
-    limit = groups.size() < top ? kNone : groups[top - 1].lfs * kThinGroupFactor;
+    limit = top_walls_lfs(group_by_pairs(queried));
   };
   for (const LfsCandidate& c : candidates) {
     if (limit == kNone && queried.size() >= std::max<std::size_t>(64, 2 * grouped_at)) regroup();
@@ -373,11 +519,25 @@ std::vector<ThinSpot> rank_by_lfs(std::vector<LfsCandidate> candidates, std::siz
     }
     Queried q{&c, query(c), {}};
     q.keys = lifted_pairs(lifting, q.value);
+    q.facets = lifting.facets(q.value, q.keys);
     queried.push_back(std::move(q));
   }
   const std::vector<LfsGroup> groups = group_by_pairs(queried);
   std::vector<ThinSpot> spots;
-  for (std::size_t g = 0; g < groups.size() && g < top; ++g) spots.push_back(spot_of_group(groups[g], queried));
+  bool listed_facets = false;
+  for (const bool facets : {false, true}) {
+    for (const LfsGroup& g : groups) {
+      if (spots.size() < top && queried[g.best].facets == facets) {
+        spots.push_back(spot_of_group(g, queried));
+        listed_facets = listed_facets || facets;
+      }
+    }
+  }
+  // The smallest lfs of all is always in the report: when it lies between facets and the
+  // walls and gaps filled the list, it comes last, one beyond `top`.
+  if (!groups.empty() && queried[groups.front().best].facets && !listed_facets) {
+    spots.push_back(spot_of_group(groups.front(), queried));
+  }
   return spots;
 }
 
