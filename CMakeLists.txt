@@ -332,3 +332,14 @@ if(DELFS_BUILD_TESTS AND EXISTS "${DELFS_PYTHON_EXECUTABLE}")
            WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
   set_tests_properties(bench.driver PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
 endif()
+
+# --- the documentation (docs/, mkdocs.yml, Doxyfile; docs/testing.md, "The documentation") ---
+# README.md's and docs/'s links, anchors and figures (scripts/check_docs.py), the site built
+# with mkdocs --strict and the API with Doxygen, both in a temporary folder: a few seconds.
+# Without mkdocs or doxygen those parts are skipped with the reason (-rs), under CI=true they fail.
+if(DELFS_BUILD_TESTS AND EXISTS "${DELFS_PYTHON_EXECUTABLE}")
+  add_test(NAME docs.build
+           COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -rs -p no:cacheprovider "${CMAKE_SOURCE_DIR}/tests/docs"
+           WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(docs.build PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS docs)
+endif()

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # A thin front over CMake (see CMakePresets.json). `make demo` and `make test` each
 # install any missing Debian package first (scripts/install-deps.sh), then build.
-.PHONY: all deps build demo test test-sanitize fuzz bench clean
+.PHONY: all deps build demo test test-sanitize fuzz bench docs clean
 
 all: build
 
@@ -38,6 +38,15 @@ BENCH_ARGS ?=
 bench: build
 	@scripts/install-deps.sh --bench
 	@python3 bench/run.py $(BENCH_ARGS)
+
+# The user guide (docs/*.md, mkdocs.yml) and the C++ API reference (Doxygen, Doxyfile) into
+# build/docs (open build/docs/index.html; the API is build/docs/api/index.html), then the
+# links, anchors and figures of README.md and docs/ checked (scripts/check_docs.py).
+docs: deps
+	@mkdocs build --strict --quiet -d build/docs
+	@doxygen Doxyfile
+	@/usr/bin/python3 scripts/check_docs.py --site build/docs
+	@echo "docs: build/docs/index.html (the C++ API: build/docs/api/index.html)"
 
 clean:
 	rm -rf build out

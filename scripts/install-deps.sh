@@ -14,6 +14,8 @@ pkgs=(build-essential cmake ninja-build libcgal-dev libgmp-dev libmpfr-dev libbo
 # npm only when no npm is there: some nodejs builds (NodeSource's) bundle their own, and
 # Debian's npm package conflicts with them.
 if ! command -v npm >/dev/null; then pkgs+=(npm); fi
+# mkdocs and doxygen build the documentation (`make docs`) and its test (docs.build).
+pkgs+=(mkdocs doxygen)
 # --fuzz adds clang and its runtime (libFuzzer, sanitizers) for `make fuzz`.
 if [ "${1:-}" = "--fuzz" ]; then pkgs+=(clang libclang-rt-14-dev); fi
 # --bench adds perf and heaptrack, for the time and memory profiles of BENCHMARKS.md

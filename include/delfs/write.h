@@ -126,7 +126,7 @@ std::string ratio_plot_svg_3d(const CheckReport3d& report);
 /// and read back to the same values bit for bit (doubles included).
 enum class VtuFormat {
   kAscii,  ///< every value as text ({:.17g} for doubles), one DataArray after the other
-  /// The arrays' bytes after the XML (<AppendedData encoding="raw">, header_type UInt64,
+  /// The arrays' bytes after the XML (`<AppendedData encoding="raw">`, header_type UInt64,
   /// little-endian): no number is formatted, so it is written several times faster.
   kBinary,
 };

@@ -46,12 +46,12 @@ def test_the_readme_session_gives_the_output_it_shows(tmp_path, monkeypatch):
     # scratch folder holding a link to examples/, so that its out/py stays out of the tree.
     import doctest
 
-    text = (SOURCE_DIR / "README.md").read_text()
+    text = (SOURCE_DIR / "docs" / "python.md").read_text()
     start = text.index("```pycon\n$ PYTHONPATH=build/release/python /usr/bin/python3\n")
     block = text[start:text.index("```", start + 3)].split("\n", 2)[2]
     (tmp_path / "examples").symlink_to(SOURCE_DIR / "examples")
     monkeypatch.chdir(tmp_path)
-    test = doctest.DocTestParser().get_doctest(block, {}, "README session", "README.md", 0)
+    test = doctest.DocTestParser().get_doctest(block, {}, "docs/python.md session", "docs/python.md", 0)
     runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
     runner.run(test)
     assert runner.summarize(verbose=False).attempted >= 10
