@@ -253,7 +253,7 @@ if(DELFS_BUILD_TESTS)
   endif()
 endif()
 
-# --- Python bindings (python/, tests/python/; README "Using delfs from Python") ---
+# --- Python bindings (python/, tests/python/; docs/python.md, "Using delfs from Python") ---
 # python/ is a CMake project of its own (it also builds against an installed delfs). ON by
 # default when the interpreter and pybind11 are found; the sanitize preset turns it OFF (an
 # ASan-instrumented extension cannot load into an uninstrumented interpreter).

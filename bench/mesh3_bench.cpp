@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// CGAL Mesh_3 on real parts, side by side (README, "Meshing with CGAL Mesh_3"):
+// CGAL Mesh_3 on real parts, side by side (docs/meshers.md, "Meshing with CGAL Mesh_3"):
 //   1. a constant edge_size of 1/50 of the bounding-box diagonal (what a user picks without
 //      a size tool: a fraction of the part's size);
 //   2. a constant equal to delfs's smallest h, h bounded below by hmin = diagonal/80 (the

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Triangle and gmsh on delfs's 2D sizing, against their own defaults and a uniform mesh:
-the table of the README's "Sizing function" (2D routes).
+the table of docs/meshers.md, "Counts in 2D".
 
     bench/sizing_2d.py [--triangle-wasm DIR] [delfs estimate options...] INPUT.poly...
 

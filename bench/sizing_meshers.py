@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Meshes real 3D parts with delfs's sizing and with the meshers' own defaults, and prints
-a Markdown table (README, "Sizing function": the element counts against the defaults).
+a Markdown table (docs/meshers.md, "What the meshes cost").
 
 For each part it runs the commands a user runs:
   delfs estimate PART --sizing tetgen [--size-scale S]   (timed: "delfs s")

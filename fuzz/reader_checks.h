@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // What every reader target asserts about a result: a rejection is one sentence (a message
 // that is empty or lacks its full stop is a finding), and so is every warning. Each input is
-// read twice, with and without `strict` (README, "What delfs accepts that Triangle and TetGen
+// read twice, with and without `strict` (docs/formats.md, "What delfs accepts that Triangle and TetGen
 // accept"): strict never accepts what the default refuses, and accepts nothing with a warning.
 #pragma once
 

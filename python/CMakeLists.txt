@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The Python module delfs (pybind11; README, "Using delfs from Python"). Built two ways:
+# The Python module delfs (pybind11; docs/python.md, "Using delfs from Python"). Built two ways:
 # - by the main build (add_subdirectory(python) in ../CMakeLists.txt), against its targets;
 # - on its own against an installed delfs (the test python.package does this):
 #     cmake -S python -B build/python -DCMAKE_PREFIX_PATH=PREFIX && cmake --build build/python

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Python module `delfs` (pybind11): PLCs in and results out as numpy arrays, errors as
-// Python exceptions carrying the command line's sentence. README, "Using delfs from
+// Python exceptions carrying the command line's sentence. docs/python.md, "Using delfs from
 // Python", lists the API. The module only converts between Python and the library's public
 // headers (include/delfs/*.h) and decides nothing about geometry; each part is a file of
 // its own (bindings.h).
@@ -17,7 +17,7 @@ PYBIND11_MODULE(delfs, m) {
   using namespace delfs::python;
   m.doc() =
       "Local feature size of piecewise linear complexes by Delaunay refinement (Rand and "
-      "Walkington): PLCs in, numpy arrays out. See README, 'Using delfs from Python'.";
+      "Walkington): PLCs in, numpy arrays out. See docs/python.md, 'Using delfs from Python'.";
   m.attr("__version__") = DELFS_VERSION_STRING;
   bind_errors(m);
   bind_plc(m);

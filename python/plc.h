@@ -17,7 +17,7 @@ namespace delfs::python {
 namespace py = pybind11;
 
 /// A validated PLC as Python sees it. `warnings` are the reader's sentences (what it
-/// accepted as Triangle and TetGen do, and did: README, "What delfs accepts that Triangle
+/// accepted as Triangle and TetGen do, and did: docs/formats.md, "What delfs accepts that Triangle
 /// and TetGen accept"); empty for PLCs built from arrays. Results and step runs share the
 /// PLC (the library references it), so it lives as long as the last of them.
 /// `read`: how the file was read (a run on the PLC records it in NAME.lfs.json); the

@@ -317,7 +317,7 @@ void bind_result(py::module_& m) {
   const auto number = [](double v) { return py::repr(py::float_(v)).cast<std::string>(); };
   const std::string sizing_at_doc =
       "sizing_at(self, points, *, size_scale=None, hmin=None, hmax=None, gradation=None)\n--\n\n"
-      "The mesh size h at any points (README, \"Sizing function\"): an (n,) float array for points "
+      "The mesh size h at any points (docs/sizing.md, \"Sizing function\"): an (n,) float array for points "
       "given as an (n, 3) array, or (n, 2) for a 2D result (a 2D result ignores z).\n\n"
       "h is located in the result's final Delaunay triangulation (tetrahedralization) and "
       "interpolated linearly; outside it, it is the gradation rule min over vertices u of "

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Theorems 4 and 5 on the real 3D files too costly for `make test` (README, "The real test
+# Theorems 4 and 5 on the real 3D files too costly for `make test` (docs/testing.md, "The real test
 # files"): for each, `delfs estimate` then `delfs check` against the brute-force oracle,
 # which exits 1 if any bound fails. CI runs it after the test suite (.ci/run).
 # Usage: [DELFS=build/release/delfs] scripts/check-real-3d.sh ["FILE [OPTIONS]" ...]

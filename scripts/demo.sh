@@ -49,7 +49,7 @@ for label, run in zip(["delfs, Step 2a in fourths", "delfs, Step 2a in halves"],
     print("  %-30s %8d %8d %8d %8d %8d" % tuple([label] + counts))
 print("  (our wheel is rebuilt from the paper's description: it has %d input points, the"
       % runs[0]["counts"]["input_points"])
-print("   paper's 72; see README, 'The paper's examples')")
+print("   paper's 72; see docs/algorithm.md, 'The paper's examples')")
 PY
 echo
 echo "Results and pictures are in $out:"

@@ -1474,7 +1474,7 @@ TEST(MergeCoplanarPoints, AFannedBoxFromStlDropsItsFaceCentresToo) {
 
 TEST(MergeCoplanarPoints, StrictDropsThemWithTheSameWarning) {
   // --merge-coplanar asks for the merge, drop included; --strict refuses only the readers'
-  // habits (README, "What delfs accepts that Triangle and TetGen accept").
+  // habits (docs/formats.md, "What delfs accepts that Triangle and TetGen accept").
   const std::string path = write_scratch("fanned-box-strict.off", off_text(cut_box(BoxCut::kFan)));
   ReadOptions strict = merging();
   strict.strict = true;

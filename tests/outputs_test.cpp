@@ -46,7 +46,7 @@ namespace {
 
 const std::string kData = delfs_test::data_dir();
 
-// The sizing function's constants (README, "Sizing function"), for the default gradation
+// The sizing function's constants (docs/sizing.md, "Sizing function"), for the default gradation
 // g = 0.5. Upper bounds are Theorems 1-5 (h <= s); lower bounds are measured, with margin.
 constexpr double kUpper2d = 1.4142135623730951 * (1 + 1e-9);  // h(q0) <= N(q0) <= sqrt(2) lfs
 constexpr double kLower2d = 0.3;  // h(q0) >= 0.3 lfs(q0): measured (worst 0.3346, la.poly)
@@ -141,7 +141,7 @@ TEST(Sizing, StaysWithinConstantFactorsOfLfsOnTheSubsegments3dOnRealFiles) {
   std::vector<std::pair<std::string, Plc3>> inputs;
   for (const std::string& name : paper_example_names()) inputs.push_back({name, *paper_example(name)});
   // The oracle's fs_1 on every subsegment is slow on the larger results (slit-1.smesh,
-  // example.poly, step.off, cubes.off); those were measured once (README) and are left out.
+  // example.poly, step.off, cubes.off); those were measured once (docs/sizing.md) and are left out.
   for (const char* name : {"cube.off", "L.smesh", "bar2.poly", "schoenhardt.poly",
                            "spike-1-10.smesh"}) {
     inputs.push_back({name, read_3d(name)});

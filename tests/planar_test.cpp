@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Faces that are planar only up to rounding (issue 10; docs/ALGORITHMS.md §7; README,
+// Faces that are planar only up to rounding (issue 10; docs/ALGORITHMS.md §7; docs/formats.md,
 // "Faces that are planar up to rounding"): the tolerance and its default, faces off their
 // plane by 1e-12, 1e-9, just under and just over the tolerance, the planar model in
 // validation (points, segments and faces in a face's band), merging near-coplanar faces,

@@ -55,7 +55,7 @@ Plc3 dihedral(std::mt19937& rng) {
   Plc3Builder b;
   // Two quads sharing the edge (0,0,0)-(L,0,0) at a dihedral angle of 1 to 60 degrees.
   // Log-uniform in [1, 60] degrees: a quarter of the draws are under 3 degrees. Step 2b
-  // refines the faces towards the shared edge about as 1/theta^2 (README, "Cost"), so
+  // refines the faces towards the shared edge about as 1/theta^2 (docs/algorithm.md, "Cost on small dihedral angles"), so
   // the faces of the sharpest wedges are kept short to bound the suite's time.
   const double theta = std::pow(60.0, u(rng)) * kDegree;
   const double size = theta < 5 * kDegree ? 0.25 : 1.0;

@@ -25,7 +25,7 @@ Plc3 random_plc_3d(Family3d family, std::uint32_t seed);
 /// A copy transformed by x -> s R x + t, R a rotation by `theta` about the axis (1, 2, 3).
 Plc3 transformed(const Plc3& plc, double scale, double theta, const Point3& t);
 
-/// Families in general position (issue 10, README "Faces that are planar up to
+/// Families in general position (issue 10, docs/formats.md, "Faces that are planar up to
 /// rounding"): shapes built exactly planar, then the whole PLC turned by a random rotation
 /// (random axis, angle at least 3 degrees from any multiple of 90), shifted, and every
 /// coordinate written in decimal (17, 12 or 9 significant digits, by seed) and read back,

@@ -214,7 +214,7 @@ TEST(Algorithm4, WheelWithLowerGapKeepsTheFs1UpperBound) {
 // lfs witnesses (on faces) split one end segment at the corner and not the other, and
 // the non-end subsegment next to the shorter one then saw no witness although the other
 // edge passed 1e-5 from it (|s| / fs_1 = 8.3). Kept: end segments at an input point keep
-// one length (longer_than_spindle, README "Notes on the algorithm").
+// one length (longer_than_spindle, docs/algorithm.md, "Notes on the algorithm").
 TEST(Algorithm4, CastingCornerKeepsTheFs1UpperBound) {
   Result<Plc3> plc = read_plc3(std::string(DELFS_SOURCE_DIR) + "/tests/data/regress/casting-apex.off");
   ASSERT_TRUE(plc.ok());

@@ -360,7 +360,7 @@ TEST(NearDegenerate2d, PointsOneBillionthApartFinishWithTheBounds) {
 }
 
 TEST(NearDegenerate2d, AHundredthOfADegreeFinishesOrStopsAtTheBudget) {
-  // A 0.01-degree fan needs about 1/angle vertices (README "Cost").
+  // A 0.01-degree fan needs about 1/angle vertices (docs/algorithm.md, "Cost on small dihedral angles").
   const fs::path p = write_input("sliver.poly",
                                  "3 2 0 0\n1 0 0\n2 1 0\n3 0.99999998476912904 "
                                  "0.00017453292431333681\n2 0\n1 1 2\n2 1 3\n0\n");
@@ -464,7 +464,7 @@ TEST(Budget, TimeLimitStopsA3dRunWithThePartialResultOnRealFiles) {
   EXPECT_TRUE(fs::exists(out / "wedge-1.1.node"));
 }
 
-// The two valid real files whose refinement no run can afford (README, "The real test
+// The two valid real files whose refinement no run can afford (docs/testing.md, "The real test
 // files"): anchor.off (0.017-degree triangles) and step.off (1.7e-5-degree needles) stop at
 // the vertex budget, say where, and write the partial result.
 TEST(Budget, TheTwoUnaffordableRealFilesStopAtTheVertexBudget) {

@@ -245,7 +245,7 @@ TEST(Write3d, JsonHasTheDocumentedKeysInOrder) {
       "warnings", "estimate", "bounds", "planarity", "first_id", "counts", "seconds", "step2a",
       "steps", "points", "subsegments"};
   EXPECT_EQ(keys, expected);
-  // Exactly planar faces: nothing off its plane (README, "Faces that are planar up to
+  // Exactly planar faces: nothing off its plane (docs/formats.md, "Faces that are planar up to
   // rounding").
   EXPECT_EQ(j["planarity"]["tolerance"], 1e-8);
   EXPECT_EQ(j["planarity"]["faces_off_plane"], 0);

@@ -170,7 +170,7 @@ void print_summary(const RunManifest& m, const RunPlan& plan) {
     const Planarity& planar = m.planarity;
     if (planar.faces_off_plane > 0) {
       std::printf("  %zu face(s) planar only up to rounding (tolerance %g): worst relative "
-                  "deviation %.2g, face %lld (point %lld); the bounds hold up to it (README, "
+                  "deviation %.2g, face %lld (point %lld); the bounds hold up to it (docs/formats.md, "
                   "\"Faces that are planar up to rounding\")\n",
                   planar.faces_off_plane, plan.read.planarity_tolerance, planar.worst_deviation,
                   static_cast<long long>(planar.face), static_cast<long long>(planar.point));

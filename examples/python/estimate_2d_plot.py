@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Estimate lfs of a 2D PLC and draw the final mesh with each input point coloured by
-N(q0)/lfs(q0), the ratio Theorems 1-3 bound between 1/2 and sqrt(2) (README, "Using delfs
+N(q0)/lfs(q0), the ratio Theorems 1-3 bound between 1/2 and sqrt(2) (docs/python.md, "Using delfs
 from Python").
 
 Usage: estimate_2d_plot.py [INPUT.poly] [OUTPUT.png]

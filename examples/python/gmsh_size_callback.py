@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Mesh a PLC with gmsh, sized by delfs: gmsh asks Result.sizing_at for the size at every
-point it considers (gmsh.model.mesh.setSizeCallback; README, "Sizing function").
+point it considers (gmsh.model.mesh.setSizeCallback; docs/meshers.md, "gmsh's size callback").
 
 Usage: gmsh_size_callback.py [INPUT] [FOLDER]
   (default: examples/2d/comb.poly; NAME.geo and NAME.msh in ./NAME-gmsh)

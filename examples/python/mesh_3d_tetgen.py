@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Estimate lfs of a 3D PLC, write TetGen's sizing files (NAME.tetgen.poly and its
-background mesh NAME.tetgen.b.node/.b.ele/.b.mtr) and mesh them with `tetgen -pqm` (README, "Sizing function" and "Using delfs from Python").
+background mesh NAME.tetgen.b.node/.b.ele/.b.mtr) and mesh them with `tetgen -pqm` (docs/meshers.md, "3D: TetGen and gmsh", and docs/python.md).
 
 Usage: mesh_3d_tetgen.py [INPUT] [FOLDER]
   (default: examples/3d/three-squares.poly, files in ./three-squares-tetgen)

@@ -9,7 +9,7 @@
 /// CGAL headers. A program that includes it finds CGAL itself (`find_package(CGAL)`, link
 /// `CGAL::CGAL`), as it does to call `make_mesh_3` anyway.
 ///
-/// Usage (README, "Meshing with CGAL Mesh_3"):
+/// Usage (docs/meshers.md, "Meshing with CGAL Mesh_3"):
 /// \code
 ///   delfs::Estimate3dOptions eo;  eo.keep_tetrahedra = true;  // h over the full graph
 ///   auto r = delfs::estimate_3d(plc, eo);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// \file delfs.h
-/// Everything of delfs in one include (README, "Using delfs from C++"): the PLC model and
+/// Everything of delfs in one include (docs/cpp.md, "Using delfs from C++"): the PLC model and
 /// its validation, Algorithms 1, 3 (2D) and 4 (3D), the brute-force oracle and the theorem
 /// checks, the thin-feature report, the sizing function (delfs::core), and the readers, the
 /// front door load_plc2/load_plc3, the output files and writers (delfs::io).

@@ -2,7 +2,7 @@
 /// \file examples.h
 /// The paper's examples (Section 5's descriptive example and Section 6's Examples 1-3) as
 /// PLCs, rebuilt from the paper's descriptions (the paper gives pictures, not
-/// coordinates; our coordinates are documented in examples.cpp and the README).
+/// coordinates; our coordinates are documented in examples.cpp and docs/algorithm.md, "The paper's examples").
 #pragma once
 
 #include <optional>

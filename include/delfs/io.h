@@ -36,7 +36,7 @@ struct Read2Options {
   ReadLimits limits;
   /// Refuse what Triangle accepts with a warning (exact duplicate points, a marker flag
   /// other than 0 or 1): the readers then stop with an Error instead, as delfs did before
-  /// it read like Triangle (README, "What delfs accepts that Triangle and TetGen accept").
+  /// it read like Triangle (docs/formats.md, "What delfs accepts that Triangle and TetGen accept").
   bool strict = false;
 };
 
@@ -78,7 +78,7 @@ struct Read3Options {
   /// Refuse what TetGen accepts with a warning (exact duplicate points, a marker flag other
   /// than 0 or 1, polygon corners continued on the next lines, facets of only 1- or
   /// 2-corner polygons, records after the declared regions): the readers then stop with
-  /// an Error instead (README, "What delfs accepts that Triangle and TetGen accept").
+  /// an Error instead (docs/formats.md, "What delfs accepts that Triangle and TetGen accept").
   bool strict = false;
 };
 

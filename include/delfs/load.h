@@ -36,7 +36,7 @@ struct ReadOptions {
   /// validate.h).
   bool merge_coplanar = false;
   /// Refuse what Triangle and TetGen accept and the readers would only warn about
-  /// (duplicate points, marker flags other than 0 or 1, facets of free segments...: README,
+  /// (duplicate points, marker flags other than 0 or 1, facets of free segments...: docs/formats.md,
   /// "What delfs accepts that Triangle and TetGen accept") (`--strict`).
   bool strict = false;
   /// 3D: a face is accepted as planar when each of its points lies within this distance of

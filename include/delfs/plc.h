@@ -16,7 +16,7 @@
 namespace delfs {
 
 /// Something a reader accepted that the format's letter or delfs's defaults would refuse,
-/// and what it did about it (Triangle's and TetGen's reading habits: README, "What delfs
+/// and what it did about it (Triangle's and TetGen's reading habits: docs/formats.md, "What delfs
 /// accepts that Triangle and TetGen accept"). `message` is one sentence naming the ids and
 /// what was done, without the "file:line:" prefix; `file` is empty when it is the PLC's
 /// `source` (a companion NAME.node names itself).

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// \file report.h
 /// The thin-feature report (`delfs report`, and the summary after `delfs estimate`): where a
-/// model is thin and why (README, "The thin-spot report").
+/// model is thin and why (docs/report.md, "The thin-spot report").
 ///
 /// Ranked by lfs (the default, ThinRanking::kLfs): a thin spot is a wall or gap, a place
 /// where two disjoint input features come close; its width is lfs there. Every item (2D:

@@ -3,7 +3,7 @@
 /// Mesh sizes derived from an lfs estimate: the target size written for meshers (TetGen,
 /// Triangle, gmsh; ParaView's "sizing"), and a query of it at any point (SizingField).
 ///
-/// Definitions (README, "Sizing function"). Let G be the graph of the final mesh: the edges
+/// Definitions (docs/sizing.md, "Sizing function"). Let G be the graph of the final mesh: the edges
 /// of its Delaunay triangles (2D) or tetrahedra (3D), together with every subsegment and
 /// every face-triangle edge (so that G is defined even when the Delaunay mesh is flat).
 /// 1. The local spacing s(v) at every final vertex v:

@@ -22,7 +22,7 @@ namespace delfs {
 std::optional<Error> validate(const Plc2& plc);
 
 /// The default planarity tolerance: TetGen's default for its coplanarity tolerance `-T`
-/// (1e-8). Ours is a distance relative to the face's size (README, "Faces that are planar
+/// (1e-8). Ours is a distance relative to the face's size (docs/formats.md, "Faces that are planar
 /// up to rounding"; docs/ALGORITHMS.md §7).
 inline constexpr double kDefaultPlanarityTolerance = 1e-8;
 

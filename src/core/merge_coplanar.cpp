@@ -582,7 +582,7 @@ std::string point_in_file(const Plc3& plc, std::uint32_t p) {
 
 // "--merge-coplanar dropped 6 points that lay inside merged faces and ended no segment, the
 // first point 2 (line 5) at (0.5, 0.5, 0), and ...", in the file's numbering, with the
-// renumbering said as the readers' merge of duplicate points says it (README, "What delfs
+// renumbering said as the readers' merge of duplicate points says it (docs/formats.md, "What delfs
 // accepts that Triangle and TetGen accept").
 std::string dropped_points_sentence(const Plc3& plc, const std::vector<std::uint32_t>& inside,
                                     const std::vector<std::uint32_t>& straight,
@@ -654,7 +654,7 @@ void drop_points(Plc3& plc, const std::vector<std::uint32_t>& dropped) {
 }
 
 // The points that the merge left bounding nothing (inside a merged face, or on a straight
-// stretch of its boundary) are dropped, with one warning (README, "--merge-coplanar"), and
+// stretch of its boundary) are dropped, with one warning (docs/formats.md, "Merging coplanar faces"), and
 // the topology is rebuilt.
 void drop_points_that_bound_nothing(Plc3& plc, const std::vector<char>& is_merged) {
   const std::vector<std::uint32_t> inside = points_inside_merged_faces(plc, is_merged);

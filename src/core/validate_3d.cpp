@@ -7,7 +7,7 @@
 // exactly its region and have exactly its points as corners; that is what lets pairwise
 // tests reason about shared corners combinatorially.
 //
-// Faces planar only up to rounding (docs/ALGORITHMS.md §7; README, "Faces that are planar
+// Faces planar only up to rounding (docs/ALGORITHMS.md §7; docs/formats.md, "Faces that are planar
 // up to rounding"): with a positive planarity tolerance, each face has a plane
 // (`face_plane`) and a band of half-width tolerance x size around it. The questions
 // "is this point in that face", "does this segment meet it", "do these two faces overlap"

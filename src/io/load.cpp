@@ -18,7 +18,7 @@ namespace {
 
 using validate_detail::point_text;
 
-/// A surface format: OFF or STL, whose faces are a model's triangulated surface (README,
+/// A surface format: OFF or STL, whose faces are a model's triangulated surface (docs/formats.md,
 /// "Input formats"), by the path's extension as read_plc3 tells them.
 bool is_surface_file(const std::string& path) {
   const std::string extension = io_detail::lower_extension(path);

@@ -131,7 +131,7 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
     // -pq and refines that mesh in rounds to the sizing on the background mesh NAME.1.node,
     // NAME.1.ele, NAME.1.mtr (delfs's final vertices, Delaunay triangles and h).
     // NAME.1.area is for the one-shot `triangle -rpqa NAME.1` of delfs's own mesh, which
-    // neither grades well nor carves holes (README, "Sizing function").
+    // neither grades well nor carves holes (docs/meshers.md, "Triangle: the runner scripts/delfs-triangle").
     files.add(".1.poly", OutputKind::kSizing,
               [&](OutputStream& out) { write_triangle_poly_2d(out, plc, r); });
     files.add_sized(".1.mtr", OutputKind::kSizing,

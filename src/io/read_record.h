@@ -21,7 +21,7 @@ inline nlohmann::ordered_json read_options_record(const ReadOptions& read) {
           {"planarity_tolerance", read.planarity_tolerance}};
 }
 
-/// What the reader accepted and did (README, "What delfs accepts that Triangle and TetGen
+/// What the reader accepted and did (docs/formats.md, "What delfs accepts that Triangle and TetGen
 /// accept"), as printed on stderr: {file, line, message} each; an empty array when nothing.
 inline nlohmann::ordered_json warnings_record(const std::vector<InputWarning>& warnings,
                                               const std::string& source) {

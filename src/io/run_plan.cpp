@@ -107,7 +107,7 @@ std::vector<PlanOption> make_plan_options() {
                       [](RunPlan& p, const std::string& v) { p.outputs.sizing = v; }},
                {"", "tetgen", "triangle", "gmsh"}});
   o.push_back({"size_scale",
-               "the target mesh size as a multiple of the estimated lfs (README, \"Sizing function\")",
+               "the target mesh size as a multiple of the estimated lfs (docs/sizing.md, \"Sizing function\")",
                Group::kOutput, 0, [](RunPlan& p) -> double& { return p.outputs.size_scale; }, {},
                Check::kPositive});
   o.push_back({"hmin", "the smallest mesh size written (model units; 0: no bound)", Group::kOutput, 0,

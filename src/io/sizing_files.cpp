@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Sizing files for meshers: Triangle's .poly + .area with a 2D .mtr (scripts/delfs-triangle
 // grades Triangle's mesh to it) and gmsh's .geo + .pos background mesh, all carrying the
-// sizing function of sizing.h (README, "Sizing function"); TetGen's 3D files are in
+// sizing function of sizing.h (docs/meshers.md, "2D: the domain, gmsh and Triangle"); TetGen's 3D files are in
 // write_tetgen_sizing.cpp. The 2D .geo describes the domain Triangle's -p meshes
 // (core/domain_2d.h).
 //

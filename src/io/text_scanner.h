@@ -82,7 +82,7 @@ class TextScanner {
   bool strict() const { return strict_ || warnings_ == nullptr; }
 
   /// A reading habit of Triangle or TetGen that the format's letter does not allow
-  /// (README, "What delfs accepts that Triangle and TetGen accept"). Strict: stop with
+  /// (docs/formats.md, "What delfs accepts that Triangle and TetGen accept"). Strict: stop with
   /// `kind` and the sentence `what` (delfs's refusal before it read like the anchors).
   /// Otherwise record the warning "`what`; `done`." at `line` and go on.
   void accept(PlcError kind, std::size_t line, const std::string& what, const std::string& done,

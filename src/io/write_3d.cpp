@@ -95,7 +95,7 @@ void write_lfs_json_3d(OutputStream& stream, const Plc3& plc, const Estimate3dRe
   j.field("bounds", {{"theorem", "Theorems 4 and 5"},
                      {"lower", "min(fs_1(s)/16, lfs(s)/4) <= |s|"},
                      {"upper", "|s| <= min(sqrt(2) fs_1(s), 5/3 lfs(s))"}});
-  // Faces planar only up to rounding (README, "Faces that are planar up to rounding"):
+  // Faces planar only up to rounding (docs/formats.md, "Faces that are planar up to rounding"):
   // the bounds hold for the faces' planes, so up to this deviation (times the face's size).
   const Planarity planar = planarity(plc);
   ordered_json planarity_json = {{"tolerance", info.read.planarity_tolerance},

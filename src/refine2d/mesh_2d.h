@@ -100,7 +100,7 @@ class Mesh2d {
   Delaunay dt_;
   // Per vertex only its CGAL handle: the point lives in the triangulation's vertex, the
   // kind follows from the number and the segment is the chains' (8 bytes a vertex instead
-  // of 32; README, "Performance").
+  // of 32; docs/performance.md, "2D memory").
   std::vector<VertexHandle> handles_;
   std::optional<SegmentChains> chains_;  // always there until release_into
   bool has_all_points_ = false;

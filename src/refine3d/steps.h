@@ -31,7 +31,7 @@ struct Step2bProbe {
 
 /// What a step needs from the driver: the input, the options, the result being built, the
 /// run control shared by all steps, and the mesh, which Step 0 makes and every later step
-/// refines (core/run_steps.h). The time limit counts from the end of Step 0 (README:
+/// refines (core/run_steps.h). The time limit counts from the end of Step 0 (docs/cli.md:
 /// "seconds of refinement").
 struct StepContext : refine::RunContext<Plc3, Estimate3dOptions, Estimate3dResult, Mesh3d> {
   using RunContext::RunContext;
@@ -118,7 +118,7 @@ bool spindle_sees_witness(const Mesh3d& mesh, const Sub& s, std::vector<VertexIn
 /// same length"); a witness seen by one end segment and not by another (Step 2b's lfs
 /// witnesses on faces) would split them apart. Since their lengths are that common length
 /// over powers of two (up to rounding), 1.5 separates "equal" from "twice as long". See
-/// README, "Notes on the algorithm" (casting.off).
+/// docs/algorithm.md, "Notes on the algorithm" (casting.off).
 bool longer_than_spindle(const Mesh3d& mesh, const Sub& s);
 
 /// Step 1a's split point on the segment from input point q0 towards its other end `far`:
@@ -133,7 +133,7 @@ bool step1b_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexInd
 /// |q - p| < |s| that is an lfs witness or a 1-fs witness for s. The paper states this
 /// rule with the ends of s alone; we use the spindle as in Step 1b, so that the end
 /// segments at an input point are split together and keep equal lengths, which the proof
-/// of Lemma 12 relies on (README, "Notes on the algorithm").
+/// of Lemma 12 relies on (docs/algorithm.md, "Notes on the algorithm").
 bool step2b_segment_unacceptable(const Mesh3d& mesh, const Sub& s, std::vector<VertexIndex>& scratch);
 
 /// Step 2b's memory of how far a vertex is from everything off one of its faces: per vertex

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# A program of its own that uses an installed delfs (README, "Using delfs from C++"); built
+# A program of its own that uses an installed delfs (docs/cpp.md, "Using delfs from C++"); built
 # and run by the test `package_consumer` (tests/consumer/run_consumer_test.cmake):
 #   cmake -S tests/consumer -B build/consumer -DCMAKE_PREFIX_PATH=PREFIX && cmake --build build/consumer
 cmake_minimum_required(VERSION 3.25)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A program of its own using an installed delfs through find_package (README, "Using delfs
+// A program of its own using an installed delfs through find_package (docs/cpp.md, "Using delfs
 // from C++"). It builds a 2D and a 3D PLC in code, estimates lfs on them (Algorithm 3, and
 // Algorithm 4 driven one step at a time), checks the theorem bounds against the brute-force oracle with delfs's own check,
 // and reads a PLC back through the front door (load.h). Exit 0 when everything holds,

@@ -42,7 +42,7 @@ def test_the_3d_tetgen_example_meshes_the_sizing_files(tmp_path):
 
 
 def test_the_readme_session_gives_the_output_it_shows(tmp_path, monkeypatch):
-    # README, "Using delfs from Python": the session runs at the repository root; here in a
+    # docs/python.md, "A session": the session runs at the repository root; here in a
     # scratch folder holding a link to examples/, so that its out/py stays out of the tree.
     import doctest
 

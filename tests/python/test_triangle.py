@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Triangle and gmsh on delfs's 2D sizing files (README, "Sizing function"), checked against
+"""Triangle and gmsh on delfs's 2D sizing files (docs/meshers.md, "2D: the domain, gmsh and Triangle"), checked against
 issue 20's 2D goals.
 
 `delfs estimate --sizing triangle` writes NAME.1.poly (delfs's refined PLC, which holds
