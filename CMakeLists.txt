@@ -259,7 +259,7 @@ if(DELFS_BUILD_TESTS)
   endif()
 endif()
 
-# --- Python bindings (python/, tests/python/; README "Using delfs from Python") ---
+# --- Python bindings (python/, tests/python/; docs/python.md, "Using delfs from Python") ---
 # python/ is a CMake project of its own (it also builds against an installed delfs). ON by
 # default when the interpreter and pybind11 are found; the sanitize preset turns it OFF (an
 # ASan-instrumented extension cannot load into an uninstrumented interpreter).
@@ -337,4 +337,15 @@ if(DELFS_BUILD_TESTS AND EXISTS "${DELFS_PYTHON_EXECUTABLE}")
            COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_SOURCE_DIR}/tests/bench"
            WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
   set_tests_properties(bench.driver PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
+endif()
+
+# --- the documentation (docs/, mkdocs.yml, Doxyfile; docs/testing.md, "The documentation") ---
+# README.md's and docs/'s links, anchors and figures (scripts/check_docs.py), the site built
+# with mkdocs --strict and the API with Doxygen, both in a temporary folder: a few seconds.
+# Without mkdocs or doxygen those parts are skipped with the reason (-rs), under CI=true they fail.
+if(DELFS_BUILD_TESTS AND EXISTS "${DELFS_PYTHON_EXECUTABLE}")
+  add_test(NAME docs.build
+           COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -rs -p no:cacheprovider "${CMAKE_SOURCE_DIR}/tests/docs"
+           WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(docs.build PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS docs)
 endif()
