@@ -95,6 +95,7 @@ add_library(delfs_io STATIC
   src/io/write_tetgen_poly.cpp
   src/io/write_tetgen_sizing.cpp
   src/io/picture_scene.cpp
+  src/io/size_at.cpp
 )
 # The generated delfs/version.h (build tree; installed beside the other headers). The core
 # does not use it, which keeps the core's compile lines, and so the compiler cache, as they were.
@@ -288,14 +289,14 @@ if(DELFS_BUILD_PYTHON)
         "PYTHONDONTWRITEBYTECODE=1")
     # The tests marked needs_data (they read the real input files, DELFS_DATA_DIR as for
     # the C++ tests) are a CTest test of their own per file, with the label needs-data.
-    foreach(file plc estimate examples triangle steps cancel sizing_at gmsh_callback)
+    foreach(file plc estimate examples triangle steps cancel sizing_at gmsh_callback tetgen)
       add_test(NAME python.${file}
                COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                        -m "not needs_data" "${CMAKE_SOURCE_DIR}/tests/python/test_${file}.py"
                WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
       set_tests_properties(python.${file} PROPERTIES ENVIRONMENT "${delfs_pytest_env}" TIMEOUT 600)
     endforeach()
-    foreach(file plc estimate triangle gmsh_callback)
+    foreach(file plc estimate triangle gmsh_callback tetgen)
       add_test(NAME python.${file}.real_files
                COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                        -m needs_data "${CMAKE_SOURCE_DIR}/tests/python/test_${file}.py"

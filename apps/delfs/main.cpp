@@ -463,6 +463,24 @@ int run_example(const std::string& name, const std::string& out_dir, bool quiet)
   return kExitOk;
 }
 
+/// `delfs size-at BACKGROUND QUERY.node`: h at a mesher's nodes, as a TetGen .mtr beside
+/// them (or OUT), written atomically.
+int run_size_at(std::string background, const std::string& query, std::string out,
+                double gradation, bool quiet) {
+  if (background.size() > 5 && background.compare(background.size() - 5, 5, ".node") == 0) {
+    background.resize(background.size() - 5);
+  }
+  const Result<std::vector<double>> sizes = sizes_at_nodes(background, query, gradation);
+  if (!sizes) return fail(sizes.error());
+  if (out.empty()) out = (fs::path(query).parent_path() / fs::path(query).stem()).string() + ".mtr";
+  if (const std::string err = write_text_file(out, mtr_text(*sizes)); !err.empty()) {
+    std::fprintf(stderr, "delfs: error: %s\n", err.c_str());
+    return kExitWrite;
+  }
+  if (!quiet) std::printf("wrote %s (%zu sizes)\n", out.c_str(), sizes->size());
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -524,6 +542,22 @@ int main(int argc, char** argv) {
   example->add_option("-o,--output", example_dir, "output folder (default: here)");
   example->add_flag("-q,--quiet", example_quiet, "print nothing");
 
+  std::string size_background, size_query, size_out;
+  double size_gradation = kDefaultGradation;
+  bool size_quiet = false;
+  auto* size_at = app.add_subcommand(
+      "size-at", "Write h at the nodes of a mesher's mesh as a TetGen .mtr (scripts/delfs-tetgen).");
+  size_at->add_option("background", size_background,
+                      "the background mesh with sizes: BACKGROUND.node and BACKGROUND.mtr "
+                      "(NAME.tetgen.b of --sizing tetgen)")
+      ->required();
+  size_at->add_option("nodes", size_query, "the mesher's nodes, a TetGen .node file")->required();
+  size_at->add_option("-o,--output", size_out, "the .mtr to write (default: beside the nodes)");
+  size_at->add_option("--gradation", size_gradation,
+                      "gradation g of the sizing function outside the background mesh")
+      ->capture_default_str();
+  size_at->add_flag("-q,--quiet", size_quiet, "print nothing");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -546,5 +580,6 @@ int main(int argc, char** argv) {
                       report_quiet);
   }
   if (*example) return run_example(example_name, example_dir, example_quiet);
+  if (*size_at) return run_size_at(size_background, size_query, size_out, size_gradation, size_quiet);
   return kExitBadInput;
 }

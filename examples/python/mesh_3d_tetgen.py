@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Estimate lfs of a 3D PLC, write TetGen's sizing files (NAME.tetgen.poly and its
-background mesh NAME.tetgen.b.node/.b.ele/.b.mtr) and mesh them with `tetgen -pqm` (docs/meshers.md, "3D: TetGen and gmsh", and docs/python.md).
+background mesh NAME.tetgen.b.node/.b.ele/.b.mtr) and mesh them with scripts/delfs-tetgen
+(TetGen in rounds of `tetgen -rqm` to delfs's sizes at its own nodes; docs/meshers.md,
+"3D: TetGen and gmsh", and docs/python.md).
 
 Usage: mesh_3d_tetgen.py [INPUT] [FOLDER]
   (default: examples/3d/three-squares.poly, files in ./three-squares-tetgen)
@@ -25,9 +27,10 @@ print(f"{path.name}: {len(result.vertices)} vertices, {len(result.subsegments)} 
 for w in written:
     print(f"  wrote {w}")
 
-# TetGen names its output after its input: NAME.tetgen.poly gives NAME.tetgen.1.node and
-# NAME.tetgen.1.ele; -m reads the sizes from NAME.tetgen.b.*.
-subprocess.run(["tetgen", "-pqmQ", f"{path.stem}.tetgen.poly"], cwd=folder, check=True)
+# scripts/delfs-tetgen writes NAME.tetgen.1.node, .1.ele, .1.face (TetGen's names for its
+# mesh of NAME.tetgen.poly), graded to the sizes on NAME.tetgen.b.*.
+subprocess.run([str(here.parent.parent / "scripts" / "delfs-tetgen"), str(folder / f"{path.stem}")],
+               check=True)
 
 
 def table(file):
@@ -41,5 +44,5 @@ first = int(table(folder / f"{path.stem}.tetgen.1.node")[0][0])
 tets = np.array([[int(x) - first for x in r[1:5]] for r in table(folder / f"{path.stem}.tetgen.1.ele")])
 edges = np.linalg.norm(nodes[tets[:, [0, 0, 0, 1, 1, 2]]] - nodes[tets[:, [1, 2, 3, 2, 3, 3]]], axis=2)
 size = edges.mean(axis=1)
-print(f"tetgen -pqm: {len(nodes)} nodes, {len(tets)} tetrahedra; mean edge length per "
+print(f"delfs-tetgen: {len(nodes)} nodes, {len(tets)} tetrahedra; mean edge length per "
       f"tetrahedron from {size.min():.4g} to {size.max():.4g} (ratio {size.max() / size.min():.0f})")

@@ -27,8 +27,10 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "delfs/error.h"
 #include "delfs/estimate_2d.h"
 #include "delfs/estimate_3d.h"
 #include "delfs/plc.h"
@@ -125,6 +127,20 @@ std::vector<char> domain_triangles_2d(const Plc2& plc, const Estimate2dResult& r
 double expected_elements_2d(const Plc2& plc, const Estimate2dResult& r,
                             const std::vector<double>& sizing);
 double expected_elements_2d(const Plc2& plc, const Estimate2dResult& r, const SizeOptions& o = {});
+
+// --- delfs::io ---
+
+/// h at the nodes of another 3D mesh: `background` names a TetGen .node and its .mtr
+/// (BACKGROUND.node, BACKGROUND.mtr: one size per point, as `--sizing tetgen` writes
+/// NAME.tetgen.b.*), `query` a TetGen .node (a mesher's own nodes). The sizes are
+/// interpolated as SizingField::from_vertices does (linearly in the Delaunay mesh of the
+/// background points; outside it, the gradation rule with `gradation`). `delfs size-at` and
+/// scripts/delfs-tetgen. Errors: a file missing or malformed, a count that does not match,
+/// a size that is not positive and finite (one sentence naming the file and line).
+Result<std::vector<double>> sizes_at_nodes(const std::string& background, const std::string& query,
+                                           double gradation = kDefaultGradation);
+/// A TetGen .mtr text of the sizes: "<n> 1", then one size per line (17 significant digits).
+std::string mtr_text(const std::vector<double>& sizes);
 
 /// h anywhere (definition 4): built once from a result and the knobs, then queried.
 /// Queries are const and thread-safe: any number of threads may call h() at once. The

@@ -36,7 +36,7 @@ def test_the_3d_tetgen_example_meshes_the_sizing_files(tmp_path):
     for suffix in (".tetgen.poly", ".tetgen.b.node", ".tetgen.b.ele", ".tetgen.b.mtr", ".tetgen.1.node",
                    ".tetgen.1.ele", ".lfs.json"):
         assert (folder / f"three-squares{suffix}").is_file(), suffix
-    assert "tetgen -pqm:" in out
+    assert "delfs-tetgen:" in out
     ratio = float(out.rsplit("(ratio ", 1)[1].split(")")[0])
     assert ratio >= 5  # a graded mesh: the largest tetrahedra are much larger than the smallest
 
