@@ -127,6 +127,7 @@ add_library(delfs_io STATIC
   src/io/write_tetgen_poly.cpp
   src/io/write_tetgen_sizing.cpp
   src/io/picture_scene.cpp
+  src/io/size_at.cpp
   src/io/png_picture.cpp
   src/io/html_viewer.cpp
   "${PROJECT_BINARY_DIR}/generated/viewer_page.cpp"
@@ -154,6 +155,10 @@ if(DELFS_BUILD_BENCH)
   target_include_directories(delfs-bench PRIVATE src)
   target_link_libraries(delfs-bench PRIVATE delfs_io delfs_core CGAL::CGAL fmt::fmt
                         nlohmann_json::nlohmann_json)
+  # The report's spot 1 against the global minimum of lfs on real files
+  # (bench/report_oracle.cpp; --target report-oracle).
+  add_executable(report-oracle EXCLUDE_FROM_ALL bench/report_oracle.cpp)
+  target_link_libraries(report-oracle PRIVATE delfs_io delfs_core)
   # CGAL Mesh_3 with a constant size against delfs's field (bench/mesh3_bench.cpp). Built
   # only when asked for (--target mesh3-bench): Mesh_3 takes minutes and gigabytes to
   # compile, and the suite's mesh3_test already compiles it once.
@@ -298,7 +303,7 @@ if(DELFS_BUILD_TESTS)
   endif()
 endif()
 
-# --- Python bindings (python/, tests/python/; README "Using delfs from Python") ---
+# --- Python bindings (python/, tests/python/; docs/python.md, "Using delfs from Python") ---
 # python/ is a CMake project of its own (it also builds against an installed delfs). ON by
 # default when the interpreter and pybind11 are found; the sanitize preset turns it OFF (an
 # ASan-instrumented extension cannot load into an uninstrumented interpreter).
@@ -327,14 +332,14 @@ if(DELFS_BUILD_PYTHON)
         "PYTHONDONTWRITEBYTECODE=1")
     # The tests marked needs_data (they read the real input files, DELFS_DATA_DIR as for
     # the C++ tests) are a CTest test of their own per file, with the label needs-data.
-    foreach(file plc estimate examples triangle steps cancel sizing_at gmsh_callback)
+    foreach(file plc estimate examples triangle steps cancel sizing_at gmsh_callback tetgen)
       add_test(NAME python.${file}
                COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                        -m "not needs_data" "${CMAKE_SOURCE_DIR}/tests/python/test_${file}.py"
                WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
       set_tests_properties(python.${file} PROPERTIES ENVIRONMENT "${delfs_pytest_env}" TIMEOUT 600)
     endforeach()
-    foreach(file plc estimate triangle gmsh_callback)
+    foreach(file plc estimate triangle gmsh_callback tetgen)
       add_test(NAME python.${file}.real_files
                COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                        -m needs_data "${CMAKE_SOURCE_DIR}/tests/python/test_${file}.py"
@@ -389,4 +394,15 @@ if(DELFS_BUILD_TESTS AND EXISTS "${DELFS_PYTHON_EXECUTABLE}")
            COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_SOURCE_DIR}/tests/bench"
            WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
   set_tests_properties(bench.driver PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
+endif()
+
+# --- the documentation (docs/, mkdocs.yml, Doxyfile; docs/testing.md, "The documentation") ---
+# README.md's and docs/'s links, anchors and figures (scripts/check_docs.py), the site built
+# with mkdocs --strict and the API with Doxygen, both in a temporary folder: a few seconds.
+# Without mkdocs or doxygen those parts are skipped with the reason (-rs), under CI=true they fail.
+if(DELFS_BUILD_TESTS AND EXISTS "${DELFS_PYTHON_EXECUTABLE}")
+  add_test(NAME docs.build
+           COMMAND "${DELFS_PYTHON_EXECUTABLE}" -m pytest -q -rs -p no:cacheprovider "${CMAKE_SOURCE_DIR}/tests/docs"
+           WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(docs.build PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS docs)
 endif()
