@@ -3,6 +3,7 @@
 // pictures are decoded with cairo and their pixels examined. DELFS_PICTURE_DIR in the
 // environment keeps every picture drawn here, as NAME.png in that folder, to look at.
 #include <cairo.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -451,11 +453,9 @@ TEST(PngPicture, DegenerateScenesGiveValidPictures) {
   }
   for (const PngOptions options : {PngOptions{}, PngOptions{64, 64}, PngOptions{1500, 300}, PngOptions{97, 613}}) {
     for (const auto& [name, scene] : scenes) {
-      const Image image = decode(render(scene, "degenerate-" + name));
-      EXPECT_EQ(image.width, 1200) << name;
-      const Image sized = decode(render(scene, "degenerate-" + name + "-sized", options));
-      EXPECT_EQ(sized.width, options.width) << name;
-      EXPECT_EQ(sized.height, options.height) << name;
+      const Image image = decode(render(scene, fmt::format("degenerate-{}-{}x{}", name, options.width, options.height), options));
+      EXPECT_EQ(image.width, options.width) << name;
+      EXPECT_EQ(image.height, options.height) << name;
     }
   }
   StringOutputStream out;
@@ -469,4 +469,37 @@ TEST(PngPicture, AllEqualValuesAreTheMapsMiddle) {
   const PictureFrame frame = picture_frame(scene, {});
   const Point3 p{1, 5, 0};
   EXPECT_LE(distance(image.at(frame.pixel_x(p), frame.pixel_y(p)), thin_colour(0.5)), 2);
+}
+
+TEST(PngPicture, SmallSpotIsEnlargedInAnInset) {
+  // 2D: a 10 x 10 square fanned around (7, 7), where a spot 0.01 wide is.
+  PictureScene scene;
+  scene.dimension = 2;
+  scene.title = "small spot";
+  scene.value_name = "estimated lfs";
+  scene.vertices = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}, {7, 7, 0}};
+  scene.values = {1, 2, 3, 4, 0.01};
+  scene.triangles = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+  scene.edges = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  scene.spots.push_back({1, {7, 7, 0}, {7, 7, 0}, {7, 7, 0}, 0.01, "a pin hole"});
+  const std::optional<PictureFrame> inset = picture_inset(scene, {});
+  ASSERT_TRUE(inset.has_value());
+  const PictureFrame frame = picture_frame(scene, {});
+  // Spot 1 at the inset's centre, 3 or more times closer, and not under the inset.
+  const Point3 spot = scene.spots[0].location;
+  EXPECT_NEAR(inset->pixel_x(spot), inset->left + inset->width / 2.0, 1e-6);
+  EXPECT_NEAR(inset->pixel_y(spot), inset->top + inset->height / 2.0, 1e-6);
+  EXPECT_GE(inset->scale, 3 * frame.scale);
+  const double x = frame.pixel_x(spot), y = frame.pixel_y(spot);
+  EXPECT_FALSE(x > inset->left && x < inset->left + inset->width && y > inset->top && y < inset->top + inset->height);
+  const Image image = decode(render(scene, "inset"));
+  // The marker in both; beside it in the inset, the thin end's colour (six widths across
+  // the inset's half: the point 0.002 away is near the thinnest vertex).
+  EXPECT_TRUE(is_dark(image.at(x + 4, y)));
+  EXPECT_TRUE(is_dark(image.at(inset->pixel_x(spot) + 4, inset->pixel_y(spot))));
+  const Point3 near{7.02, 6.98, 0};
+  EXPECT_TRUE(is_reddish(image.at(inset->pixel_x(near), inset->pixel_y(near))));
+  // A spot wide in the picture gets no inset.
+  scene.spots[0].width = 2;
+  EXPECT_FALSE(picture_inset(scene, {}).has_value());
 }

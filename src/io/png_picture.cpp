@@ -28,9 +28,11 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "io/colour_map.h"
@@ -288,7 +290,7 @@ PictureView choose_view(const PictureScene& scene, const Normalized& n) {
     // Spot 1 in sight first, then the most of the top spots, then a full picture, from
     // above rather than below, and oblique (which shows three sides) rather than square on.
     const double score = (seen[0] ? 8.0 : 0.0) + 2 * in_sight / static_cast<double>(top) + fill_of(p) +
-                         0.4 * v.toward.z + 0.3 * oblique;
+                         0.4 * v.toward.z + 0.8 * oblique;
     if (score > best_score) {
       best_score = score;
       best = v;
@@ -312,7 +314,7 @@ Layout layout_for(const PictureScene& scene, const PngOptions& options) {
   l.height = options.height;
   const std::size_t legend = std::min(kLegendSpots, scene.spots.size());
   const int title = 48;
-  const int right = 150;
+  const int right = 160;
   const int axes_left = scene.dimension == 2 ? 70 : 12;
   const int axes_bottom = scene.dimension == 2 ? 40 : 12;
   const int legend_height = legend > 0 ? 12 + 18 * static_cast<int>(legend) : 0;
@@ -331,7 +333,7 @@ Layout layout_for(const PictureScene& scene, const PngOptions& options) {
     l.box_height = l.height;
   }
   l.bar_width = std::max(8, std::min(22, l.width / 40));
-  l.bar_x = l.roomy ? l.width - right + 34 : l.width - l.bar_width - 4;
+  l.bar_x = l.roomy ? l.width - right + 44 : l.width - l.bar_width - 4;
   l.bar_y = l.roomy ? l.top + 44 : 4;
   l.bar_height = std::max(8, (l.roomy ? l.top + l.box_height - 40 : l.height - 4) - l.bar_y);
   l.legend_y = l.top + l.box_height + axes_bottom + 18;
@@ -452,7 +454,7 @@ void rasterize_triangles(Samples& b, const PictureScene& scene, const Normalized
     float shade = 1;
     if (!flat) {
       const Point3 normal = unit_vector(cross(minus(n.q[tri[1]], n.q[tri[0]]), minus(n.q[tri[2]], n.q[tri[0]])));
-      shade = static_cast<float>(0.35 + 0.65 * std::abs(dot(normal, light)));
+      shade = static_cast<float>(0.45 + 0.55 * std::abs(dot(normal, light)));
     }
     const double inv = 1 / area;
     // Edge functions: w0 for the edge opposite vertex 0, and so on; w0 + w1 + w2 = area.
@@ -501,12 +503,12 @@ void rasterize_edges(Samples& b, const PictureScene& scene, const Normalized& n,
   }
 }
 
-/// Averages the samples down into the surface's box of `pixels` (cairo RGB24).
-void resolve(const Samples& b, unsigned char* pixels, int stride, const Layout& l) {
+/// Averages the samples down into the frame's box of `pixels` (cairo RGB24).
+void resolve(const Samples& b, unsigned char* pixels, int stride, const PictureFrame& l) {
   const int f = b.factor;
-  for (int py = 0; py < l.box_height; ++py) {
+  for (int py = 0; py < l.height; ++py) {
     auto* row = reinterpret_cast<std::uint32_t*>(pixels + static_cast<std::size_t>(l.top + py) * static_cast<std::size_t>(stride));
-    for (int px = 0; px < l.box_width; ++px) {
+    for (int px = 0; px < l.width; ++px) {
       double acc[3] = {0, 0, 0};
       for (int dy = 0; dy < f; ++dy) {
         for (int dx = 0; dx < f; ++dx) {
@@ -532,6 +534,85 @@ void resolve(const Samples& b, unsigned char* pixels, int stride, const Layout& 
       row[l.left + px] = 0xff000000u | (r << 16) | (g << 8) | bl;
     }
   }
+}
+
+/// Draws the surface into the frame's box of `pixels`, supersampled (2 x 2 per pixel,
+/// 1 x 1 on very large pictures).
+void draw_surface(unsigned char* pixels, int stride, const PictureFrame& frame, const PictureScene& scene,
+                  const Normalized& n, const Projected& projected, Scale& scale) {
+  Samples samples;
+  samples.factor = static_cast<long>(frame.width) * frame.height > 4'000'000 ? 1 : 2;
+  samples.width = frame.width * samples.factor;
+  samples.height = frame.height * samples.factor;
+  const std::size_t sample_count = static_cast<std::size_t>(samples.width) * static_cast<std::size_t>(samples.height);
+  samples.depth.assign(sample_count, -std::numeric_limits<float>::infinity());
+  samples.position.assign(sample_count, 0);
+  samples.shade.assign(sample_count, 1);
+  samples.edge.assign(sample_count, 0);
+  // Sample coordinates of the vertices.
+  const double samples_per_unit = frame.pixels * samples.factor;  // per normalized unit
+  std::vector<float> sx(n.q.size()), sy(n.q.size());
+  for (std::size_t i = 0; i < n.q.size(); ++i) {
+    sx[i] = static_cast<float>((frame.origin_x - frame.left) * samples.factor + projected.x[i] * samples_per_unit);
+    sy[i] = static_cast<float>((frame.origin_y - frame.top) * samples.factor - projected.y[i] * samples_per_unit);
+  }
+  rasterize_triangles(samples, scene, n, frame, sx, sy, projected, scale);
+  if (scene.dimension != 2) rasterize_edges(samples, scene, n, sx, sy, projected, samples_per_unit);
+  resolve(samples, pixels, stride, frame);
+}
+
+/// picture_inset (png_picture.h): a square, 0.4 of the surface box's smaller side.
+std::optional<PictureFrame> inset_for(const PictureScene& scene, const Normalized& n, const PictureFrame& main,
+                                      const Projected& p, const Layout& l) {
+  if (!l.roomy || scene.spots.empty() || std::min(l.box_width, l.box_height) < 240) return std::nullopt;
+  const PictureSpot& spot = scene.spots.front();
+  if (!is_finite(spot.location)) return std::nullopt;
+  const Point3 q = n.normalized(spot.location);
+  if (!is_finite(q) || std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z)}) > 2) return std::nullopt;
+  // A few widths around the spot: the gap and its two sides show; else its extent.
+  double radius = 0;  // normalized units
+  if (std::isfinite(spot.width) && spot.width > 0) {
+    radius = std::min(2.0, 6 * spot.width / n.unit);
+  } else {
+    const Point3 lo = n.normalized(spot.extent_lo), hi = n.normalized(spot.extent_hi);
+    if (is_finite(lo) && is_finite(hi)) radius = std::min(2.0, norm(minus(hi, lo)) / 2);
+  }
+  if (!(radius > 0)) radius = 0.02;
+  const int side = static_cast<int>(0.4 * std::min(l.box_width, l.box_height));
+  const double zoom = 0.45 * side / (radius * main.pixels);
+  if (!(zoom >= 3)) return std::nullopt;
+  const double sx = main.pixel_x(spot.location), sy = main.pixel_y(spot.location);
+  // Where the inset covers the least of the drawing (its box in pixels), then nearest
+  // the spot; never over the spot itself.
+  const double dx0 = main.origin_x + p.min_x * main.pixels, dx1 = main.origin_x + p.max_x * main.pixels;
+  const double dy0 = main.origin_y - p.max_y * main.pixels, dy1 = main.origin_y - p.min_y * main.pixels;
+  PictureFrame f = main;
+  double best = std::numeric_limits<double>::infinity();
+  for (int h = 0; h <= 2; ++h) {  // left, middle, right
+    for (int v = 0; v <= 2; ++v) {  // top, middle, bottom
+      if (h == 1 && v == 1) continue;
+      if (scene.dimension != 2 && h == 0 && v == 2) continue;  // the axes and the scale bar
+      const int left = l.left + 8 + (l.box_width - side - 16) * h / 2;
+      const int top = l.top + 8 + (l.box_height - side - 16) * v / 2;
+      if (sx > left - 24 && sx < left + side + 24 && sy > top - 24 && sy < top + side + 24) continue;
+      const double ox = std::max(0.0, std::min<double>(left + side, dx1) - std::max<double>(left, dx0));
+      const double oy = std::max(0.0, std::min<double>(top + side, dy1) - std::max<double>(top, dy0));
+      const double cost = ox * oy / (static_cast<double>(side) * side) * 4 +
+                          std::hypot(left + side / 2.0 - sx, top + side / 2.0 - sy) / (l.box_width + l.box_height);
+      if (cost < best) {
+        best = cost;
+        f.left = left;
+        f.top = top;
+      }
+    }
+  }
+  if (!std::isfinite(best)) return std::nullopt;
+  f.width = f.height = side;
+  f.pixels = main.pixels * zoom;
+  f.scale = f.pixels / n.unit;
+  f.origin_x = f.left + side / 2.0 - dot(q, main.view.right) * f.pixels;
+  f.origin_y = f.top + side / 2.0 + dot(q, main.view.up) * f.pixels;
+  return f;
 }
 
 /// The colour bar's colours, straight into the pixels (so the ends are exactly the map's).
@@ -687,16 +768,27 @@ void draw_colour_bar(cairo_t* cr, const Layout& l, const PictureScene& scene, co
   set_font(cr, 11, false);
   set_colour(cr, {0, 0, 0});
   if (scale.any) {
-    double last_y = std::numeric_limits<double>::infinity();
-    const std::vector<double> ticks = scale.equal ? std::vector<double>{scale.lo * 2} : log_ticks(scale.lo, scale.hi);
-    for (double v : ticks) {
+    // The scale's ends (the smallest and largest value drawn), then nice numbers where
+    // they leave room.
+    std::vector<std::pair<double, std::string>> labels;
+    if (scale.equal) {
+      labels.push_back({scale.lo * 2, tick_text(scale.lo * 2)});
+    } else {
+      labels.push_back({scale.lo, fmt::format("{:.3g}", scale.lo)});
+      labels.push_back({scale.hi, fmt::format("{:.3g}", scale.hi)});
+      for (double v : log_ticks(scale.lo, scale.hi)) labels.push_back({v, tick_text(v)});
+    }
+    std::vector<double> taken;
+    for (const auto& [v, text] : labels) {
       const double y = l.bar_y + (l.bar_height - 1) * (1 - log_scale_position(v, scale.lo, scale.hi)) + 0.5;
-      if (std::abs(last_y - y) < 14) continue;
-      last_y = y;
+      bool room = true;
+      for (double t : taken) room = room && std::abs(t - y) >= 14;
+      if (!room) continue;
+      taken.push_back(y);
       cairo_move_to(cr, l.bar_x + l.bar_width, y);
       cairo_line_to(cr, l.bar_x + l.bar_width + 5, y);
       cairo_stroke(cr);
-      show_text(cr, l.bar_x + l.bar_width + 8, y + 4, tick_text(v));
+      show_text(cr, l.bar_x + l.bar_width + 8, y + 4, text);
     }
     if (scale.equal) show_text(cr, l.bar_x - 30, l.bar_y + l.bar_height + 32, "all equal");
   } else {
@@ -709,6 +801,30 @@ void draw_colour_bar(cairo_t* cr, const Layout& l, const PictureScene& scene, co
     set_colour(cr, {0, 0, 0});
     show_text(cr, l.bar_x - 14, l.bar_y + l.bar_height + 50, "no value");
   }
+}
+
+/// A bar of a nice length in model units, at most `max_length` pixels long, its left end
+/// at (x, y) (lengths across the view: the picture is orthographic).
+void draw_scale_bar(cairo_t* cr, double x, double y, double pixels_per_unit, double max_length) {
+  if (!(pixels_per_unit > 0) || !std::isfinite(pixels_per_unit)) return;
+  const double most = max_length / pixels_per_unit;
+  const double mag = std::pow(10.0, std::floor(std::log10(most)));
+  double length = mag;
+  for (double m : {2.0, 5.0}) {
+    if (m * mag <= most) length = m * mag;
+  }
+  const double px = length * pixels_per_unit;
+  if (!std::isfinite(px) || px < 4) return;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 2);
+  cairo_move_to(cr, x, y - 4);
+  cairo_line_to(cr, x, y);
+  cairo_line_to(cr, x + px, y);
+  cairo_line_to(cr, x + px, y - 4);
+  cairo_stroke(cr);
+  set_font(cr, 11, false);
+  const std::string text = tick_text(length);
+  show_text(cr, x + px / 2 - text_width(cr, text) / 2, y - 6, text);
 }
 
 /// x, y and z as arrows as the view shows them (3D), in the box's lower left corner.
@@ -787,7 +903,9 @@ void draw_2d_ticks(cairo_t* cr, const Normalized& n, const Projected& p, const P
 
 constexpr double kMarkerRadius = 6;
 
-void draw_spots(cairo_t* cr, const PictureScene& scene, const PictureFrame& f, const Layout& l,
+/// The spots' markers and numbers within `bounds` (pixels): markers of the spots that
+/// fall inside, labels placed apart inside.
+void draw_spots(cairo_t* cr, const PictureScene& scene, const PictureFrame& f, const LabelBox& bounds,
                 const std::vector<bool>& in_sight) {
   const std::size_t count = std::min(kPictureSpots, scene.spots.size());
   std::vector<Point2> anchors, sizes;
@@ -798,7 +916,7 @@ void draw_spots(cairo_t* cr, const PictureScene& scene, const PictureFrame& f, c
     const PictureSpot& s = scene.spots[k];
     if (!is_finite(s.location)) continue;
     const double x = f.pixel_x(s.location), y = f.pixel_y(s.location);
-    if (!(std::abs(x) < 4.0 * l.width + 100 && std::abs(y) < 4.0 * l.height + 100)) continue;
+    if (!(x >= bounds.x && x <= bounds.x + bounds.width && y >= bounds.y && y <= bounds.y + bounds.height)) continue;
     anchors.push_back({x, y});
     texts.push_back(std::to_string(s.rank));
     sizes.push_back({text_width(cr, texts.back()) + 8, 16});
@@ -830,9 +948,11 @@ void draw_spots(cairo_t* cr, const PictureScene& scene, const PictureFrame& f, c
       cairo_set_dash(cr, nullptr, 0, 0);
     }
   }
-  const std::vector<LabelBox> boxes = place_labels(anchors, sizes, l.width, l.height, kMarkerRadius);
+  std::vector<Point2> shifted = anchors;
+  for (Point2& a : shifted) a = {a.x - bounds.x, a.y - bounds.y};
+  const std::vector<LabelBox> boxes = place_labels(shifted, sizes, bounds.width, bounds.height, kMarkerRadius);
   for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const LabelBox& b = boxes[i];
+    const LabelBox b{boxes[i].x + bounds.x, boxes[i].y + bounds.y, boxes[i].width, boxes[i].height};
     // A leader line when the label is off its marker.
     const double cx = std::clamp(anchors[i].x, b.x, b.x + b.width), cy = std::clamp(anchors[i].y, b.y, b.y + b.height);
     const double gap = std::hypot(cx - anchors[i].x, cy - anchors[i].y);
@@ -852,6 +972,58 @@ void draw_spots(cairo_t* cr, const PictureScene& scene, const PictureFrame& f, c
     cairo_stroke(cr);
     show_text(cr, b.x + 4, b.y + 12.5, texts[i]);
   }
+}
+
+/// On the main picture: the square the inset enlarges, and a line to the inset.
+void draw_inset_region(cairo_t* cr, const PictureFrame& main, const PictureFrame& inset) {
+  const double zoom = inset.pixels / main.pixels;
+  const double half = inset.width / 2.0 / zoom;
+  // The inset's centre, in the main picture.
+  const double cx = main.origin_x + (inset.left + inset.width / 2.0 - inset.origin_x) / zoom;
+  const double cy = main.origin_y + (inset.top + inset.height / 2.0 - inset.origin_y) / zoom;
+  cairo_set_line_width(cr, 1.2);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_rectangle(cr, cx - half, cy - half, 2 * half, 2 * half);
+  cairo_stroke(cr);
+  const double ix = std::clamp(cx, static_cast<double>(inset.left), static_cast<double>(inset.left + inset.width));
+  const double iy = std::clamp(cy, static_cast<double>(inset.top), static_cast<double>(inset.top + inset.height));
+  const double ux = std::clamp(ix, cx - half, cx + half), uy = std::clamp(iy, cy - half, cy + half);
+  const double dash[] = {4, 3};
+  cairo_set_dash(cr, dash, 2, 0);
+  cairo_move_to(cr, ux, uy);
+  cairo_line_to(cr, ix, iy);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+}
+
+/// The inset's overlays: the input (2D), the spots inside it, its frame and caption.
+void draw_inset(cairo_t* cr, const PictureScene& scene, const Normalized& n, const PictureFrame& inset,
+                const PictureFrame& main, const std::vector<bool>& in_sight) {
+  const LabelBox box{static_cast<double>(inset.left), static_cast<double>(inset.top),
+                     static_cast<double>(inset.width), static_cast<double>(inset.height)};
+  cairo_save(cr);
+  cairo_rectangle(cr, box.x, box.y, box.width, box.height);
+  cairo_clip(cr);
+  if (scene.dimension == 2) draw_2d_input(cr, scene, n, inset);
+  draw_spots(cr, scene, inset, box, in_sight);
+  // A white strip under the scale bar, so that it reads on any colour.
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+  cairo_rectangle(cr, box.x, box.y + box.height - 26, box.width * 0.4 + 16, 26);
+  cairo_fill(cr);
+  draw_scale_bar(cr, box.x + 8, box.y + box.height - 6, inset.scale, box.width * 0.4);
+  set_font(cr, 11, false);
+  const std::string caption = fmt::format("spot {} enlarged {:.3g} times", scene.spots.front().rank,
+                                          inset.pixels / main.pixels);
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+  cairo_rectangle(cr, box.x, box.y, text_width(cr, caption) + 10, 17);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  show_text(cr, box.x + 5, box.y + 12.5, caption);
+  cairo_restore(cr);
+  cairo_set_line_width(cr, 2);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_rectangle(cr, box.x - 1, box.y - 1, box.width + 2, box.height + 2);
+  cairo_stroke(cr);
 }
 
 void draw_legend(cairo_t* cr, const PictureScene& scene, const Layout& l, const std::vector<bool>& in_sight) {
@@ -950,6 +1122,14 @@ PictureFrame picture_frame(const PictureScene& scene, const PngOptions& options)
   return frame_for(n, v, project(n, v), layout_for(scene, options));
 }
 
+std::optional<PictureFrame> picture_inset(const PictureScene& scene, const PngOptions& options) {
+  const Normalized n = normalize_scene(scene);
+  const PictureView v = choose_view(scene, n);
+  const Projected p = project(n, v);
+  const Layout l = layout_for(scene, options);
+  return inset_for(scene, n, frame_for(n, v, p, l), p, l);
+}
+
 bool labels_overlap(const LabelBox& a, const LabelBox& b) {
   return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 }
@@ -1043,40 +1223,38 @@ void write_png_picture(OutputStream& out, const PictureScene& scene, const PngOp
   unsigned char* pixels = cairo_image_surface_get_data(surface.get());
   const int stride = cairo_image_surface_get_stride(surface.get());
 
-  // The surface, supersampled (2 x 2 per pixel, 1 x 1 on very large pictures).
-  Samples samples;
-  samples.factor = static_cast<long>(layout.box_width) * layout.box_height > 4'000'000 ? 1 : 2;
-  samples.width = layout.box_width * samples.factor;
-  samples.height = layout.box_height * samples.factor;
-  const std::size_t sample_count = static_cast<std::size_t>(samples.width) * static_cast<std::size_t>(samples.height);
-  samples.depth.assign(sample_count, -std::numeric_limits<float>::infinity());
-  samples.position.assign(sample_count, 0);
-  samples.shade.assign(sample_count, 1);
-  samples.edge.assign(sample_count, 0);
-  // Sample coordinates of the vertices.
-  const double samples_per_unit = frame.pixels * samples.factor;  // per normalized unit
-  std::vector<float> sx(n.q.size()), sy(n.q.size());
-  for (std::size_t i = 0; i < n.q.size(); ++i) {
-    sx[i] = static_cast<float>((frame.origin_x - layout.left) * samples.factor + projected.x[i] * samples_per_unit);
-    sy[i] = static_cast<float>((frame.origin_y - layout.top) * samples.factor - projected.y[i] * samples_per_unit);
-  }
-  rasterize_triangles(samples, scene, n, frame, sx, sy, projected, scale);
-  if (scene.dimension != 2) rasterize_edges(samples, scene, n, sx, sy, projected, samples_per_unit);
-  resolve(samples, pixels, stride, layout);
+  draw_surface(pixels, stride, frame, scene, n, projected, scale);
+  const std::optional<PictureFrame> inset = inset_for(scene, n, frame, projected, layout);
+  if (inset) draw_surface(pixels, stride, *inset, scene, n, projected, scale);
   paint_bar(pixels, stride, layout);
   cairo_surface_mark_dirty(surface.get());
 
   {
     std::unique_ptr<cairo_t, ContextDeleter> owner(cairo_create(surface.get()));
     cairo_t* cr = owner.get();
+    if (inset) {
+      // The main picture's overlays stay off the inset.
+      cairo_save(cr);
+      cairo_rectangle(cr, 0, 0, layout.width, layout.height);
+      cairo_rectangle(cr, inset->left, inset->top, inset->width, inset->height);
+      cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+      cairo_clip(cr);
+      cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+    }
     if (scene.dimension == 2) {
       draw_2d_input(cr, scene, n, frame);
       if (layout.roomy) draw_2d_ticks(cr, n, projected, frame);
     } else if (layout.roomy) {
       draw_axes_triad(cr, layout, view);
+      draw_scale_bar(cr, layout.left + 80, layout.top + layout.box_height - 12, frame.scale, 120);
+    }
+    if (inset) draw_inset_region(cr, frame, *inset);
+    draw_spots(cr, scene, frame, {0, 0, static_cast<double>(layout.width), static_cast<double>(layout.height)}, in_sight);
+    if (inset) {
+      cairo_restore(cr);
+      draw_inset(cr, scene, n, *inset, frame, in_sight);
     }
     draw_colour_bar(cr, layout, scene, scale);
-    draw_spots(cr, scene, frame, layout, in_sight);
     draw_legend(cr, scene, layout, in_sight);
     draw_texts(cr, scene, n, layout, scale, view);
   }

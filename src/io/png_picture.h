@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "delfs/picture.h"
@@ -61,6 +62,13 @@ struct PictureFrame {
 /// The frame write_png_picture draws `scene` in with `options` (the view of
 /// choose_picture_view, fitted to the drawing box).
 PictureFrame picture_frame(const PictureScene& scene, const PngOptions& options);
+
+/// The enlarged view of spot 1 that write_png_picture draws over a corner of the surface's
+/// box when spot 1 is small in the picture (six of its widths around it, or its extent when
+/// it has no width, span a third of the inset or less): the same view 3 or more times
+/// closer, spot 1 at the inset's centre, the inset where it covers the least of the
+/// drawing, never over spot 1. nullopt when not drawn (no spot 1, a small picture).
+std::optional<PictureFrame> picture_inset(const PictureScene& scene, const PngOptions& options);
 
 /// A label's box: top-left corner and size, pixels.
 struct LabelBox {
