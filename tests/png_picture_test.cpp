@@ -134,6 +134,19 @@ PictureScene square_with_hole(std::vector<double> values = {1, 2, 4, 8, 0.5, 0.5
   return s;
 }
 
+/// 2D: the square [0, 10]^2 fanned around `centre`, values 1 to 4 at its corners and 0.01
+/// at the centre.
+PictureScene fan_square(const Point3& centre) {
+  PictureScene s;
+  s.dimension = 2;
+  s.title = "fan";
+  s.value_name = "estimated lfs";
+  s.vertices = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}, centre};
+  s.values = {1, 2, 3, 4, 0.01};
+  s.triangles = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+  return s;
+}
+
 }  // namespace
 
 TEST(PngPicture, FrontSquareHidesTheBackOne) {
@@ -240,13 +253,7 @@ TEST(PngPicture, HiddenSpotMarkerIsHollow) {
 
 TEST(PngPicture, ColourBarAndThinnestVertex) {
   // 2D (no shading): a square fanned around its centre, thinnest at the centre.
-  PictureScene scene;
-  scene.dimension = 2;
-  scene.title = "fan";
-  scene.value_name = "estimated lfs";
-  scene.vertices = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}, {5, 5, 0}};
-  scene.values = {1, 2, 3, 4, 0.01};
-  scene.triangles = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+  const PictureScene scene = fan_square({5, 5, 0});
   const Image image = decode(render(scene, "fan"));
   const PictureFrame frame = picture_frame(scene, {});
   // The colour bar (right of the surface's box) holds both ends of the map, exactly.
@@ -473,13 +480,7 @@ TEST(PngPicture, AllEqualValuesAreTheMapsMiddle) {
 
 TEST(PngPicture, SmallSpotIsEnlargedInAnInset) {
   // 2D: a 10 x 10 square fanned around (7, 7), where a spot 0.01 wide is.
-  PictureScene scene;
-  scene.dimension = 2;
-  scene.title = "small spot";
-  scene.value_name = "estimated lfs";
-  scene.vertices = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}, {7, 7, 0}};
-  scene.values = {1, 2, 3, 4, 0.01};
-  scene.triangles = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+  PictureScene scene = fan_square({7, 7, 0});
   scene.edges = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
   scene.spots.push_back({1, {7, 7, 0}, {7, 7, 0}, {7, 7, 0}, 0.01, "a pin hole"});
   const std::optional<PictureFrame> inset = picture_inset(scene, {});
