@@ -578,22 +578,33 @@ std::optional<PictureFrame> inset_for(const PictureScene& scene, const Normalize
     if (is_finite(lo) && is_finite(hi)) radius = std::min(2.0, norm(minus(hi, lo)) / 2);
   }
   if (!(radius > 0)) radius = 0.02;
-  const int side = static_cast<int>(0.4 * std::min(l.box_width, l.box_height));
-  const double zoom = 0.45 * side / (radius * main.pixels);
-  if (!(zoom >= 3)) return std::nullopt;
+  int side = static_cast<int>(0.4 * std::min(l.box_width, l.box_height));
   const double sx = main.pixel_x(spot.location), sy = main.pixel_y(spot.location);
   // Where the inset covers the least of the drawing (its box in pixels), then nearest
   // the spot; never over the spot itself.
   const double dx0 = main.origin_x + p.min_x * main.pixels, dx1 = main.origin_x + p.max_x * main.pixels;
   const double dy0 = main.origin_y - p.max_y * main.pixels, dy1 = main.origin_y - p.min_y * main.pixels;
+  // A smaller inset that fits in the room above or below a wide drawing.
+  const int room = static_cast<int>(std::max(dy0 - 10 - (l.top + 8), l.top + l.box_height - 8 - (dy1 + (scene.dimension == 2 ? 32 : 10))));
+  if (room >= 180 && room < side) side = room;
+  const double zoom = 0.45 * side / (radius * main.pixels);
+  if (!(zoom >= 3)) return std::nullopt;
   PictureFrame f = main;
   double best = std::numeric_limits<double>::infinity();
-  for (int h = 0; h <= 2; ++h) {  // left, middle, right
-    for (int v = 0; v <= 2; ++v) {  // top, middle, bottom
-      if (h == 1 && v == 1) continue;
-      if (scene.dimension != 2 && h == 0 && v == 2) continue;  // the axes and the scale bar
+  // Rows: the box's top, middle and bottom, and just above and below the drawing (past
+  // the 2D axes) where there is room; columns: the box's left, middle and right.
+  const int lowest = l.top + 8, highest = l.top + l.box_height - side - 8;
+  std::vector<int> rows = {lowest, (lowest + highest) / 2, highest};
+  const int above = static_cast<int>(dy0) - side - 10, below = static_cast<int>(dy1) + (scene.dimension == 2 ? 32 : 10);
+  if (above >= lowest && above <= highest) rows.push_back(above);
+  if (below >= lowest && below <= highest) rows.push_back(below);
+  for (int h = 0; h <= 2; ++h) {
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (h == 1 && r == 1) continue;  // not in the middle
+      // 3D: not over the axes and the scale bar, in the lower left corner.
+      if (scene.dimension != 2 && h == 0 && rows[r] + side > l.top + l.box_height - 60) continue;
       const int left = l.left + 8 + (l.box_width - side - 16) * h / 2;
-      const int top = l.top + 8 + (l.box_height - side - 16) * v / 2;
+      const int top = rows[r];
       if (sx > left - 24 && sx < left + side + 24 && sy > top - 24 && sy < top + side + 24) continue;
       const double ox = std::max(0.0, std::min<double>(left + side, dx1) - std::max<double>(left, dx0));
       const double oy = std::max(0.0, std::min<double>(top + side, dy1) - std::max<double>(top, dy0));
@@ -846,9 +857,10 @@ void draw_axes_triad(cairo_t* cr, const Layout& l, const PictureView& v) {
 
 /// 2D: the input edges and lone points (antialiased lines on top of the colours), and
 /// ticks in model units along x (below) and y (left).
-void draw_2d_input(cairo_t* cr, const PictureScene& scene, const Normalized& n, const PictureFrame& f) {
+void draw_2d_input(cairo_t* cr, const PictureScene& scene, const Normalized& n, const PictureFrame& f,
+                   double line_width) {
   cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_line_width(cr, 1.3);
+  cairo_set_line_width(cr, line_width);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   for (std::uint32_t e : n.edges) {
     const auto& edge = scene.edges[e];
@@ -860,7 +872,7 @@ void draw_2d_input(cairo_t* cr, const PictureScene& scene, const Normalized& n, 
   for (std::uint32_t v : scene.lone_points) {
     if (v >= n.ok.size() || !n.ok[v]) continue;
     const Point3& p = scene.vertices[v];
-    cairo_arc(cr, f.pixel_x(p), f.pixel_y(p), 2.5, 0, 2 * std::numbers::pi);
+    cairo_arc(cr, f.pixel_x(p), f.pixel_y(p), 2 * line_width, 0, 2 * std::numbers::pi);
     cairo_fill(cr);
   }
 }
@@ -1004,7 +1016,7 @@ void draw_inset(cairo_t* cr, const PictureScene& scene, const Normalized& n, con
   cairo_save(cr);
   cairo_rectangle(cr, box.x, box.y, box.width, box.height);
   cairo_clip(cr);
-  if (scene.dimension == 2) draw_2d_input(cr, scene, n, inset);
+  if (scene.dimension == 2) draw_2d_input(cr, scene, n, inset, 2);
   draw_spots(cr, scene, inset, box, in_sight);
   // A white strip under the scale bar, so that it reads on any colour.
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
@@ -1242,7 +1254,7 @@ void write_png_picture(OutputStream& out, const PictureScene& scene, const PngOp
       cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
     }
     if (scene.dimension == 2) {
-      draw_2d_input(cr, scene, n, frame);
+      draw_2d_input(cr, scene, n, frame, 1.4);
       if (layout.roomy) draw_2d_ticks(cr, n, projected, frame);
     } else if (layout.roomy) {
       draw_axes_triad(cr, layout, view);
