@@ -289,8 +289,8 @@ PictureView choose_view(const PictureScene& scene, const Normalized& n) {
     const double oblique = 1 - std::max({std::abs(v.toward.x), std::abs(v.toward.y), std::abs(v.toward.z)});
     // Spot 1 in sight first, then the most of the top spots, then a full picture, from
     // above rather than below, and oblique (which shows three sides) rather than square on.
-    const double score = (seen[0] ? 8.0 : 0.0) + 2 * in_sight / static_cast<double>(top) + fill_of(p) +
-                         0.4 * v.toward.z + 0.8 * oblique;
+    const double score = (seen[0] ? 8.0 : 0.0) + in_sight / static_cast<double>(top) + 0.5 * fill_of(p) +
+                         0.3 * v.toward.z + 1.5 * oblique;
     if (score > best_score) {
       best_score = score;
       best = v;
@@ -915,10 +915,10 @@ void draw_2d_ticks(cairo_t* cr, const Normalized& n, const Projected& p, const P
 
 constexpr double kMarkerRadius = 6;
 
-/// The spots' markers and numbers within `bounds` (pixels): markers of the spots that
-/// fall inside, labels placed apart inside.
+/// The spots' markers and numbers: markers of the spots that fall inside `bounds`
+/// (pixels), labels placed apart inside `label_bounds`.
 void draw_spots(cairo_t* cr, const PictureScene& scene, const PictureFrame& f, const LabelBox& bounds,
-                const std::vector<bool>& in_sight) {
+                const LabelBox& label_bounds, const std::vector<bool>& in_sight) {
   const std::size_t count = std::min(kPictureSpots, scene.spots.size());
   std::vector<Point2> anchors, sizes;
   std::vector<std::string> texts;
@@ -961,10 +961,10 @@ void draw_spots(cairo_t* cr, const PictureScene& scene, const PictureFrame& f, c
     }
   }
   std::vector<Point2> shifted = anchors;
-  for (Point2& a : shifted) a = {a.x - bounds.x, a.y - bounds.y};
-  const std::vector<LabelBox> boxes = place_labels(shifted, sizes, bounds.width, bounds.height, kMarkerRadius);
+  for (Point2& a : shifted) a = {a.x - label_bounds.x, a.y - label_bounds.y};
+  const std::vector<LabelBox> boxes = place_labels(shifted, sizes, label_bounds.width, label_bounds.height, kMarkerRadius);
   for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const LabelBox b{boxes[i].x + bounds.x, boxes[i].y + bounds.y, boxes[i].width, boxes[i].height};
+    const LabelBox b{boxes[i].x + label_bounds.x, boxes[i].y + label_bounds.y, boxes[i].width, boxes[i].height};
     // A leader line when the label is off its marker.
     const double cx = std::clamp(anchors[i].x, b.x, b.x + b.width), cy = std::clamp(anchors[i].y, b.y, b.y + b.height);
     const double gap = std::hypot(cx - anchors[i].x, cy - anchors[i].y);
@@ -1017,7 +1017,7 @@ void draw_inset(cairo_t* cr, const PictureScene& scene, const Normalized& n, con
   cairo_rectangle(cr, box.x, box.y, box.width, box.height);
   cairo_clip(cr);
   if (scene.dimension == 2) draw_2d_input(cr, scene, n, inset, 2);
-  draw_spots(cr, scene, inset, box, in_sight);
+  draw_spots(cr, scene, inset, box, box, in_sight);
   // A white strip under the scale bar, so that it reads on any colour.
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
   cairo_rectangle(cr, box.x, box.y + box.height - 26, box.width * 0.4 + 16, 26);
@@ -1261,7 +1261,13 @@ void write_png_picture(OutputStream& out, const PictureScene& scene, const PngOp
       draw_scale_bar(cr, layout.left + 80, layout.top + layout.box_height - 12, frame.scale, 120);
     }
     if (inset) draw_inset_region(cr, frame, *inset);
-    draw_spots(cr, scene, frame, {0, 0, static_cast<double>(layout.width), static_cast<double>(layout.height)}, in_sight);
+    // Labels within the surface's box (off the colour bar and the legend), a little
+    // beyond it above and on the sides.
+    const LabelBox whole{0, 0, static_cast<double>(layout.width), static_cast<double>(layout.height)};
+    const LabelBox labels = layout.roomy ? LabelBox{std::max(0.0, layout.left - 8.0), layout.top - 4.0,
+                                                    layout.box_width + 16.0, layout.box_height + 4.0}
+                                         : whole;
+    draw_spots(cr, scene, frame, whole, labels, in_sight);
     if (inset) {
       cairo_restore(cr);
       draw_inset(cr, scene, n, *inset, frame, in_sight);
