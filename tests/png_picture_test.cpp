@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -503,4 +504,14 @@ TEST(PngPicture, SmallSpotIsEnlargedInAnInset) {
   // A spot wide in the picture gets no inset.
   scene.spots[0].width = 2;
   EXPECT_FALSE(picture_inset(scene, {}).has_value());
+}
+
+TEST(PngPicture, StoppedStreamStopsTheWriter) {
+  // The PNG's bytes go through OutputStream::write: a stop flag set ends the writer with
+  // OutputStopped, as for every other output.
+  std::atomic<bool> stop{true};
+  StringOutputStream out;
+  out.stop_when(&stop);
+  EXPECT_THROW(write_png_picture(out, square_with_hole()), OutputStopped);
+  EXPECT_TRUE(out.failed());
 }

@@ -484,7 +484,11 @@ void rasterize_edges(Samples& b, const PictureScene& scene, const Normalized& n,
   // across a few samples; nearer than that behind a face, it is hidden.
   const float tolerance = static_cast<float>(3.0 / samples_per_unit + 1e-5);
   const int limit = 4 * (b.width + b.height);
+  // Real edges are short and few cross the picture; a budget of steps keeps a scene of
+  // millions of long edges from taking minutes (the edges past it are not drawn).
+  std::int64_t budget = std::int64_t{64} * 1000 * 1000;
   for (std::uint32_t e : n.edges) {
+    if (budget <= 0) break;
     const auto& edge = scene.edges[e];
     const double x0 = sx[edge[0]], y0 = sy[edge[0]], x1 = sx[edge[1]], y1 = sy[edge[1]];
     const double z0 = p.z[edge[0]], z1 = p.z[edge[1]];
@@ -492,6 +496,7 @@ void rasterize_edges(Samples& b, const PictureScene& scene, const Normalized& n,
       continue;
     }
     const int steps = std::min(limit, static_cast<int>(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))));
+    budget -= steps + 1;
     for (int k = 0; k <= steps; ++k) {
       const double f = steps > 0 ? static_cast<double>(k) / steps : 0;
       const double x = x0 + f * (x1 - x0), y = y0 + f * (y1 - y0);
