@@ -459,6 +459,16 @@ TEST(PngPicture, DegenerateScenesGiveValidPictures) {
     }
     scenes.push_back({"crowded", s});
   }
+  {
+    PictureScene s = two_squares(1, 2, false);  // a spot of almost no width: the inset's bound
+    s.spots.push_back({1, {2, 2, 1}, {2, 2, 1}, {2, 2, 1}, 1e-300, "no width"});
+    const std::optional<PictureFrame> inset = picture_inset(s, {});
+    EXPECT_TRUE(inset.has_value());
+    if (inset) {
+      EXPECT_LE(inset->scale, 1e6 * picture_frame(s, {}).scale * (1 + 1e-9));
+    }
+    scenes.push_back({"no-width", s});
+  }
   for (const PngOptions options : {PngOptions{}, PngOptions{64, 64}, PngOptions{1500, 300}, PngOptions{97, 613}}) {
     for (const auto& [name, scene] : scenes) {
       const Image image = decode(render(scene, fmt::format("degenerate-{}-{}x{}", name, options.width, options.height), options));

@@ -419,8 +419,10 @@ Scale scale_for(const PictureScene& scene, const Normalized& n) {
   return s;
 }
 
+/// Scan-converts the triangles into the samples: `sx`, `sy` are the vertices' sample
+/// coordinates, `sz` their depth toward the camera.
 void rasterize_triangles(Samples& b, const PictureScene& scene, const Normalized& n, const PictureFrame& f,
-                         const std::vector<float>& sx, const std::vector<float>& sy, const Projected& p,
+                         const std::vector<float>& sx, const std::vector<float>& sy, const std::vector<float>& sz,
                          Scale& scale) {
   // Light from near the camera (a little above and left of it), both sides lit.
   const PictureView& v = f.view;
@@ -442,12 +444,12 @@ void rasterize_triangles(Samples& b, const PictureScene& scene, const Normalized
     const double lx = std::min({x0, x1, x2}), hx = std::max({x0, x1, x2});
     const double ly = std::min({y0, y1, y2}), hy = std::max({y0, y1, y2});
     // Samples at pixel centres (i + 0.5): those inside the box.
-    const int i0 = std::max(0, static_cast<int>(std::ceil(std::max(lx - 0.5, -1.0))));
-    const int i1 = std::min(b.width - 1, static_cast<int>(std::floor(std::min(hx - 0.5, b.width + 1.0))));
-    const int j0 = std::max(0, static_cast<int>(std::ceil(std::max(ly - 0.5, -1.0))));
-    const int j1 = std::min(b.height - 1, static_cast<int>(std::floor(std::min(hy - 0.5, b.height + 1.0))));
+    const int i0 = std::max(0, static_cast<int>(std::ceil(std::clamp(lx - 0.5, -1.0, b.width + 1.0))));
+    const int i1 = std::min(b.width - 1, static_cast<int>(std::floor(std::clamp(hx - 0.5, -1.0, b.width + 1.0))));
+    const int j0 = std::max(0, static_cast<int>(std::ceil(std::clamp(ly - 0.5, -1.0, b.height + 1.0))));
+    const int j1 = std::min(b.height - 1, static_cast<int>(std::floor(std::clamp(hy - 0.5, -1.0, b.height + 1.0))));
     if (i0 > i1 || j0 > j1) continue;
-    const double z0 = p.z[tri[0]], z1 = p.z[tri[1]], z2 = p.z[tri[2]];
+    const double z0 = sz[tri[0]], z1 = sz[tri[1]], z2 = sz[tri[2]];
     const float c0 = scale.position[tri[0]], c1 = scale.position[tri[1]], c2 = scale.position[tri[2]];
     const bool grey = std::isnan(c0) || std::isnan(c1) || std::isnan(c2);
     if (grey) scale.grey = true;
@@ -479,10 +481,10 @@ void rasterize_triangles(Samples& b, const PictureScene& scene, const Normalized
 
 /// Marks the samples of the input edges not behind the surface (3D).
 void rasterize_edges(Samples& b, const PictureScene& scene, const Normalized& n, const std::vector<float>& sx,
-                     const std::vector<float>& sy, const Projected& p, double samples_per_unit) {
+                     const std::vector<float>& sy, const std::vector<float>& sz, double samples_per_unit) {
   // An edge lies on the surface: its depth matches the surface's up to the change of depth
   // across a few samples; nearer than that behind a face, it is hidden.
-  const float tolerance = static_cast<float>(3.0 / samples_per_unit + 1e-5);
+  const float tolerance = static_cast<float>(3.0 / samples_per_unit);
   const int limit = 4 * (b.width + b.height);
   // Real edges are short and few cross the picture; a budget of steps keeps a scene of
   // millions of long edges from taking minutes (the edges past it are not drawn).
@@ -491,7 +493,7 @@ void rasterize_edges(Samples& b, const PictureScene& scene, const Normalized& n,
     if (budget <= 0) break;
     const auto& edge = scene.edges[e];
     const double x0 = sx[edge[0]], y0 = sy[edge[0]], x1 = sx[edge[1]], y1 = sy[edge[1]];
-    const double z0 = p.z[edge[0]], z1 = p.z[edge[1]];
+    const double z0 = sz[edge[0]], z1 = sz[edge[1]];
     if (std::max(x0, x1) < 0 || std::min(x0, x1) > b.width || std::max(y0, y1) < 0 || std::min(y0, y1) > b.height) {
       continue;
     }
@@ -542,9 +544,9 @@ void resolve(const Samples& b, unsigned char* pixels, int stride, const PictureF
 }
 
 /// Draws the surface into the frame's box of `pixels`, supersampled (2 x 2 per pixel,
-/// 1 x 1 on very large pictures).
-void draw_surface(unsigned char* pixels, int stride, const PictureFrame& frame, const PictureScene& scene,
-                  const Normalized& n, const Projected& projected, Scale& scale) {
+/// 1 x 1 on very large pictures); depths are measured from `depth_origin` (normalized).
+void draw_surface(unsigned char* pixels, int stride, const PictureFrame& frame, double depth_origin,
+                  const PictureScene& scene, const Normalized& n, Scale& scale) {
   Samples samples;
   samples.factor = static_cast<long>(frame.width) * frame.height > 4'000'000 ? 1 : 2;
   samples.width = frame.width * samples.factor;
@@ -554,15 +556,19 @@ void draw_surface(unsigned char* pixels, int stride, const PictureFrame& frame, 
   samples.position.assign(sample_count, 0);
   samples.shade.assign(sample_count, 1);
   samples.edge.assign(sample_count, 0);
-  // Sample coordinates of the vertices.
+  // Sample coordinates of the vertices, and their depth from the depth of the box's centre
+  // (in doubles, then rounded: an inset enlarged many times keeps its precision).
   const double samples_per_unit = frame.pixels * samples.factor;  // per normalized unit
-  std::vector<float> sx(n.q.size()), sy(n.q.size());
+  const double cx = (frame.left + frame.width / 2.0 - frame.origin_x) / frame.pixels;
+  const double cy = (frame.origin_y - frame.top - frame.height / 2.0) / frame.pixels;
+  std::vector<float> sx(n.q.size()), sy(n.q.size()), sz(n.q.size());
   for (std::size_t i = 0; i < n.q.size(); ++i) {
-    sx[i] = static_cast<float>((frame.origin_x - frame.left) * samples.factor + projected.x[i] * samples_per_unit);
-    sy[i] = static_cast<float>((frame.origin_y - frame.top) * samples.factor - projected.y[i] * samples_per_unit);
+    sx[i] = static_cast<float>(samples.width / 2.0 + (dot(n.q[i], frame.view.right) - cx) * samples_per_unit);
+    sy[i] = static_cast<float>(samples.height / 2.0 - (dot(n.q[i], frame.view.up) - cy) * samples_per_unit);
+    sz[i] = static_cast<float>(dot(n.q[i], frame.view.toward) - depth_origin);
   }
-  rasterize_triangles(samples, scene, n, frame, sx, sy, projected, scale);
-  if (scene.dimension != 2) rasterize_edges(samples, scene, n, sx, sy, projected, samples_per_unit);
+  rasterize_triangles(samples, scene, n, frame, sx, sy, sz, scale);
+  if (scene.dimension != 2) rasterize_edges(samples, scene, n, sx, sy, sz, samples_per_unit);
   resolve(samples, pixels, stride, frame);
 }
 
@@ -592,7 +598,8 @@ std::optional<PictureFrame> inset_for(const PictureScene& scene, const Normalize
   // A smaller inset that fits in the room above or below a wide drawing.
   const int room = static_cast<int>(std::max(dy0 - 10 - (l.top + 8), l.top + l.box_height - 8 - (dy1 + (scene.dimension == 2 ? 32 : 10))));
   if (room >= 180 && room < side) side = room;
-  const double zoom = 0.45 * side / (radius * main.pixels);
+  // At most a million times closer (a bound for spots of no width at all).
+  const double zoom = std::min(1e6, 0.45 * side / (radius * main.pixels));
   if (!(zoom >= 3)) return std::nullopt;
   PictureFrame f = main;
   double best = std::numeric_limits<double>::infinity();
@@ -1240,9 +1247,12 @@ void write_png_picture(OutputStream& out, const PictureScene& scene, const PngOp
   unsigned char* pixels = cairo_image_surface_get_data(surface.get());
   const int stride = cairo_image_surface_get_stride(surface.get());
 
-  draw_surface(pixels, stride, frame, scene, n, projected, scale);
+  draw_surface(pixels, stride, frame, 0, scene, n, scale);
   const std::optional<PictureFrame> inset = inset_for(scene, n, frame, projected, layout);
-  if (inset) draw_surface(pixels, stride, *inset, scene, n, projected, scale);
+  if (inset) {
+    const double depth = dot(n.normalized(scene.spots.front().location), view.toward);
+    draw_surface(pixels, stride, *inset, depth, scene, n, scale);
+  }
   paint_bar(pixels, stride, layout);
   cairo_surface_mark_dirty(surface.get());
 
