@@ -24,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -1050,6 +1051,22 @@ void draw_inset(cairo_t* cr, const PictureScene& scene, const Normalized& n, con
   cairo_stroke(cr);
 }
 
+/// The report's sentence without its ", width W" (the legend says the width first):
+/// "between face 1 and face 2, width 0.1 near (0, 0, 0)" reads "between face 1 and face 2
+/// near (0, 0, 0)".
+std::string without_width(const std::string& sentence) {
+  const std::string key = ", width ";
+  const std::size_t at = sentence.find(key);
+  if (at == std::string::npos) return sentence;
+  std::size_t end = at + key.size();
+  while (end < sentence.size() && sentence[end] != ' ' && sentence[end] != ',') ++end;
+  const std::string number = sentence.substr(at + key.size(), end - at - key.size());
+  char* stop = nullptr;
+  std::strtod(number.c_str(), &stop);
+  if (number.empty() || stop != number.c_str() + number.size()) return sentence;
+  return sentence.substr(0, at) + sentence.substr(end);
+}
+
 void draw_legend(cairo_t* cr, const PictureScene& scene, const Layout& l, const std::vector<bool>& in_sight) {
   if (!l.roomy) return;
   const std::size_t count = std::min(kLegendSpots, scene.spots.size());
@@ -1057,10 +1074,15 @@ void draw_legend(cairo_t* cr, const PictureScene& scene, const Layout& l, const 
   cairo_set_source_rgb(cr, 0, 0, 0);
   for (std::size_t k = 0; k < count; ++k) {
     const PictureSpot& s = scene.spots[k];
-    std::string line = fmt::format("{}: width {:.3g}{} \u2014 {}", s.rank, s.width,
-                                   k < in_sight.size() && !in_sight[k] ? " (behind the surface here)" : "",
-                                   valid_utf8(s.sentence));
-    show_text(cr, 12, l.legend_y + 18.0 * static_cast<double>(k), fit_text(cr, line, l.width - 24.0));
+    const double y = l.legend_y + 18.0 * static_cast<double>(k);
+    set_font(cr, 12, true);
+    const std::string head = fmt::format("{}: width {:.3g}", s.rank, s.width);
+    show_text(cr, 12, y, head);
+    const double x = 12 + text_width(cr, head);
+    set_font(cr, 12, false);
+    const std::string rest = fmt::format("{} \u2014 {}", k < in_sight.size() && !in_sight[k] ? " (behind the surface here)" : "",
+                                         without_width(valid_utf8(s.sentence)));
+    show_text(cr, x, y, fit_text(cr, rest, l.width - 12 - x));
   }
 }
 
