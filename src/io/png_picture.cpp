@@ -933,6 +933,24 @@ constexpr double kMarkerRadius = 6;
 void draw_spots(cairo_t* cr, const PictureScene& scene, const PictureFrame& f, const LabelBox& bounds,
                 const LabelBox& label_bounds, const std::vector<bool>& in_sight) {
   const std::size_t count = std::min(kPictureSpots, scene.spots.size());
+  if (scene.dimension == 2) {
+    // 2D: the extent of each spot of the legend ("over 0.6 along x"), a dashed box around
+    // the points attaining lfs on its items, when it is more than a few pixels.
+    const double dash[] = {5, 3};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_line_width(cr, 1.2);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    for (std::size_t k = 0; k < std::min(kLegendSpots, count); ++k) {
+      const PictureSpot& s = scene.spots[k];
+      if (!is_finite(s.extent_lo) || !is_finite(s.extent_hi)) continue;
+      const double x0 = f.pixel_x(s.extent_lo), x1 = f.pixel_x(s.extent_hi);
+      const double y0 = f.pixel_y(s.extent_hi), y1 = f.pixel_y(s.extent_lo);
+      if (!(std::max(x1 - x0, y1 - y0) > 8) || !(x1 - x0 < 1e5 && y1 - y0 < 1e5)) continue;
+      cairo_rectangle(cr, x0 - 3, y0 - 3, x1 - x0 + 6, y1 - y0 + 6);
+      cairo_stroke(cr);
+    }
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
   std::vector<Point2> anchors, sizes;
   std::vector<std::string> texts;
   std::vector<std::size_t> which;
