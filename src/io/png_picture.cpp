@@ -288,8 +288,10 @@ PictureView choose_view(const PictureScene& scene, const Normalized& n) {
     double in_sight = 0;
     for (bool s : seen) in_sight += s ? 1 : 0;
     const double oblique = 1 - std::max({std::abs(v.toward.x), std::abs(v.toward.y), std::abs(v.toward.z)});
-    // Spot 1 in sight first, then the most of the top spots, then a full picture, from
-    // above rather than below, and oblique (which shows three sides) rather than square on.
+    // Spot 1 in sight above all; then, weighed together: the share of the top five in
+    // sight (0.2 each), an oblique view that shows three sides of a box (up to 0.63), the
+    // picture filled (up to 0.5), from above rather than below (+-0.3). Oblique outweighs
+    // one more spot in sight: the inset shows spot 1 close up anyway.
     const double score = (seen[0] ? 8.0 : 0.0) + in_sight / static_cast<double>(top) + 0.5 * fill_of(p) +
                          0.3 * v.toward.z + 1.5 * oblique;
     if (score > best_score) {

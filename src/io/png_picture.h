@@ -40,9 +40,10 @@ std::vector<bool> picture_spots_in_sight(const PictureScene& scene, const Pictur
 
 /// The view of a 3D scene chosen to show spot 1: among about 60 directions around the
 /// scene (the axes, the diagonals and a spiral over the sphere; fewer on very large
-/// scenes), the one from which spot 1 is in sight, then the most of the top five spots,
-/// then the surface filling the picture best, from above rather than below. The isometric
-/// view when there are no spots; +z for a 2D scene.
+/// scenes), one from which spot 1 is in sight, and among those the best by the share of the
+/// top five spots in sight, an oblique view (three sides of a box), the surface filling the
+/// picture, and from above rather than below. The isometric view when there are no spots;
+/// +z for a 2D scene.
 PictureView choose_picture_view(const PictureScene& scene);
 
 /// How the scene lands on the picture: pixel (x right, y down) of a model point.
