@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "delfs/picture.h"
@@ -39,9 +40,10 @@ std::vector<bool> picture_spots_in_sight(const PictureScene& scene, const Pictur
 
 /// The view of a 3D scene chosen to show spot 1: among about 60 directions around the
 /// scene (the axes, the diagonals and a spiral over the sphere; fewer on very large
-/// scenes), the one from which spot 1 is in sight, then the most of the top five spots,
-/// then the surface filling the picture best, from above rather than below. The isometric
-/// view when there are no spots; +z for a 2D scene.
+/// scenes), one from which spot 1 is in sight, and among those the best by the share of the
+/// top five spots in sight, an oblique view (three sides of a box), the surface filling the
+/// picture, and from above rather than below. The isometric view when there are no spots;
+/// +z for a 2D scene.
 PictureView choose_picture_view(const PictureScene& scene);
 
 /// How the scene lands on the picture: pixel (x right, y down) of a model point.
@@ -61,6 +63,13 @@ struct PictureFrame {
 /// The frame write_png_picture draws `scene` in with `options` (the view of
 /// choose_picture_view, fitted to the drawing box).
 PictureFrame picture_frame(const PictureScene& scene, const PngOptions& options);
+
+/// The enlarged view of spot 1 that write_png_picture draws over a corner of the surface's
+/// box when spot 1 is small in the picture (six of its widths around it, or its extent when
+/// it has no width, span a third of the inset or less): the same view 3 or more times
+/// closer, spot 1 at the inset's centre, the inset where it covers the least of the
+/// drawing, never over spot 1. nullopt when not drawn (no spot 1, a small picture).
+std::optional<PictureFrame> picture_inset(const PictureScene& scene, const PngOptions& options);
 
 /// A label's box: top-left corner and size, pixels.
 struct LabelBox {
