@@ -151,10 +151,18 @@ TEST(Outputs, DefaultSetOfA2dRun) {
   RunInfo info;
   info.timings = false;
   EXPECT_EQ(suffixes(run_outputs_2d(*plc, *r, {}, info)),
-            (std::vector<std::string>{".1.node", ".1.ele", ".1.edge", ".svg", ".vtu", ".lfs.json"}));
+            (std::vector<std::string>{".1.node", ".1.ele", ".1.edge", ".svg", ".png", ".html", ".vtu",
+                                      ".lfs.json"}));
+  // The viewer only up to viewer_triangles triangles (comb's Delaunay mesh has more than 10).
+  OutputOptions few;
+  few.viewer_triangles = 10;
+  EXPECT_EQ(suffixes(run_outputs_2d(*plc, *r, few, info)),
+            (std::vector<std::string>{".1.node", ".1.ele", ".1.edge", ".svg", ".png", ".vtu", ".lfs.json"}));
   OutputOptions tetgen;
   tetgen.svg = false;
   tetgen.vtu = false;
+  tetgen.png = false;
+  tetgen.html = false;
   tetgen.sizing = "tetgen";
   EXPECT_EQ(suffixes(run_outputs_2d(*plc, *r, tetgen, info)),
             (std::vector<std::string>{".1.node", ".1.ele", ".1.edge", ".1.poly", ".1.mtr", ".1.area",
@@ -179,8 +187,8 @@ TEST(Outputs, ThreeDimensionalPicturesNeedSnapshotsAndFewFaces) {
   const Result<Estimate3dResult> r = estimate_3d(*plc, options);
   ASSERT_TRUE(r.ok());
   const std::vector<std::string> s = suffixes(run_outputs_3d(*plc, *r, outputs, RunInfo{}));
-  EXPECT_EQ(s, (std::vector<std::string>{".1.node", ".1.edge", ".1.face", ".overview.svg",
-                                         ".lfs.json"}));
+  EXPECT_EQ(s, (std::vector<std::string>{".1.node", ".1.edge", ".1.face", ".overview.svg", ".png",
+                                         ".html", ".lfs.json"}));
 }
 
 // The library call writes what the command line writes, byte for byte.

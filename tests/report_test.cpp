@@ -132,8 +132,11 @@ TEST(Report, NamesTheTwoSquaresOfAThinGap) {
   write(d / "gap.poly", gap_poly());
   const CliRun est = run_delfs("estimate " + (d / "gap.poly").string() + " --no-svg", d);
   ASSERT_EQ(est.code, 0) << est.err;
-  // The summary after estimate: a heading and the smallest estimates (report explains them).
-  EXPECT_NE(est.out.find("smallest estimates"), std::string::npos) << est.out;
+  // The summary after estimate: the thin spots NAME.png numbers, the report's (by lfs), the
+  // gap first.
+  EXPECT_NE(est.out.find("thinnest spots (numbered as in " + (d / "gap").string() + ".png"),
+            std::string::npos) << est.out;
+  EXPECT_NE(est.out.find("     1  between face 7 and face 8, width 0.001 near"), std::string::npos) << est.out;
   const CliRun r = run_delfs("report " + (d / "gap.lfs.json").string() + " --by estimate --top 3 --json " +
                                  (d / "r.json").string(), d);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -263,9 +266,11 @@ TEST(Report, FoldsItemsCloserThanTheirEstimate) {
 }
 
 TEST(Report, EstimateSummaryListsTheSmallestEstimatesWithoutTheOracleAndQuietNone) {
+  // Without the picture and the viewer (which find the report's spots), the summary lists
+  // the smallest estimates, found without the oracle.
   const fs::path d = fresh_dir("summary");
   write(d / "fan.poly", fan_poly());
-  const CliRun r = run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg", d);
+  const CliRun r = run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg --no-png --no-html", d);
   ASSERT_EQ(r.code, 0);
   const std::size_t at = r.out.find("smallest estimates");
   ASSERT_NE(at, std::string::npos) << r.out;
@@ -293,6 +298,15 @@ TEST(Report, EstimateSummaryListsTheSmallestEstimatesWithoutTheOracleAndQuietNon
   const CliRun q = run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg -q", d);
   EXPECT_EQ(q.code, 0);
   EXPECT_TRUE(q.out.empty()) << q.out;
+  // With them (the default), the spots they number, as the report ranks them.
+  const CliRun p = run_delfs("estimate " + (d / "fan.poly").string() + " --no-svg", d);
+  ASSERT_EQ(p.code, 0);
+  const std::vector<ThinSpot> by_lfs = find_thin_spots_2d(*plc, estimates, 10);
+  ASSERT_FALSE(by_lfs.empty());
+  for (std::size_t k = 0; k < by_lfs.size() && k < 5; ++k) {
+    EXPECT_NE(p.out.find(fmt::format("  {:4}  {}\n", k + 1, thin_spot_sentence(by_lfs[k], 2, plc->first_id))),
+              std::string::npos) << p.out;
+  }
 }
 
 namespace {

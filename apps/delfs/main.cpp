@@ -141,6 +141,10 @@ struct EstimateArgs {
 
 /// Says why the overall picture was not written when the result was too large for it.
 void print_picture_note(const RunManifest& m, const RunPlan& plan) {
+  if (plan.outputs.html && m.count(OutputKind::kViewer) == 0 && m.write_error.empty()) {
+    std::printf("  (%s.html, the viewer, is written for results of at most %zu triangles: "
+                "--viewer-triangles)\n", m.base.c_str(), plan.outputs.viewer_triangles);
+  }
   if (!plan.outputs.svg || m.vertices <= plan.outputs.picture_vertices) return;
   if (m.dimension == 3) {
     std::printf("  (the overall and per-step pictures are written for results and steps of at "

@@ -55,6 +55,10 @@ struct OutputOptions {
   /// vertices: a picture of every edge of a larger mesh is tens of megabytes that no
   /// viewer shows legibly, and writing it costs more than the rest of the outputs.
   std::size_t picture_vertices = 50'000;
+  /// NAME.html only for results of at most this many triangles (2D: Delaunay triangles; 3D:
+  /// face triangles): the page holds 32 bytes a triangle, 64 MB at the default, which
+  /// chromium opens in a few seconds.
+  std::size_t viewer_triangles = 2'000'000;
 };
 
 /// The sizing knobs of the outputs (sizing.h).
@@ -94,6 +98,10 @@ struct OutputFile {
 /// True when the run writes its overall picture (NAME.svg, NAME.overview.svg): svg on and
 /// at most picture_vertices vertices.
 bool writes_overall_picture(std::size_t vertices, const OutputOptions& outputs);
+
+/// True when the run writes NAME.html: html on and at most viewer_triangles triangles (2D:
+/// Delaunay triangles; 3D: face triangles).
+bool writes_viewer(std::size_t triangles, const OutputOptions& outputs);
 
 /// 3D: true when the run writes per-face pictures (svg on and few enough faces).
 bool writes_face_pictures(const Plc3& plc, const OutputOptions& outputs);

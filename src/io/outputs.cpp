@@ -81,8 +81,8 @@ class FileList {
 /// The thin-spot picture and the viewer of a run (picture.h): NAME.png and NAME.html draw
 /// one scene, built once (with the report's spots) by the first of the two written.
 template <class Build>
-void add_thin_spot_files(FileList& files, const OutputOptions& outputs, Build build,
-                         std::vector<PictureSpot>* spots) {
+void add_thin_spot_files(FileList& files, const OutputOptions& outputs, std::size_t triangles,
+                         Build build, std::vector<PictureSpot>* spots) {
   struct Shared {
     std::once_flag once;
     PictureScene scene;
@@ -101,7 +101,7 @@ void add_thin_spot_files(FileList& files, const OutputOptions& outputs, Build bu
     add(".png", OutputKind::kThinPicture,
         [](OutputStream& out, const PictureScene& scene) { write_png_picture(out, scene); });
   }
-  if (outputs.html) {
+  if (writes_viewer(triangles, outputs)) {
     add(".html", OutputKind::kViewer,
         [](OutputStream& out, const PictureScene& scene) { write_html_viewer(out, scene); });
   }
@@ -118,6 +118,10 @@ std::string picture_title(const RunInfo& info, const std::string& source) {
 
 bool writes_overall_picture(std::size_t vertices, const OutputOptions& outputs) {
   return outputs.svg && vertices <= outputs.picture_vertices;
+}
+
+bool writes_viewer(std::size_t triangles, const OutputOptions& outputs) {
+  return outputs.html && triangles <= outputs.viewer_triangles;
 }
 
 bool writes_face_pictures(const Plc3& plc, const OutputOptions& outputs) {
@@ -147,8 +151,8 @@ std::vector<OutputFile> run_outputs_2d(const Plc2& plc, const Estimate2dResult& 
   if (writes_overall_picture(r.vertices.size(), outputs)) {
     files.add(".svg", OutputKind::kPicture, [&](OutputStream& out) { write_svg_2d(out, plc, r); });
   }
-  add_thin_spot_files(files, outputs, [&plc, &r, title = picture_title(info, plc.source)](
-                                          const std::vector<double>& spacing) {
+  add_thin_spot_files(files, outputs, r.triangles.size(),
+                      [&plc, &r, title = picture_title(info, plc.source)](const std::vector<double>& spacing) {
     return build_picture_scene_2d(plc, r, spacing, title);
   }, spots);
   if (outputs.vtu) {
@@ -203,8 +207,8 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
     files.add(".overview.svg", OutputKind::kPicture,
               [&](OutputStream& out) { write_svg_overview_3d(out, plc, r); });
   }
-  add_thin_spot_files(files, outputs, [&plc, &r, title = picture_title(info, plc.source)](
-                                          const std::vector<double>& spacing) {
+  add_thin_spot_files(files, outputs, r.face_triangles.size(),
+                      [&plc, &r, title = picture_title(info, plc.source)](const std::vector<double>& spacing) {
     return build_picture_scene_3d(plc, r, spacing, title);
   }, spots);
   if (outputs.vtu) {

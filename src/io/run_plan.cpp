@@ -132,6 +132,11 @@ std::vector<PlanOption> make_plan_options() {
                "this many vertices, and 3D's per-step pictures only for steps with at most this many",
                Group::kOutput, 0,
                [](RunPlan& p) -> std::size_t& { return p.outputs.picture_vertices; }});
+  o.push_back({"viewer_triangles",
+               "NAME.html only for results with at most this many triangles (2D: Delaunay "
+               "triangles; 3D: face triangles; 32 bytes each in the page)",
+               Group::kOutput, 0,
+               [](RunPlan& p) -> std::size_t& { return p.outputs.viewer_triangles; }});
   o.push_back({"timings",
                "write the seconds of each phase into NAME.lfs.json (they differ from run to run; "
                "without them the outputs are byte-identical)",
