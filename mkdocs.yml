@@ -27,6 +27,7 @@ nav:
       - Input formats: formats.md
       - Output files: outputs.md
       - The thin-spot report: report.md
+      - Pictures and the viewer: pictures.md
       - Sizing function: sizing.md
       - Meshing with delfs's sizes: meshers.md
       - Using delfs from Python: python.md
