@@ -877,13 +877,53 @@ void draw_2d_input(cairo_t* cr, const PictureScene& scene, const Normalized& n, 
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, line_width);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  // A refined input has a million subsegments: cairo's stroker takes minutes and gigabytes
+  // on one path of them. Consecutive edges that continue each other in a straight line
+  // (the subsegments of one input segment, within a tenth of a pixel) are drawn as one
+  // line, lines wholly outside the frame (an inset) are left out, and the path is stroked
+  // every kBatch lines.
+  constexpr std::size_t kBatch = 4096;
+  const double x0 = f.left - line_width, x1 = f.left + f.width + line_width;
+  const double y0 = f.top - line_width, y1 = f.top + f.height + line_width;
+  std::size_t in_path = 0;
+  auto emit = [&](double ax, double ay, double bx, double by) {
+    if (std::max(ax, bx) < x0 || std::min(ax, bx) > x1 || std::max(ay, by) < y0 || std::min(ay, by) > y1) return;
+    cairo_move_to(cr, ax, ay);
+    cairo_line_to(cr, bx, by);
+    if (++in_path == kBatch) {
+      cairo_stroke(cr);
+      in_path = 0;
+    }
+  };
+  bool open = false;
+  std::uint32_t last = 0;
+  double sx = 0, sy = 0, ex = 0, ey = 0;  // the open line, in pixels
   for (std::uint32_t e : n.edges) {
     const auto& edge = scene.edges[e];
     const Point3 &a = scene.vertices[edge[0]], &b = scene.vertices[edge[1]];
-    cairo_move_to(cr, f.pixel_x(a), f.pixel_y(a));
-    cairo_line_to(cr, f.pixel_x(b), f.pixel_y(b));
+    const double ax = f.pixel_x(a), ay = f.pixel_y(a), bx = f.pixel_x(b), by = f.pixel_y(b);
+    if (open && edge[0] == last) {
+      // Does b lie on the open line's continuation, within a tenth of a pixel?
+      const double dx = ex - sx, dy = ey - sy, len = std::hypot(dx, dy);
+      const double off = len > 0 ? std::abs(dx * (by - sy) - dy * (bx - sx)) / len : std::hypot(bx - sx, by - sy);
+      const bool ahead = dx * (bx - ex) + dy * (by - ey) >= 0;
+      if (off <= 0.1 && ahead) {
+        ex = bx;
+        ey = by;
+        last = edge[1];
+        continue;
+      }
+    }
+    if (open) emit(sx, sy, ex, ey);
+    open = true;
+    sx = ax;
+    sy = ay;
+    ex = bx;
+    ey = by;
+    last = edge[1];
   }
-  cairo_stroke(cr);
+  if (open) emit(sx, sy, ex, ey);
+  if (in_path > 0) cairo_stroke(cr);
   for (std::uint32_t v : scene.lone_points) {
     if (v >= n.ok.size() || !n.ok[v]) continue;
     const Point3& p = scene.vertices[v];
