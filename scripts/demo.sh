@@ -53,5 +53,7 @@ print("   paper's 72; see docs/algorithm.md, 'The paper's examples')")
 PY
 echo
 echo "Results and pictures are in $out:"
+echo "  NAME.png: where it is thin, coloured by the estimate, the thin spots numbered as"
+echo "  delfs report numbers them; NAME.html: the same in a browser (rotate, zoom, values);"
 echo "  2D: NAME.svg; 3D: NAME.overview.svg, NAME.step-S.svg (all faces after step S),"
 echo "  NAME.face-F.step-S.svg (face F after step S, as in the paper's Figures 23-29)."
