@@ -448,6 +448,19 @@ TEST(Report, TheFacetsOfACurveComeAfterTheWallsAndGaps2d) {
     }
   }
   EXPECT_TRUE(seen_facets);
+  // A corner's spot is named by the wall it faces, not by the corner's own two segments
+  // (neighbours bound no gap): the corner (1, 0) is 0.475 from the slot, between the
+  // plate's bottom edge (segment 1) and the slot's lower side (segment 3).
+  bool corner = false;
+  for (const ThinSpot& s : spots) {
+    if (s.reason.where.x == 1 && s.reason.where.y == 0) {
+      corner = true;
+      EXPECT_NEAR(s.reason.value, 0.475, 1e-12);
+      EXPECT_EQ(thin_spot_sentence(s, 2, plc->first_id).rfind("between segment 1 and segment 3, width 0.475", 0), 0u)
+          << thin_spot_sentence(s, 2, plc->first_id);
+    }
+  }
+  EXPECT_TRUE(corner);
   // Pruned as the complete result allows, or every item queried: the same spots.
   ThinOptions every;
   every.complete = false;

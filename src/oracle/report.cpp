@@ -2,6 +2,7 @@
 // Finding the thin spots of a result: the smallest estimates, folded into distinct spots,
 // each explained by the oracle's attaining pair of input features (report.h).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -9,6 +10,7 @@
 #include <numbers>
 #include <optional>
 #include <unordered_map>
+#include <tuple>
 #include <utility>
 
 #include "delfs/report.h"
@@ -179,6 +181,7 @@ using FeatureKey = std::pair<FeatureRef, FeatureRef>;
 class Lifting {
  public:
   explicit Lifting(const Plc2& plc) : point_segments_(segments_at_points(plc)) {
+    segment_ends_ = segment_ends(plc);
     std::vector<Point3> points;
     points.reserve(plc.points.size());
     for (const Point2& p : plc.points) points.push_back({p.x, p.y, 0});
@@ -189,6 +192,14 @@ class Lifting {
     point_faces_ = std::move(faces.of_point);
     segment_faces_ = std::move(faces.of_segment);
     segment_gentle_ = gentle_segments(plc.points, plc.segments, point_segments_);
+    segment_ends_ = segment_ends(plc);
+    face_points_.reserve(plc.faces.size());
+    for (const Face3& face : plc.faces) {
+      std::vector<std::uint32_t> p;
+      p.reserve(face.points.size());
+      for (const PointId id : face.points) p.push_back(id.value);
+      face_points_.push_back(std::move(p));  // face.points is sorted
+    }
     gentle_.resize(plc.faces.size());
     for (std::uint32_t s = 0; s < plc.segments.size(); ++s) {
       const std::vector<std::uint32_t>& at = segment_faces_[s];
@@ -222,6 +233,19 @@ class Lifting {
           near_on_one_curve(gentle_, k.first.id, k.second.id)) {
         return true;
       }
+    }
+    return false;
+  }
+
+  /// Two distinct features that share an input point (a segment's end, a face's corner):
+  /// neighbours, which bound no gap between them.
+  bool touch(const FeatureRef& a, const FeatureRef& b) const {
+    if (a == b) return false;
+    const std::vector<std::uint32_t> pa = points_of(a), pb = points_of(b);
+    std::size_t i = 0, j = 0;
+    while (i < pa.size() && j < pb.size()) {
+      if (pa[i] == pb[j]) return true;
+      if (pa[i] < pb[j]) ++i; else ++j;
     }
     return false;
   }
@@ -325,6 +349,30 @@ class Lifting {
     return gentle;
   }
 
+  template <class Plc>
+  static std::vector<std::array<std::uint32_t, 2>> segment_ends(const Plc& plc) {
+    std::vector<std::array<std::uint32_t, 2>> out;
+    out.reserve(plc.segments.size());
+    for (const Segment& s : plc.segments) {
+      out.push_back({std::min(s.a.value, s.b.value), std::max(s.a.value, s.b.value)});
+    }
+    return out;
+  }
+
+  /// The input points of a feature, sorted.
+  std::vector<std::uint32_t> points_of(const FeatureRef& f) const {
+    switch (f.kind) {
+      case FeatureRef::Kind::kPoint: return {f.id};
+      case FeatureRef::Kind::kSegment:
+        if (f.id < segment_ends_.size()) return {segment_ends_[f.id][0], segment_ends_[f.id][1]};
+        return {};
+      case FeatureRef::Kind::kFace:
+        if (f.id < face_points_.size()) return face_points_[f.id];
+        return {};
+    }
+    return {};
+  }
+
   /// The segments a feature reads as: a segment itself, a point any segment ending at it,
   /// a face none.
   std::vector<std::uint32_t> as_segments(const FeatureRef& f) const {
@@ -352,6 +400,8 @@ class Lifting {
   std::vector<std::vector<std::uint32_t>> point_segments_;
   std::vector<std::vector<std::uint32_t>> point_faces_;
   std::vector<std::vector<std::uint32_t>> segment_faces_;
+  std::vector<std::array<std::uint32_t, 2>> segment_ends_;  ///< per segment, its ends, sorted
+  std::vector<std::vector<std::uint32_t>> face_points_;      ///< 3D: per face, its points, sorted
   /// Per segment, the segments it meets at a gentle joint (gentle_segments). Sorted.
   std::vector<std::vector<std::uint32_t>> segment_gentle_;
   /// 3D: per face, the faces it meets at a gentle fold (a segment of exactly two faces,
@@ -442,7 +492,7 @@ FeatureRef decode_feature(std::uint64_t code) {
   return FeatureRef{static_cast<FeatureRef::Kind>(code >> 32), static_cast<std::uint32_t>(code & 0xffffffffu)};
 }
 
-ThinSpot spot_of_group(const LfsGroup& g, const std::vector<Queried>& queried) {
+ThinSpot spot_of_group(const LfsGroup& g, const std::vector<Queried>& queried, const Lifting& lifting) {
   const Queried& q = queried[g.best];
   ThinSpot spot;
   spot.item = q.candidate->item;
@@ -453,16 +503,22 @@ ThinSpot spot_of_group(const LfsGroup& g, const std::vector<Queried>& queried) {
   spot.merged = g.members.size() - 1;
   spot.grouped = true;
   spot.facets = q.facets;
-  // The lifted pair most of the members share (ties: the smallest codes).
+  // The lifted pair most of the members share. Two neighbours (features sharing a point)
+  // bound no gap, so they name the spot only when no other pair is there; among pairs
+  // shared as often, two features that do not touch come before one feature twice
+  // ("within"), then the smallest codes.
   std::map<std::pair<std::uint64_t, std::uint64_t>, std::size_t> count;
   for (const std::size_t i : g.members) {
     for (const FeatureKey& k : queried[i].keys) ++count[{feature_code(k.first), feature_code(k.second)}];
   }
   std::pair<std::uint64_t, std::uint64_t> key{};
-  std::size_t most = 0;
+  std::tuple<int, std::size_t, int> best{-1, 0, 0};
   for (const auto& [k, n] : count) {
-    if (n > most) {
-      most = n;
+    const FeatureRef a = decode_feature(k.first), b = decode_feature(k.second);
+    const int apart = lifting.touch(a, b) ? 0 : 1;
+    const std::tuple<int, std::size_t, int> score{apart, n, a == b ? 0 : 1};
+    if (score > best) {
+      best = score;
       key = k;
     }
   }
@@ -528,7 +584,7 @@ std::vector<ThinSpot> rank_by_lfs(std::vector<LfsCandidate> candidates, std::siz
   for (const bool facets : {false, true}) {
     for (const LfsGroup& g : groups) {
       if (spots.size() < top && queried[g.best].facets == facets) {
-        spots.push_back(spot_of_group(g, queried));
+        spots.push_back(spot_of_group(g, queried, lifting));
         listed_facets = listed_facets || facets;
       }
     }
@@ -536,7 +592,7 @@ std::vector<ThinSpot> rank_by_lfs(std::vector<LfsCandidate> candidates, std::siz
   // The smallest lfs of all is always in the report: when it lies between facets and the
   // walls and gaps filled the list, it comes last, one beyond `top`.
   if (!groups.empty() && queried[groups.front().best].facets && !listed_facets) {
-    spots.push_back(spot_of_group(groups.front(), queried));
+    spots.push_back(spot_of_group(groups.front(), queried, lifting));
   }
   return spots;
 }
