@@ -97,3 +97,23 @@ def test_a_cube_from_an_off_file(tmp_path):
     q = edge_ratios(r, nodes, tets)
     assert 0.7 <= np.median(q) <= 1.3 and np.percentile(q, 95) <= 2
     assert len(tets) > 100
+
+
+def test_a_part_turned_off_the_axes_and_written_in_decimal(tmp_path):
+    # An L-shaped prism turned by 0.7 rad about a tilted axis and written with 12 digits, as
+    # other programs write parts: its faces are planar only up to rounding, delfs's
+    # background mesh has flat slivers, and `tetgen -pqm` stops on it (scoutpoint); the
+    # rounds mesh it to the sizes.
+    corners = np.array([[0, 0], [4, 0], [4, 2], [2, 2], [2, 6], [0, 6]], dtype=float)
+    points = np.vstack([np.c_[corners, np.zeros(6)], np.c_[corners, np.full(6, 2.0)]])
+    axis = np.array([0.3, -0.5, 0.81]) / np.linalg.norm([0.3, -0.5, 0.81])
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    turned = points @ (np.eye(3) + np.sin(0.7) * k + (1 - np.cos(0.7)) * k @ k).T
+    text = "12 3 0 0\n" + "".join(f"{i + 1} {x:.12g} {y:.12g} {z:.12g}\n" for i, (x, y, z) in enumerate(turned))
+    text += "8 0\n6 1 2 3 4 5 6\n6 7 8 9 10 11 12\n" + "".join(
+        f"4 {i + 1} {(i + 1) % 6 + 1} {(i + 1) % 6 + 7} {i + 7}\n" for i in range(6)) + "0\n0\n"
+    (tmp_path / "L.smesh").write_text(text)
+    r, err, nodes, tets = mesh(tmp_path, "L", str(tmp_path / "L.smesh"))
+    q = edge_ratios(r, nodes, tets)
+    assert 0.7 <= np.median(q) <= 1.3 and np.percentile(q, 95) <= 2, (np.median(q), np.percentile(q, 95))
+    assert len(tets) > 1000
