@@ -15,6 +15,8 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "delfs/estimate_2d.h"
@@ -56,6 +58,40 @@ int print(const std::string& name, const Row& row) {
   return row.listed == row.smallest ? 0 : 1;
 }
 
+/// lfs of one item by the oracle (2D: an input point; 3D: a subsegment).
+double item_lfs(const Oracle& oracle, PointId p) { return oracle.lfs_at_point(p).value; }
+double item_lfs(const Oracle& oracle, const ThinItem3& s) { return oracle.lfs(s.a, s.b).value; }
+
+std::vector<ThinSpot> spots_of(const Plc2& plc, const std::vector<PointId>&, const std::vector<double>& n) {
+  return find_thin_spots_2d(plc, n, 10);
+}
+std::vector<ThinSpot> spots_of(const Plc3& plc, const std::vector<ThinItem3>& items, int) {
+  return find_thin_spots_3d(plc, items, 10);
+}
+
+/// One file's row: `run(plc)` estimates it and gives its items and what the report needs
+/// besides them (2D: N(q0); 3D: nothing). 1 when the global minimum is not listed.
+template <class Plc, class Run>
+int measure(const std::string& name, const Result<Plc>& plc, Run run) {
+  if (!plc) {
+    std::printf("%s: %s\n", name.c_str(), plc.error().message.c_str());
+    return 0;
+  }
+  const auto [items, extra] = run(*plc);
+  if (items.empty()) return 0;
+  Row row;
+  auto t = std::chrono::steady_clock::now();
+  const std::vector<ThinSpot> spots = spots_of(*plc, items, extra);
+  row.seconds_report = seconds_since(t);
+  t = std::chrono::steady_clock::now();
+  const Oracle oracle(*plc);
+  for (const auto& item : items) row.smallest = std::min(row.smallest, item_lfs(oracle, item));
+  row.seconds_all = seconds_since(t);
+  row.items = items.size();
+  take_spots(row, spots, std::is_same_v<Plc, Plc2> ? 2 : 3, plc->first_id);
+  return print(name, row);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -73,47 +109,17 @@ int main(int argc, char** argv) {
     const std::string name = std::filesystem::path(path).filename().string() +
                              (read.merge_coplanar ? " (merged)" : "");
     const std::string ext = std::filesystem::path(path).extension().string();
-    Row row;
-    if (ext == ".node" || (ext == ".poly" && path.find("/2d/") != std::string::npos)) {
-      Result<Plc2> plc = load_plc2(path, read);
-      if (!plc) {
-        std::printf("%s: %s\n", name.c_str(), plc.error().message.c_str());
-        continue;
-      }
-      const Result<Estimate2dResult> r = estimate_2d(*plc);
-      if (!r) continue;
-      auto t = std::chrono::steady_clock::now();
-      const std::vector<ThinSpot> spots = find_thin_spots_2d(*plc, r->nearest_distance, 10);
-      row.seconds_report = seconds_since(t);
-      t = std::chrono::steady_clock::now();
-      const Oracle oracle(*plc);
-      for (std::uint32_t p = 0; p < plc->points.size(); ++p) {
-        row.smallest = std::min(row.smallest, oracle.lfs_at_point(PointId{p}).value);
-      }
-      row.seconds_all = seconds_since(t);
-      row.items = plc->points.size();
-      take_spots(row, spots, 2, plc->first_id);
-      differ += print(name, row);
-    } else {
-      Result<Plc3> plc = load_plc3(path, read);
-      if (!plc) {
-        std::printf("%s: %s\n", name.c_str(), plc.error().message.c_str());
-        continue;
-      }
-      const Result<Estimate3dResult> r = estimate_3d(*plc);
-      if (!r) continue;
-      const std::vector<ThinItem3> items = thin_items_3d(*r);
-      auto t = std::chrono::steady_clock::now();
-      const std::vector<ThinSpot> spots = find_thin_spots_3d(*plc, items, 10);
-      row.seconds_report = seconds_since(t);
-      t = std::chrono::steady_clock::now();
-      const Oracle oracle(*plc);
-      for (const ThinItem3& s : items) row.smallest = std::min(row.smallest, oracle.lfs(s.a, s.b).value);
-      row.seconds_all = seconds_since(t);
-      row.items = items.size();
-      take_spots(row, spots, 3, plc->first_id);
-      differ += print(name, row);
-    }
+    const bool two_d = ext == ".node" || (ext == ".poly" && path.find("/2d/") != std::string::npos);
+    const int result = two_d ? measure(name, load_plc2(path, read), [](const Plc2& plc) {
+      const Result<Estimate2dResult> r = estimate_2d(plc);
+      std::vector<PointId> items;
+      for (std::uint32_t p = 0; p < plc.points.size(); ++p) items.push_back(PointId{p});
+      return std::pair(items, r ? r->nearest_distance : std::vector<double>{});
+    }) : measure(name, load_plc3(path, read), [](const Plc3& plc) {
+      const Result<Estimate3dResult> r = estimate_3d(plc);
+      return std::pair(r ? thin_items_3d(*r) : std::vector<ThinItem3>{}, 0);
+    });
+    differ += result;
     std::fflush(stdout);
   }
   return differ == 0 ? 0 : 1;

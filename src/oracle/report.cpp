@@ -9,21 +9,21 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <unordered_map>
 #include <tuple>
 #include <utility>
 
 #include "delfs/report.h"
 
+#include "core/face_geometry.h"
 #include "core/face_incidence.h"
+#include "core/vec3.h"
 
 namespace delfs {
 namespace {
 
-double distance(const Point3& p, const Point3& q) {
-  const double dx = p.x - q.x, dy = p.y - q.y, dz = p.z - q.z;
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
+using vec3::distance;
 
 /// An item waiting to be examined: where it is and its estimate.
 struct Candidate {
@@ -240,14 +240,7 @@ class Lifting {
   /// Two distinct features that share an input point (a segment's end, a face's corner):
   /// neighbours, which bound no gap between them.
   bool touch(const FeatureRef& a, const FeatureRef& b) const {
-    if (a == b) return false;
-    const std::vector<std::uint32_t> pa = points_of(a), pb = points_of(b);
-    std::size_t i = 0, j = 0;
-    while (i < pa.size() && j < pb.size()) {
-      if (pa[i] == pb[j]) return true;
-      if (pa[i] < pb[j]) ++i; else ++j;
-    }
-    return false;
+    return !(a == b) && meet(points_of(a), points_of(b));
   }
 
   std::vector<FeatureRef> lift(const FeatureRef& f) const {
@@ -287,34 +280,27 @@ class Lifting {
   /// Two directions from a joint at least 180 - kGentleDegrees degrees apart: the curve or
   /// surface turns by at most kGentleDegrees there.
   static bool gentle_angle(const Point3& u, const Point3& v) {
-    const double dot = u.x * v.x + u.y * v.y + u.z * v.z;
-    const double nu = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
-    const double nv = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    const double nu = vec3::norm(u), nv = vec3::norm(v);
     if (!(nu > 0 && nv > 0)) return false;
-    return dot <= -std::cos(kGentleDegrees * std::numbers::pi / 180) * nu * nv;
+    return vec3::dot(u, v) <= -std::cos(kGentleDegrees * std::numbers::pi / 180) * nu * nv;
   }
 
   /// The direction into face f from its segment, in the face's plane, when f is one
-  /// polygon with that segment as an edge (the polygon's Newell normal, its winding, and
-  /// the face to the edge's left); nullopt otherwise.
+  /// polygon with that segment as an edge: the polygon's Newell normal (face_frame, which
+  /// follows its winding) across the edge as the polygon runs, the face to its left;
+  /// nullopt otherwise.
   static std::optional<Point3> inward(const Plc3& plc, std::uint32_t f, const Segment& seg) {
     const Face3& face = plc.faces[f];
     if (face.polygons.size() != 1) return std::nullopt;
     const std::vector<PointId>& c = face.polygons[0].corners;
-    Point3 n{0, 0, 0};
-    std::optional<std::pair<std::uint32_t, std::uint32_t>> edge;
     for (std::size_t i = 0; i < c.size(); ++i) {
-      const Point3 &p = plc.points[c[i].value], &q = plc.points[c[(i + 1) % c.size()].value];
-      n.x += (p.y - q.y) * (p.z + q.z);
-      n.y += (p.z - q.z) * (p.x + q.x);
-      n.z += (p.x - q.x) * (p.y + q.y);
-      const std::uint32_t a = c[i].value, b = c[(i + 1) % c.size()].value;
-      if ((a == seg.a.value && b == seg.b.value) || (a == seg.b.value && b == seg.a.value)) edge = {a, b};
+      const PointId a = c[i], b = c[(i + 1) % c.size()];
+      if ((a == seg.a && b == seg.b) || (a == seg.b && b == seg.a)) {
+        return vec3::cross(face_frame(plc, FaceId{f}).normal,
+                           vec3::sub(plc.points[b.value], plc.points[a.value]));
+      }
     }
-    if (!edge) return std::nullopt;
-    const Point3 &a = plc.points[edge->first], &b = plc.points[edge->second];
-    const Point3 t{b.x - a.x, b.y - a.y, b.z - a.z};
-    return Point3{n.y * t.z - n.z * t.y, n.z * t.x - n.x * t.z, n.x * t.y - n.y * t.x};
+    return std::nullopt;
   }
 
   static void sort_gentle(std::vector<std::vector<std::uint32_t>>& gentle) {
@@ -333,8 +319,8 @@ class Lifting {
     for (std::uint32_t p = 0; p < at_points.size(); ++p) {
       const std::vector<std::uint32_t>& at = at_points[p];
       auto away = [&](std::uint32_t s) {
-        const Point3& q = points[segments[s].a.value == p ? segments[s].b.value : segments[s].a.value];
-        return Point3{q.x - points[p].x, q.y - points[p].y, q.z - points[p].z};
+        return vec3::sub(points[segments[s].a.value == p ? segments[s].b.value : segments[s].a.value],
+                         points[p]);
       };
       for (std::size_t i = 0; i < at.size(); ++i) {
         for (std::size_t j = i + 1; j < at.size(); ++j) {
@@ -359,18 +345,28 @@ class Lifting {
     return out;
   }
 
-  /// The input points of a feature, sorted.
-  std::vector<std::uint32_t> points_of(const FeatureRef& f) const {
+  /// The input points of a feature, sorted (a view into `f` or the tables).
+  std::span<const std::uint32_t> points_of(const FeatureRef& f) const {
     switch (f.kind) {
-      case FeatureRef::Kind::kPoint: return {f.id};
+      case FeatureRef::Kind::kPoint: return {&f.id, 1};
       case FeatureRef::Kind::kSegment:
-        if (f.id < segment_ends_.size()) return {segment_ends_[f.id][0], segment_ends_[f.id][1]};
+        if (f.id < segment_ends_.size()) return segment_ends_[f.id];
         return {};
       case FeatureRef::Kind::kFace:
         if (f.id < face_points_.size()) return face_points_[f.id];
         return {};
     }
     return {};
+  }
+
+  /// Two sorted lists hold a common value.
+  static bool meet(std::span<const std::uint32_t> x, std::span<const std::uint32_t> y) {
+    std::size_t i = 0, j = 0;
+    while (i < x.size() && j < y.size()) {
+      if (x[i] == y[j]) return true;
+      if (x[i] < y[j]) ++i; else ++j;
+    }
+    return false;
   }
 
   /// The segments a feature reads as: a segment itself, a point any segment ending at it,
@@ -388,13 +384,7 @@ class Lifting {
     if (x >= gentle.size() || y >= gentle.size()) return false;
     const std::vector<std::uint32_t>&gx = gentle[x], &gy = gentle[y];
     if (x == y) return !gx.empty();
-    if (std::binary_search(gx.begin(), gx.end(), y)) return true;
-    std::size_t i = 0, j = 0;
-    while (i < gx.size() && j < gy.size()) {
-      if (gx[i] == gy[j]) return true;
-      if (gx[i] < gy[j]) ++i; else ++j;
-    }
-    return false;
+    return std::binary_search(gx.begin(), gx.end(), y) || meet(gx, gy);
   }
 
   std::vector<std::vector<std::uint32_t>> point_segments_;
@@ -440,7 +430,7 @@ struct Queried {
   const LfsCandidate* candidate;
   OracleValue value;
   std::vector<FeatureKey> keys;
-  bool facets = false;  ///< every lifted pair is the facets of one curve or surface
+  bool facets = false;  ///< its pair reads as facets of one curve or surface (Lifting::facets)
 };
 
 /// One spot of the lfs ranking: its members (indices into the queried items) and the
