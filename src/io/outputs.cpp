@@ -19,21 +19,32 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// What the files of one run share: the local spacing and the sizing function, computed
-/// once (from one graph) by the first file that needs them; files may be written two at a
-/// time.
-class SharedRun {
+/// A value computed once, by the first of the files that write from it (they may be
+/// written two at a time).
+template <class T>
+class Once {
  public:
-  explicit SharedRun(std::function<VertexSizing()> compute) : compute_(std::move(compute)) {}
-  const VertexSizing& field() {
-    std::call_once(once_, [this] { field_ = compute_(); });
-    return field_;
+  template <class Make>
+  const T& get(Make make) {
+    std::call_once(once_, [&] { value_ = make(); });
+    return value_;
   }
 
  private:
-  std::function<VertexSizing()> compute_;
   std::once_flag once_;
-  VertexSizing field_;
+  T value_;
+};
+
+/// What the files of one run share: the local spacing and the sizing function, computed
+/// once (from one graph) by the first file that needs them.
+class SharedRun {
+ public:
+  explicit SharedRun(std::function<VertexSizing()> compute) : compute_(std::move(compute)) {}
+  const VertexSizing& field() { return field_.get(compute_); }
+
+ private:
+  std::function<VertexSizing()> compute_;
+  Once<VertexSizing> field_;
 };
 
 /// The files of one run, as they are added.
@@ -83,18 +94,14 @@ class FileList {
 template <class Build>
 void add_thin_spot_files(FileList& files, const OutputOptions& outputs, std::size_t triangles,
                          Build build, std::vector<PictureSpot>* spots) {
-  struct Shared {
-    std::once_flag once;
-    PictureScene scene;
-  };
-  auto shared = std::make_shared<Shared>();
+  auto scene = std::make_shared<Once<PictureScene>>();
   auto add = [&](std::string suffix, OutputKind kind, auto write) {
-    files.add_field(std::move(suffix), kind, [shared, build, write, spots](OutputStream& out, const auto& f) {
-      std::call_once(shared->once, [&] {
-        shared->scene = build(f().spacing);
-        if (spots != nullptr) *spots = shared->scene.spots;
-      });
-      write(out, shared->scene);
+    files.add_field(std::move(suffix), kind, [scene, build, write, spots](OutputStream& out, const auto& f) {
+      write(out, scene->get([&] {
+        PictureScene made = build(f().spacing);
+        if (spots != nullptr) *spots = made.spots;
+        return made;
+      }));
     });
   };
   if (outputs.png) {
@@ -223,24 +230,13 @@ std::vector<OutputFile> run_outputs_3d(const Plc3& plc, const Estimate3dResult& 
     // three files.
     files.add(".tetgen.poly", OutputKind::kSizing,
               [&plc](OutputStream& out) { write_tetgen_sizing_poly_3d(out, plc); });
-    struct Background {
-      std::once_flag once;
-      BackgroundMesh3 mesh;
-      const BackgroundMesh3* given = nullptr;
-    };
-    auto background = std::make_shared<Background>();
-    background->given = given;
+    auto background = std::make_shared<Once<BackgroundMesh3>>();
     auto add_background = [&](std::string suffix, auto write) {
       files.add_sized(std::move(suffix), OutputKind::kSizing,
-                      [&plc, &r, g, background, write](OutputStream& out, const auto& h) {
-                        if (background->given != nullptr) {
-                          write(out, *background->given);
-                          return;
-                        }
-                        std::call_once(background->once, [&] {
-                          background->mesh = background_mesh_3d(plc, r, h, g);
-                        });
-                        write(out, background->mesh);
+                      [&plc, &r, g, given, background, write](OutputStream& out, const auto& h) {
+                        write(out, given != nullptr ? *given : background->get([&] {
+                          return background_mesh_3d(plc, r, h, g);
+                        }));
                       });
     };
     add_background(".tetgen.b.node", [](OutputStream& out, const BackgroundMesh3& b) {
